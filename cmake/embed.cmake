@@ -15,6 +15,6 @@ function(shadegraph_embed)
     COMMAND ${CMAKE_COMMAND} -DDIR=${E_DIR} -DOUT=${out} "-DFILES=${files}"
             -P ${PROJECT_SOURCE_DIR}/cmake/embed_files.cmake
     DEPENDS ${abs_files} ${PROJECT_SOURCE_DIR}/cmake/embed_files.cmake
-    COMMENT "Embedding ${E_DIR}")
+    COMMENT "Embedding ${E_DIR}" VERBATIM)
   add_library(${E_TARGET} STATIC ${out})
 endfunction()

@@ -1,0 +1,1 @@
+# cli/: the shadegraph command line.

@@ -1,0 +1,6 @@
+add_library(shadegraph_graph STATIC
+  value_type.cpp
+)
+target_include_directories(shadegraph_graph PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(shadegraph_graph PUBLIC nlohmann_json::nlohmann_json shadegraph_shaders
+  PRIVATE shadegraph_warnings)

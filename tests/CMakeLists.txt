@@ -1,0 +1,1 @@
+# tests/: GoogleTest suites under CTest, labelled per module.
