@@ -1,4 +1,11 @@
 add_library(shadegraph_graph STATIC
+  commands.cpp
+  diagnostic.cpp
+  graph.cpp
+  json_io.cpp
+  node_definition.cpp
+  node_registry.cpp
+  validate.cpp
   value_type.cpp
 )
 target_include_directories(shadegraph_graph PUBLIC ${PROJECT_SOURCE_DIR})

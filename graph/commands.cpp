@@ -1,0 +1,293 @@
+// The edit commands: each records what it needs to put the graph back exactly as it was.
+#include "graph/commands.h"
+
+#include <algorithm>
+#include <cassert>
+
+namespace graph {
+
+namespace {
+
+class AddNode : public Command {
+public:
+    AddNode(Node node, int index) : m_node(std::move(node)), m_index(index) {}
+    void apply(Graph& g) override {
+        assert(g.indexOf(m_node.id) < 0 && "addNode: the id is taken; use Graph::uniqueId()");
+        const int at = m_index < 0 || m_index > static_cast<int>(g.nodes.size()) ? static_cast<int>(g.nodes.size()) : m_index;
+        g.nodes.insert(g.nodes.begin() + at, m_node);
+        m_index = at;
+    }
+    void revert(Graph& g) override { g.nodes.erase(g.nodes.begin() + m_index); }
+    std::string label() const override { return "Add " + m_node.type; }
+
+private:
+    Node m_node;
+    int m_index;
+};
+
+class RemoveNodes : public Command {
+public:
+    explicit RemoveNodes(std::vector<std::string> ids) : m_ids(std::move(ids)) {}
+    void apply(Graph& g) override {
+        m_removed.clear();
+        m_cutLinks.clear();
+        for (size_t i = 0; i < g.nodes.size(); ++i)
+            if (std::find(m_ids.begin(), m_ids.end(), g.nodes[i].id) != m_ids.end()) m_removed.emplace_back(i, g.nodes[i]);
+        for (auto it = m_removed.rbegin(); it != m_removed.rend(); ++it) g.nodes.erase(g.nodes.begin() + static_cast<long>(it->first));
+        for (auto& n : g.nodes)
+            for (size_t k = 0; k < n.inputs.size(); ++k) {
+                const Link* l = asLink(n.inputs[k].second);
+                if (l && std::find(m_ids.begin(), m_ids.end(), l->node) != m_ids.end()) {
+                    m_cutLinks.push_back({n.id, k, n.inputs[k]});
+                    n.inputs.erase(n.inputs.begin() + static_cast<long>(k));
+                    --k;
+                }
+            }
+    }
+    void revert(Graph& g) override {
+        for (auto& [index, node] : m_removed) g.nodes.insert(g.nodes.begin() + static_cast<long>(index), node);
+        for (auto it = m_cutLinks.rbegin(); it != m_cutLinks.rend(); ++it) {
+            Node* n = g.find(it->node);
+            assert(n && "removeNodes: a linked node vanished between apply and revert");
+            n->inputs.insert(n->inputs.begin() + static_cast<long>(it->position), it->input);
+        }
+    }
+    std::string label() const override { return m_ids.size() == 1 ? "Delete node" : "Delete nodes"; }
+
+private:
+    struct CutLink {
+        std::string node;
+        size_t position;
+        std::pair<std::string, InputValue> input;
+    };
+    std::vector<std::string> m_ids;
+    std::vector<std::pair<size_t, Node>> m_removed;
+    std::vector<CutLink> m_cutLinks;
+};
+
+// Shared shape of "set a named entry of a node to a value or clear it", restoring the old entry.
+template <typename T, typename Get, typename Set, typename Clear>
+class SetEntry : public Command {
+public:
+    SetEntry(std::string label, std::string node, std::string name, std::optional<T> value, Get get, Set set, Clear clear)
+        : m_label(std::move(label)), m_node(std::move(node)), m_name(std::move(name)), m_value(std::move(value)),
+          m_get(get), m_set(set), m_clear(clear) {}
+    void apply(Graph& g) override {
+        Node* n = g.find(m_node);
+        assert(n && "set: no such node");
+        const T* old = m_get(*n, m_name);
+        m_old = old ? std::optional<T>(*old) : std::nullopt;
+        m_position = position(*n);
+        write(*n, m_value);
+    }
+    void revert(Graph& g) override {
+        Node* n = g.find(m_node);
+        assert(n && "set: no such node");
+        write(*n, m_old);
+        restorePosition(*n);
+    }
+    std::string label() const override { return m_label; }
+    bool mergeWith(const Command& next) override {
+        auto* other = dynamic_cast<const SetEntry*>(&next);
+        if (!other || other->m_node != m_node || other->m_name != m_name) return false;
+        m_value = other->m_value;
+        return true;
+    }
+
+private:
+    void write(Node& n, const std::optional<T>& v) {
+        if (v) m_set(n, m_name, *v);
+        else m_clear(n, m_name);
+    }
+    // Keep the entry where it was in the file so undo gives byte-identical saves.
+    long position(const Node& n) const;
+    void restorePosition(Node& n) const;
+
+    std::string m_label, m_node, m_name;
+    std::optional<T> m_value, m_old;
+    long m_position = -1;
+    Get m_get;
+    Set m_set;
+    Clear m_clear;
+};
+
+template <typename Pairs>
+long positionIn(const Pairs& pairs, const std::string& name) {
+    for (size_t i = 0; i < pairs.size(); ++i)
+        if (pairs[i].first == name) return static_cast<long>(i);
+    return -1;
+}
+
+template <typename Pairs>
+void moveTo(Pairs& pairs, const std::string& name, long position) {
+    const long now = positionIn(pairs, name);
+    if (now < 0 || position < 0 || now == position || position >= static_cast<long>(pairs.size())) return;
+    auto entry = pairs[now];
+    pairs.erase(pairs.begin() + now);
+    pairs.insert(pairs.begin() + position, entry);
+}
+
+template <typename T, typename Get, typename Set, typename Clear>
+long SetEntry<T, Get, Set, Clear>::position(const Node& n) const {
+    return std::is_same_v<T, InputValue> ? positionIn(n.inputs, m_name) : positionIn(n.settings, m_name);
+}
+
+template <typename T, typename Get, typename Set, typename Clear>
+void SetEntry<T, Get, Set, Clear>::restorePosition(Node& n) const {
+    if constexpr (std::is_same_v<T, InputValue>) moveTo(n.inputs, m_name, m_position);
+    else moveTo(n.settings, m_name, m_position);
+}
+
+template <typename T, typename Get, typename Set, typename Clear>
+CommandPtr makeSetEntry(std::string label, std::string node, std::string name, std::optional<T> value, Get get, Set set,
+                        Clear clear) {
+    return std::make_unique<SetEntry<T, Get, Set, Clear>>(std::move(label), std::move(node), std::move(name),
+                                                          std::move(value), get, set, clear);
+}
+
+class MoveNodes : public Command {
+public:
+    MoveNodes(std::vector<std::string> ids, std::array<double, 2> delta) : m_ids(std::move(ids)), m_delta(delta) {}
+    void apply(Graph& g) override { shift(g, 1.0); }
+    void revert(Graph& g) override { shift(g, -1.0); }
+    std::string label() const override { return "Move"; }
+    bool mergeWith(const Command& next) override {
+        auto* other = dynamic_cast<const MoveNodes*>(&next);
+        if (!other || other->m_ids != m_ids) return false;
+        m_delta[0] += other->m_delta[0];
+        m_delta[1] += other->m_delta[1];
+        return true;
+    }
+
+private:
+    void shift(Graph& g, double sign) {
+        for (const auto& id : m_ids)
+            if (Node* n = g.find(id)) {
+                n->pos[0] += sign * m_delta[0];
+                n->pos[1] += sign * m_delta[1];
+            }
+    }
+    std::vector<std::string> m_ids;
+    std::array<double, 2> m_delta;
+};
+
+template <typename T>
+class SetGraphField : public Command {
+public:
+    SetGraphField(std::string label, T Graph::*field, T value) : m_label(std::move(label)), m_field(field), m_value(std::move(value)) {}
+    void apply(Graph& g) override {
+        m_old = g.*m_field;
+        g.*m_field = m_value;
+    }
+    void revert(Graph& g) override { g.*m_field = m_old; }
+    std::string label() const override { return m_label; }
+    bool mergeWith(const Command& next) override {
+        auto* other = dynamic_cast<const SetGraphField*>(&next);
+        if (!other || other->m_field != m_field) return false;
+        m_value = other->m_value;
+        return true;
+    }
+
+private:
+    std::string m_label;
+    T Graph::*m_field;
+    T m_value, m_old;
+};
+
+class Group : public Command {
+public:
+    Group(std::string label, std::vector<CommandPtr> commands) : m_label(std::move(label)), m_commands(std::move(commands)) {}
+    void apply(Graph& g) override {
+        for (auto& c : m_commands) c->apply(g);
+    }
+    void revert(Graph& g) override {
+        for (auto it = m_commands.rbegin(); it != m_commands.rend(); ++it) (*it)->revert(g);
+    }
+    std::string label() const override { return m_label; }
+
+private:
+    std::string m_label;
+    std::vector<CommandPtr> m_commands;
+};
+
+const InputValue* getInput(const Node& n, const std::string& name) { return n.input(name); }
+void putInput(Node& n, const std::string& name, const InputValue& v) { n.setInput(name, v); }
+void dropInput(Node& n, const std::string& name) { n.clearInput(name); }
+const Json* getSetting(const Node& n, const std::string& name) { return n.setting(name); }
+void putSetting(Node& n, const std::string& name, const Json& v) { n.setSetting(name, v); }
+void dropSetting(Node& n, const std::string& name) { n.clearSetting(name); }
+
+}  // namespace
+
+CommandPtr addNode(Node node, int index) { return std::make_unique<AddNode>(std::move(node), index); }
+CommandPtr removeNodes(std::vector<std::string> ids) { return std::make_unique<RemoveNodes>(std::move(ids)); }
+
+CommandPtr setInput(std::string node, std::string input, std::optional<InputValue> value) {
+    std::string label = value && asLink(*value) ? "Connect" : value ? "Set " + input : "Reset " + input;
+    return makeSetEntry<InputValue>(std::move(label), std::move(node), std::move(input), std::move(value), getInput,
+                                    putInput, dropInput);
+}
+
+CommandPtr connect(std::string fromNode, std::string fromOutput, std::string toNode, std::string toInput) {
+    return setInput(std::move(toNode), std::move(toInput), InputValue(Link{std::move(fromNode), std::move(fromOutput)}));
+}
+
+CommandPtr disconnect(std::string node, std::string input) { return setInput(std::move(node), std::move(input), std::nullopt); }
+
+CommandPtr setSetting(std::string node, std::string name, std::optional<Json> value) {
+    std::string label = "Set " + name;
+    return makeSetEntry<Json>(std::move(label), std::move(node), std::move(name), std::move(value), getSetting, putSetting,
+                              dropSetting);
+}
+
+CommandPtr moveNodes(std::vector<std::string> ids, std::array<double, 2> delta) {
+    return std::make_unique<MoveNodes>(std::move(ids), delta);
+}
+
+CommandPtr setPreview(Preview preview) {
+    return std::make_unique<SetGraphField<Preview>>("Preview settings", &Graph::preview, std::move(preview));
+}
+
+CommandPtr setShading(Shading shading) {
+    return std::make_unique<SetGraphField<Shading>>("Shading mode", &Graph::shading, shading);
+}
+
+CommandPtr group(std::string label, std::vector<CommandPtr> commands) {
+    return std::make_unique<Group>(std::move(label), std::move(commands));
+}
+
+void History::execute(Graph& graph, CommandPtr command, bool merge) {
+    command->apply(graph);
+    ++m_revision;
+    m_undone.clear();
+    if (merge && !m_done.empty() && m_done.back()->mergeWith(*command)) return;
+    m_done.push_back(std::move(command));
+}
+
+bool History::undo(Graph& graph) {
+    if (m_done.empty()) return false;
+    m_done.back()->revert(graph);
+    m_undone.push_back(std::move(m_done.back()));
+    m_done.pop_back();
+    ++m_revision;
+    return true;
+}
+
+bool History::redo(Graph& graph) {
+    if (m_undone.empty()) return false;
+    m_undone.back()->apply(graph);
+    m_done.push_back(std::move(m_undone.back()));
+    m_undone.pop_back();
+    ++m_revision;
+    return true;
+}
+
+std::string History::undoLabel() const { return m_done.empty() ? "" : m_done.back()->label(); }
+std::string History::redoLabel() const { return m_undone.empty() ? "" : m_undone.back()->label(); }
+
+void History::clear() {
+    m_done.clear();
+    m_undone.clear();
+}
+
+}  // namespace graph

@@ -1,0 +1,62 @@
+// Edit operations on a graph as undoable commands, and the undo/redo history the editor drives.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "graph/graph.h"
+
+namespace graph {
+
+class Command {
+public:
+    virtual ~Command() = default;
+    virtual void apply(Graph& graph) = 0;
+    virtual void revert(Graph& graph) = 0;
+    virtual std::string label() const = 0;
+    // Absorb `next` (the same edit continued, e.g. a slider drag) into this command.
+    virtual bool mergeWith(const Command& /*next*/) { return false; }
+};
+
+using CommandPtr = std::unique_ptr<Command>;
+
+// Adds `node` (its id must be unused) at the end, or at `index`.
+CommandPtr addNode(Node node, int index = -1);
+// Removes nodes and every link into the rest of the graph that came from them.
+CommandPtr removeNodes(std::vector<std::string> ids);
+// Sets an input to a constant or a link; nothing restores the definition's default.
+CommandPtr setInput(std::string node, std::string input, std::optional<InputValue> value);
+CommandPtr connect(std::string fromNode, std::string fromOutput, std::string toNode, std::string toInput);
+CommandPtr disconnect(std::string node, std::string input);
+// Sets a setting; nothing restores its default.
+CommandPtr setSetting(std::string node, std::string name, std::optional<Json> value);
+CommandPtr moveNodes(std::vector<std::string> ids, std::array<double, 2> delta);
+CommandPtr setPreview(Preview preview);
+CommandPtr setShading(Shading shading);
+// Several commands as one undo step (paste, duplicate).
+CommandPtr group(std::string label, std::vector<CommandPtr> commands);
+
+class History {
+public:
+    // Applies `command` and records it. With `merge`, a command that continues the last one
+    // (same kind, same target) joins it, so a whole drag undoes in one step.
+    void execute(Graph& graph, CommandPtr command, bool merge = false);
+    bool undo(Graph& graph);
+    bool redo(Graph& graph);
+    bool canUndo() const { return !m_done.empty(); }
+    bool canRedo() const { return !m_undone.empty(); }
+    std::string undoLabel() const;
+    std::string redoLabel() const;
+    void clear();
+    // Bumped on every change; a document compares it with the value at its last save.
+    unsigned revision() const { return m_revision; }
+
+private:
+    std::vector<CommandPtr> m_done;
+    std::vector<CommandPtr> m_undone;
+    unsigned m_revision = 0;
+};
+
+}  // namespace graph

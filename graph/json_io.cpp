@@ -1,0 +1,452 @@
+// Graph JSON load and canonical save.
+#include "graph/json_io.h"
+
+#include <cmath>
+#include <cstdio>
+#include <fcntl.h>
+#include <fstream>
+#include <sstream>
+#include <unistd.h>
+
+namespace graph {
+
+std::pair<int, int> lineAndColumn(std::string_view text, size_t offset) {
+    int line = 1, column = 1;
+    for (size_t i = 0; i < offset && i < text.size(); ++i) {
+        if (text[i] == '\n') {
+            ++line;
+            column = 1;
+        } else {
+            ++column;
+        }
+    }
+    return {line, column};
+}
+
+namespace {
+
+// [SECTION] Reading
+
+class GraphReader {
+public:
+    GraphReader(LoadResult& result, std::string file) : m_result(result), m_file(std::move(file)) {}
+
+    void error(const std::string& path, const std::string& message, const std::string& node = "",
+               const std::string& field = "") {
+        Diagnostic d;
+        d.message = message;
+        d.node = node;
+        d.field = field;
+        d.path = path;
+        d.file = m_file;
+        m_result.diagnostics.push_back(std::move(d));
+    }
+
+    void checkKeys(const Json& obj, std::initializer_list<const char*> allowed, const std::string& path,
+                   const std::string& what, const std::string& node = "") {
+        for (const auto& [key, value] : obj.items()) {
+            bool known = false;
+            std::string list;
+            for (const char* a : allowed) {
+                known = known || key == a;
+                list += (list.empty() ? "" : ", ") + std::string(a);
+            }
+            if (!known)
+                error(path + "/" + key, what + ": unknown field \"" + key + "\" (expected one of: " + list + ")",
+                      node, key);
+        }
+    }
+
+    bool number(const Json& obj, const char* key, double& out, const std::string& path, const std::string& what) {
+        auto it = obj.find(key);
+        if (it == obj.end()) return false;
+        if (!it->is_number() || !std::isfinite(it->get<double>())) {
+            error(path + "/" + key, what + ": \"" + key + "\" must be a finite number", "", key);
+            return false;
+        }
+        out = it->get<double>();
+        return true;
+    }
+
+    bool vec3(const Json& obj, const char* key, Vec3d& out, const std::string& path, const std::string& what) {
+        auto it = obj.find(key);
+        if (it == obj.end()) return false;
+        if (!it->is_array() || it->size() != 3 || !std::all_of(it->begin(), it->end(), [](const Json& x) {
+                return x.is_number() && std::isfinite(x.get<double>());
+            })) {
+            error(path + "/" + key, what + ": \"" + key + "\" must be an array of 3 numbers", "", key);
+            return false;
+        }
+        for (int i = 0; i < 3; ++i) out[i] = (*it)[i].get<double>();
+        return true;
+    }
+
+    void preview(const Json& j, Preview& p) {
+        const std::string path = "/preview";
+        if (!j.is_object()) return error(path, "\"preview\" must be an object");
+        checkKeys(j, {"mesh", "camera", "lights", "background", "model"}, path, "preview");
+        if (auto it = j.find("mesh"); it != j.end()) {
+            const auto& names = meshNames();
+            if (!it->is_string() || std::find(names.begin(), names.end(), it->get<std::string>()) == names.end())
+                error(path + "/mesh", "preview: unknown mesh " + it->dump() + " (expected one of: sphere, plane, cube, torus)",
+                      "", "mesh");
+            else
+                p.mesh = it->get<std::string>();
+        }
+        if (auto it = j.find("camera"); it != j.end()) {
+            if (!it->is_object()) {
+                error(path + "/camera", "preview: \"camera\" must be an object", "", "camera");
+            } else {
+                const std::string cp = path + "/camera";
+                checkKeys(*it, {"yaw", "pitch", "distance", "fov"}, cp, "camera");
+                number(*it, "yaw", p.camera.yaw, cp, "camera");
+                number(*it, "pitch", p.camera.pitch, cp, "camera");
+                number(*it, "distance", p.camera.distance, cp, "camera");
+                number(*it, "fov", p.camera.fov, cp, "camera");
+                if (p.camera.distance <= 0) error(cp + "/distance", "camera: \"distance\" must be positive", "", "distance");
+                if (p.camera.fov <= 0 || p.camera.fov >= 180)
+                    error(cp + "/fov", "camera: \"fov\" must be between 0 and 180 degrees", "", "fov");
+            }
+        }
+        if (auto it = j.find("lights"); it != j.end()) {
+            p.lights.clear();
+            if (!it->is_array() || it->size() > 4) {
+                error(path + "/lights", "preview: \"lights\" must be an array of at most 4 lights", "", "lights");
+            } else {
+                for (size_t i = 0; i < it->size(); ++i) p.lights.push_back(light((*it)[i], path + "/lights/" + std::to_string(i)));
+            }
+        }
+        if (j.contains("background")) vec3(j, "background", p.background, path, "preview");
+        if (auto it = j.find("model"); it != j.end()) {
+            if (!it->is_object()) {
+                error(path + "/model", "preview: \"model\" must be an object", "", "model");
+            } else {
+                checkKeys(*it, {"scale", "rotation"}, path + "/model", "model");
+                vec3(*it, "scale", p.model.scale, path + "/model", "model");
+                vec3(*it, "rotation", p.model.rotation, path + "/model", "model");
+            }
+        }
+    }
+
+    Light light(const Json& j, const std::string& path) {
+        Light l;
+        if (!j.is_object()) {
+            error(path, "light must be an object");
+            return l;
+        }
+        checkKeys(j, {"type", "position", "direction", "color", "intensity", "attenuation", "spot_angle", "spot_blend"},
+                  path, "light");
+        if (auto it = j.find("type"); it != j.end()) {
+            const std::string t = it->is_string() ? it->get<std::string>() : "";
+            if (t == "point") l.type = LightType::Point;
+            else if (t == "directional") l.type = LightType::Directional;
+            else if (t == "spot") l.type = LightType::Spot;
+            else error(path + "/type", "light: unknown type " + it->dump() + " (expected one of: point, directional, spot)", "", "type");
+        }
+        vec3(j, "position", l.position, path, "light");
+        vec3(j, "direction", l.direction, path, "light");
+        vec3(j, "color", l.color, path, "light");
+        vec3(j, "attenuation", l.attenuation, path, "light");
+        number(j, "intensity", l.intensity, path, "light");
+        number(j, "spot_angle", l.spotAngle, path, "light");
+        number(j, "spot_blend", l.spotBlend, path, "light");
+        return l;
+    }
+
+    void inputValue(const Json& j, Node& node, const std::string& name, const std::string& path) {
+        const std::string what = "node \"" + node.id + "\" (" + node.type + "): input \"" + name + "\"";
+        if (j.is_number()) {
+            if (!std::isfinite(j.get<double>())) return error(path, what + " must be finite", node.id, name);
+            return node.setInput(name, Value::scalar(j.get<double>()));
+        }
+        if (j.is_array()) {
+            Value v;
+            bool good = j.size() >= 2 && j.size() <= 4;
+            for (size_t i = 0; good && i < j.size(); ++i) {
+                good = j[i].is_number() && std::isfinite(j[i].get<double>());
+                if (good) v.v[i] = j[i].get<double>();
+            }
+            if (!good)
+                return error(path, what + " must be a number, an array of 2 to 4 numbers, or {\"link\": \"node.output\"}",
+                             node.id, name);
+            v.size = static_cast<int>(j.size());
+            return node.setInput(name, v);
+        }
+        if (j.is_object() && j.size() == 1 && j.contains("link") && j["link"].is_string()) {
+            auto link = parseLinkText(j["link"].get<std::string>());
+            if (!link) return error(path + "/link", what + ": link " + j["link"].dump() + " must be \"node.output\"", node.id, name);
+            return node.setInput(name, *link);
+        }
+        error(path, what + " must be a number, an array of 2 to 4 numbers, or {\"link\": \"node.output\"}", node.id, name);
+    }
+
+    void node(const Json& j, size_t index) {
+        const std::string path = "/nodes/" + std::to_string(index);
+        if (!j.is_object()) return error(path, "node " + std::to_string(index) + " must be an object");
+        Node n;
+        auto id = j.find("id");
+        if (id == j.end() || !id->is_string() || id->get<std::string>().empty()) {
+            error(path + "/id", "node " + std::to_string(index) + ": \"id\" must be a non-empty string", "", "id");
+            n.id = "#" + std::to_string(index);
+        } else {
+            n.id = id->get<std::string>();
+        }
+        auto type = j.find("type");
+        if (type == j.end() || !type->is_string()) error(path + "/type", "node \"" + n.id + "\": \"type\" must be a string", n.id, "type");
+        else n.type = type->get<std::string>();
+        const std::string what = "node \"" + n.id + "\"";
+        checkKeys(j, {"id", "type", "pos", "inputs", "settings"}, path, what, n.id);
+        if (auto pos = j.find("pos"); pos != j.end()) {
+            if (!pos->is_array() || pos->size() != 2 || !(*pos)[0].is_number() || !(*pos)[1].is_number())
+                error(path + "/pos", what + ": \"pos\" must be [x, y]", n.id, "pos");
+            else
+                n.pos = {(*pos)[0].get<double>(), (*pos)[1].get<double>()};
+        }
+        if (auto inputs = j.find("inputs"); inputs != j.end()) {
+            if (!inputs->is_object()) error(path + "/inputs", what + ": \"inputs\" must be an object", n.id, "inputs");
+            else
+                for (const auto& [name, value] : inputs->items()) inputValue(value, n, name, path + "/inputs/" + name);
+        }
+        if (auto settings = j.find("settings"); settings != j.end()) {
+            if (!settings->is_object()) {
+                error(path + "/settings", what + ": \"settings\" must be an object", n.id, "settings");
+            } else {
+                for (const auto& [name, value] : settings->items()) {
+                    if (value.is_string() || value.is_number() || value.is_boolean()) n.setSetting(name, value);
+                    else error(path + "/settings/" + name, what + ": setting \"" + name + "\" must be a string, number or boolean", n.id, name);
+                }
+            }
+        }
+        m_result.graph.nodes.push_back(std::move(n));
+    }
+
+    void document(const Json& j) {
+        if (!j.is_object()) return error("", "a graph file must hold a JSON object");
+        auto format = j.find("format");
+        if (format == j.end() || *format != "shadegraph")
+            return error("/format", "not a shadegraph file: \"format\" must be \"shadegraph\"", "", "format");
+        auto version = j.find("version");
+        if (version == j.end() || !version->is_number_integer() || version->get<long long>() < 1)
+            return error("/version", "\"version\" must be a positive integer (this shadegraph reads version 1)", "", "version");
+        if (version->get<long long>() > kFormatVersion)
+            return error("/version", "this file is version " + version->dump() + ", newer than this shadegraph reads (" +
+                                         std::to_string(kFormatVersion) + "); update shadegraph to open it", "", "version");
+        checkKeys(j, {"format", "version", "name", "shading", "preview", "nodes"}, "", "graph");
+        Graph& g = m_result.graph;
+        if (auto name = j.find("name"); name != j.end()) {
+            if (name->is_string()) g.name = name->get<std::string>();
+            else error("/name", "\"name\" must be a string", "", "name");
+        }
+        if (auto shading = j.find("shading"); shading != j.end()) {
+            if (*shading == "fragment") g.shading = Shading::Fragment;
+            else if (*shading == "vertex") g.shading = Shading::Vertex;
+            else error("/shading", "unknown shading " + shading->dump() + " (expected one of: fragment, vertex)", "", "shading");
+        }
+        if (auto preview = j.find("preview"); preview != j.end()) this->preview(*preview, g.preview);
+        auto nodes = j.find("nodes");
+        if (nodes == j.end() || !nodes->is_array()) return error("/nodes", "\"nodes\" must be an array", "", "nodes");
+        for (size_t i = 0; i < nodes->size(); ++i) node((*nodes)[i], i);
+    }
+
+private:
+    LoadResult& m_result;
+    std::string m_file;
+};
+
+// [SECTION] Writing
+
+std::string numberText(double x) {
+    if (std::isfinite(x) && x == std::floor(x) && std::fabs(x) < 1e15) {
+        char buf[32];
+        std::snprintf(buf, sizeof buf, "%.0f", x);
+        return std::string(buf) == "-0" ? "0" : buf;
+    }
+    return Json(x).dump();
+}
+
+std::string scalarText(const Json& j) { return j.is_number_float() ? numberText(j.get<double>()) : j.dump(); }
+
+constexpr size_t kInlineWidth = 100;
+
+// Inline text of a value if it is short and holds no object or array deeper than one level.
+bool inlineText(const Json& j, std::string& out, int depth = 0) {
+    if (j.is_primitive()) {
+        out += scalarText(j);
+        return true;
+    }
+    if (depth >= 2) return false;
+    const bool isObject = j.is_object();
+    out += isObject ? "{" : "[";
+    bool first = true;
+    for (auto it = j.begin(); it != j.end(); ++it) {
+        if (!first) out += ", ";
+        first = false;
+        if (isObject) out += Json(it.key()).dump() + ": ";
+        if (!inlineText(*it, out, depth + 1)) return false;
+    }
+    out += isObject ? "}" : "]";
+    return out.size() <= kInlineWidth;
+}
+
+// Our own documents are at most a few levels deep (settings hold only scalars), so recursion is bounded.
+void write(const Json& j, std::string& out, int indent) {
+    std::string flat;
+    if (inlineText(j, flat) && flat.size() + indent <= kInlineWidth) {
+        out += flat;
+        return;
+    }
+    const bool isObject = j.is_object();
+    const std::string pad(indent + 2, ' ');
+    out += isObject ? "{\n" : "[\n";
+    bool first = true;
+    for (auto it = j.begin(); it != j.end(); ++it) {
+        if (!first) out += ",\n";
+        first = false;
+        out += pad;
+        if (isObject) out += Json(it.key()).dump() + ": ";
+        write(*it, out, indent + 2);
+    }
+    out += "\n" + std::string(indent, ' ') + (isObject ? "}" : "]");
+}
+
+Json toJson(const Vec3d& v) { return Json::array({v[0], v[1], v[2]}); }
+
+Json toJson(const Value& v) {
+    if (v.size == 1) return v.v[0];
+    Json a = Json::array();
+    for (int i = 0; i < v.size; ++i) a.push_back(v.v[i]);
+    return a;
+}
+
+Json toJson(const Light& l) {
+    Json j;
+    j["type"] = l.type == LightType::Point ? "point" : l.type == LightType::Directional ? "directional" : "spot";
+    if (l.type != LightType::Directional) j["position"] = toJson(l.position);
+    if (l.type != LightType::Point) j["direction"] = toJson(l.direction);
+    j["color"] = toJson(l.color);
+    j["intensity"] = l.intensity;
+    if (l.type != LightType::Directional && l.attenuation != Vec3d{1.0, 0.0, 0.0})
+        j["attenuation"] = toJson(l.attenuation);
+    if (l.type == LightType::Spot) {
+        j["spot_angle"] = l.spotAngle;
+        j["spot_blend"] = l.spotBlend;
+    }
+    return j;
+}
+
+}  // namespace
+
+LoadResult parseGraph(std::string_view text, const std::string& file, const std::filesystem::path& baseDir) {
+    LoadResult result;
+    result.graph.baseDir = baseDir;
+    Json j;
+    try {
+        j = Json::parse(text.begin(), text.end());
+    } catch (const Json::parse_error& e) {
+        Diagnostic d;
+        d.file = file;
+        const size_t offset = e.byte > 0 ? e.byte - 1 : 0;
+        std::tie(d.line, d.column) = lineAndColumn(text, offset);
+        std::string what = e.what();
+        const auto colon = what.find("syntax error");
+        d.message = "malformed JSON: " + (colon == std::string::npos ? what : what.substr(colon));
+        result.diagnostics.push_back(d);
+        return result;
+    }
+    try {
+        GraphReader(result, file).document(j);
+    } catch (const Json::exception& e) {  // a shape the reader did not foresee: still an error, not a crash
+        result.diagnostics.push_back({Severity::Error, std::string("unreadable graph: ") + e.what(), "", "", "", file});
+    }
+    return result;
+}
+
+LoadResult loadGraphFile(const std::filesystem::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) {
+        LoadResult r;
+        r.diagnostics.push_back({Severity::Error, "cannot open file", "", "", "", path.string()});
+        return r;
+    }
+    std::stringstream ss;
+    ss << in.rdbuf();
+    const std::filesystem::path base = path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");
+    return parseGraph(ss.str(), path.string(), base);
+}
+
+std::string serializeGraph(const Graph& g) {
+    Json j;
+    j["format"] = "shadegraph";
+    j["version"] = kFormatVersion;
+    j["name"] = g.name;
+    j["shading"] = g.shading == Shading::Vertex ? "vertex" : "fragment";
+    Json p;
+    p["mesh"] = g.preview.mesh;
+    p["camera"] = {{"yaw", g.preview.camera.yaw},
+                   {"pitch", g.preview.camera.pitch},
+                   {"distance", g.preview.camera.distance},
+                   {"fov", g.preview.camera.fov}};
+    p["lights"] = Json::array();
+    for (const auto& l : g.preview.lights) p["lights"].push_back(toJson(l));
+    p["background"] = toJson(g.preview.background);
+    if (g.preview.model.scale != Vec3d{1, 1, 1} || g.preview.model.rotation != Vec3d{0, 0, 0})
+        p["model"] = {{"scale", toJson(g.preview.model.scale)}, {"rotation", toJson(g.preview.model.rotation)}};
+    j["preview"] = p;
+    j["nodes"] = Json::array();
+    for (const auto& n : g.nodes) {
+        Json node;
+        node["id"] = n.id;
+        node["type"] = n.type;
+        node["pos"] = Json::array({n.pos[0], n.pos[1]});
+        if (!n.inputs.empty()) {
+            Json inputs = Json::object();
+            for (const auto& [name, value] : n.inputs) {
+                if (const Link* l = asLink(value)) inputs[name] = {{"link", l->node + "." + l->output}};
+                else inputs[name] = toJson(*asConstant(value));
+            }
+            node["inputs"] = inputs;
+        }
+        if (!n.settings.empty()) {
+            Json settings = Json::object();
+            for (const auto& [name, value] : n.settings) settings[name] = value;
+            node["settings"] = settings;
+        }
+        j["nodes"].push_back(node);
+    }
+    std::string out;
+    write(j, out, 0);
+    out += "\n";
+    return out;
+}
+
+bool writeFileAtomically(const std::filesystem::path& path, std::string_view text, std::string* error) {
+    const std::filesystem::path tmp = path.string() + ".tmp-" + std::to_string(::getpid());
+    auto fail = [&](const std::string& what) {
+        if (error) *error = what + ": " + path.string();
+        std::error_code ec;
+        std::filesystem::remove(tmp, ec);
+        return false;
+    };
+    const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+    if (fd < 0) return fail("cannot create a file beside");
+    size_t written = 0;
+    while (written < text.size()) {
+        const ssize_t n = ::write(fd, text.data() + written, text.size() - written);
+        if (n <= 0) {
+            ::close(fd);
+            return fail("cannot write");
+        }
+        written += static_cast<size_t>(n);
+    }
+    if (::fsync(fd) != 0 || ::close(fd) != 0) return fail("cannot flush");
+    std::error_code ec;
+    std::filesystem::rename(tmp, path, ec);
+    if (ec) return fail("cannot replace");
+    return true;
+}
+
+bool saveGraphFile(const Graph& graph, const std::filesystem::path& path, std::string* error) {
+    return writeFileAtomically(path, serializeGraph(graph), error);
+}
+
+}  // namespace graph

@@ -1,0 +1,39 @@
+// Graph files: JSON load (every structural problem reported, never a throw) and canonical save
+// (stable key order, two-space indent, short values inline) so load-then-save is byte-stable.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "graph/diagnostic.h"
+#include "graph/graph.h"
+
+namespace graph {
+
+constexpr int kFormatVersion = 1;
+
+struct LoadResult {
+    Graph graph;
+    std::vector<Diagnostic> diagnostics;
+    bool ok() const { return !hasErrors(diagnostics); }
+};
+
+// Parses graph JSON. `file` names the source in messages; relative paths resolve against `baseDir`.
+LoadResult parseGraph(std::string_view text, const std::string& file = "",
+                      const std::filesystem::path& baseDir = {});
+LoadResult loadGraphFile(const std::filesystem::path& path);
+
+// The canonical text of a graph, ending in a newline.
+std::string serializeGraph(const Graph& graph);
+
+// Writes `text` to `path` atomically: a temporary file beside it, flushed, then renamed over it,
+// so a failure never leaves a truncated or lost file. Returns false and sets `error` on failure.
+bool writeFileAtomically(const std::filesystem::path& path, std::string_view text, std::string* error);
+bool saveGraphFile(const Graph& graph, const std::filesystem::path& path, std::string* error);
+
+// 1-based line and column of a byte offset in `text`.
+std::pair<int, int> lineAndColumn(std::string_view text, size_t offset);
+
+}  // namespace graph
