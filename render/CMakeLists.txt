@@ -1,1 +1,22 @@
-# render/: GL runtime (EGL headless context, meshes, textures, programs). Filled in by the render work.
+# render/: GL runtime — EGL headless context, meshes with tangents, texture and program caches,
+# the preview renderer and image output.
+pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
+# Debian's find_package(OpenImageIO) is broken (STACK.md): pkg-config it is.
+pkg_check_modules(OpenImageIO REQUIRED IMPORTED_TARGET OpenImageIO)
+find_package(OpenGL REQUIRED COMPONENTS EGL)
+
+add_library(shadegraph_render STATIC
+  camera.cpp
+  egl_context.cpp
+  gpu_mesh.cpp
+  image_output.cpp
+  mesh.cpp
+  program_cache.cpp
+  renderer.cpp
+  texture_cache.cpp
+)
+target_include_directories(shadegraph_render PUBLIC ${PROJECT_SOURCE_DIR})
+# Headers expose GL names (epoxy) and GLM types; OpenImageIO stays an implementation detail.
+target_link_libraries(shadegraph_render
+  PUBLIC shadegraph_codegen PkgConfig::EPOXY glm::glm
+  PRIVATE PkgConfig::OpenImageIO OpenGL::EGL shadegraph_warnings)

@@ -1,0 +1,200 @@
+// The preview render pass: scene uniforms, MSAA float FBO, resolve, read-back.
+#include "render/renderer.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <cstring>
+
+#include <glm/gtc/type_ptr.hpp>
+
+#include "render/camera.h"
+#include "render/mesh.h"
+
+namespace render {
+
+namespace {
+
+void setError(std::string* error, std::string message) {
+    if (error) *error = std::move(message);
+}
+
+GLint location(GLuint program, const char* name) { return glGetUniformLocation(program, name); }
+
+// The uniforms of shaders/lib/scene.glsl. Names the program does not use are skipped (-1).
+void setSceneUniforms(GLuint program, const graph::Preview& preview, float aspect, double time) {
+    const glm::mat4 view = viewMatrix(preview.camera);
+    const glm::mat4 modelView = view * modelMatrix(preview.model);
+    const glm::mat4 projection = projectionMatrix(preview.camera, aspect);
+    const glm::mat3 normal = normalMatrix(modelView);
+    glUniformMatrix4fv(location(program, "u_model_view"), 1, GL_FALSE, glm::value_ptr(modelView));
+    glUniformMatrix4fv(location(program, "u_projection"), 1, GL_FALSE, glm::value_ptr(projection));
+    glUniformMatrix3fv(location(program, "u_normal_matrix"), 1, GL_FALSE, glm::value_ptr(normal));
+    glUniform1f(location(program, "u_time"), static_cast<float>(time));
+
+    const EyeLights lights = eyeSpaceLights(preview.lights, view);
+    glUniform1i(location(program, "u_light_count"), lights.count);
+    glUniform1iv(location(program, "u_light_type"), kMaxLights, lights.type.data());
+    glUniform3fv(location(program, "u_light_position"), kMaxLights, glm::value_ptr(lights.position[0]));
+    glUniform3fv(location(program, "u_light_direction"), kMaxLights, glm::value_ptr(lights.direction[0]));
+    glUniform3fv(location(program, "u_light_color"), kMaxLights, glm::value_ptr(lights.color[0]));
+    glUniform3fv(location(program, "u_light_attenuation"), kMaxLights, glm::value_ptr(lights.attenuation[0]));
+    glUniform2fv(location(program, "u_light_spot"), kMaxLights, glm::value_ptr(lights.spot[0]));
+}
+
+}  // namespace
+
+Renderer::~Renderer() { releaseTargets(); }
+
+void Renderer::releaseTargets() {
+    if (m_msaaFbo) glDeleteFramebuffers(1, &m_msaaFbo);
+    if (m_resolveFbo) glDeleteFramebuffers(1, &m_resolveFbo);
+    if (m_msaaColor) glDeleteRenderbuffers(1, &m_msaaColor);
+    if (m_msaaDepth) glDeleteRenderbuffers(1, &m_msaaDepth);
+    if (m_resolveColor) glDeleteTextures(1, &m_resolveColor);
+    m_msaaFbo = m_resolveFbo = m_msaaColor = m_msaaDepth = m_resolveColor = 0;
+    m_width = m_height = 0;
+    m_samples = -1;
+}
+
+bool Renderer::ensureTargets(int width, int height, int samples, std::string* error) {
+    if (width == m_width && height == m_height && samples == m_samples) return true;
+    releaseTargets();
+
+    glGenRenderbuffers(1, &m_msaaColor);
+    glBindRenderbuffer(GL_RENDERBUFFER, m_msaaColor);
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_RGBA32F, width, height);
+    glGenRenderbuffers(1, &m_msaaDepth);
+    glBindRenderbuffer(GL_RENDERBUFFER, m_msaaDepth);
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_DEPTH_COMPONENT24, width, height);
+    glBindRenderbuffer(GL_RENDERBUFFER, 0);
+    glGenFramebuffers(1, &m_msaaFbo);
+    glBindFramebuffer(GL_FRAMEBUFFER, m_msaaFbo);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, m_msaaColor);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, m_msaaDepth);
+    const GLenum msaaStatus = glCheckFramebufferStatus(GL_FRAMEBUFFER);
+
+    glGenTextures(1, &m_resolveColor);
+    glBindTexture(GL_TEXTURE_2D, m_resolveColor);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, width, height, 0, GL_RGBA, GL_FLOAT, nullptr);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, 0);
+    glBindTexture(GL_TEXTURE_2D, 0);
+    glGenFramebuffers(1, &m_resolveFbo);
+    glBindFramebuffer(GL_FRAMEBUFFER, m_resolveFbo);
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, m_resolveColor, 0);
+    const GLenum resolveStatus = glCheckFramebufferStatus(GL_FRAMEBUFFER);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+
+    if (msaaStatus != GL_FRAMEBUFFER_COMPLETE || resolveStatus != GL_FRAMEBUFFER_COMPLETE) {
+        char buf[128];
+        std::snprintf(buf, sizeof buf, "framebuffer %dx%d with %d samples is incomplete (status 0x%04x, 0x%04x)",
+                      width, height, samples, msaaStatus, resolveStatus);
+        releaseTargets();
+        setError(error, buf);
+        return false;
+    }
+    m_width = width;
+    m_height = height;
+    m_samples = samples;
+    return true;
+}
+
+const GpuMesh* Renderer::mesh(const std::string& name, MeshDetail detail, std::string* error) {
+    auto key = std::make_pair(name, detail);
+    auto found = m_meshes.find(key);
+    if (found != m_meshes.end()) return found->second.get();
+    const int resolution = detail == MeshDetail::Fine ? kFineResolution : kCoarseResolution;
+    std::optional<Mesh> cpu = makeMesh(name, resolution, error);
+    if (!cpu) return nullptr;
+    auto gpu = std::make_unique<GpuMesh>(*cpu);
+    return m_meshes.emplace(std::move(key), std::move(gpu)).first->second.get();
+}
+
+bool Renderer::draw(const codegen::Program& program, const graph::Preview& preview, const RenderSettings& settings,
+                    std::string* error) {
+    // Errors left by earlier code must not be blamed on this draw.
+    while (glGetError() != GL_NO_ERROR) {
+    }
+    GLint maxSize = 0, maxSamples = 0;
+    glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &maxSize);
+    glGetIntegerv(GL_MAX_SAMPLES, &maxSamples);
+    if (settings.width <= 0 || settings.height <= 0 || settings.width > maxSize || settings.height > maxSize) {
+        setError(error, "render size " + std::to_string(settings.width) + "x" + std::to_string(settings.height) +
+                            " is outside 1.." + std::to_string(maxSize));
+        return false;
+    }
+    // 0 and 1 both mean a single sample; a multisampled renderbuffer of 1 sample would still be MSAA.
+    const int samples = settings.samples <= 1 ? 0 : std::min(settings.samples, static_cast<int>(maxSamples));
+
+    const GpuMesh* gpuMesh = mesh(preview.mesh, settings.detail, error);
+    if (!gpuMesh) return false;
+    ProgramError programError;
+    const GLuint glProgram = m_programs.get(program, &programError);
+    if (!glProgram) {
+        setError(error, programError.summary());
+        return false;
+    }
+    for (const codegen::SamplerInfo& sampler : program.samplers) {
+        if (!m_textures.bind(sampler, error)) return false;
+    }
+    if (!ensureTargets(settings.width, settings.height, samples, error)) return false;
+
+    glBindFramebuffer(GL_FRAMEBUFFER, m_msaaFbo);
+    glViewport(0, 0, settings.width, settings.height);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    glDepthMask(GL_TRUE);
+    // Off so that a plane seen from behind (and open meshes) still draw; the shading context
+    // flips the normal of back faces with gl_FrontFacing.
+    glDisable(GL_CULL_FACE);
+    glDisable(GL_BLEND);
+    glDisable(GL_FRAMEBUFFER_SRGB);  // the FBO holds linear light; encoding happens on output
+    const graph::Vec3d& bg = preview.background;
+    glClearColor(static_cast<float>(bg[0]), static_cast<float>(bg[1]), static_cast<float>(bg[2]), 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+
+    setUniforms(glProgram, program);
+    setSceneUniforms(glProgram, preview, static_cast<float>(settings.width) / static_cast<float>(settings.height),
+                     m_time);
+    gpuMesh->draw();
+    glUseProgram(0);
+
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, m_msaaFbo);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, m_resolveFbo);
+    glBlitFramebuffer(0, 0, settings.width, settings.height, 0, 0, settings.width, settings.height,
+                      GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+
+    if (const GLenum glError = glGetError(); glError != GL_NO_ERROR) {
+        char buf[64];
+        std::snprintf(buf, sizeof buf, "OpenGL error 0x%04x while rendering", glError);
+        setError(error, buf);
+        return false;
+    }
+    return true;
+}
+
+std::optional<Image> Renderer::render(const codegen::Program& program, const graph::Preview& preview,
+                                      const RenderSettings& settings, std::string* error) {
+    if (!draw(program, preview, settings, error)) return std::nullopt;
+    Image image;
+    image.width = settings.width;
+    image.height = settings.height;
+    const std::size_t rowFloats = static_cast<std::size_t>(image.width) * 4;
+    std::vector<float> bottomUp(rowFloats * static_cast<std::size_t>(image.height));
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, m_resolveFbo);
+    glPixelStorei(GL_PACK_ALIGNMENT, 4);
+    glReadPixels(0, 0, image.width, image.height, GL_RGBA, GL_FLOAT, bottomUp.data());
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+    // GL's row 0 is the bottom; an image's is the top.
+    image.pixels.resize(bottomUp.size());
+    for (int y = 0; y < image.height; ++y) {
+        std::memcpy(image.pixels.data() + static_cast<std::size_t>(y) * rowFloats,
+                    bottomUp.data() + static_cast<std::size_t>(image.height - 1 - y) * rowFloats,
+                    rowFloats * sizeof(float));
+    }
+    return image;
+}
+
+}  // namespace render

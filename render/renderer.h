@@ -1,0 +1,78 @@
+// Offscreen preview rendering of a codegen Program in a graph::Preview scene, read back as linear floats.
+#pragma once
+
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <utility>
+
+#include <epoxy/gl.h>
+
+#include "codegen/program.h"
+#include "graph/preview.h"
+#include "render/gpu_mesh.h"
+#include "render/image.h"
+#include "render/program_cache.h"
+#include "render/texture_cache.h"
+
+namespace render {
+
+enum class MeshDetail { Fine, Coarse };  // kFineResolution / kCoarseResolution
+
+struct RenderSettings {
+    int width = 512;
+    int height = 512;
+    int samples = 4;  // MSAA samples; 1 (or 0) for none; clamped to what the driver offers
+    MeshDetail detail = MeshDetail::Fine;  // Coarse makes per-vertex (Gouraud) shading visible
+};
+
+// Owns the program and texture caches, the preview meshes and an FBO, so that a batch of
+// renders (or the editor's frames) reuses all of them. Needs a current GL context (3.3 core)
+// for its whole life; not thread-safe.
+class Renderer {
+public:
+    Renderer() = default;
+    ~Renderer();
+    Renderer(const Renderer&) = delete;
+    Renderer& operator=(const Renderer&) = delete;
+
+    // Draws `program` on preview.mesh with the preview's camera, model transform and lights into
+    // a multisampled float FBO cleared to the background, resolves it and leaves the result
+    // in the resolve framebuffer. Errors: unknown mesh, compile/link errors (mapped to nodes),
+    // texture errors, bad sizes, incomplete framebuffers.
+    bool draw(const codegen::Program& program, const graph::Preview& preview, const RenderSettings& settings,
+              std::string* error);
+
+    // draw(), then reads back the resolved pixels.
+    std::optional<Image> render(const codegen::Program& program, const graph::Preview& preview,
+                                const RenderSettings& settings, std::string* error);
+
+    // The resolved colour texture of the last draw() (RGBA32F, GL's bottom-up rows), e.g. for
+    // the editor to show with ImGui::Image; 0 before the first draw.
+    GLuint resolvedTexture() const { return m_resolveColor; }
+
+    // Seconds fed to u_time.
+    void setTime(double seconds) { m_time = seconds; }
+    double time() const { return m_time; }
+
+    ProgramCache& programs() { return m_programs; }
+    TextureCache& textures() { return m_textures; }
+
+private:
+    bool ensureTargets(int width, int height, int samples, std::string* error);
+    const GpuMesh* mesh(const std::string& name, MeshDetail detail, std::string* error);
+    void releaseTargets();
+
+    ProgramCache m_programs;
+    TextureCache m_textures;
+    std::map<std::pair<std::string, MeshDetail>, std::unique_ptr<GpuMesh>> m_meshes;
+    double m_time = 0.0;
+
+    // Multisampled colour + depth, then a single-sample float colour texture to resolve into.
+    GLuint m_msaaFbo = 0, m_msaaColor = 0, m_msaaDepth = 0;
+    GLuint m_resolveFbo = 0, m_resolveColor = 0;
+    int m_width = 0, m_height = 0, m_samples = -1;
+};
+
+}  // namespace render

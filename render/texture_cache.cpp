@@ -1,0 +1,278 @@
+// Texture loading (OpenImageIO), CPU MIP chains in linear light, level-by-level upload, sampler objects.
+#include "render/texture_cache.h"
+
+#include <algorithm>
+#include <cstddef>
+
+#include <OpenImageIO/imagebuf.h>
+#include <OpenImageIO/imagebufalgo.h>
+#include <OpenImageIO/imageio.h>
+
+#include "render/srgb.h"
+
+namespace render {
+
+namespace {
+
+void setError(std::string* error, std::string message) {
+    if (error) *error = std::move(message);
+}
+
+// Name -> GL enum tables; the order is the one error messages list.
+using NameTable = std::vector<std::pair<const char*, GLenum>>;
+
+const NameTable& minFilters() {
+    static const NameTable table = {{"nearest", GL_NEAREST},
+                                    {"linear", GL_LINEAR},
+                                    {"nearest_mipmap_nearest", GL_NEAREST_MIPMAP_NEAREST},
+                                    {"linear_mipmap_nearest", GL_LINEAR_MIPMAP_NEAREST},
+                                    {"nearest_mipmap_linear", GL_NEAREST_MIPMAP_LINEAR},
+                                    {"linear_mipmap_linear", GL_LINEAR_MIPMAP_LINEAR}};
+    return table;
+}
+
+const NameTable& magFilters() {
+    static const NameTable table = {{"nearest", GL_NEAREST}, {"linear", GL_LINEAR}};
+    return table;
+}
+
+const NameTable& wraps() {
+    static const NameTable table = {
+        {"repeat", GL_REPEAT}, {"clamp_to_edge", GL_CLAMP_TO_EDGE}, {"mirrored_repeat", GL_MIRRORED_REPEAT}};
+    return table;
+}
+
+std::optional<GLenum> lookup(const NameTable& table, const std::string& name, const codegen::SamplerInfo& info,
+                             const char* setting, std::string* error) {
+    for (const auto& [n, value] : table) {
+        if (name == n) return value;
+    }
+    std::string valid;
+    for (const auto& entry : table) valid += (valid.empty() ? "" : ", ") + std::string(entry.first);
+    setError(error, "node \"" + info.node + "\": unknown " + setting + " \"" + name + "\" (expected one of: " +
+                        valid + ")");
+    return std::nullopt;
+}
+
+bool usesMipmaps(GLenum minFilter) { return minFilter != GL_NEAREST && minFilter != GL_LINEAR; }
+
+// Wraps RGBA float pixels in an ImageBuf without copying.
+OIIO::ImageBuf wrap(MipChain::Level& level) {
+    return OIIO::ImageBuf(OIIO::ImageSpec(level.width, level.height, 4, OIIO::TypeDesc::FLOAT), level.rgba.data());
+}
+
+MipChain::Level fromImageBuf(const OIIO::ImageBuf& buf) {
+    MipChain::Level level;
+    level.width = buf.spec().width;
+    level.height = buf.spec().height;
+    level.rgba.resize(static_cast<std::size_t>(level.width) * static_cast<std::size_t>(level.height) * 4);
+    buf.get_pixels(buf.roi(), OIIO::TypeDesc::FLOAT, level.rgba.data());
+    return level;
+}
+
+}  // namespace
+
+std::optional<MipChain> loadMipChain(const std::string& path, const std::string& colorspace, std::string* error) {
+    if (colorspace != "srgb" && colorspace != "linear") {
+        setError(error, "texture \"" + path + "\": unknown colorspace \"" + colorspace +
+                            "\" (expected one of: srgb, linear)");
+        return std::nullopt;
+    }
+    auto input = OIIO::ImageInput::open(path);
+    if (!input) {
+        std::string reason = OIIO::geterror();
+        setError(error, "cannot read texture \"" + path + "\": " + (reason.empty() ? "unreadable file" : reason));
+        return std::nullopt;
+    }
+    const OIIO::ImageSpec spec = input->spec();
+    const int channels = spec.nchannels;
+    if (spec.width <= 0 || spec.height <= 0 || channels <= 0) {
+        setError(error, "cannot read texture \"" + path + "\": empty image");
+        return std::nullopt;
+    }
+    const auto pixelCount = static_cast<std::size_t>(spec.width) * static_cast<std::size_t>(spec.height);
+    std::vector<float> file(pixelCount * static_cast<std::size_t>(channels));
+    if (!input->read_image(0, 0, 0, channels, OIIO::TypeDesc::FLOAT, file.data())) {
+        setError(error, "cannot read texture \"" + path + "\": " + input->geterror());
+        return std::nullopt;
+    }
+    input->close();
+
+    MipChain chain;
+    chain.srgb = colorspace == "srgb";
+    const OIIO::TypeDesc::BASETYPE base = static_cast<OIIO::TypeDesc::BASETYPE>(spec.format.basetype);
+    chain.floatSource = base != OIIO::TypeDesc::UINT8 && base != OIIO::TypeDesc::INT8 && base != OIIO::TypeDesc::HALF;
+    const bool hasAlpha = channels == 2 || channels >= 4;
+
+    // Expand to RGBA, decode sRGB (colour only: alpha is linear coverage) and flip the rows.
+    MipChain::Level level0;
+    level0.width = spec.width;
+    level0.height = spec.height;
+    level0.rgba.resize(pixelCount * 4);
+    for (int y = 0; y < spec.height; ++y) {
+        const float* src = file.data() + static_cast<std::size_t>(spec.height - 1 - y) *
+                                             static_cast<std::size_t>(spec.width) * static_cast<std::size_t>(channels);
+        float* dst = level0.rgba.data() + static_cast<std::size_t>(y) * static_cast<std::size_t>(spec.width) * 4;
+        for (int x = 0; x < spec.width; ++x, src += channels, dst += 4) {
+            const bool grey = channels < 3;
+            dst[0] = src[0];
+            dst[1] = grey ? src[0] : src[1];
+            dst[2] = grey ? src[0] : src[2];
+            dst[3] = channels == 2 ? src[1] : (channels >= 4 ? src[3] : 1.0f);
+            if (chain.srgb) {
+                for (int c = 0; c < 3; ++c) dst[c] = srgbToLinear(dst[c]);
+            }
+        }
+    }
+    chain.levels.push_back(std::move(level0));
+
+    // Each level from the previous one; premultiplied so transparent texels lend no colour.
+    while (chain.levels.back().width > 1 || chain.levels.back().height > 1) {
+        MipChain::Level& previous = chain.levels.back();
+        OIIO::ImageBuf source = wrap(previous);
+        if (hasAlpha) source = OIIO::ImageBufAlgo::premult(source);
+        const int width = std::max(1, previous.width / 2);
+        const int height = std::max(1, previous.height / 2);
+        OIIO::ImageBuf smaller = OIIO::ImageBufAlgo::resize(source, "blackman-harris", 0.0f,
+                                                            OIIO::ROI(0, width, 0, height, 0, 1, 0, 4));
+        if (smaller.has_error()) {
+            setError(error, "texture \"" + path + "\": building the MIP chain failed: " + smaller.geterror());
+            return std::nullopt;
+        }
+        if (hasAlpha) smaller = OIIO::ImageBufAlgo::unpremult(smaller);
+        MipChain::Level next = fromImageBuf(smaller);
+        // Negative light is meaningless and a byte cannot hold it; the filter is nearly positive anyway.
+        for (float& v : next.rgba) v = std::max(v, 0.0f);
+        chain.levels.push_back(std::move(next));
+    }
+    return chain;
+}
+
+std::optional<SamplerState> parseSamplerState(const codegen::SamplerInfo& info, std::string* error) {
+    SamplerState state;
+    auto minFilter = lookup(minFilters(), info.minFilter, info, "min_filter", error);
+    if (!minFilter) return std::nullopt;
+    auto magFilter = lookup(magFilters(), info.magFilter, info, "mag_filter", error);
+    if (!magFilter) return std::nullopt;
+    auto wrapS = lookup(wraps(), info.wrapS, info, "wrap_s", error);
+    if (!wrapS) return std::nullopt;
+    auto wrapT = lookup(wraps(), info.wrapT, info, "wrap_t", error);
+    if (!wrapT) return std::nullopt;
+    state.minFilter = *minFilter;
+    state.magFilter = *magFilter;
+    state.wrapS = *wrapS;
+    state.wrapT = *wrapT;
+    return state;
+}
+
+TextureCache::TextureCache() {
+    if (epoxy_gl_version() >= 46 || epoxy_has_gl_extension("GL_EXT_texture_filter_anisotropic") ||
+        epoxy_has_gl_extension("GL_ARB_texture_filter_anisotropic")) {
+        GLfloat maximum = 1.0f;
+        glGetFloatv(GL_MAX_TEXTURE_MAX_ANISOTROPY_EXT, &maximum);
+        m_maxAnisotropy = std::clamp(maximum, 1.0f, 16.0f);
+    }
+}
+
+TextureCache::~TextureCache() { clear(); }
+
+const Texture* TextureCache::texture(const std::string& path, const std::string& colorspace, std::string* error) {
+    auto key = std::make_pair(path, colorspace);
+    auto found = m_textures.find(key);
+    if (found == m_textures.end()) {
+        Entry entry;
+        if (std::optional<MipChain> chain = loadMipChain(path, colorspace, &entry.error)) {
+            Texture& t = entry.texture;
+            t.width = chain->levels[0].width;
+            t.height = chain->levels[0].height;
+            t.levels = static_cast<int>(chain->levels.size());
+            t.internalFormat = chain->srgb ? GL_SRGB8_ALPHA8 : (chain->floatSource ? GL_RGBA32F : GL_RGBA16F);
+            glGenTextures(1, &t.id);
+            glBindTexture(GL_TEXTURE_2D, t.id);
+            glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+            glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_BASE_LEVEL, 0);
+            glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, t.levels - 1);
+            std::vector<unsigned char> bytes;
+            for (int i = 0; i < t.levels; ++i) {
+                const MipChain::Level& level = chain->levels[static_cast<std::size_t>(i)];
+                if (chain->srgb) {
+                    // Re-encode so that GL's sRGB decode on lookup gives back the linear values.
+                    bytes.resize(level.rgba.size());
+                    for (std::size_t k = 0; k < level.rgba.size(); ++k) {
+                        bytes[k] = toByte(k % 4 == 3 ? level.rgba[k] : linearToSrgb(level.rgba[k]));
+                    }
+                    glTexImage2D(GL_TEXTURE_2D, i, static_cast<GLint>(t.internalFormat), level.width, level.height, 0,
+                                 GL_RGBA, GL_UNSIGNED_BYTE, bytes.data());
+                } else {
+                    glTexImage2D(GL_TEXTURE_2D, i, static_cast<GLint>(t.internalFormat), level.width, level.height, 0,
+                                 GL_RGBA, GL_FLOAT, level.rgba.data());
+                }
+            }
+            glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+            glBindTexture(GL_TEXTURE_2D, 0);
+        }
+        found = m_textures.emplace(std::move(key), std::move(entry)).first;
+    }
+    if (found->second.texture.id == 0) {
+        setError(error, found->second.error);
+        return nullptr;
+    }
+    return &found->second.texture;
+}
+
+GLuint TextureCache::sampler(const SamplerState& state) {
+    auto found = m_samplers.find(state);
+    if (found != m_samplers.end()) return found->second;
+    GLuint id = 0;
+    glGenSamplers(1, &id);
+    glSamplerParameteri(id, GL_TEXTURE_MIN_FILTER, static_cast<GLint>(state.minFilter));
+    glSamplerParameteri(id, GL_TEXTURE_MAG_FILTER, static_cast<GLint>(state.magFilter));
+    glSamplerParameteri(id, GL_TEXTURE_WRAP_S, static_cast<GLint>(state.wrapS));
+    glSamplerParameteri(id, GL_TEXTURE_WRAP_T, static_cast<GLint>(state.wrapT));
+    // Anisotropy only refines a mipmapped lookup; with a plain min filter it would change nothing
+    // on some drivers and the result on others.
+    if (m_maxAnisotropy > 1.0f && usesMipmaps(state.minFilter)) {
+        glSamplerParameterf(id, GL_TEXTURE_MAX_ANISOTROPY_EXT, m_maxAnisotropy);
+    }
+    m_samplers.emplace(state, id);
+    return id;
+}
+
+bool TextureCache::bind(const codegen::SamplerInfo& info, std::string* error) {
+    std::optional<SamplerState> state = parseSamplerState(info, error);
+    if (!state) return false;
+    std::string textureError;
+    const Texture* t = texture(info.resolvedFile, info.colorspace, &textureError);
+    if (!t) {
+        setError(error, "node \"" + info.node + "\": " + textureError);
+        return false;
+    }
+    const auto unit = static_cast<GLuint>(info.unit);
+    glActiveTexture(GL_TEXTURE0 + unit);
+    glBindTexture(GL_TEXTURE_2D, t->id);
+    glBindSampler(unit, sampler(*state));
+    glActiveTexture(GL_TEXTURE0);
+    return true;
+}
+
+void TextureCache::invalidate(const std::string& path) {
+    for (auto it = m_textures.begin(); it != m_textures.end();) {
+        if (it->first.first == path) {
+            if (it->second.texture.id) glDeleteTextures(1, &it->second.texture.id);
+            it = m_textures.erase(it);
+        } else {
+            ++it;
+        }
+    }
+}
+
+void TextureCache::clear() {
+    for (auto& [key, entry] : m_textures) {
+        if (entry.texture.id) glDeleteTextures(1, &entry.texture.id);
+    }
+    m_textures.clear();
+    for (auto& [state, id] : m_samplers) glDeleteSamplers(1, &id);
+    m_samplers.clear();
+}
+
+}  // namespace render

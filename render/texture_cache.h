@@ -1,0 +1,96 @@
+// Textures for the samplers of a Program: OpenImageIO loading, linear-light MIP chains, GL sampler state.
+#pragma once
+
+#include <map>
+#include <optional>
+#include <string>
+#include <tuple>
+#include <utility>
+#include <vector>
+
+#include <epoxy/gl.h>
+
+#include "codegen/program.h"
+
+namespace render {
+
+// A texture's levels on the CPU, in linear light, RGBA float, each level's rows bottom-up (GL's
+// order: the image's top row ends up at t = 1, so a picture stands upright on the plane).
+struct MipChain {
+    struct Level {
+        int width = 0;
+        int height = 0;
+        std::vector<float> rgba;
+    };
+    std::vector<Level> levels;  // level 0 is the image; each next one halves (floor), down to 1x1
+    bool srgb = false;          // uploaded as GL_SRGB8_ALPHA8 (else RGBA16F or RGBA32F)
+    bool floatSource = false;   // the file holds 16-bit+ integers or 32-bit floats: keep RGBA32F
+};
+
+// Reads `path` (PNG, JPEG, TIFF, EXR, HDR, anything OpenImageIO reads) and builds the whole MIP
+// chain. colorspace "srgb" decodes the file's values to linear before filtering (averaging
+// encoded values would darken); "linear" takes them as they are. Grey and grey+alpha become
+// RGBA. Filtering uses a Blackman-Harris kernel on alpha-premultiplied values.
+std::optional<MipChain> loadMipChain(const std::string& path, const std::string& colorspace, std::string* error);
+
+// GL sampler parameters, as parsed from SamplerInfo's names.
+struct SamplerState {
+    GLenum minFilter = GL_LINEAR_MIPMAP_LINEAR;
+    GLenum magFilter = GL_LINEAR;
+    GLenum wrapS = GL_REPEAT;
+    GLenum wrapT = GL_REPEAT;
+    bool operator<(const SamplerState& o) const {
+        return std::tie(minFilter, magFilter, wrapS, wrapT) < std::tie(o.minFilter, o.magFilter, o.wrapS, o.wrapT);
+    }
+};
+
+// Parses min/mag filter and wrap names; an unknown name gives an error naming the node, the
+// setting and the valid values.
+std::optional<SamplerState> parseSamplerState(const codegen::SamplerInfo& info, std::string* error);
+
+struct Texture {
+    GLuint id = 0;
+    int width = 0;
+    int height = 0;
+    int levels = 0;
+    GLenum internalFormat = 0;
+};
+
+// Textures cached by (resolved path, colorspace), sampler objects by state. Needs a current GL
+// context for its whole life (the destructor deletes the GL objects).
+class TextureCache {
+public:
+    TextureCache();
+    ~TextureCache();
+    TextureCache(const TextureCache&) = delete;
+    TextureCache& operator=(const TextureCache&) = delete;
+
+    // The texture, loaded and uploaded on first use. A failure is remembered too (so a missing
+    // file is not retried every frame) until invalidate() or clear().
+    const Texture* texture(const std::string& path, const std::string& colorspace, std::string* error);
+
+    // A sampler object with exactly this state, plus the maximum anisotropy (up to 16) when the
+    // min filter uses mipmaps and the driver has anisotropic filtering.
+    GLuint sampler(const SamplerState& state);
+
+    // Binds info's texture and sampler to texture unit info.unit. Errors name the node and file.
+    bool bind(const codegen::SamplerInfo& info, std::string* error);
+
+    // Forgets every colorspace of `path` so that the next use reloads it (the file changed).
+    void invalidate(const std::string& path);
+    void clear();
+
+    // 1 when anisotropic filtering is unavailable.
+    float maxAnisotropy() const { return m_maxAnisotropy; }
+
+private:
+    struct Entry {
+        Texture texture;  // id 0 when loading failed
+        std::string error;
+    };
+    std::map<std::pair<std::string, std::string>, Entry> m_textures;
+    std::map<SamplerState, GLuint> m_samplers;
+    float m_maxAnisotropy = 1.0f;
+};
+
+}  // namespace render
