@@ -1,1 +1,6 @@
-# cli/: the shadegraph command line.
+add_library(shadegraph_cli_commands STATIC compile_commands.cpp)
+target_include_directories(shadegraph_cli_commands PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(shadegraph_cli_commands PUBLIC shadegraph_codegen PRIVATE shadegraph_warnings)
+
+add_executable(shadegraph main.cpp)
+target_link_libraries(shadegraph PRIVATE shadegraph_cli_commands CLI11::CLI11 shadegraph_warnings)

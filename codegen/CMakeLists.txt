@@ -1,4 +1,5 @@
 add_library(shadegraph_codegen STATIC
+  codegen.cpp
   source_map.cpp
 )
 target_include_directories(shadegraph_codegen PUBLIC ${PROJECT_SOURCE_DIR})

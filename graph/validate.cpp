@@ -75,7 +75,7 @@ std::string shapeName(int size) {
 
 class Validator {
 public:
-    Validator(const Graph& g, const NodeRegistry& r) : m_graph(g), m_registry(r) {}
+    Validator(const Graph& g, const NodeRegistry& r, bool checkFiles) : m_graph(g), m_registry(r), m_checkFiles(checkFiles) {}
 
     std::vector<Diagnostic> run(GraphTyping* typing) {
         indexNodes();
@@ -154,6 +154,9 @@ private:
                                     " (" + shapeName(want) + "), got " + shapeName(got), n.id, name);
             }
         }
+        if (m_checkFiles)
+            for (const auto& s : def->settings)
+                if (s.kind == SettingDef::Kind::File) checkFile(i, s);
         for (const auto& [name, value] : n.settings) {
             const std::string path = nodePath(i) + "/settings/" + name;
             const SettingDef* s = def->findSetting(name);
@@ -291,8 +294,24 @@ private:
         }
     }
 
+    void checkFile(size_t i, const SettingDef& s) {
+        const Node& n = m_graph.nodes[i];
+        const Json* v = n.setting(s.name);
+        const std::string path = nodePath(i) + "/settings/" + s.name;
+        if (!v || (v->is_string() && v->get<std::string>().empty())) {
+            error(path, label(n) + ": setting \"" + s.name + "\" is empty; choose a file", n.id, s.name);
+            return;
+        }
+        if (!v->is_string()) return;
+        const std::filesystem::path file = resolvePath(m_graph, v->get<std::string>());
+        std::error_code ec;
+        if (!std::filesystem::is_regular_file(file, ec))
+            error(path, label(n) + ": setting \"" + s.name + "\": file not found: " + file.string(), n.id, s.name);
+    }
+
     const Graph& m_graph;
     const NodeRegistry& m_registry;
+    bool m_checkFiles;
     std::unordered_map<std::string, size_t> m_index;
     std::vector<const NodeDefinition*> m_defs;
     std::vector<Diagnostic> m_diagnostics;
@@ -300,8 +319,14 @@ private:
 
 }  // namespace
 
-std::vector<Diagnostic> validateGraph(const Graph& graph, const NodeRegistry& registry, GraphTyping* typing) {
-    return Validator(graph, registry).run(typing);
+std::filesystem::path resolvePath(const Graph& graph, const std::string& file) {
+    const std::filesystem::path p(file);
+    return (p.is_absolute() ? p : graph.baseDir / p).lexically_normal();
+}
+
+std::vector<Diagnostic> validateGraph(const Graph& graph, const NodeRegistry& registry, GraphTyping* typing,
+                                      bool checkFiles) {
+    return Validator(graph, registry, checkFiles).run(typing);
 }
 
 }  // namespace graph

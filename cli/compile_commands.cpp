@@ -1,0 +1,128 @@
+// `shadegraph compile`, `validate` and `nodes`: the commands that need no GL.
+#include <cstdio>
+#include <iostream>
+
+#include "cli/commands.h"
+#include "codegen/codegen.h"
+#include "graph/json_io.h"
+#include "graph/node_registry.h"
+#include "graph/validate.h"
+
+namespace cli {
+
+namespace {
+
+void printDiagnostics(const std::vector<graph::Diagnostic>& diagnostics, const std::string& file) {
+    for (auto d : diagnostics) {
+        if (d.file.empty()) d.file = file;
+        std::fprintf(stderr, "%s\n", d.format().c_str());
+    }
+}
+
+}  // namespace
+
+int runCompile(const CompileArgs& args) {
+    const graph::NodeRegistry& registry = graph::NodeRegistry::builtin();
+    graph::LoadResult loaded = graph::loadGraphFile(args.graph);
+    if (!loaded.ok()) {
+        printDiagnostics(loaded.diagnostics, args.graph);
+        return kInvalid;
+    }
+    codegen::Options options;
+    if (!args.node.empty()) {
+        graph::Node* n = loaded.graph.find(args.node);
+        auto link = graph::parseLinkText(args.node);
+        if (n) {
+            const graph::NodeDefinition* def = registry.find(n->type);
+            if (!def || def->outputs.empty()) {
+                std::fprintf(stderr, "%s: error: node \"%s\" has no output to compile\n", args.graph.c_str(), args.node.c_str());
+                return kInvalid;
+            }
+            options.root = graph::Link{n->id, def->outputs[0].name};
+        } else if (link) {
+            options.root = link;
+        } else {
+            std::fprintf(stderr, "%s: error: no node \"%s\"\n", args.graph.c_str(), args.node.c_str());
+            return kInvalid;
+        }
+    }
+    codegen::Result result = codegen::generate(loaded.graph, registry, options);
+    printDiagnostics(result.diagnostics, args.graph);
+    if (!result.ok()) return kInvalid;
+    codegen::Stage stage = result.program.graphStage;
+    if (args.stage == "vertex") stage = codegen::Stage::Vertex;
+    if (args.stage == "fragment") stage = codegen::Stage::Fragment;
+    const std::string& source = stage == codegen::Stage::Vertex ? result.program.vertexSource : result.program.fragmentSource;
+    if (args.output.empty()) {
+        std::fwrite(source.data(), 1, source.size(), stdout);
+        return kOk;
+    }
+    std::string error;
+    if (!graph::writeFileAtomically(args.output, source, &error)) {
+        std::fprintf(stderr, "error: %s\n", error.c_str());
+        return kSystem;
+    }
+    return kOk;
+}
+
+int runValidate(const std::vector<std::string>& graphs) {
+    const graph::NodeRegistry& registry = graph::NodeRegistry::builtin();
+    int invalid = 0;
+    for (const auto& file : graphs) {
+        graph::LoadResult loaded = graph::loadGraphFile(file);
+        std::vector<graph::Diagnostic> diagnostics = loaded.diagnostics;
+        if (loaded.ok()) diagnostics = graph::validateGraph(loaded.graph, registry);
+        printDiagnostics(diagnostics, file);
+        if (graph::hasErrors(diagnostics)) {
+            ++invalid;
+            size_t errors = 0;
+            for (const auto& d : diagnostics) errors += d.severity == graph::Severity::Error;
+            std::fprintf(stderr, "%s: %zu problem%s\n", file.c_str(), errors, errors == 1 ? "" : "s");
+        } else {
+            std::printf("%s: ok\n", file.c_str());
+        }
+    }
+    return invalid ? kInvalid : kOk;
+}
+
+int runNodes(bool json) {
+    const graph::NodeRegistry& registry = graph::NodeRegistry::builtin();
+    if (json) {
+        graph::Json all = graph::Json::array();
+        for (const auto& def : registry.all()) all.push_back(graph::definitionToJson(def));
+        std::cout << graph::Json{{"format", "shadegraph-nodes"}, {"version", 1}, {"nodes", all}}.dump(2) << "\n";
+        return kOk;
+    }
+    std::string category;
+    for (const auto& def : registry.all()) {
+        if (def.category != category) {
+            category = def.category;
+            std::cout << (category.empty() ? "" : "\n") << category << "\n";
+        }
+        std::cout << "  " << def.type << " - " << def.doc << "\n";
+        for (const auto& in : def.inputs) {
+            std::cout << "      in  " << in.name << ": " << in.type.describe() << " = ";
+            if (!in.contextDefault.empty()) {
+                std::cout << "@" << in.contextDefault;
+            } else {
+                for (int k = 0; k < in.defaultValue.size; ++k)
+                    std::cout << (k ? ", " : "") << in.defaultValue.v[k];
+            }
+            std::cout << (in.doc.empty() ? "" : "  - " + in.doc) << "\n";
+        }
+        for (const auto& s : def.settings) {
+            std::cout << "      set " << s.name << " = \"" << s.defaultValue << "\"";
+            if (!s.values.empty()) {
+                std::cout << " (";
+                for (size_t k = 0; k < s.values.size(); ++k) std::cout << (k ? " | " : "") << s.values[k];
+                std::cout << ")";
+            }
+            std::cout << (s.doc.empty() ? "" : "  - " + s.doc) << "\n";
+        }
+        for (const auto& out : def.outputs)
+            std::cout << "      out " << out.name << ": " << out.type.describe() << (out.doc.empty() ? "" : "  - " + out.doc) << "\n";
+    }
+    return kOk;
+}
+
+}  // namespace cli

@@ -1,0 +1,37 @@
+// shadegraph: compile, validate, render and list node graphs from the command line.
+#include <CLI/CLI.hpp>
+
+#include "cli/commands.h"
+
+int main(int argc, char** argv) {
+    CLI::App app{"shadegraph - node-graph procedural shading: JSON graphs to GLSL and images"};
+    app.require_subcommand(1);
+    app.set_version_flag("--version", "shadegraph 0.1.0");
+
+    cli::CompileArgs compile;
+    auto* compileCmd = app.add_subcommand("compile", "Print (or write) the GLSL a graph compiles to");
+    compileCmd->add_option("graph", compile.graph, "graph JSON file")->required();
+    compileCmd->add_option("-o,--output", compile.output, "write the shader to this file instead of stdout");
+    compileCmd->add_option("--node", compile.node, "compile the graph cut at a node (\"id\" or \"id.output\")");
+    compileCmd->add_option("--stage", compile.stage, "which stage to print: auto (the one evaluating the graph), vertex, fragment")
+        ->check(CLI::IsMember({"auto", "vertex", "fragment"}));
+
+    std::vector<std::string> validateFiles;
+    auto* validateCmd = app.add_subcommand("validate", "Check graphs; list every problem with node and field");
+    validateCmd->add_option("graphs", validateFiles, "graph JSON files")->required();
+
+    bool nodesJson = false;
+    auto* nodesCmd = app.add_subcommand("nodes", "List the node catalogue: ports, types, defaults, settings, docs");
+    nodesCmd->add_flag("--json", nodesJson, "machine-readable JSON");
+
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+        const int code = app.exit(e);
+        return code == 0 ? cli::kOk : cli::kUsage;
+    }
+    if (*compileCmd) return cli::runCompile(compile);
+    if (*validateCmd) return cli::runValidate(validateFiles);
+    if (*nodesCmd) return cli::runNodes(nodesJson);
+    return cli::kUsage;
+}

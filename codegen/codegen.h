@@ -1,0 +1,34 @@
+// Graph -> GLSL: the nodes that reach the root in dependency order, each node's GLSL emitted once,
+// a variable per output, uniforms for unconnected inputs, and a source map back to node ids.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "codegen/program.h"
+#include "graph/diagnostic.h"
+#include "graph/graph.h"
+#include "graph/node_registry.h"
+
+namespace codegen {
+
+struct Options {
+    // Compile the graph cut at this node output (per-node previews): its value becomes the colour.
+    // Unset: the graph's output node is the root.
+    std::optional<graph::Link> root;
+};
+
+struct Result {
+    Program program;
+    std::vector<graph::Diagnostic> diagnostics;
+    bool ok() const { return !graph::hasErrors(diagnostics); }
+};
+
+// Deterministic: the same graph gives byte-identical sources.
+Result generate(const graph::Graph& graph, const graph::NodeRegistry& registry, const Options& options = {});
+
+// A GLSL float literal for x ("1.0", "0.25", "1e+20").
+std::string glslFloat(double x);
+
+}  // namespace codegen
