@@ -21,4 +21,7 @@ int runValidate(const std::vector<std::string>& graphs);
 
 int runNodes(bool json);
 
+// Rewrites graphs in the canonical layout (or, with `check`, only reports those that differ).
+int runFormat(const std::vector<std::string>& graphs, bool check);
+
 }  // namespace cli

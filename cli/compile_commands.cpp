@@ -1,5 +1,7 @@
 // `shadegraph compile`, `validate` and `nodes`: the commands that need no GL.
 #include <cstdio>
+#include <fstream>
+#include <iterator>
 #include <iostream>
 
 #include "cli/commands.h"
@@ -83,6 +85,34 @@ int runValidate(const std::vector<std::string>& graphs) {
         }
     }
     return invalid ? kInvalid : kOk;
+}
+
+int runFormat(const std::vector<std::string>& graphs, bool check) {
+    int status = kOk;
+    for (const auto& file : graphs) {
+        graph::LoadResult loaded = graph::loadGraphFile(file);
+        if (!loaded.ok()) {
+            printDiagnostics(loaded.diagnostics, file);
+            status = kInvalid;
+            continue;
+        }
+        const std::string text = graph::serializeGraph(loaded.graph);
+        std::ifstream in(file, std::ios::binary);
+        const std::string old((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+        if (old == text) continue;
+        if (check) {
+            std::printf("%s: not in canonical form\n", file.c_str());
+            status = kInvalid;
+            continue;
+        }
+        std::string error;
+        if (!graph::writeFileAtomically(file, text, &error)) {
+            std::fprintf(stderr, "error: %s\n", error.c_str());
+            return kSystem;
+        }
+        std::printf("%s: formatted\n", file.c_str());
+    }
+    return status;
 }
 
 int runNodes(bool json) {

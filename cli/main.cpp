@@ -24,6 +24,12 @@ int main(int argc, char** argv) {
     auto* nodesCmd = app.add_subcommand("nodes", "List the node catalogue: ports, types, defaults, settings, docs");
     nodesCmd->add_flag("--json", nodesJson, "machine-readable JSON");
 
+    std::vector<std::string> formatFiles;
+    bool formatCheck = false;
+    auto* formatCmd = app.add_subcommand("format", "Rewrite graphs in the canonical layout that saves produce");
+    formatCmd->add_option("graphs", formatFiles, "graph JSON files")->required();
+    formatCmd->add_flag("--check", formatCheck, "only report files that are not canonical (exit 1)");
+
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -33,5 +39,6 @@ int main(int argc, char** argv) {
     if (*compileCmd) return cli::runCompile(compile);
     if (*validateCmd) return cli::runValidate(validateFiles);
     if (*nodesCmd) return cli::runNodes(nodesJson);
+    if (*formatCmd) return cli::runFormat(formatFiles, formatCheck);
     return cli::kUsage;
 }

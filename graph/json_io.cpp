@@ -352,6 +352,9 @@ LoadResult parseGraph(std::string_view text, const std::string& file, const std:
         d.message = "malformed JSON: " + (colon == std::string::npos ? what : what.substr(colon));
         result.diagnostics.push_back(d);
         return result;
+    } catch (const Json::exception& e) {  // e.g. a number too large for a double
+        result.diagnostics.push_back({Severity::Error, std::string("malformed JSON: ") + e.what(), "", "", "", file});
+        return result;
     }
     try {
         GraphReader(result, file).document(j);

@@ -233,15 +233,17 @@ private:
                 }
                 current = next;
             }
-            std::vector<size_t> cycle(walk.begin() + static_cast<long>(seenAt[current]), walk.end());
+            // The loop in data-flow order, starting from its first node in the file.
+            std::vector<size_t> cycle(walk.rbegin(), walk.rend() - static_cast<long>(seenAt[current]));
             if (std::any_of(cycle.begin(), cycle.end(), [&](size_t c) { return reported[c]; })) continue;
+            std::rotate(cycle.begin(), std::min_element(cycle.begin(), cycle.end()), cycle.end());
             std::string text;
-            for (auto it = cycle.rbegin(); it != cycle.rend(); ++it) text += "\"" + m_graph.nodes[*it].id + "\" -> ";
-            text += "\"" + m_graph.nodes[cycle.back()].id + "\"";
+            for (size_t c : cycle) text += "\"" + m_graph.nodes[c].id + "\" -> ";
+            text += "\"" + m_graph.nodes[cycle.front()].id + "\"";
             for (size_t c : cycle) reported[c] = true;
-            const Node& n = m_graph.nodes[cycle.back()];
-            error(nodePath(cycle.back()), "node \"" + n.id + "\": links form a cycle " + text +
-                                              "; a shading network must be acyclic", n.id, "inputs");
+            const Node& n = m_graph.nodes[cycle.front()];
+            error(nodePath(cycle.front()), "node \"" + n.id + "\": links form a cycle " + text +
+                                               "; a shading network must be acyclic", n.id, "inputs");
         }
     }
 

@@ -1,1 +1,34 @@
 # tests/: GoogleTest suites under CTest, labelled per module.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+add_library(shadegraph_test_support STATIC support/glslang_check.cpp)
+target_include_directories(shadegraph_test_support PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_definitions(shadegraph_test_support PUBLIC SHADEGRAPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(shadegraph_test_support PUBLIC shadegraph_codegen glslang::glslang
+  glslang::glslang-default-resource-limits GTest::gtest Threads::Threads PRIVATE shadegraph_warnings)
+
+function(shadegraph_test name label)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE shadegraph_test_support GTest::gtest_main shadegraph_warnings)
+  gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+shadegraph_test(graph_tests graph
+  graph/json_io_test.cpp
+  graph/validate_test.cpp
+  graph/commands_test.cpp
+  graph/value_type_test.cpp
+  graph/registry_test.cpp)
+
+shadegraph_test(codegen_tests codegen
+  codegen/codegen_test.cpp
+  codegen/glslang_test.cpp)
+
+shadegraph_test(cli_tests cli cli/cli_test.cpp)
+target_compile_definitions(cli_tests PRIVATE SHADEGRAPH_CLI="$<TARGET_FILE:shadegraph>")
+add_dependencies(cli_tests shadegraph)
+
+if(SHADEGRAPH_RENDER AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/render/CMakeLists.txt)
+  add_subdirectory(render)
+endif()

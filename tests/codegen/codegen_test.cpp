@@ -1,0 +1,225 @@
+// Code generation: pruning, ordering, uniforms, samplers, source map, determinism, coercion, cut-at-node.
+#include <gtest/gtest.h>
+
+#include "codegen/codegen.h"
+#include "graph/json_io.h"
+
+namespace {
+
+using namespace graph;
+
+codegen::Result compile(const std::string& nodes, const codegen::Options& options = {}) {
+    LoadResult r = parseGraph(R"({"format": "shadegraph", "version": 1, "name": "t", "nodes": [)" + nodes + "]}");
+    EXPECT_TRUE(r.ok()) << (r.diagnostics.empty() ? "" : r.diagnostics[0].format());
+    codegen::Result result = codegen::generate(r.graph, NodeRegistry::builtin(), options);
+    for (const auto& d : result.diagnostics) ADD_FAILURE() << d.format();
+    return result;
+}
+
+size_t count(const std::string& haystack, const std::string& needle) {
+    size_t n = 0;
+    for (size_t p = haystack.find(needle); p != std::string::npos; p = haystack.find(needle, p + 1)) ++n;
+    return n;
+}
+
+const std::string kChain = R"(
+    {"id": "unused", "type": "phong"},
+    {"id": "c", "type": "color", "inputs": {"value": [1, 0.5, 0.25]}},
+    {"id": "shade", "type": "blinn_phong", "inputs": {"kd": {"link": "c.color"}, "shininess": 10}},
+    {"id": "out", "type": "output", "inputs": {"color": {"link": "shade.color"}}})";
+
+TEST(Codegen, PrunesUnreachableNodes) {
+    auto r = compile(kChain);
+    EXPECT_EQ(r.program.fragmentSource.find("nd_phong"), std::string::npos);
+    EXPECT_EQ(r.program.fragmentSource.find("\"unused\""), std::string::npos);
+    for (const auto& u : r.program.uniforms) EXPECT_NE(u.node, "unused");
+}
+
+TEST(Codegen, OrdersDependenciesBeforeUse) {
+    auto r = compile(R"({"id": "out", "type": "output", "inputs": {"color": {"link": "shade.color"}}},
+                        {"id": "shade", "type": "blinn_phong", "inputs": {"kd": {"link": "c.color"}}},
+                        {"id": "c", "type": "color"})");
+    const std::string& s = r.program.fragmentSource;
+    const size_t c = s.find("// node \"c\""), shade = s.find("// node \"shade\""), out = s.find("// node \"out\"");
+    ASSERT_NE(c, std::string::npos);
+    EXPECT_LT(c, shade);
+    EXPECT_LT(shade, out);
+}
+
+TEST(Codegen, EmitsEachDefinitionOnce) {
+    auto r = compile(R"({"id": "a", "type": "blinn_phong"}, {"id": "b", "type": "blinn_phong", "inputs": {"kd": {"link": "a.color"}}},
+                        {"id": "out", "type": "output", "inputs": {"color": {"link": "b.color"}}})");
+    EXPECT_EQ(count(r.program.fragmentSource, "void nd_blinn_phong("), 1u);
+    EXPECT_EQ(count(r.program.fragmentSource, "nd_blinn_phong("), 3u);  // definition + two calls
+    EXPECT_EQ(count(r.program.fragmentSource, "void sg_light("), 1u);
+}
+
+TEST(Codegen, UniformTableDescribesUnconnectedInputs) {
+    auto r = compile(kChain);
+    auto find = [&](const std::string& node, const std::string& input) -> const codegen::UniformInfo* {
+        for (const auto& u : r.program.uniforms)
+            if (u.node == node && u.input == input) return &u;
+        return nullptr;
+    };
+    const auto* kd = find("c", "value");
+    ASSERT_NE(kd, nullptr);
+    EXPECT_EQ(kd->name, "u_c_value");
+    EXPECT_EQ(kd->type, ValueType::Vec3);
+    EXPECT_FLOAT_EQ(kd->value[1], 0.5f);
+    const auto* e = find("shade", "shininess");
+    ASSERT_NE(e, nullptr);
+    EXPECT_FLOAT_EQ(e->value[0], 10.0f);
+    const auto* ks = find("shade", "ks");  // absent: takes the definition's default
+    ASSERT_NE(ks, nullptr);
+    EXPECT_FLOAT_EQ(ks->value[0], 0.5f);
+    EXPECT_EQ(find("shade", "kd"), nullptr) << "linked inputs are not uniforms";
+    EXPECT_EQ(find("shade", "normal"), nullptr) << "context defaults are not uniforms";
+    EXPECT_NE(r.program.fragmentSource.find("uniform float u_shade_shininess = 10.0;"), std::string::npos);
+    EXPECT_NE(r.program.fragmentSource.find("uniform vec3 u_c_value = vec3(1.0, 0.5, 0.25);"), std::string::npos);
+    EXPECT_NE(r.program.fragmentSource.find("sg_normal, n_shade_color);"), std::string::npos);
+}
+
+TEST(Codegen, SamplersAreDescribed) {
+    LoadResult lr = parseGraph(R"({"format": "shadegraph", "version": 1, "nodes": [
+        {"id": "tex", "type": "texture", "settings": {"file": "img/a.png", "min_filter": "nearest", "wrap_t": "clamp_to_edge"}},
+        {"id": "tex2", "type": "texture", "settings": {"file": "/abs/b.exr", "colorspace": "linear"}, "inputs": {"uv": {"link": "tex.color"}}},
+        {"id": "out", "type": "output", "inputs": {"color": {"link": "tex2.color"}, "alpha": {"link": "tex.alpha"}}}]})",
+                               "g.json", "/data/graphs");
+    auto r = codegen::generate(lr.graph, NodeRegistry::builtin());
+    ASSERT_TRUE(r.ok());
+    ASSERT_EQ(r.program.samplers.size(), 2u);
+    const auto& a = r.program.samplers[0];
+    EXPECT_EQ(a.node, "tex");
+    EXPECT_EQ(a.name, "u_tex_tex");
+    EXPECT_EQ(a.resolvedFile, "/data/graphs/img/a.png");
+    EXPECT_EQ(a.minFilter, "nearest");
+    EXPECT_EQ(a.magFilter, "linear");
+    EXPECT_EQ(a.wrapT, "clamp_to_edge");
+    EXPECT_EQ(a.colorspace, "srgb");
+    EXPECT_EQ(a.unit, 0);
+    EXPECT_EQ(r.program.samplers[1].resolvedFile, "/abs/b.exr");
+    EXPECT_EQ(r.program.samplers[1].unit, 1);
+    EXPECT_NE(r.program.fragmentSource.find("uniform sampler2D u_tex_tex;"), std::string::npos);
+    EXPECT_NE(r.program.fragmentSource.find("(n_tex_color).xy"), std::string::npos) << "vec3 -> vec2 truncates";
+    EXPECT_EQ(r.program.glslVersion, 330);
+}
+
+TEST(Codegen, LodOutputRaisesTheVersion) {
+    auto r = compile(R"({"id": "tex", "type": "texture", "settings": {"file": "a.png"}},
+                        {"id": "out", "type": "output", "inputs": {"color": {"link": "tex.lod"}}})");
+    EXPECT_EQ(r.program.glslVersion, 400);
+    EXPECT_EQ(r.program.fragmentSource.rfind("#version 400 core", 0), 0u);
+    EXPECT_NE(r.program.fragmentSource.find("textureQueryLod"), std::string::npos);
+    auto plain = compile(R"({"id": "tex", "type": "texture", "settings": {"file": "a.png"}},
+                            {"id": "out", "type": "output", "inputs": {"color": {"link": "tex.color"}}})");
+    EXPECT_EQ(plain.program.glslVersion, 330);
+    EXPECT_EQ(plain.program.fragmentSource.find("textureQueryLod"), std::string::npos);
+}
+
+TEST(Codegen, SourceMapPointsAtNodes) {
+    auto r = compile(kChain);
+    const std::string& s = r.program.fragmentSource;
+    int line = 1, callLine = 0, uniformLine = 0;
+    for (size_t p = 0; p < s.size(); ++p) {
+        if (s.compare(p, 16, "nd_blinn_phong(n") == 0) callLine = line;
+        if (s.compare(p, 25, "uniform float u_shade_shi") == 0) uniformLine = line;
+        if (s[p] == '\n') ++line;
+    }
+    ASSERT_GT(callLine, 0);
+    EXPECT_EQ(r.program.sourceMap.nodeAt(codegen::Stage::Fragment, callLine), "shade");
+    EXPECT_EQ(r.program.sourceMap.nodeAt(codegen::Stage::Fragment, uniformLine), "shade");
+    EXPECT_EQ(r.program.sourceMap.nodeAt(codegen::Stage::Fragment, 1), "");
+    EXPECT_EQ(r.program.sourceMap.nodeAt(codegen::Stage::Fragment, 100000), "");
+    EXPECT_EQ(r.program.sourceMap.fragmentLines.size(), static_cast<size_t>(line - 1));
+}
+
+TEST(Codegen, Deterministic) {
+    auto a = compile(kChain), b = compile(kChain);
+    EXPECT_EQ(a.program.fragmentSource, b.program.fragmentSource);
+    EXPECT_EQ(a.program.vertexSource, b.program.vertexSource);
+}
+
+TEST(Codegen, CoercesLinksToTheInputType) {
+    auto r = compile(R"({"id": "s", "type": "sin", "inputs": {"x": 1}},
+                        {"id": "k", "type": "constant", "settings": {"type": "vec4"}, "inputs": {"value": [1, 2, 3, 4]}},
+                        {"id": "shade", "type": "lambert", "inputs": {"kd": {"link": "s.value"}, "normal": {"link": "k.value"}}},
+                        {"id": "out", "type": "output", "inputs": {"color": {"link": "shade.color"}}})");
+    EXPECT_NE(r.program.fragmentSource.find("nd_lambert(vec3(n_s_value), (n_k_value).xyz, n_shade_color);"), std::string::npos)
+        << r.program.fragmentSource;
+}
+
+TEST(Codegen, GenericNodesFollowTheirInputs) {
+    auto r = compile(R"({"id": "n", "type": "normal"}, {"id": "m", "type": "multiply", "inputs": {"a": {"link": "n.value"}, "b": 0.5}},
+                        {"id": "out", "type": "output", "inputs": {"color": {"link": "m.value"}}})");
+    EXPECT_NE(r.program.fragmentSource.find("vec3 n_m_value = n_n_value * vec3(u_m_b);"), std::string::npos)
+        << r.program.fragmentSource;
+}
+
+TEST(Codegen, CutAtNodeForPreviews) {
+    codegen::Options o;
+    o.root = Link{"c", "color"};
+    auto r = compile(kChain, o);
+    const std::string& s = r.program.fragmentSource;
+    EXPECT_NE(s.find("sg_emit(vec4(n_c_color, 1.0));"), std::string::npos) << s;
+    EXPECT_EQ(s.find("nd_blinn_phong"), std::string::npos);
+    EXPECT_EQ(s.find("nd_output"), std::string::npos);
+    // A float output previews as grey.
+    o.root = Link{"s", "value"};
+    auto f = compile(R"({"id": "s", "type": "sin"})", o);
+    EXPECT_NE(f.program.fragmentSource.find("sg_emit(vec4(vec3(n_s_value), 1.0));"), std::string::npos);
+}
+
+TEST(Codegen, VertexShadingEvaluatesTheGraphPerVertex) {
+    LoadResult lr = parseGraph(R"({"format": "shadegraph", "version": 1, "shading": "vertex", "nodes": [
+        {"id": "shade", "type": "blinn_phong"}, {"id": "out", "type": "output", "inputs": {"color": {"link": "shade.color"}}}]})");
+    auto r = codegen::generate(lr.graph, NodeRegistry::builtin());
+    ASSERT_TRUE(r.ok());
+    EXPECT_EQ(r.program.graphStage, codegen::Stage::Vertex);
+    EXPECT_NE(r.program.vertexSource.find("nd_blinn_phong("), std::string::npos);
+    EXPECT_NE(r.program.vertexSource.find("out vec4 v_color;"), std::string::npos);
+    EXPECT_EQ(r.program.fragmentSource.find("nd_blinn_phong"), std::string::npos);
+    EXPECT_EQ(r.program.sourceMap.nodeAt(codegen::Stage::Fragment, 2), "");
+}
+
+TEST(Codegen, InvalidGraphsGiveDiagnosticsNotShaders) {
+    LoadResult lr = parseGraph(R"({"format": "shadegraph", "version": 1, "nodes": [{"id": "x", "type": "nope"}]})");
+    auto r = codegen::generate(lr.graph, NodeRegistry::builtin());
+    EXPECT_FALSE(r.ok());
+    EXPECT_TRUE(r.program.fragmentSource.empty());
+}
+
+TEST(Codegen, HostileIdsCannotInjectCode) {
+    auto r = compile(R"({"id": "a\n#error injected", "type": "color"},
+                        {"id": "b; } void evil() {", "type": "multiply", "inputs": {"a": {"link": "a\n#error injected.color"}}},
+                        {"id": "gl_Position", "type": "sin"}, {"id": "x__y", "type": "add", "inputs": {"a": {"link": "gl_Position.value"}, "b": {"link": "b; } void evil() {.value"}}},
+                        {"id": "out", "type": "output", "inputs": {"color": {"link": "x__y.value"}}})");
+    // Ids appear escaped inside // comments; the code outside comments must hold none of them.
+    std::string s;
+    for (size_t p = 0; p < r.program.fragmentSource.size();) {
+        const size_t end = r.program.fragmentSource.find('\n', p);
+        const std::string line = r.program.fragmentSource.substr(p, end - p);
+        s += line.substr(0, line.find("//")) + "\n";
+        p = end + 1;
+    }
+    EXPECT_EQ(s.find("#error"), std::string::npos);
+    EXPECT_EQ(s.find("void evil"), std::string::npos);
+    EXPECT_EQ(s.find(" gl_Position_"), std::string::npos);
+    EXPECT_EQ(s.find("__"), std::string::npos);
+}
+
+TEST(Codegen, CollidingIdsGetDistinctNames) {
+    auto r = compile(R"({"id": "a-b", "type": "color"}, {"id": "a_b", "type": "color"},
+                        {"id": "m", "type": "add", "inputs": {"a": {"link": "a-b.color"}, "b": {"link": "a_b.color"}}},
+                        {"id": "out", "type": "output", "inputs": {"color": {"link": "m.value"}}})");
+    EXPECT_NE(r.program.fragmentSource.find("n_a_b_color"), std::string::npos);
+    EXPECT_NE(r.program.fragmentSource.find("n_a_b_2_color"), std::string::npos);
+}
+
+TEST(Codegen, GlslFloats) {
+    EXPECT_EQ(codegen::glslFloat(1), "1.0");
+    EXPECT_EQ(codegen::glslFloat(0.25), "0.25");
+    EXPECT_EQ(codegen::glslFloat(-3), "-3.0");
+    EXPECT_EQ(codegen::glslFloat(1e20), "1e+20");
+}
+
+}  // namespace
