@@ -2,6 +2,9 @@
 #include <CLI/CLI.hpp>
 
 #include "cli/commands.h"
+#ifdef SHADEGRAPH_HAS_RENDER
+#include "cli/render_command.h"
+#endif
 
 int main(int argc, char** argv) {
     CLI::App app{"shadegraph - node-graph procedural shading: JSON graphs to GLSL and images"};
@@ -30,6 +33,21 @@ int main(int argc, char** argv) {
     formatCmd->add_option("graphs", formatFiles, "graph JSON files")->required();
     formatCmd->add_flag("--check", formatCheck, "only report files that are not canonical (exit 1)");
 
+#ifdef SHADEGRAPH_HAS_RENDER
+    cli::RenderArgs render;
+    std::string mesh;
+    auto* renderCmd = app.add_subcommand("render", "Render graphs headlessly to PNG, JPEG or EXR images");
+    renderCmd->add_option("graphs", render.graphs, "graph JSON files")->required();
+    renderCmd->add_option("-o,--output", render.output, "output folder, or an image file (.png, .jpg, .exr) for one graph")
+        ->required();
+    renderCmd->add_option("--format", render.format, "image type written into a folder")
+        ->check(CLI::IsMember({"png", "jpg", "exr"}));
+    renderCmd->add_option("--size", render.size, "image width and height in pixels (default 512)");
+    renderCmd->add_option("--mesh", mesh, "override the preview mesh: sphere, plane, cube, torus");
+    renderCmd->add_option("--samples", render.samples, "MSAA samples (default 4; 1 for none)");
+    renderCmd->add_flag("-q,--quiet", render.quiet, "print only errors");
+#endif
+
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -40,5 +58,11 @@ int main(int argc, char** argv) {
     if (*validateCmd) return cli::runValidate(validateFiles);
     if (*nodesCmd) return cli::runNodes(nodesJson);
     if (*formatCmd) return cli::runFormat(formatFiles, formatCheck);
+#ifdef SHADEGRAPH_HAS_RENDER
+    if (*renderCmd) {
+        if (!mesh.empty()) render.mesh = mesh;
+        return cli::runRender(render);
+    }
+#endif
     return cli::kUsage;
 }

@@ -84,7 +84,11 @@ public:
     void preview(const Json& j, Preview& p) {
         const std::string path = "/preview";
         if (!j.is_object()) return error(path, "\"preview\" must be an object");
-        checkKeys(j, {"mesh", "camera", "lights", "background", "model"}, path, "preview");
+        checkKeys(j, {"mesh", "detail", "camera", "lights", "background", "model"}, path, "preview");
+        if (auto it = j.find("detail"); it != j.end()) {
+            if (*it == "fine" || *it == "coarse") p.detail = it->get<std::string>();
+            else error(path + "/detail", "preview: unknown detail " + it->dump() + " (expected one of: fine, coarse)", "", "detail");
+        }
         if (auto it = j.find("mesh"); it != j.end()) {
             const auto& names = meshNames();
             if (!it->is_string() || std::find(names.begin(), names.end(), it->get<std::string>()) == names.end())
@@ -385,6 +389,7 @@ std::string serializeGraph(const Graph& g) {
     j["shading"] = g.shading == Shading::Vertex ? "vertex" : "fragment";
     Json p;
     p["mesh"] = g.preview.mesh;
+    if (g.preview.detail != "fine") p["detail"] = g.preview.detail;
     p["camera"] = {{"yaw", g.preview.camera.yaw},
                    {"pitch", g.preview.camera.pitch},
                    {"distance", g.preview.camera.distance},

@@ -42,6 +42,7 @@ inline const std::vector<std::string>& meshNames() {
 
 struct Preview {
     std::string mesh = "sphere";
+    std::string detail = "fine";  // mesh tessellation: "fine", or "coarse" to show per-vertex shading
     Camera camera;
     std::vector<Light> lights{Light{}};
     Vec3d background{0.1, 0.1, 0.12};
