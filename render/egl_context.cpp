@@ -22,19 +22,23 @@ void setError(std::string* error, std::string message) {
 
 }  // namespace
 
-std::unique_ptr<EglContext> EglContext::create(std::string* error) {
+bool EglContext::platformAvailable(std::string* why) {
     // Without this check epoxy aborts the process at the first EGL call.
     if (!epoxy_has_egl()) {
-        setError(error, "EGL is not available (libEGL could not be loaded); install Mesa's libegl1");
-        return nullptr;
+        setError(why, "EGL is not available (libEGL could not be loaded); install Mesa's libegl1");
+        return false;
     }
     const char* clientExtensions = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
     if (!clientExtensions || !epoxy_extension_in_string(clientExtensions, "EGL_EXT_platform_base") ||
         !epoxy_extension_in_string(clientExtensions, "EGL_MESA_platform_surfaceless")) {
-        setError(error, "EGL has no surfaceless platform (EGL_MESA_platform_surfaceless); a Mesa EGL is needed");
-        return nullptr;
+        setError(why, "EGL has no surfaceless platform (EGL_MESA_platform_surfaceless); a Mesa EGL is needed");
+        return false;
     }
+    return true;
+}
 
+std::unique_ptr<EglContext> EglContext::create(std::string* error) {
+    if (!platformAvailable(error)) return nullptr;
     std::unique_ptr<EglContext> context(new EglContext);
     // The EXT variant: the core eglGetPlatformDisplay through epoxy aborts on EGL 1.4 loaders.
     EGLDisplay display = eglGetPlatformDisplayEXT(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);

@@ -14,6 +14,10 @@ public:
     // says why in *error (no EGL library, no surfaceless platform, no GL 3.3 core, ...).
     static std::unique_ptr<EglContext> create(std::string* error);
 
+    // Whether libEGL loads and offers the surfaceless platform at all; tests skip when it does
+    // not, while any later failure of create() is a real error.
+    static bool platformAvailable(std::string* why = nullptr);
+
     ~EglContext();
     EglContext(const EglContext&) = delete;
     EglContext& operator=(const EglContext&) = delete;

@@ -76,6 +76,8 @@ bool writeImage(const std::string& path, const Image& image, std::string* error,
             }
         }
         spec.attribute("oiio:ColorSpace", "sRGB");
+        // Our alpha is straight, as PNG stores it: OIIO must not divide the colour by it.
+        spec.attribute("oiio:UnassociatedAlpha", 1);
         if (format == Format::Jpeg) spec.attribute("CompressionQuality", 95);
     }
 

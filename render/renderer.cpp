@@ -135,10 +135,11 @@ bool Renderer::draw(const codegen::Program& program, const graph::Preview& previ
         setError(error, programError.summary());
         return false;
     }
+    // Targets first: creating them binds a texture, which would unbind a sampler's.
+    if (!ensureTargets(settings.width, settings.height, samples, error)) return false;
     for (const codegen::SamplerInfo& sampler : program.samplers) {
         if (!m_textures.bind(sampler, error)) return false;
     }
-    if (!ensureTargets(settings.width, settings.height, samples, error)) return false;
 
     glBindFramebuffer(GL_FRAMEBUFFER, m_msaaFbo);
     glViewport(0, 0, settings.width, settings.height);

@@ -54,8 +54,6 @@ std::optional<GLenum> lookup(const NameTable& table, const std::string& name, co
     return std::nullopt;
 }
 
-bool usesMipmaps(GLenum minFilter) { return minFilter != GL_NEAREST && minFilter != GL_LINEAR; }
-
 // Wraps RGBA float pixels in an ImageBuf without copying.
 OIIO::ImageBuf wrap(MipChain::Level& level) {
     return OIIO::ImageBuf(OIIO::ImageSpec(level.width, level.height, 4, OIIO::TypeDesc::FLOAT), level.rgba.data());
@@ -78,7 +76,11 @@ std::optional<MipChain> loadMipChain(const std::string& path, const std::string&
                             "\" (expected one of: srgb, linear)");
         return std::nullopt;
     }
-    auto input = OIIO::ImageInput::open(path);
+    // Colour with straight alpha is what a texture node outputs: ask the reader not to
+    // premultiply (PNG), and undo the premultiplication of files that store it (EXR) below.
+    OIIO::ImageSpec config;
+    config.attribute("oiio:UnassociatedAlpha", 1);
+    auto input = OIIO::ImageInput::open(path, &config);
     if (!input) {
         std::string reason = OIIO::geterror();
         setError(error, "cannot read texture \"" + path + "\": " + (reason.empty() ? "unreadable file" : reason));
@@ -103,6 +105,7 @@ std::optional<MipChain> loadMipChain(const std::string& path, const std::string&
     const OIIO::TypeDesc::BASETYPE base = static_cast<OIIO::TypeDesc::BASETYPE>(spec.format.basetype);
     chain.floatSource = base != OIIO::TypeDesc::UINT8 && base != OIIO::TypeDesc::INT8 && base != OIIO::TypeDesc::HALF;
     const bool hasAlpha = channels == 2 || channels >= 4;
+    const bool premultiplied = hasAlpha && spec.get_int_attribute("oiio:UnassociatedAlpha", 0) == 0;
 
     // Expand to RGBA, decode sRGB (colour only: alpha is linear coverage) and flip the rows.
     MipChain::Level level0;
@@ -119,6 +122,9 @@ std::optional<MipChain> loadMipChain(const std::string& path, const std::string&
             dst[1] = grey ? src[0] : src[1];
             dst[2] = grey ? src[0] : src[2];
             dst[3] = channels == 2 ? src[1] : (channels >= 4 ? src[3] : 1.0f);
+            if (premultiplied && dst[3] > 0.0f) {
+                for (int c = 0; c < 3; ++c) dst[c] /= dst[3];
+            }
             if (chain.srgb) {
                 for (int c = 0; c < 3; ++c) dst[c] = srgbToLinear(dst[c]);
             }
@@ -187,6 +193,9 @@ const Texture* TextureCache::texture(const std::string& path, const std::string&
             t.height = chain->levels[0].height;
             t.levels = static_cast<int>(chain->levels.size());
             t.internalFormat = chain->srgb ? GL_SRGB8_ALPHA8 : (chain->floatSource ? GL_RGBA32F : GL_RGBA16F);
+            // Uploading must not disturb the texture bound for an earlier sampler on this unit.
+            GLint previousBinding = 0;
+            glGetIntegerv(GL_TEXTURE_BINDING_2D, &previousBinding);
             glGenTextures(1, &t.id);
             glBindTexture(GL_TEXTURE_2D, t.id);
             glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
@@ -209,7 +218,7 @@ const Texture* TextureCache::texture(const std::string& path, const std::string&
                 }
             }
             glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
-            glBindTexture(GL_TEXTURE_2D, 0);
+            glBindTexture(GL_TEXTURE_2D, static_cast<GLuint>(previousBinding));
         }
         found = m_textures.emplace(std::move(key), std::move(entry)).first;
     }
@@ -229,9 +238,11 @@ GLuint TextureCache::sampler(const SamplerState& state) {
     glSamplerParameteri(id, GL_TEXTURE_MAG_FILTER, static_cast<GLint>(state.magFilter));
     glSamplerParameteri(id, GL_TEXTURE_WRAP_S, static_cast<GLint>(state.wrapS));
     glSamplerParameteri(id, GL_TEXTURE_WRAP_T, static_cast<GLint>(state.wrapT));
-    // Anisotropy only refines a mipmapped lookup; with a plain min filter it would change nothing
-    // on some drivers and the result on others.
-    if (m_maxAnisotropy > 1.0f && usesMipmaps(state.minFilter)) {
+    // Anisotropy only for the smooth choice (trilinear, linear magnification). Drivers may
+    // replace the whole filter when it is on: llvmpipe then filters every lookup its own
+    // linear way, magnification and nearest_mipmap_* included, so an explicit nearest or
+    // mipmap_nearest choice would be silently lost.
+    if (m_maxAnisotropy > 1.0f && state.minFilter == GL_LINEAR_MIPMAP_LINEAR && state.magFilter == GL_LINEAR) {
         glSamplerParameterf(id, GL_TEXTURE_MAX_ANISOTROPY_EXT, m_maxAnisotropy);
     }
     m_samplers.emplace(state, id);

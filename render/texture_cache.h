@@ -70,7 +70,8 @@ public:
     const Texture* texture(const std::string& path, const std::string& colorspace, std::string* error);
 
     // A sampler object with exactly this state, plus the maximum anisotropy (up to 16) when the
-    // min filter uses mipmaps and the driver has anisotropic filtering.
+    // filters are linear_mipmap_linear / linear and the driver has anisotropic filtering (with
+    // the other filters anisotropy would override the filter chosen; see the .cpp).
     GLuint sampler(const SamplerState& state);
 
     // Binds info's texture and sampler to texture unit info.unit. Errors name the node and file.

@@ -1,0 +1,253 @@
+// Texture cache: linear-light MIP chains, texel-exact nearest magnification, sampler state, LOD per distance.
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include <OpenImageIO/imageio.h>
+
+#include "gl_fixture.h"
+#include "render/srgb.h"
+#include "render/texture_cache.h"
+
+namespace {
+
+using rendertest::TempDir;
+
+// Writes a width x height image whose pixel (x, y) (y = 0 at the top) is value(x, y).
+template <typename T>
+void writeImage(const std::string& path, int width, int height, int channels, OIIO::TypeDesc type,
+                const std::function<std::array<T, 4>(int, int)>& value) {
+    std::vector<T> pixels;
+    for (int y = 0; y < height; ++y) {
+        for (int x = 0; x < width; ++x) {
+            const auto v = value(x, y);
+            pixels.insert(pixels.end(), v.begin(), v.begin() + channels);
+        }
+    }
+    auto out = OIIO::ImageOutput::create(path);
+    ASSERT_TRUE(out) << OIIO::geterror();
+    ASSERT_TRUE(out->open(path, OIIO::ImageSpec(width, height, channels, type))) << out->geterror();
+    ASSERT_TRUE(out->write_image(OIIO::TypeDescFromC<T>::value(), pixels.data())) << out->geterror();
+    ASSERT_TRUE(out->close());
+}
+
+std::array<float, 4> texel4x4(int x, int y) {
+    return {0.0625f * static_cast<float>(x + 4 * y), 0.125f * static_cast<float>(x), 1.0f - 0.25f * static_cast<float>(y),
+            1.0f};
+}
+
+std::array<std::uint8_t, 4> byte4x4(int x, int y) {
+    return {static_cast<std::uint8_t>(16 * (x + 4 * y) + 3), static_cast<std::uint8_t>(60 * x),
+            static_cast<std::uint8_t>(255 - 50 * y), 255};
+}
+
+TEST(RenderTexture, MipChainIsFilteredInLinearLight) {
+    TempDir dir;
+    // A one-texel sRGB checker of black and white: every coarser level is mid-grey in linear
+    // light (0.5), where averaging the encoded values would give sRGB 0.5 = linear 0.21.
+    const std::string path = dir.file("checker.png");
+    writeImage<std::uint8_t>(path, 8, 8, 3, OIIO::TypeDesc::UINT8, [](int x, int y) {
+        const std::uint8_t v = (x + y) % 2 ? 255 : 0;
+        return std::array<std::uint8_t, 4>{v, v, v, 255};
+    });
+    std::string error;
+    const auto chain = render::loadMipChain(path, "srgb", &error);
+    ASSERT_TRUE(chain) << error;
+    ASSERT_EQ(chain->levels.size(), 4u);
+    EXPECT_TRUE(chain->srgb);
+    for (std::size_t i = 1; i < chain->levels.size(); ++i) {
+        const auto& level = chain->levels[i];
+        EXPECT_EQ(level.width, 8 >> i);
+        for (std::size_t k = 0; k < level.rgba.size(); k += 4) {
+            ASSERT_NEAR(level.rgba[k], 0.5f, 0.08f) << "level " << i;
+            ASSERT_NEAR(level.rgba[k + 3], 1.0f, 1e-5f);
+        }
+    }
+    // Linear data is filtered as it is.
+    const auto linear = render::loadMipChain(path, "linear", &error);
+    ASSERT_TRUE(linear) << error;
+    EXPECT_NEAR(linear->levels.back().rgba[0], 0.5f, 0.02f);
+}
+
+TEST(RenderTexture, MipChainOfNonPowerOfTwoHalvesDownToOne) {
+    TempDir dir;
+    const std::string path = dir.file("odd.exr");
+    writeImage<float>(path, 5, 3, 1, OIIO::TypeDesc::HALF, [](int, int) { return std::array<float, 4>{2.0f}; });
+    std::string error;
+    const auto chain = render::loadMipChain(path, "linear", &error);
+    ASSERT_TRUE(chain) << error;
+    ASSERT_EQ(chain->levels.size(), 3u);
+    EXPECT_EQ(chain->levels[1].width, 2);
+    EXPECT_EQ(chain->levels[1].height, 1);
+    EXPECT_EQ(chain->levels[2].width, 1);
+    EXPECT_FALSE(chain->floatSource);  // half: RGBA16F is enough
+    EXPECT_NEAR(chain->levels[2].rgba[0], 2.0f, 1e-3f);  // grey becomes RGB, HDR values survive
+    EXPECT_NEAR(chain->levels[2].rgba[2], 2.0f, 1e-3f);
+    EXPECT_NEAR(chain->levels[2].rgba[3], 1.0f, 1e-5f);
+}
+
+TEST(RenderTexture, MissingFileAndBadSettingsAreErrors) {
+    std::string error;
+    EXPECT_FALSE(render::loadMipChain("/nonexistent/brick.png", "srgb", &error));
+    EXPECT_NE(error.find("\"/nonexistent/brick.png\""), std::string::npos) << error;
+
+    codegen::SamplerInfo info;
+    info.node = "tex";
+    info.minFilter = "linera";
+    EXPECT_FALSE(render::parseSamplerState(info, &error));
+    EXPECT_NE(error.find("node \"tex\": unknown min_filter \"linera\" (expected one of: nearest, linear, "),
+              std::string::npos)
+        << error;
+    info.minFilter = "nearest_mipmap_linear";
+    info.magFilter = "nearest";
+    info.wrapS = "mirrored_repeat";
+    info.wrapT = "clamp_to_edge";
+    const auto state = render::parseSamplerState(info, &error);
+    ASSERT_TRUE(state) << error;
+    EXPECT_EQ(state->minFilter, static_cast<GLenum>(GL_NEAREST_MIPMAP_LINEAR));
+    EXPECT_EQ(state->magFilter, static_cast<GLenum>(GL_NEAREST));
+    EXPECT_EQ(state->wrapS, static_cast<GLenum>(GL_MIRRORED_REPEAT));
+    EXPECT_EQ(state->wrapT, static_cast<GLenum>(GL_CLAMP_TO_EDGE));
+}
+
+class RenderTextureGl : public rendertest::GlTest {};
+
+// A plane seen with a 90 degree field of view from distance 1 exactly fills the view.
+graph::Preview fillingPlane() {
+    graph::Preview preview;
+    preview.mesh = "plane";
+    preview.camera.distance = 1.0;
+    preview.camera.fov = 90.0;
+    return preview;
+}
+
+codegen::SamplerInfo sampler(const std::string& file, const std::string& colorspace) {
+    codegen::SamplerInfo info;
+    info.name = "u_tex";
+    info.node = "tex";
+    info.file = info.resolvedFile = file;
+    info.colorspace = colorspace;
+    info.magFilter = "nearest";
+    info.minFilter = "linear_mipmap_linear";
+    return info;
+}
+
+TEST_F(RenderTextureGl, NearestMagnificationReturnsExactTexels) {
+    TempDir dir;
+    writeImage<float>(dir.file("float.exr"), 4, 4, 4, OIIO::TypeDesc::FLOAT, texel4x4);
+    writeImage<std::uint8_t>(dir.file("bytes.png"), 4, 4, 4, OIIO::TypeDesc::UINT8, byte4x4);
+
+    codegen::Program program =
+        rendertest::makeProgram("uniform sampler2D u_tex;\nvoid main() { frag_color = texture(u_tex, v_texcoord); }\n");
+    program.samplers.push_back(sampler(dir.file("float.exr"), "linear"));
+    render::Renderer renderer;
+    render::RenderSettings settings;
+    settings.width = settings.height = 64;
+    settings.samples = 1;
+    const graph::Preview preview = fillingPlane();
+    std::string error;
+    auto linear = renderer.render(program, preview, settings, &error);
+    ASSERT_TRUE(linear) << error;
+
+    program.samplers[0] = sampler(dir.file("bytes.png"), "srgb");
+    auto srgb = renderer.render(program, preview, settings, &error);
+    ASSERT_TRUE(srgb) << error;
+
+    // Each texel covers 16x16 pixels; the image's top row is the top of the plane (t = 1).
+    for (int y = 0; y < 4; ++y) {
+        for (int x = 0; x < 4; ++x) {
+            SCOPED_TRACE(testing::Message() << "texel " << x << "," << y);
+            const auto expected = texel4x4(x, y);
+            const auto actual = linear->at(16 * x + 8, 16 * y + 8);
+            for (int c = 0; c < 4; ++c) EXPECT_EQ(actual[c], expected[c]);
+            const auto bytes = byte4x4(x, y);
+            const auto decoded = srgb->at(16 * x + 8, 16 * y + 8);
+            // llvmpipe decodes sRGB approximately (up to ~0.35 of a byte step): it must round back
+            // to the texel's byte, where a neighbour or a filtered mix would be 16+ steps away.
+            for (int c = 0; c < 3; ++c) EXPECT_NEAR(render::linearToSrgb(decoded[c]) * 255.0f, bytes[c], 0.5f);
+            EXPECT_EQ(decoded[3], 1.0f);
+        }
+    }
+    const render::Texture* texture = renderer.textures().texture(dir.file("bytes.png"), "srgb", &error);
+    ASSERT_NE(texture, nullptr) << error;
+    EXPECT_EQ(texture->levels, 3);
+    EXPECT_EQ(texture->internalFormat, static_cast<GLenum>(GL_SRGB8_ALPHA8));
+    EXPECT_EQ(renderer.textures().texture(dir.file("float.exr"), "linear", &error)->internalFormat,
+              static_cast<GLenum>(GL_RGBA32F));
+}
+
+TEST_F(RenderTextureGl, SamplerObjectsCarryTheStateAndAnisotropy) {
+    render::TextureCache cache;
+    EXPECT_EQ(cache.maxAnisotropy(), 16.0f) << "llvmpipe offers 16x anisotropic filtering";
+    render::SamplerState trilinear;
+    trilinear.wrapS = GL_MIRRORED_REPEAT;
+    trilinear.wrapT = GL_CLAMP_TO_EDGE;
+    render::SamplerState nearestMip = trilinear;
+    nearestMip.minFilter = GL_LINEAR_MIPMAP_NEAREST;
+    nearestMip.magFilter = GL_NEAREST;
+    const GLuint a = cache.sampler(trilinear), b = cache.sampler(nearestMip);
+    EXPECT_NE(a, b);
+    EXPECT_EQ(cache.sampler(trilinear), a);
+    auto parameter = [](GLuint sampler, GLenum name) {
+        GLint value = 0;
+        glGetSamplerParameteriv(sampler, name, &value);
+        return value;
+    };
+    EXPECT_EQ(parameter(a, GL_TEXTURE_MIN_FILTER), GL_LINEAR_MIPMAP_LINEAR);
+    EXPECT_EQ(parameter(a, GL_TEXTURE_MAG_FILTER), GL_LINEAR);
+    EXPECT_EQ(parameter(a, GL_TEXTURE_WRAP_S), GL_MIRRORED_REPEAT);
+    EXPECT_EQ(parameter(a, GL_TEXTURE_WRAP_T), GL_CLAMP_TO_EDGE);
+    EXPECT_EQ(parameter(b, GL_TEXTURE_MIN_FILTER), GL_LINEAR_MIPMAP_NEAREST);
+    EXPECT_EQ(parameter(b, GL_TEXTURE_MAG_FILTER), GL_NEAREST);
+    GLfloat anisotropy = 0;
+    glGetSamplerParameterfv(a, GL_TEXTURE_MAX_ANISOTROPY_EXT, &anisotropy);
+    EXPECT_EQ(anisotropy, 16.0f);
+    // Anisotropic lookups would ignore the nearest choices (llvmpipe filters them linearly).
+    glGetSamplerParameterfv(b, GL_TEXTURE_MAX_ANISOTROPY_EXT, &anisotropy);
+    EXPECT_EQ(anisotropy, 1.0f);
+}
+
+TEST_F(RenderTextureGl, LodRisesByOnePerDoublingOfDistance) {
+    TempDir dir;
+    writeImage<std::uint8_t>(dir.file("grid.png"), 256, 256, 3, OIIO::TypeDesc::UINT8, [](int x, int y) {
+        const std::uint8_t v = ((x / 8 + y / 8) % 2) ? 200 : 40;
+        return std::array<std::uint8_t, 4>{v, v, v, 255};
+    });
+    codegen::Program program = rendertest::makeProgram(
+        "uniform sampler2D u_tex;\n"
+        "void main() { frag_color = vec4(textureQueryLod(u_tex, v_texcoord).y, 0.0, 0.0, 1.0); }\n",
+        400);
+    program.glslVersion = 400;
+    program.samplers.push_back(sampler(dir.file("grid.png"), "srgb"));
+    graph::Preview preview;
+    preview.mesh = "plane";
+    render::Renderer renderer;
+    render::RenderSettings settings;
+    settings.width = settings.height = 64;
+    settings.samples = 1;
+    std::vector<float> lods;
+    for (double distance : {1.5, 3.0, 6.0}) {
+        preview.camera.distance = distance;
+        std::string error;
+        auto image = renderer.render(program, preview, settings, &error);
+        ASSERT_TRUE(image) << error;
+        lods.push_back(image->at(32, 32)[0]);
+    }
+    // 256 texels over a plane 64 / (2 d tan 22.5 deg) pixels tall: lambda = log2(1.657 d).
+    EXPECT_NEAR(lods[0], std::log2(1.657f * 1.5f), 0.1f);
+    EXPECT_NEAR(lods[1] - lods[0], 1.0f, 0.05f);
+    EXPECT_NEAR(lods[2] - lods[1], 1.0f, 0.05f);
+}
+
+TEST_F(RenderTextureGl, MissingTextureNamesNodeAndFile) {
+    codegen::Program program =
+        rendertest::makeProgram("uniform sampler2D u_tex;\nvoid main() { frag_color = texture(u_tex, v_texcoord); }\n");
+    program.samplers.push_back(sampler("/nonexistent/wood.jpg", "srgb"));
+    render::Renderer renderer;
+    std::string error;
+    EXPECT_FALSE(renderer.render(program, graph::Preview{}, render::RenderSettings{}, &error));
+    EXPECT_NE(error.find("node \"tex\""), std::string::npos) << error;
+    EXPECT_NE(error.find("/nonexistent/wood.jpg"), std::string::npos) << error;
+}
+
+}  // namespace
