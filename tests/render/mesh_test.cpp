@@ -45,32 +45,31 @@ TEST(RenderMesh, AttributesAreCompleteAndFinite) {
     }
 }
 
-// The Jacobian of each triangle (its position differences over its (s,t) differences) is a
-// finite-difference dp/ds, dp/dt; it must match the mean of the vertices' tangents.
+// Along every triangle edge, p(b) - p(a) must equal the trapezoid rule over the tangents,
+// (J(a) + J(b))/2 * (uv(b) - uv(a)) with J = [dp/ds dp/dt]: a finite difference of position
+// in (s,t) that is second-order exact, so a wrong scale, sign or direction stands out.
 TEST(RenderMesh, TangentsAreFiniteDifferencesOfPosition) {
     for (const Case& c : cases()) {
         SCOPED_TRACE(c.name);
         const Mesh m = c.make(64);
         double worst = 0.0;
         for (std::size_t k = 0; k < m.indices.size(); k += 3) {
-            const std::uint32_t a = m.indices[k], b = m.indices[k + 1], d = m.indices[k + 2];
-            const glm::dvec3 e1 = glm::dvec3(m.positions[b]) - glm::dvec3(m.positions[a]);
-            const glm::dvec3 e2 = glm::dvec3(m.positions[d]) - glm::dvec3(m.positions[a]);
-            const glm::dvec2 u1 = glm::dvec2(m.texcoords[b]) - glm::dvec2(m.texcoords[a]);
-            const glm::dvec2 u2 = glm::dvec2(m.texcoords[d]) - glm::dvec2(m.texcoords[a]);
-            const double det = u1.x * u2.y - u2.x * u1.y;
-            ASSERT_GT(std::abs(det), 1e-12) << "triangle " << k / 3 << " is degenerate in (s,t)";
-            const glm::dvec3 dpds = (e1 * u2.y - e2 * u1.y) / det;
-            const glm::dvec3 dpdt = (e2 * u1.x - e1 * u2.x) / det;
-            const glm::dvec3 meanS =
-                (glm::dvec3(m.tangents[a]) + glm::dvec3(m.tangents[b]) + glm::dvec3(m.tangents[d])) / 3.0;
-            const glm::dvec3 meanT =
-                (glm::dvec3(m.bitangents[a]) + glm::dvec3(m.bitangents[b]) + glm::dvec3(m.bitangents[d])) / 3.0;
-            // Relative to the size of the derivatives in this mesh (2 pi for the sphere's equator).
-            const double scale = std::max({glm::length(dpds), glm::length(dpdt), 1.0});
-            worst = std::max({worst, glm::length(dpds - meanS) / scale, glm::length(dpdt - meanT) / scale});
+            for (int e = 0; e < 3; ++e) {
+                const std::uint32_t a = m.indices[k + static_cast<std::size_t>(e)];
+                const std::uint32_t b = m.indices[k + static_cast<std::size_t>((e + 1) % 3)];
+                const glm::dvec2 duv = glm::dvec2(m.texcoords[b]) - glm::dvec2(m.texcoords[a]);
+                const glm::dvec3 dp = glm::dvec3(m.positions[b]) - glm::dvec3(m.positions[a]);
+                const glm::dvec3 predicted =
+                    0.5 * (glm::dvec3(m.tangents[a]) + glm::dvec3(m.tangents[b])) * duv.x +
+                    0.5 * (glm::dvec3(m.bitangents[a]) + glm::dvec3(m.bitangents[b])) * duv.y;
+                // Relative to the edge's length in (s,t) times the typical derivative size.
+                const double scale = glm::length(duv) *
+                                     std::max({glm::length(glm::dvec3(m.tangents[a])),
+                                               glm::length(glm::dvec3(m.bitangents[a])), 1.0});
+                worst = std::max(worst, glm::length(dp - predicted) / scale);
+            }
         }
-        EXPECT_LT(worst, 0.01);
+        EXPECT_LT(worst, 0.005);
     }
 }
 

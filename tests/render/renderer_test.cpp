@@ -47,11 +47,30 @@ TEST_F(RenderRenderer, EyeSpaceNormalsOfSphereAndPlane) {
     ASSERT_EQ(sphere->pixels.size(), 64u * 64u * 4u);
     // The pixel nearest the centre sees the sphere head on: normal (0, 0, 1).
     expectPixel(sphere->at(32, 32), {0.5f, 0.5f, 1.0f}, 0.02f);
-    // Row 0 is the top: the upper part of the sphere has normals pointing up (+Y in eye space).
-    EXPECT_GT(sphere->at(32, 16)[1], 0.75f);
-    EXPECT_LT(sphere->at(32, 48)[1], 0.25f);
-    EXPECT_GT(sphere->at(48, 32)[0], 0.75f);  // and the right part to +X
-    expectPixel(sphere->at(0, 0), {0.25f, 0.0f, 0.0f}, 0.0f);  // the background colour exactly
+    // Every pixel against a ray cast through its centre at the ideal sphere (eye space: centre
+    // (0, 0, -3), radius 1); row 0 is the top. Rays grazing the silhouette see the polygon
+    // rather than the sphere, so they are left out.
+    const float tanHalf = std::tan(glm::radians(22.5f));
+    int compared = 0;
+    for (int y = 0; y < 64; ++y) {
+        for (int x = 0; x < 64; ++x) {
+            const glm::vec3 dir = glm::normalize(
+                glm::vec3(((x + 0.5f) / 32.0f - 1.0f) * tanHalf, (1.0f - (y + 0.5f) / 32.0f) * tanHalf, -1.0f));
+            const glm::vec3 centre(0, 0, -3);
+            const float along = glm::dot(centre, dir);
+            const float miss = glm::length(centre - along * dir);  // ray's closest approach
+            if (miss > 1.0f) {
+                expectPixel(sphere->at(x, y), {0.25f, 0.0f, 0.0f}, 0.0f);  // background, exactly
+                continue;
+            }
+            if (miss > 0.95f) continue;
+            const glm::vec3 n = (along - std::sqrt(1.0f - miss * miss)) * dir - centre;
+            SCOPED_TRACE(testing::Message() << "pixel " << x << "," << y);
+            expectPixel(sphere->at(x, y), {0.5f * n.x + 0.5f, 0.5f * n.y + 0.5f, 0.5f * n.z + 0.5f}, 0.01f);
+            ++compared;
+        }
+    }
+    EXPECT_GT(compared, 1500);
 
     preview.mesh = "plane";
     auto plane = renderer.render(program, preview, small(), &error);
