@@ -89,10 +89,23 @@ public:
         return out;
     }
     const std::vector<std::string>& nodes() const { return m_nodes; }
+    const std::vector<std::string>& lines() const { return m_lines; }
 
 private:
     std::vector<std::string> m_lines;
     std::vector<std::string> m_nodes;
+};
+
+// Where node code is being emitted: main() or a function input's function of (s, t).
+struct Scope {
+    std::string texcoord;  // the GLSL that the texture coordinate is there
+};
+
+struct FunctionInput {
+    size_t node;
+    size_t input;
+    std::vector<size_t> order;  // the subgraph feeding it, dependencies first
+    std::string name;           // GLSL function name
 };
 
 class Generator {
@@ -167,33 +180,60 @@ private:
         return false;  // validation already reported the missing output node
     }
 
-    // Post-order from the root, iteratively (graph depth never becomes stack depth).
-    void order() {
-        std::vector<int> state(m_graph.nodes.size(), 0);  // 0 new, 1 open, 2 done
-        std::vector<std::pair<size_t, size_t>> stack{{m_root, 0}};
-        state[m_root] = 1;
+    // Post-order of the nodes `start` depends on (itself last), iteratively: graph depth never
+    // becomes stack depth. Function inputs are not followed; they are queued in m_functions.
+    std::vector<size_t> postOrder(size_t start) {
+        std::vector<size_t> out;
+        std::vector<std::pair<size_t, size_t>> stack{{start, 0}};
+        std::unordered_set<size_t> seen{start};
         while (!stack.empty()) {
             auto& [node, next] = stack.back();
             const NodeDefinition* d = def(node);
             if (d && next < d->inputs.size()) {
-                const graph::InputValue* v = m_graph.nodes[node].input(d->inputs[next++].name);
+                const size_t k = next++;
+                const graph::InputValue* v = m_graph.nodes[node].input(d->inputs[k].name);
                 const graph::Link* link = v ? graph::asLink(*v) : nullptr;
                 if (!link) continue;
                 auto it = m_index.find(link->node);
                 if (it == m_index.end()) continue;
                 m_usedOutputs.insert(link->node + "." + link->output);
-                if (state[it->second] == 0) {
-                    state[it->second] = 1;
-                    stack.emplace_back(it->second, 0);
+                if (d->inputs[k].isFunction()) {
+                    queueFunction(node, k);
+                    continue;
                 }
+                if (seen.insert(it->second).second) stack.emplace_back(it->second, 0);
                 continue;
             }
-            state[node] = 2;
-            m_order.push_back(node);
+            out.push_back(node);
             stack.pop_back();
         }
+        return out;
+    }
+
+    void queueFunction(size_t node, size_t input) {
+        for (const auto& f : m_functions)
+            if (f.node == node && f.input == input) return;
+        m_functions.push_back({node, input, {}, ""});
+    }
+
+    // The main body's nodes, then every function subgraph (which may queue further functions).
+    void order() {
+        m_order = postOrder(m_root);
+        for (size_t f = 0; f < m_functions.size(); ++f) {
+            const graph::Link* link = graph::asLink(*m_graph.nodes[m_functions[f].node].input(
+                def(m_functions[f].node)->inputs[m_functions[f].input].name));
+            std::vector<size_t> sub = postOrder(m_index.at(link->node));
+            m_functions[f].order = std::move(sub);
+        }
         if (m_options.root) m_usedOutputs.insert(m_options.root->node + "." + m_options.root->output);
-        for (size_t i : m_order) m_inOrder.insert(m_graph.nodes[i].id);
+        std::unordered_set<size_t> all;
+        auto add = [&](size_t i) {
+            if (all.insert(i).second) m_allNodes.push_back(i);
+        };
+        for (size_t i : m_order) add(i);
+        for (const auto& f : m_functions)
+            for (size_t i : f.order) add(i);
+        for (size_t i : m_allNodes) m_inOrder.insert(m_graph.nodes[i].id);
     }
 
     // A per-node preview only cares about problems in the part of the graph it compiles.
@@ -206,12 +246,14 @@ private:
     bool outputUsed(const Node& n, const OutputDef& out) const { return m_usedOutputs.count(n.id + "." + out.name) > 0; }
 
     void nameEverything() {
-        for (size_t i : m_order) m_idents[i] = m_names.claim("n_" + identifierPart(m_graph.nodes[i].id));
+        for (size_t i : m_allNodes) m_idents[i] = m_names.claim("n_" + identifierPart(m_graph.nodes[i].id));
+        for (auto& f : m_functions)
+            f.name = m_names.claim(m_idents[f.node] + "_" + def(f.node)->inputs[f.input].name + "_fn");
     }
 
     int version() const {
         int v = 330;
-        for (size_t i : m_order) {
+        for (size_t i : m_allNodes) {
             const NodeDefinition* d = def(i);
             v = std::max(v, d->glslVersion);
             for (const auto& out : d->outputs)
@@ -223,7 +265,7 @@ private:
     std::string outputVar(size_t node, const std::string& output) const { return m_idents.at(node) + "_" + output; }
 
     // The GLSL for input k of node i, coerced to the input's resolved type; declares uniforms as needed.
-    std::string argument(size_t i, size_t k, const graph::NodeTyping& types, Stage stage) {
+    std::string argument(size_t i, size_t k, const graph::NodeTyping& types, const Scope& scope) {
         const Node& n = m_graph.nodes[i];
         const NodeDefinition* d = def(i);
         const InputDef& in = d->inputs[k];
@@ -238,7 +280,12 @@ private:
             }
         } else if (!in.contextDefault.empty()) {
             const graph::ContextValue* ctx = graph::findContextValue(in.contextDefault);
-            return graph::coerceExpression(contextExpression(*ctx, stage), ctx->type, want);
+            return graph::coerceExpression(contextExpression(*ctx, scope), ctx->type, want);
+        }
+        const std::string key = std::to_string(i) + "/" + in.name;
+        if (auto it = m_uniformFor.find(key); it != m_uniformFor.end()) {
+            const UniformInfo& u = m_uniforms[it->second];
+            return graph::coerceExpression(u.name, u.type, want);
         }
         graph::Value value = v ? *graph::asConstant(*v) : in.defaultValue;
         ValueType shape = *graph::typeWithComponents(value.size);
@@ -253,11 +300,14 @@ private:
         for (int c = 0; c < value.size; ++c) u.value[c] = static_cast<float>(value.v[c]);
         u.node = n.id;
         u.input = in.name;
+        m_uniformFor[key] = m_uniforms.size();
         m_uniforms.push_back(u);
         return graph::coerceExpression(u.name, shape, want);
     }
 
-    std::string contextExpression(const graph::ContextValue& ctx, Stage) const { return ctx.glsl; }
+    std::string contextExpression(const graph::ContextValue& ctx, const Scope& scope) const {
+        return ctx.name == "texcoord" ? scope.texcoord : ctx.glsl;
+    }
 
     std::string samplerName(size_t i, const std::string& sampler) {
         const std::string key = std::to_string(i) + "/" + sampler;
@@ -285,7 +335,7 @@ private:
     }
 
     // Expands {{input}}, {{sampler}} and {{@context}} in a definition's expression.
-    std::string expand(const std::string& templ, size_t i, const std::vector<std::string>& args, Stage stage) {
+    std::string expand(const std::string& templ, size_t i, const std::vector<std::string>& args, const Scope& scope) {
         const NodeDefinition* d = def(i);
         std::string out;
         size_t pos = 0;
@@ -298,7 +348,7 @@ private:
             const std::string name = templ.substr(open + 2, close - open - 2);
             if (!name.empty() && name[0] == '@') {
                 const graph::ContextValue* ctx = graph::findContextValue(name.substr(1));
-                if (ctx) out += contextExpression(*ctx, stage);
+                if (ctx) out += contextExpression(*ctx, scope);
                 else fail("node definition \"" + d->type + "\": unknown context {{" + name + "}}", m_graph.nodes[i].id);
             } else if (int k = d->inputIndex(name); k >= 0) {
                 out += args[k];
@@ -312,17 +362,39 @@ private:
         return out + templ.substr(pos);
     }
 
-    void emitNode(Emitter& body, size_t i, Stage stage) {
+    // A function input's arguments: its subgraph's function (or its constant) at each sample.
+    std::vector<std::string> functionArguments(size_t i, size_t k, const std::vector<std::string>& args, const Scope& scope) {
+        const InputDef& in = def(i)->inputs[k];
+        std::string function;
+        for (const auto& f : m_functions)
+            if (f.node == i && f.input == k) function = f.name;
+        std::vector<std::string> out;
+        for (const auto& sample : in.samples)
+            out.push_back(function.empty() ? args[k] : function + "(" + expand(sample, i, args, scope) + ")");
+        return out;
+    }
+
+    void emitNode(Emitter& body, size_t i, const Scope& scope) {
         const Node& n = m_graph.nodes[i];
         const NodeDefinition* d = def(i);
         const graph::NodeTyping& types = *m_typing.find(n.id);
         body.line("    // node " + quoted(n.id) + " (" + d->type + ")", n.id);
         std::vector<std::string> args;
-        for (size_t k = 0; k < d->inputs.size(); ++k) args.push_back(argument(i, k, types, stage));
+        for (size_t k = 0; k < d->inputs.size(); ++k) {
+            const bool linkedFunction = d->inputs[k].isFunction() && n.input(d->inputs[k].name) &&
+                                        graph::asLink(*n.input(d->inputs[k].name));
+            args.push_back(linkedFunction ? "" : argument(i, k, types, scope));
+        }
         if (!d->function.empty()) {
             std::string call = d->function + "(";
             for (const auto& s : d->samplers) call += samplerName(i, s) + ", ";
-            for (const auto& a : args) call += a + ", ";
+            for (size_t k = 0; k < args.size(); ++k) {
+                if (!d->inputs[k].isFunction()) {
+                    call += args[k] + ", ";
+                    continue;
+                }
+                for (const auto& a : functionArguments(i, k, args, scope)) call += a + ", ";
+            }
             for (size_t k = 0; k < d->outputs.size(); ++k) {
                 if (!d->outputs[k].expr.empty()) continue;
                 const std::string var = outputVar(i, d->outputs[k].name);
@@ -335,7 +407,7 @@ private:
         for (size_t k = 0; k < d->outputs.size(); ++k) {
             const OutputDef& out = d->outputs[k];
             if (out.expr.empty() || !outputUsed(n, out)) continue;
-            std::string value = expand(out.expr, i, args, stage);
+            std::string value = expand(out.expr, i, args, scope);
             if (out.exprType) value = graph::coerceExpression(value, *out.exprType, types.outputs[k]);
             body.line("    " + std::string(graph::typeName(types.outputs[k])) + " " + outputVar(i, out.name) + " = " +
                           value + ";", n.id);
@@ -345,7 +417,25 @@ private:
     Emitter emitGraphStage(Stage stage, int glslVersion) {
         // Body first: it decides which uniforms and samplers exist.
         Emitter body;
-        for (size_t i : m_order) emitNode(body, i, stage);
+        for (size_t i : m_order) emitNode(body, i, Scope{"sg_texcoord"});
+        // Each function input's subgraph, with the texture coordinate as its parameter.
+        Emitter functions;
+        for (const auto& f : m_functions)  // prototypes: a function's subgraph may call another's
+            functions.line(std::string(graph::typeName(def(f.node)->inputs[f.input].type.fixed)) + " " + f.name + "(vec2 st);",
+                           m_graph.nodes[f.node].id);
+        for (const auto& f : m_functions) {
+            const InputDef& in = def(f.node)->inputs[f.input];
+            const std::string type(graph::typeName(in.type.fixed));
+            const std::string& owner = m_graph.nodes[f.node].id;
+            functions.line(type + " " + f.name + "(vec2 st) {  // input " + quoted(in.name) + " of node " + quoted(owner) +
+                               " as a function of (s, t)", owner);
+            for (size_t i : f.order) emitNode(functions, i, Scope{"st"});
+            const graph::Link* link = graph::asLink(*m_graph.nodes[f.node].input(in.name));
+            const size_t src = m_index.at(link->node);
+            const ValueType have = m_typing.find(link->node)->outputs[def(src)->outputIndex(link->output)];
+            functions.line("    return " + graph::coerceExpression(outputVar(src, link->output), have, in.type.fixed) + ";", owner);
+            functions.line("}", owner);
+        }
         if (m_options.root) {
             const size_t i = m_index.at(m_options.root->node);
             const NodeDefinition* d = def(i);
@@ -364,7 +454,7 @@ private:
         std::vector<std::string> libs;
         std::vector<const NodeDefinition*> defs;
         std::vector<size_t> firstUse;
-        for (size_t i : m_order) {
+        for (size_t i : m_allNodes) {
             const NodeDefinition* d = def(i);
             for (const auto& lib : d->uses)
                 if (std::find(libs.begin(), libs.end(), lib) == libs.end()) libs.push_back(lib);
@@ -392,21 +482,17 @@ private:
             e.line("uniform " + std::string(graph::typeName(u.type)) + " " + u.name + " = " + init + ";", u.node);
         }
         for (const auto& s : m_samplers) e.line("uniform sampler2D " + s.name + ";", s.node);
+        appendLines(e, functions);
 
         e.line("void main() {");
         e.line("    sg_init_context();");
-        std::string bodyText = body.source();
-        bodyText.pop_back();
-        const auto& bodyNodes = body.nodes();
-        size_t start = 0, line = 0;
-        while (start <= bodyText.size()) {
-            const size_t end = bodyText.find('\n', start);
-            e.line(bodyText.substr(start, end == std::string::npos ? std::string::npos : end - start), bodyNodes[line++]);
-            if (end == std::string::npos) break;
-            start = end + 1;
-        }
+        appendLines(e, body);
         e.line("}");
         return e;
+    }
+
+    static void appendLines(Emitter& to, const Emitter& from) {
+        for (size_t k = 0; k < from.lines().size(); ++k) to.line(from.lines()[k], from.nodes()[k]);
     }
 
     Emitter emitFixedStage(Stage graphStage) const {
@@ -428,7 +514,10 @@ private:
     graph::GraphTyping m_typing;
     std::unordered_map<std::string, size_t> m_index;
     size_t m_root = 0;
-    std::vector<size_t> m_order;
+    std::vector<size_t> m_order;     // main()'s nodes, dependencies first
+    std::vector<size_t> m_allNodes;  // main's and every function subgraph's
+    std::vector<FunctionInput> m_functions;
+    std::unordered_map<std::string, size_t> m_uniformFor;  // "node/input" -> index in m_uniforms
     std::unordered_set<std::string> m_inOrder;
     std::unordered_set<std::string> m_usedOutputs;
     std::unordered_map<size_t, std::string> m_idents;

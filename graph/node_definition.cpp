@@ -138,6 +138,9 @@ public:
             in.defaultValue.size != componentCount(in.type.fixed))
             fail(path + "/default", "default of \"" + in.name + "\" does not have " +
                                         std::to_string(componentCount(in.type.fixed)) + " components");
+        in.samples = strings(j, "samples", path);
+        if (in.isFunction() && in.type.kind != PortType::Kind::Fixed)
+            fail(path + "/samples", "a function input needs a fixed type");
         if (auto ui = j.find("ui"); ui != j.end() && ui->is_object()) {
             if (ui->contains("min")) in.min = (*ui)["min"].get<double>();
             if (ui->contains("max")) in.max = (*ui)["max"].get<double>();
@@ -277,6 +280,7 @@ Json definitionToJson(const NodeDefinition& def) {
         if (in.min) i["min"] = *in.min;
         if (in.max) i["max"] = *in.max;
         if (in.isColor) i["color"] = true;
+        if (in.isFunction()) i["function_of"] = "texcoord";
         i["doc"] = in.doc;
         j["inputs"].push_back(i);
     }

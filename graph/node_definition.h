@@ -39,6 +39,12 @@ struct InputDef {
     std::optional<double> min, max;  // UI range for sliders
     bool isColor = false;         // UI: a colour picker
     std::string doc;
+    // A function input: the subgraph feeding it is compiled as a GLSL function of the texture
+    // coordinate, evaluated at each of `samples` (expressions over {{@texcoord}} and the other
+    // inputs); the node's function receives one argument per sample, in order (e.g. bump's
+    // height at offset coordinates, for its central differences).
+    std::vector<std::string> samples;
+    bool isFunction() const { return !samples.empty(); }
 };
 
 struct OutputDef {

@@ -223,3 +223,50 @@ TEST(Codegen, GlslFloats) {
 }
 
 }  // namespace
+
+namespace {
+
+const std::string kBump = R"(
+    {"id": "uv", "type": "texcoord"},
+    {"id": "parts", "type": "split", "inputs": {"v": {"link": "uv.uv"}}},
+    {"id": "wave", "type": "sin", "inputs": {"x": {"link": "scaled.value"}}},
+    {"id": "scaled", "type": "multiply", "inputs": {"a": {"link": "parts.x"}, "b": 20}},
+    {"id": "bump", "type": "bump", "inputs": {"height": {"link": "wave.value"}, "strength": 0.05}},
+    {"id": "shade", "type": "lambert", "inputs": {"normal": {"link": "bump.normal"}}},
+    {"id": "out", "type": "output", "inputs": {"color": {"link": "shade.color"}}})";
+
+TEST(Codegen, FunctionInputCompilesItsSubgraphAsAFunctionOfTexcoord) {
+    auto r = compile(kBump);
+    const std::string& s = r.program.fragmentSource;
+    EXPECT_NE(s.find("float n_bump_height_fn(vec2 st) {"), std::string::npos) << s;
+    // Inside the function the texture coordinate is the parameter; main() keeps the interpolated one.
+    const size_t fn = s.find("float n_bump_height_fn(vec2 st) {");
+    const size_t main = s.find("void main()");
+    EXPECT_NE(s.find("vec2 n_uv_uv = st;", fn), std::string::npos);
+    EXPECT_EQ(s.find("n_wave_value", main), s.find("n_wave_value", main));  // not emitted in main
+    EXPECT_EQ(s.find("// node \"wave\"", main), std::string::npos) << "the height subgraph is only in the function";
+    EXPECT_EQ(count(s, "n_bump_height_fn(sg_texcoord + vec2(u_bump_delta, 0.0))"), 1u) << s;
+    EXPECT_EQ(count(s, "n_bump_height_fn(sg_texcoord - vec2(0.0, u_bump_delta))"), 1u);
+    EXPECT_LT(fn, main);
+    EXPECT_EQ(count(s, "uniform float u_scaled_b"), 1u);
+}
+
+TEST(Codegen, UnlinkedFunctionInputIsItsConstantAtEverySample) {
+    auto r = compile(R"({"id": "bump", "type": "bump"}, {"id": "out", "type": "output", "inputs": {"color": {"link": "bump.normal"}}})");
+    EXPECT_NE(r.program.fragmentSource.find("nd_bump(u_bump_height, u_bump_height, u_bump_height, u_bump_height,"),
+              std::string::npos) << r.program.fragmentSource;
+}
+
+TEST(Codegen, NestedFunctionInputs) {
+    // The height of one bump is built from another bump's normal: functions call functions.
+    auto r = compile(R"({"id": "uv", "type": "texcoord"}, {"id": "p", "type": "split", "inputs": {"v": {"link": "uv.uv"}}},
+        {"id": "inner", "type": "bump", "inputs": {"height": {"link": "p.x"}}},
+        {"id": "q", "type": "split", "inputs": {"v": {"link": "inner.normal"}}},
+        {"id": "outer", "type": "bump", "inputs": {"height": {"link": "q.x"}}},
+        {"id": "out", "type": "output", "inputs": {"color": {"link": "outer.normal"}}})");
+    const std::string& s = r.program.fragmentSource;
+    EXPECT_NE(s.find("float n_inner_height_fn(vec2 st);"), std::string::npos);
+    EXPECT_NE(s.find("n_inner_height_fn(st + vec2(u_inner_delta, 0.0))"), std::string::npos) << s;
+}
+
+}  // namespace

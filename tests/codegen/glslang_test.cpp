@@ -119,3 +119,25 @@ TEST(Glslang, RejectsBrokenGlsl) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(Glslang, BumpWithItsHeightSubgraph) {
+    LoadResult r = parseGraph(R"({"format": "shadegraph", "version": 1, "nodes": [
+        {"id": "uv", "type": "texcoord"}, {"id": "parts", "type": "split", "inputs": {"v": {"link": "uv.uv"}}},
+        {"id": "wave", "type": "sin", "inputs": {"x": {"link": "parts.x"}}},
+        {"id": "bump", "type": "bump", "inputs": {"height": {"link": "wave.value"}}},
+        {"id": "q", "type": "split", "inputs": {"v": {"link": "bump.normal"}}},
+        {"id": "outer", "type": "bump", "inputs": {"height": {"link": "q.x"}}},
+        {"id": "shade", "type": "blinn_phong", "inputs": {"normal": {"link": "outer.normal"}}},
+        {"id": "out", "type": "output", "inputs": {"color": {"link": "shade.color"}}}]})");
+    ASSERT_TRUE(r.ok());
+    for (auto shading : {graph::Shading::Fragment, graph::Shading::Vertex}) {
+        r.graph.shading = shading;
+        codegen::Result c = codegen::generate(r.graph, NodeRegistry::builtin());
+        ASSERT_TRUE(c.ok()) << c.diagnostics[0].format();
+        EXPECT_EQ(testing_support::glslangErrors(c.program), "") << c.program.fragmentSource;
+    }
+}
+
+}  // namespace
