@@ -1,9 +1,13 @@
 // shadegraph: compile, validate, render and list node graphs from the command line.
+#include <cstdio>
+#include <filesystem>
+
 #include <CLI/CLI.hpp>
 
 #include "cli/commands.h"
 #ifdef SHADEGRAPH_HAS_RENDER
 #include "cli/render_command.h"
+#include "render/normal_bake.h"
 #endif
 
 int main(int argc, char** argv) {
@@ -46,6 +50,15 @@ int main(int argc, char** argv) {
     renderCmd->add_option("--mesh", mesh, "override the preview mesh: sphere, plane, cube, torus");
     renderCmd->add_option("--samples", render.samples, "MSAA samples (default 4; 1 for none)");
     renderCmd->add_flag("-q,--quiet", render.quiet, "print only errors");
+
+    std::string heightFile, normalFile;
+    double bakeStrength = 1.0, bakeExtent = 2.0;
+    auto* bakeCmd = app.add_subcommand("bake-normal", "Bake a height map into a tangent-space normal map (as bump would shade it)");
+    bakeCmd->add_option("height", heightFile, "height map image (first channel, as stored)")->required();
+    bakeCmd->add_option("-o,--output", normalFile, "normal map to write (.png 16-bit, .tif, .exr)")->required();
+    bakeCmd->add_option("--strength", bakeStrength, "height scale, as bump's strength (default 1)");
+    bakeCmd->add_option("--extent", bakeExtent, "surface length the image spans along s and t (the preview plane: 2)")
+        ->check(CLI::PositiveNumber);
 #endif
 
     try {
@@ -62,6 +75,14 @@ int main(int argc, char** argv) {
     if (*renderCmd) {
         if (!mesh.empty()) render.mesh = mesh;
         return cli::runRender(render);
+    }
+    if (*bakeCmd) {
+        std::string error;
+        if (!render::bakeNormalMapFile(heightFile, normalFile, bakeStrength, bakeExtent, &error)) {
+            std::fprintf(stderr, "error: %s\n", error.c_str());
+            return std::filesystem::exists(heightFile) ? cli::kSystem : cli::kInvalid;
+        }
+        return cli::kOk;
     }
 #endif
     return cli::kUsage;

@@ -11,6 +11,7 @@ add_library(shadegraph_render STATIC
   gpu_mesh.cpp
   image_output.cpp
   mesh.cpp
+  normal_bake.cpp
   program_cache.cpp
   renderer.cpp
   texture_cache.cpp
