@@ -1,10 +1,12 @@
 // EGL surfaceless context creation through libepoxy.
 #include "render/egl_context.h"
 
+#include <cstdio>
+
 #include <epoxy/egl.h>
 #include <epoxy/gl.h>
 
-#include <cstdio>
+#include "render/set_error.h"
 
 namespace render {
 
@@ -14,10 +16,6 @@ std::string eglErrorText(const char* what) {
     char buf[96];
     std::snprintf(buf, sizeof buf, "%s failed (EGL error 0x%04x)", what, static_cast<unsigned>(eglGetError()));
     return buf;
-}
-
-void setError(std::string* error, std::string message) {
-    if (error) *error = std::move(message);
 }
 
 }  // namespace

@@ -14,14 +14,11 @@
 #include <OpenImageIO/imageio.h>
 
 #include "render/srgb.h"
+#include "render/set_error.h"
 
 namespace render {
 
 namespace {
-
-void setError(std::string* error, std::string message) {
-    if (error) *error = std::move(message);
-}
 
 enum class Format { Png, Jpeg, Exr };
 

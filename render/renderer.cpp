@@ -9,14 +9,11 @@
 
 #include "render/camera.h"
 #include "render/mesh.h"
+#include "render/set_error.h"
 
 namespace render {
 
 namespace {
-
-void setError(std::string* error, std::string message) {
-    if (error) *error = std::move(message);
-}
 
 GLint location(GLuint program, const char* name) { return glGetUniformLocation(program, name); }
 

@@ -9,14 +9,11 @@
 #include <OpenImageIO/imageio.h>
 
 #include "render/srgb.h"
+#include "render/set_error.h"
 
 namespace render {
 
 namespace {
-
-void setError(std::string* error, std::string message) {
-    if (error) *error = std::move(message);
-}
 
 // Name -> GL enum tables; the order is the one error messages list.
 using NameTable = std::vector<std::pair<const char*, GLenum>>;

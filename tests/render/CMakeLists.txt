@@ -13,8 +13,12 @@ add_executable(render_tests
 target_link_libraries(render_tests PRIVATE shadegraph_render shadegraph_shaders PkgConfig::OpenImageIO
   GTest::gtest_main shadegraph_warnings)
 
+# Mesa's shader cache goes to the build tree rather than the user's home; the fixture sets it
+# (gtest_discover_tests cannot pass a second ENVIRONMENT entry in CMake 3.25).
+target_compile_definitions(render_tests PRIVATE
+  SHADEGRAPH_TEST_SHADER_CACHE="${CMAKE_CURRENT_BINARY_DIR}/mesa_shader_cache")
+
 include(GoogleTest)
-# Software GL so that a machine with a GPU renders the same pixels; Mesa's shader cache kept in
-# the build tree rather than the user's home.
-gtest_discover_tests(render_tests PROPERTIES LABELS render
-  ENVIRONMENT "LIBGL_ALWAYS_SOFTWARE=1;MESA_SHADER_CACHE_DIR=${CMAKE_CURRENT_BINARY_DIR}/mesa_shader_cache")
+# Software GL so that a machine with a GPU renders the same pixels as CI.
+gtest_discover_tests(render_tests DISCOVERY_TIMEOUT 60
+  PROPERTIES LABELS render ENVIRONMENT "LIBGL_ALWAYS_SOFTWARE=1")

@@ -2,6 +2,7 @@
 #include "gl_fixture.h"
 
 #include <atomic>
+#include <cstdlib>
 #include <memory>
 
 #include <unistd.h>
@@ -28,6 +29,7 @@ render::EglContext* context(std::string* skipReason) {
     static bool tried = false;
     if (!tried) {
         tried = true;
+        setenv("MESA_SHADER_CACHE_DIR", SHADEGRAPH_TEST_SHADER_CACHE, 0);  // unless the caller chose one
         instance = render::EglContext::create(&failure);
     }
     if (!instance && skipReason) *skipReason = failure;
