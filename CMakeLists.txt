@@ -37,6 +37,7 @@ add_subdirectory(graph)
 add_subdirectory(codegen)
 if(SHADEGRAPH_RENDER)
   add_subdirectory(render)
+  add_subdirectory(editor)
 endif()
 add_subdirectory(cli)
 

@@ -1,0 +1,499 @@
+// The application frame: [SECTION]s for the layout, the menus and shortcuts, and file handling.
+#include "editor/app.h"
+
+#include <algorithm>
+#include <fstream>
+
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+#include <imgui_stdlib.h>
+
+#include "editor/canvas_style.h"
+#include "editor/problems_panel.h"
+#include "editor/splitter.h"
+#include "editor/starter_graph.h"
+#include "graph/json_io.h"
+#include "graph/validate.h"
+
+namespace editor {
+
+namespace {
+
+constexpr float kSplitter = 5.0f;
+
+bool isImageFile(const std::filesystem::path& path) {
+    std::string ext = path.extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    for (const char* image : {".png", ".jpg", ".jpeg", ".tif", ".tiff", ".exr", ".hdr", ".tga", ".bmp"})
+        if (ext == image) return true;
+    return false;
+}
+
+std::string withExtension(std::string path, const std::string& ext) {
+    if (std::filesystem::path(path).extension().empty()) path += ext;
+    return path;
+}
+
+// Ctrl+key pressed this frame (ImGui's KeysDown is indexed by GLFW key codes).
+bool ctrlKey(int glfwKey, bool shift = false) {
+    const ImGuiIO& io = ImGui::GetIO();
+    return io.KeyCtrl && io.KeyShift == shift && ImGui::IsKeyPressed(glfwKey, false);
+}
+
+constexpr const char* kShortcuts[][2] = {
+    {"Shift+A, Tab", "add a node (search at the cursor)"},
+    {"drag output -> input", "link; drop on empty canvas to add a node taking it"},
+    {"drag from a linked input", "move or detach the link"},
+    {"click, Shift/Ctrl+click, drag on empty", "select, add/toggle, box select"},
+    {"X, Delete", "delete the selected nodes (or link)"},
+    {"Ctrl+D", "duplicate"},
+    {"Ctrl+C, Ctrl+V", "copy, paste (as graph JSON text)"},
+    {"F, Home", "frame the selection, frame all"},
+    {"middle drag, Alt+drag, wheel", "pan, zoom about the cursor"},
+    {"Ctrl+Z, Ctrl+Shift+Z or Ctrl+Y", "undo, redo"},
+    {"Ctrl+N, Ctrl+O, Ctrl+S, Ctrl+Shift+S", "new, open, save, save as"},
+    {"drag in the preview, wheel", "orbit the camera, zoom"},
+    {"drop a .json / an image", "open it / add a texture node"},
+    {"F1", "this help"},
+};
+
+}  // namespace
+
+App::App(Window& window, AppOptions options)
+    : m_window(window),
+      m_options(std::move(options)),
+      m_registry(graph::NodeRegistry::builtin()),
+      m_document(starterGraph()),
+      m_recent(m_options.configDir),
+      m_recovery(m_options.configDir, m_options.autosaveSeconds),
+      m_preview(std::make_unique<PreviewPanel>()) {
+    m_recoverable = m_recovery.pending();
+    if (!m_options.file.empty()) openFile(m_options.file);
+}
+
+App::~App() {
+    // A clean exit: nothing to recover next time (unsaved changes were confirmed away).
+    m_recovery.discard();
+}
+
+CanvasContext App::canvasContext() const {
+    return CanvasContext{m_document.graph(), m_registry, m_typing, m_preview->nodeErrors(), m_thumbnailsOn,
+                         [this](const std::string& id) { return m_thumbnails.get(id); }};
+}
+
+void App::refreshAnalysis() {
+    if (m_analysedRevision == m_document.revision()) return;
+    m_analysedRevision = m_document.revision();
+    m_typing = {};
+    m_diagnostics = graph::validateGraph(m_document.graph(), m_registry, &m_typing, true);
+}
+
+bool App::frame(SyntheticInput* input, Screenshot* capture) {
+    m_window.beginFrame(input);
+    const double dt = ImGui::GetIO().DeltaTime;
+    handleDrops();
+    checkDisk(dt);
+    refreshAnalysis();
+    m_preview->update(m_document, m_registry);
+    if (m_thumbnailsOn)
+        m_thumbnails.update(m_document, m_registry, [this](const std::string& id) { return m_canvas.thumbnailShown(id); });
+
+    const ImGuiViewport* viewport = ImGui::GetMainViewport();
+    ImGui::SetNextWindowPos(viewport->Pos);
+    ImGui::SetNextWindowSize(viewport->Size);
+    ImGui::PushStyleVar(ImGuiStyleVar_WindowRounding, 0.0f);
+    ImGui::Begin("shadegraph", nullptr, ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_MenuBar | ImGuiWindowFlags_NoMove |
+                                            ImGuiWindowFlags_NoBringToFrontOnFocus | ImGuiWindowFlags_NoSavedSettings);
+    ImGui::PopStyleVar();
+    drawMenuBar();
+    const float width = ImGui::GetContentRegionAvail().x;
+    m_sideWidth = std::clamp(m_sideWidth, 240.0f, std::max(240.0f, width - m_paletteWidth - 300.0f));
+    drawPalette();
+    ImGui::SameLine(0, 0);
+    splitter("split_left", true, kSplitter, &m_paletteWidth, 1.0f, 120.0f, width * 0.4f);
+    ImGui::SameLine(0, 0);
+    drawCentre();
+    ImGui::SameLine(0, 0);
+    splitter("split_right", true, kSplitter, &m_sideWidth, -1.0f, 240.0f, width * 0.6f);
+    ImGui::SameLine(0, 0);
+    drawSidePanel();
+    handleShortcuts();
+    drawModals();
+    ImGui::End();
+    drawHelp();
+
+    m_recovery.tick(m_document, dt);
+    m_window.setTitle(m_document.title());
+    if (m_window.closeRequested()) {
+        m_window.cancelClose();
+        confirmThen([this] { m_quit = true; });
+    }
+    m_window.render();
+    if (capture) *capture = m_window.capture();
+    m_window.present();
+    return !m_quit;
+}
+
+// [SECTION] Layout
+
+void App::drawPalette() {
+    ImGui::BeginChild("palette", ImVec2(m_paletteWidth, 0), true);
+    ImGui::TextDisabled("Nodes");
+    ImGui::SetNextItemWidth(-1);
+    ImGui::InputTextWithHint("##palette_filter", "filter", &m_paletteFilter);
+    std::string category;
+    bool open = false;
+    for (const graph::NodeDefinition* def : searchNodes(m_registry, m_paletteFilter, std::nullopt)) {
+        if (def->category != category) {
+            category = def->category;
+            ImGui::PushStyleColor(ImGuiCol_Header, categoryColor(category));
+            open = ImGui::CollapsingHeader(category.c_str(), ImGuiTreeNodeFlags_DefaultOpen);
+            ImGui::PopStyleColor();
+        }
+        if (!open) continue;
+        if (ImGui::Selectable(def->type.c_str())) addNodeAtCentre(*def);
+        if (ImGui::IsItemHovered() && !def->doc.empty()) ImGui::SetTooltip("%s", def->doc.c_str());
+    }
+    ImGui::EndChild();
+}
+
+void App::drawCentre() {
+    const float width = std::max(100.0f, ImGui::GetContentRegionAvail().x - m_sideWidth - kSplitter);
+    ImGui::BeginGroup();
+    const float height = ImGui::GetContentRegionAvail().y;
+    m_bottomHeight = std::clamp(m_bottomHeight, 60.0f, std::max(60.0f, height - 150.0f));
+    ImGui::BeginChild("canvas_window", ImVec2(width, height - m_bottomHeight - kSplitter), false,
+                      ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse | ImGuiWindowFlags_NoMove);
+    const ImVec2 size = ImGui::GetContentRegionAvail();
+    const CanvasContext context = canvasContext();
+    for (CanvasEdit& edit : m_canvas.draw(context, size)) m_document.execute(std::move(edit.command), edit.merge);
+    m_canvasCentre = m_canvas.view().screenToGrid(ImVec2(m_canvas.view().origin.x + size.x * 0.5f, m_canvas.view().origin.y + size.y * 0.5f));
+    ImGui::EndChild();
+    ImGui::PushID("bottom");
+    splitter("split_bottom", false, kSplitter, &m_bottomHeight, -1.0f, 60.0f, height - 150.0f);
+    ImGui::PopID();
+    ImGui::BeginChild("bottom_panels", ImVec2(width, m_bottomHeight), true);
+    if (ImGui::BeginTabBar("bottom_tabs")) {
+        const size_t problems = m_diagnostics.size() + m_preview->compileMessages().size();
+        const std::string problemsLabel = "Problems (" + std::to_string(problems) + ")###problems";
+        if (ImGui::BeginTabItem(problemsLabel.c_str())) {
+            const std::vector<graph::Diagnostic>& list = m_diagnostics.empty() ? m_preview->live().diagnostics() : m_diagnostics;
+            const std::string clicked = drawProblems(list, m_preview->compileMessages(), m_preview->renderError());
+            if (!clicked.empty() && m_document.graph().find(clicked)) m_canvas.select(clicked);
+            ImGui::EndTabItem();
+        }
+        if (ImGui::BeginTabItem("GLSL")) {
+            if (m_code.draw(m_preview->live().ok() ? &m_preview->live().generated() : nullptr)) {
+                const std::filesystem::path folder = m_document.hasPath() ? m_document.path().parent_path() : std::filesystem::current_path();
+                const std::string stem = m_document.hasPath() ? m_document.path().stem().string() : "shader";
+                m_dialog.open("Export GLSL", folder, {".frag"}, true, stem + ".frag");
+                m_dialogDone = [this](const std::string& path) { exportGlsl(withExtension(path, ".frag")); };
+            }
+            ImGui::EndTabItem();
+        }
+        ImGui::EndTabBar();
+    }
+    ImGui::EndChild();
+    ImGui::EndGroup();
+}
+
+void App::drawSidePanel() {
+    ImGui::BeginChild("side", ImVec2(0, 0), true);
+    ImGui::TextDisabled("Preview");
+    m_preview->draw(m_document);
+    ImGui::Separator();
+    ImGui::TextDisabled("Inspector");
+    const std::set<std::string>& selection = m_canvas.selection();
+    if (selection.size() > 1) ImGui::TextDisabled("%d nodes selected", int(selection.size()));
+    else m_inspector.draw(m_document, m_registry, selection.empty() ? std::string() : *selection.begin());
+    ImGui::EndChild();
+}
+
+void App::drawHelp() {
+    if (!m_helpOpen) return;
+    ImGui::SetNextWindowSize(ImVec2(620, 0), ImGuiCond_Appearing);
+    ImGui::SetNextWindowPos(ImGui::GetMainViewport()->GetCenter(), ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
+    if (ImGui::Begin("Shortcuts (F1)", &m_helpOpen, ImGuiWindowFlags_NoSavedSettings)) {
+        if (ImGui::BeginTable("shortcuts", 2, ImGuiTableFlags_RowBg)) {
+            for (const auto& row : kShortcuts) {
+                ImGui::TableNextRow();
+                ImGui::TableNextColumn();
+                ImGui::TextUnformatted(row[0]);
+                ImGui::TableNextColumn();
+                ImGui::TextUnformatted(row[1]);
+            }
+            ImGui::EndTable();
+        }
+    }
+    ImGui::End();
+}
+
+// [SECTION] Menus and shortcuts
+
+void App::drawMenuBar() {
+    if (!ImGui::BeginMenuBar()) return;
+    if (ImGui::BeginMenu("File")) {
+        if (ImGui::MenuItem("New", "Ctrl+N")) confirmThen([this] { newDocument(); });
+        if (ImGui::MenuItem("Open...", "Ctrl+O")) openFile("");
+        if (ImGui::BeginMenu("Open Recent", !m_recent.files().empty())) {
+            for (const std::string& file : m_recent.files())
+                if (ImGui::MenuItem(file.c_str())) openFile(file);
+            ImGui::EndMenu();
+        }
+        if (ImGui::MenuItem("Save", "Ctrl+S")) save();
+        if (ImGui::MenuItem("Save As...", "Ctrl+Shift+S")) saveAs();
+        ImGui::Separator();
+        if (ImGui::MenuItem("Export Preview Image...")) {
+            m_dialog.open("Export preview image", std::filesystem::current_path(), {".png", ".exr", ".jpg"}, true, "preview.png");
+            m_dialogDone = [this](const std::string& path) {
+                std::string error;
+                if (m_preview->exportImage(m_document, withExtension(path, ".png"), 1024, &error)) m_status = "exported " + path;
+                else m_error = error;
+            };
+        }
+        ImGui::Separator();
+        if (ImGui::MenuItem("Quit")) confirmThen([this] { m_quit = true; });
+        ImGui::EndMenu();
+    }
+    if (ImGui::BeginMenu("Edit")) {
+        const std::string undo = "Undo " + m_document.history().undoLabel(), redo = "Redo " + m_document.history().redoLabel();
+        if (ImGui::MenuItem(undo.c_str(), "Ctrl+Z", false, m_document.history().canUndo())) m_document.undo();
+        if (ImGui::MenuItem(redo.c_str(), "Ctrl+Shift+Z", false, m_document.history().canRedo())) m_document.redo();
+        ImGui::EndMenu();
+    }
+    if (ImGui::BeginMenu("View")) {
+        ImGui::MenuItem("Node thumbnails", nullptr, &m_thumbnailsOn);
+        if (ImGui::MenuItem("Frame all", "Home")) m_canvas.frameAll();
+        ImGui::MenuItem("Shortcuts", "F1", &m_helpOpen);
+        ImGui::EndMenu();
+    }
+    ImGui::TextDisabled("%s", m_document.title().c_str());
+    if (!m_status.empty()) {
+        ImGui::SameLine();
+        ImGui::TextDisabled("  %s", m_status.c_str());
+    }
+    ImGui::EndMenuBar();
+}
+
+void App::handleShortcuts() {
+    const ImGuiIO& io = ImGui::GetIO();
+    if (ImGui::IsKeyPressed(GLFW_KEY_F1, false)) m_helpOpen = !m_helpOpen;
+    if (io.WantTextInput) return;  // Ctrl+Z in a text field belongs to the field
+    if (ctrlKey(GLFW_KEY_Z)) m_document.undo();
+    if (ctrlKey(GLFW_KEY_Z, true) || ctrlKey(GLFW_KEY_Y)) m_document.redo();
+    if (ctrlKey(GLFW_KEY_S)) save();
+    if (ctrlKey(GLFW_KEY_S, true)) saveAs();
+    if (ctrlKey(GLFW_KEY_O)) openFile("");
+    if (ctrlKey(GLFW_KEY_N)) confirmThen([this] { newDocument(); });
+}
+
+// [SECTION] Files
+
+void App::confirmThen(std::function<void()> action) {
+    if (!m_document.dirty()) {
+        action();
+        return;
+    }
+    m_confirmed = std::move(action);
+    m_confirmRequested = true;
+}
+
+void App::newDocument() {
+    m_document = Document(starterGraph());
+    m_canvas.frameAll();
+    m_recovery.discard();
+}
+
+void App::openFile(const std::string& path) {
+    if (path.empty()) {
+        const std::filesystem::path folder = m_document.hasPath() ? m_document.path().parent_path() : std::filesystem::current_path();
+        m_dialog.open("Open graph", folder, {".json"}, false);
+        m_dialogDone = [this](const std::string& chosen) { openFile(chosen); };
+        return;
+    }
+    confirmThen([this, path] {
+        std::string error;
+        if (!m_document.open(path, &error)) {
+            m_error = "cannot open " + path + ":\n" + error;
+            return;
+        }
+        m_recent.add(m_document.path());
+        m_recovery.discard();
+        m_canvas.frameAll();
+        m_status = "opened " + m_document.path().filename().string();
+    });
+}
+
+void App::save() {
+    if (!m_document.hasPath()) {
+        saveAs();
+        return;
+    }
+    std::string error;
+    if (!m_document.save(&error)) {
+        m_error = error;
+        return;
+    }
+    m_recovery.discard();
+    m_recent.add(m_document.path());
+    m_status = "saved " + m_document.path().filename().string();
+}
+
+void App::saveAs(std::function<void()> after) {
+    const std::filesystem::path folder = m_document.hasPath() ? m_document.path().parent_path() : std::filesystem::current_path();
+    const std::string name = m_document.hasPath() ? m_document.path().filename().string() : "untitled.json";
+    m_dialog.open("Save graph as", folder, {".json"}, true, name);
+    m_dialogDone = [this, after](const std::string& path) {
+        std::string error;
+        if (!m_document.saveAs(withExtension(path, ".json"), &error)) {
+            m_error = error;
+            return;
+        }
+        m_recovery.discard();
+        m_recent.add(m_document.path());
+        m_status = "saved " + m_document.path().filename().string();
+        if (after) after();
+    };
+}
+
+void App::exportGlsl(const std::string& path) {
+    const codegen::Program& program = m_preview->live().generated();
+    std::string error;
+    const std::string vert = std::filesystem::path(path).replace_extension(".vert").string();
+    if (graph::writeFileAtomically(path, program.fragmentSource, &error) &&
+        graph::writeFileAtomically(vert, program.vertexSource, &error))
+        m_status = "exported " + path + " and " + std::filesystem::path(vert).filename().string();
+    else
+        m_error = error;
+}
+
+void App::addNodeAtCentre(const graph::NodeDefinition& def) {
+    std::string id;
+    m_document.execute(placeNode(m_document.graph(), def, {m_canvasCentre.x - kNodeWidth * 0.5, m_canvasCentre.y - 40.0}, std::nullopt, &id));
+    m_canvas.select(id);
+}
+
+void App::addTextureNode(const std::string& path) {
+    const graph::NodeDefinition* def = m_registry.find("texture");
+    if (!def) return;
+    std::string id;
+    std::vector<graph::CommandPtr> steps;
+    steps.push_back(placeNode(m_document.graph(), *def, {m_canvasCentre.x, m_canvasCentre.y}, std::nullopt, &id));
+    // Relative to the graph's folder, as files are written, when the graph has one.
+    std::filesystem::path file = std::filesystem::absolute(path);
+    const std::filesystem::path& base = m_document.graph().baseDir;
+    if (!base.empty()) {
+        const std::filesystem::path relative = file.lexically_relative(std::filesystem::absolute(base));
+        if (!relative.empty()) file = relative;
+    }
+    steps.push_back(graph::setSetting(id, "file", graph::Json(file.generic_string())));
+    m_document.execute(graph::group("add texture", std::move(steps)));
+    m_canvas.select(id);
+}
+
+void App::handleDrops() {
+    for (const std::string& path : m_window.takeDrops()) {
+        if (std::filesystem::path(path).extension() == ".json") openFile(path);
+        else if (isImageFile(path)) addTextureNode(path);
+        else m_status = "cannot use dropped file " + path;
+    }
+}
+
+void App::checkDisk(double seconds) {
+    if (!m_watch.changed(m_document.path(), m_document.diskTime(), seconds)) return;
+    if (m_document.dirty()) {
+        m_diskChanged = true;  // ask in drawModals
+        return;
+    }
+    std::string error;
+    const std::filesystem::path path = m_document.path();
+    if (m_document.open(path, &error)) m_status = "reloaded " + path.filename().string() + " (changed on disk)";
+    else m_status = "the file changed on disk and no longer loads";
+}
+
+void App::drawModals() {
+    if (m_confirmRequested) {
+        ImGui::OpenPopup("Unsaved changes");
+        m_confirmRequested = false;
+    }
+    if (ImGui::BeginPopupModal("Unsaved changes", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+        ImGui::Text("%s has unsaved changes.", m_document.hasPath() ? m_document.path().filename().string().c_str() : "The graph");
+        auto run = [this] {
+            std::function<void()> action = std::move(m_confirmed);
+            m_confirmed = nullptr;
+            ImGui::CloseCurrentPopup();
+            if (action) action();
+        };
+        if (ImGui::Button("Save")) {
+            if (m_document.hasPath()) {
+                save();
+                if (!m_document.dirty()) run();
+            } else {
+                std::function<void()> action = std::move(m_confirmed);
+                ImGui::CloseCurrentPopup();
+                saveAs(action);
+            }
+        }
+        ImGui::SameLine();
+        if (ImGui::Button("Discard changes")) run();
+        ImGui::SameLine();
+        if (ImGui::Button("Cancel")) {
+            m_confirmed = nullptr;
+            ImGui::CloseCurrentPopup();
+        }
+        ImGui::EndPopup();
+    }
+
+    if (m_recoverable) ImGui::OpenPopup("Recover unsaved work?");
+    if (ImGui::BeginPopupModal("Recover unsaved work?", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+        const std::string from = m_recoverable && !m_recoverable->originalPath.empty() ? m_recoverable->originalPath.string() : "an untitled graph";
+        ImGui::Text("The last session ended with unsaved changes to %s.", from.c_str());
+        if (ImGui::Button("Recover")) {
+            m_document.adoptUnsaved(std::move(m_recoverable->graph), m_recoverable->originalPath);
+            m_recoverable.reset();
+            m_canvas.frameAll();
+            ImGui::CloseCurrentPopup();
+        }
+        ImGui::SameLine();
+        if (ImGui::Button("Discard")) {
+            m_recoverable.reset();
+            m_recovery.discard();
+            ImGui::CloseCurrentPopup();
+        }
+        ImGui::EndPopup();
+    }
+
+    if (m_diskChanged) {
+        ImGui::OpenPopup("File changed on disk");
+        m_diskChanged = false;
+    }
+    if (ImGui::BeginPopupModal("File changed on disk", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+        ImGui::Text("%s was changed by another program.", m_document.path().filename().string().c_str());
+        if (ImGui::Button("Reload (lose my changes)")) {
+            std::string error;
+            if (!m_document.open(m_document.path(), &error)) m_error = error;
+            ImGui::CloseCurrentPopup();
+        }
+        ImGui::SameLine();
+        if (ImGui::Button("Keep mine")) ImGui::CloseCurrentPopup();
+        ImGui::EndPopup();
+    }
+
+    if (std::optional<std::string> chosen = m_dialog.draw(); chosen && m_dialogDone) {
+        auto done = std::move(m_dialogDone);
+        m_dialogDone = nullptr;
+        done(*chosen);
+    }
+
+    if (!m_error.empty()) ImGui::OpenPopup("Error");
+    if (ImGui::BeginPopupModal("Error", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+        ImGui::TextUnformatted(m_error.c_str());
+        if (ImGui::Button("OK")) {
+            m_error.clear();
+            ImGui::CloseCurrentPopup();
+        }
+        ImGui::EndPopup();
+    }
+}
+
+}  // namespace editor

@@ -1,0 +1,111 @@
+// The editor application: one document, the panels around the node canvas, menus, shortcuts,
+// file handling (open, save, recent, confirm, autosave/recovery, reload, drops) and the frame loop
+// body. main.cpp creates a Window and an App and calls frame() until it returns false.
+#pragma once
+
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "editor/canvas.h"
+#include "editor/code_panel.h"
+#include "editor/config_dir.h"
+#include "editor/document.h"
+#include "editor/file_dialog.h"
+#include "editor/file_watch.h"
+#include "editor/inspector.h"
+#include "editor/preview_panel.h"
+#include "editor/recent_files.h"
+#include "editor/recovery.h"
+#include "editor/thumbnails.h"
+#include "editor/window.h"
+
+namespace editor {
+
+struct AppOptions {
+    std::string file;  // opened at start; "" for the starter graph
+    std::filesystem::path configDir = defaultConfigDir();
+    double autosaveSeconds = 30.0;
+};
+
+class App {
+public:
+    // Needs `window`'s GL context current; `window` outlives the App.
+    App(Window& window, AppOptions options);
+    ~App();
+
+    // One frame: events (or `input`), UI, preview, render, present. False once the user quit.
+    // With `capture`, the rendered frame is read back into it before it is presented.
+    bool frame(SyntheticInput* input = nullptr, Screenshot* capture = nullptr);
+
+    Document& document() { return m_document; }
+    Canvas& canvas() { return m_canvas; }
+    PreviewPanel& preview() { return *m_preview; }
+    // What the canvas was drawn with this frame (for tests to locate pins).
+    CanvasContext canvasContext() const;
+    const std::string& status() const { return m_status; }
+
+private:
+    void refreshAnalysis();
+    void drawMenuBar();
+    void drawPalette();
+    void drawCentre();
+    void drawSidePanel();
+    void drawHelp();
+    void drawModals();
+    void handleShortcuts();
+    void handleDrops();
+    void checkDisk(double seconds);
+
+    // File actions; the ones that would lose unsaved changes ask first.
+    void confirmThen(std::function<void()> action);
+    void newDocument();
+    void openFile(const std::string& path);
+    void save();
+    void saveAs(std::function<void()> after = nullptr);
+    void addTextureNode(const std::string& path);
+    void addNodeAtCentre(const graph::NodeDefinition& def);
+    void exportGlsl(const std::string& path);
+
+    Window& m_window;
+    AppOptions m_options;
+    const graph::NodeRegistry& m_registry;
+    Document m_document;
+    RecentFiles m_recent;
+    Recovery m_recovery;
+    FileWatch m_watch;
+
+    Canvas m_canvas;
+    Inspector m_inspector;
+    CodePanel m_code;
+    std::unique_ptr<PreviewPanel> m_preview;
+    Thumbnails m_thumbnails;
+    bool m_thumbnailsOn = true;
+    bool m_helpOpen = false;
+    bool m_quit = false;
+
+    // Per-revision analysis: validation diagnostics and the pin types the canvas colours by.
+    unsigned long long m_analysedRevision = ~0ull;
+    std::vector<graph::Diagnostic> m_diagnostics;
+    graph::GraphTyping m_typing;
+
+    // Layout sizes, changed by the splitters.
+    float m_paletteWidth = 190.0f, m_sideWidth = 420.0f, m_bottomHeight = 230.0f;
+    ImVec2 m_canvasCentre;  // grid position at the canvas centre, where palette nodes go
+    std::string m_paletteFilter;
+    std::string m_status;
+
+    // Modal state.
+    std::function<void()> m_confirmed;       // runs once unsaved changes may be dropped
+    bool m_confirmRequested = false;
+    std::optional<RecoveredGraph> m_recoverable;
+    bool m_diskChanged = false;
+    FileDialog m_dialog;
+    std::function<void(const std::string&)> m_dialogDone;
+    std::string m_error;  // shown in a modal
+};
+
+}  // namespace editor

@@ -1,0 +1,512 @@
+// Node canvas: layout, hit testing (pins, then nodes from the top, then links), the interaction
+// state machine, shortcuts, and drawing.
+#include "editor/canvas.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <GLFW/glfw3.h>
+
+#include "editor/canvas_style.h"
+#include "editor/clipboard.h"
+#include "editor/probe.h"
+
+namespace editor {
+
+// [SECTION] Layout and hit testing
+
+struct Canvas::Layouts {
+    std::vector<NodeLayout> nodes;                     // parallel to graph.nodes
+    std::vector<const graph::NodeDefinition*> defs;    // null for unknown types
+    std::vector<std::string> ids;
+    std::map<std::string, size_t> index;
+};
+
+namespace {
+
+ImVec2 add(ImVec2 a, ImVec2 b) { return ImVec2(a.x + b.x, a.y + b.y); }
+float distanceSq(ImVec2 a, ImVec2 b) { return (a.x - b.x) * (a.x - b.x) + (a.y - b.y) * (a.y - b.y); }
+
+// The control points of a link: horizontal tangents, longer for longer links.
+void linkCurve(ImVec2 from, ImVec2 to, float zoom, ImVec2* c1, ImVec2* c2) {
+    const float reach = std::max(40.0f * zoom, std::fabs(to.x - from.x) * 0.5f);
+    *c1 = ImVec2(from.x + reach, from.y);
+    *c2 = ImVec2(to.x - reach, to.y);
+}
+
+ImVec2 bezier(ImVec2 p0, ImVec2 p1, ImVec2 p2, ImVec2 p3, float t) {
+    const float u = 1.0f - t;
+    const float a = u * u * u, b = 3 * u * u * t, c = 3 * u * t * t, d = t * t * t;
+    return ImVec2(a * p0.x + b * p1.x + c * p2.x + d * p3.x, a * p0.y + b * p1.y + c * p2.y + d * p3.y);
+}
+
+ImU32 withAlpha(ImU32 colour, int alpha) { return (colour & ~IM_COL32_A_MASK) | (static_cast<ImU32>(alpha) << IM_COL32_A_SHIFT); }
+
+std::string valueText(const graph::Value& v) {
+    char buf[64];
+    if (v.size == 1) std::snprintf(buf, sizeof buf, "%.3g", v.v[0]);
+    else std::snprintf(buf, sizeof buf, "(%d values)", v.size);
+    return buf;
+}
+
+// ImGui's KeysDown is indexed by GLFW key codes (the backend's KeyMap says so).
+bool letterPressed(int glfwKey) { return ImGui::IsKeyPressed(glfwKey, false); }
+bool keyPressed(ImGuiKey key) { return ImGui::IsKeyPressed(ImGui::GetKeyIndex(key), false); }
+
+}  // namespace
+
+void CanvasView::zoomAbout(ImVec2 screen, float newZoom) {
+    const ImVec2 grid = screenToGrid(screen);
+    zoom = newZoom;
+    pan = ImVec2(screen.x - origin.x - grid.x * zoom, screen.y - origin.y - grid.y * zoom);
+}
+
+Canvas::Layouts Canvas::layoutAll(const CanvasContext& context) const {
+    Layouts layouts;
+    layouts.nodes.reserve(context.graph.nodes.size());
+    for (size_t i = 0; i < context.graph.nodes.size(); ++i) {
+        const graph::Node& node = context.graph.nodes[i];
+        const graph::NodeDefinition* def = context.registry.find(node.type);
+        const bool thumbnail = context.thumbnails && def && !def->outputs.empty() && thumbnailShown(node.id);
+        layouts.nodes.push_back(layoutNode(node, def, thumbnail));
+        layouts.defs.push_back(def);
+        layouts.ids.push_back(node.id);
+        layouts.index[node.id] = i;
+    }
+    return layouts;
+}
+
+std::optional<Canvas::PinRef> Canvas::hitPin(const Layouts& layouts, ImVec2 grid) const {
+    // Generous radius in screen pixels so small zooms stay clickable.
+    const float radius = std::max(kPinRadius * 1.8f, 8.0f / m_view.zoom);
+    for (size_t i = layouts.nodes.size(); i-- > 0;) {
+        const NodeLayout& layout = layouts.nodes[i];
+        const std::string& id = layouts.ids[i];
+        for (const PinLayout& pin : layout.outputs)
+            if (distanceSq(pin.pos, grid) <= radius * radius) return PinRef{id, pin.index, true};
+        for (const PinLayout& pin : layout.inputs)
+            if (distanceSq(pin.pos, grid) <= radius * radius) return PinRef{id, pin.index, false};
+    }
+    return std::nullopt;
+}
+
+std::optional<std::string> Canvas::hitNode(const Layouts& layouts, ImVec2 grid) const {
+    for (size_t i = layouts.nodes.size(); i-- > 0;)
+        if (contains(layouts.nodes[i].min, layouts.nodes[i].max, grid)) return layouts.ids[i];
+    return std::nullopt;
+}
+
+std::optional<Canvas::LinkRef> Canvas::hitLink(const CanvasContext& context, const Layouts& layouts, ImVec2 screen) const {
+    constexpr float kReach = 6.0f;  // pixels from the curve
+    for (size_t i = 0; i < context.graph.nodes.size(); ++i) {
+        const graph::Node& node = context.graph.nodes[i];
+        for (const PinLayout& pin : layouts.nodes[i].inputs) {
+            const graph::InputValue* value = node.input(pin.name);
+            const graph::Link* link = value ? graph::asLink(*value) : nullptr;
+            if (!link || !layouts.index.count(link->node)) continue;
+            const size_t from = layouts.index.at(link->node);
+            const graph::NodeDefinition* def = layouts.defs[from];
+            const int out = def ? def->outputIndex(link->output) : -1;
+            if (out < 0) continue;
+            const ImVec2 p0 = m_view.gridToScreen(layouts.nodes[from].outputs[static_cast<size_t>(out)].pos);
+            const ImVec2 p3 = m_view.gridToScreen(pin.pos);
+            ImVec2 p1, p2;
+            linkCurve(p0, p3, m_view.zoom, &p1, &p2);
+            for (int s = 0; s <= 32; ++s)
+                if (distanceSq(bezier(p0, p1, p2, p3, s / 32.0f), screen) < kReach * kReach) return LinkRef{node.id, pin.name};
+        }
+    }
+    return std::nullopt;
+}
+
+std::optional<graph::ValueType> Canvas::outputType(const CanvasContext& context, const std::string& node, int index) const {
+    if (const graph::NodeTyping* typing = context.typing.find(node); typing && index < static_cast<int>(typing->outputs.size()))
+        return typing->outputs[static_cast<size_t>(index)];
+    return std::nullopt;
+}
+
+bool Canvas::accepts(const CanvasContext& context, const PinRef& input) const {
+    if (input.node == m_linkFrom.node) return false;
+    const graph::Node* node = context.graph.find(input.node);
+    const graph::NodeDefinition* def = node ? context.registry.find(node->type) : nullptr;
+    const std::optional<graph::ValueType> from = outputType(context, m_linkFrom.node, m_linkFrom.index);
+    if (!def || !from) return false;
+    const graph::PortType& port = def->inputs[static_cast<size_t>(input.index)].type;
+    if (port.kind == graph::PortType::Kind::Generic) return true;  // follows whatever comes in
+    return graph::canCoerce(*from, graph::resolveSettingType(*node, *def, port));
+}
+
+std::optional<ImVec2> Canvas::pinScreenPos(const CanvasContext& context, const std::string& node, const std::string& pin,
+                                           bool output) const {
+    const Layouts layouts = layoutAll(context);
+    auto found = layouts.index.find(node);
+    if (found == layouts.index.end()) return std::nullopt;
+    for (const PinLayout& p : output ? layouts.nodes[found->second].outputs : layouts.nodes[found->second].inputs)
+        if (p.name == pin) return m_view.gridToScreen(p.pos);
+    return std::nullopt;
+}
+
+std::optional<ImVec2> Canvas::headerScreenPos(const CanvasContext& context, const std::string& node) const {
+    const Layouts layouts = layoutAll(context);
+    auto found = layouts.index.find(node);
+    if (found == layouts.index.end()) return std::nullopt;
+    const NodeLayout& layout = layouts.nodes[found->second];
+    return m_view.gridToScreen(ImVec2(layout.min.x + 40.0f, layout.min.y + kHeaderHeight * 0.5f));
+}
+
+void Canvas::select(const std::string& id) {
+    m_selection = {id};
+    m_selectedLink.reset();
+    m_frameRequest = Frame::Selection;
+}
+
+// [SECTION] Interaction
+
+std::vector<CanvasEdit> Canvas::draw(const CanvasContext& context, ImVec2 size) {
+    std::vector<CanvasEdit> edits;
+    m_view.origin = ImGui::GetCursorScreenPos();
+    // Selection may name nodes an undo removed.
+    for (auto it = m_selection.begin(); it != m_selection.end();)
+        it = context.graph.find(*it) ? std::next(it) : m_selection.erase(it);
+
+    ImGui::InvisibleButton("canvas", size, ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonMiddle |
+                                               ImGuiButtonFlags_MouseButtonRight);
+    probe::recordItem("canvas");
+    const Layouts layouts = layoutAll(context);
+    applyFrame(layouts, size);
+
+    handleMouse(context, layouts, edits);
+    if (ImGui::IsWindowFocused() && !ImGui::GetIO().WantTextInput && !m_search.isOpen()) handleKeys(context, edits);
+
+    ImDrawList* draw = ImGui::GetWindowDrawList();
+    draw->PushClipRect(m_view.origin, add(m_view.origin, size), true);
+    drawGrid(draw, size);
+    drawLinks(context, layouts, draw);
+    for (size_t i = 0; i < context.graph.nodes.size(); ++i) drawNode(context, layouts, i, draw);
+    drawDragFeedback(context, layouts, draw);
+    draw->PopClipRect();
+
+    std::string placed;
+    if (graph::CommandPtr command = m_search.draw(context.graph, context.registry, &placed)) {
+        edits.push_back({std::move(command), false});
+        m_selection = {placed};
+    }
+    return edits;
+}
+
+void Canvas::handleMouse(const CanvasContext& context, const Layouts& layouts, std::vector<CanvasEdit>& edits) {
+    ImGuiIO& io = ImGui::GetIO();
+    const ImVec2 mouse = io.MousePos;
+    const ImVec2 grid = m_view.screenToGrid(mouse);
+    const bool hovered = ImGui::IsItemHovered();
+
+    if (hovered && io.MouseWheel != 0.0f)
+        m_view.zoomAbout(mouse, std::clamp(m_view.zoom * std::pow(1.15f, io.MouseWheel), 0.2f, 3.0f));
+
+    switch (m_interaction) {
+    case Interaction::Idle: {
+        if (!hovered) break;
+        if (ImGui::IsMouseClicked(ImGuiMouseButton_Middle) || (io.KeyAlt && ImGui::IsMouseClicked(ImGuiMouseButton_Left))) {
+            m_interaction = Interaction::Panning;
+            break;
+        }
+        if (!ImGui::IsMouseClicked(ImGuiMouseButton_Left)) break;
+        if (std::optional<PinRef> pin = hitPin(layouts, grid)) {
+            if (pin->output) {
+                m_linkFrom = *pin;
+                m_detached.reset();
+                m_interaction = Interaction::DraggingLink;
+                break;
+            }
+            const graph::Node* node = context.graph.find(pin->node);
+            const std::string& name = layouts.defs[layouts.index.at(pin->node)]->inputs[static_cast<size_t>(pin->index)].name;
+            const graph::InputValue* value = node->input(name);
+            const graph::Link* link = value ? graph::asLink(*value) : nullptr;
+            const graph::Node* source = link ? context.graph.find(link->node) : nullptr;
+            const graph::NodeDefinition* sourceDef = source ? context.registry.find(source->type) : nullptr;
+            if (sourceDef && sourceDef->outputIndex(link->output) >= 0) {
+                // Pull the link off this input; where it is dropped decides what happens to it.
+                m_linkFrom = PinRef{link->node, sourceDef->outputIndex(link->output), true};
+                m_detached = LinkRef{pin->node, name};
+                m_interaction = Interaction::DraggingLink;
+            }
+            break;
+        }
+        if (std::optional<std::string> id = hitNode(layouts, grid)) {
+            const NodeLayout& layout = layouts.nodes[layouts.index.at(*id)];
+            if (contains(layout.toggleMin, layout.toggleMax, grid)) {
+                if (!m_hiddenThumbnails.erase(*id)) m_hiddenThumbnails.insert(*id);
+                break;
+            }
+            m_selectedLink.reset();
+            if (io.KeyCtrl) {
+                if (!m_selection.erase(*id)) m_selection.insert(*id);
+            } else if (io.KeyShift) {
+                m_selection.insert(*id);
+            } else if (!m_selection.count(*id)) {
+                m_selection = {*id};
+            }
+            m_pressedNode = io.KeyCtrl || io.KeyShift ? std::string() : *id;
+            m_dragIds.assign(m_selection.begin(), m_selection.end());
+            m_dragMoved = false;
+            m_interaction = m_selection.count(*id) ? Interaction::DraggingNodes : Interaction::Idle;
+            break;
+        }
+        if (std::optional<LinkRef> link = hitLink(context, layouts, mouse)) {
+            m_selectedLink = link;
+            m_selection.clear();
+            break;
+        }
+        m_boxStart = grid;
+        m_interaction = Interaction::BoxSelect;
+        break;
+    }
+    case Interaction::Panning:
+        m_view.pan = add(m_view.pan, io.MouseDelta);
+        if (!ImGui::IsMouseDown(ImGuiMouseButton_Middle) && !ImGui::IsMouseDown(ImGuiMouseButton_Left))
+            m_interaction = Interaction::Idle;
+        break;
+    case Interaction::DraggingNodes:
+        if (io.MouseDelta.x != 0.0f || io.MouseDelta.y != 0.0f) {
+            const std::array<double, 2> delta{io.MouseDelta.x / m_view.zoom, io.MouseDelta.y / m_view.zoom};
+            edits.push_back({graph::moveNodes(m_dragIds, delta), m_dragMoved});
+            m_dragMoved = true;
+        }
+        if (!ImGui::IsMouseDown(ImGuiMouseButton_Left)) {
+            if (!m_dragMoved && !m_pressedNode.empty()) m_selection = {m_pressedNode};
+            m_interaction = Interaction::Idle;
+        }
+        break;
+    case Interaction::DraggingLink:
+        if (!ImGui::IsMouseDown(ImGuiMouseButton_Left)) {
+            finishLinkDrag(context, layouts, edits);
+            m_interaction = Interaction::Idle;
+        }
+        break;
+    case Interaction::BoxSelect:
+        if (!ImGui::IsMouseDown(ImGuiMouseButton_Left)) {
+            const ImVec2 lo(std::min(m_boxStart.x, grid.x), std::min(m_boxStart.y, grid.y));
+            const ImVec2 hi(std::max(m_boxStart.x, grid.x), std::max(m_boxStart.y, grid.y));
+            if (!io.KeyShift) m_selection.clear();
+            m_selectedLink.reset();
+            for (const auto& [id, index] : layouts.index) {
+                const NodeLayout& layout = layouts.nodes[index];
+                if (layout.max.x >= lo.x && layout.min.x <= hi.x && layout.max.y >= lo.y && layout.min.y <= hi.y)
+                    m_selection.insert(id);
+            }
+            m_interaction = Interaction::Idle;
+        }
+        break;
+    }
+}
+
+void Canvas::finishLinkDrag(const CanvasContext& context, const Layouts& layouts, std::vector<CanvasEdit>& edits) {
+    const ImVec2 grid = m_view.screenToGrid(ImGui::GetIO().MousePos);
+    const graph::NodeDefinition* fromDef = layouts.defs[layouts.index.at(m_linkFrom.node)];
+    const std::string output = fromDef->outputs[static_cast<size_t>(m_linkFrom.index)].name;
+    std::optional<PinRef> target = hitPin(layouts, grid);
+    if (target && !target->output && accepts(context, *target)) {
+        const std::string input = layouts.defs[layouts.index.at(target->node)]->inputs[static_cast<size_t>(target->index)].name;
+        if (m_detached && m_detached->node == target->node && m_detached->input == input) return;  // put back
+        std::vector<graph::CommandPtr> steps;
+        if (m_detached) steps.push_back(graph::disconnect(m_detached->node, m_detached->input));
+        steps.push_back(graph::connect(m_linkFrom.node, output, target->node, input));
+        edits.push_back({graph::group("link", std::move(steps)), false});
+        return;
+    }
+    if (m_detached) {
+        edits.push_back({graph::disconnect(m_detached->node, m_detached->input), false});
+        return;
+    }
+    if (!target && !hitNode(layouts, grid)) {
+        // Dropped on empty canvas: offer the nodes that can take this link.
+        if (std::optional<graph::ValueType> type = outputType(context, m_linkFrom.node, m_linkFrom.index))
+            m_search.open(grid, PendingLink{m_linkFrom.node, output, *type});
+    }
+}
+
+void Canvas::handleKeys(const CanvasContext& context, std::vector<CanvasEdit>& edits) {
+    const ImGuiIO& io = ImGui::GetIO();
+    const bool hovered = ImGui::IsItemHovered();
+    const ImVec2 mouseGrid = m_view.screenToGrid(io.MousePos);
+    std::vector<std::string> selected(m_selection.begin(), m_selection.end());
+
+    if (keyPressed(ImGuiKey_Delete) || (letterPressed(GLFW_KEY_X) && !io.KeyCtrl)) {
+        if (!selected.empty()) {
+            edits.push_back({graph::removeNodes(selected), false});
+            m_selection.clear();
+        } else if (m_selectedLink) {
+            edits.push_back({graph::disconnect(m_selectedLink->node, m_selectedLink->input), false});
+            m_selectedLink.reset();
+        }
+    }
+    if (io.KeyCtrl && letterPressed(GLFW_KEY_C) && !selected.empty()) ImGui::SetClipboardText(copyNodes(context.graph, selected).c_str());
+    const bool duplicate = io.KeyCtrl && letterPressed(GLFW_KEY_D) && !selected.empty();
+    const bool paste = io.KeyCtrl && letterPressed(GLFW_KEY_V);
+    if (duplicate || paste) {
+        std::array<double, 2> at{mouseGrid.x, mouseGrid.y};
+        std::string text;
+        if (duplicate) {
+            text = copyNodes(context.graph, selected);
+            const graph::Node* first = context.graph.find(selected.front());
+            at = first->pos;
+            for (const std::string& id : selected)
+                at = {std::min(at[0], context.graph.find(id)->pos[0]), std::min(at[1], context.graph.find(id)->pos[1])};
+            at = {at[0] + 40.0, at[1] + 40.0};
+        } else if (const char* clip = ImGui::GetClipboardText()) {
+            text = clip;
+        }
+        std::vector<std::string> ids;
+        if (graph::CommandPtr command = pasteNodes(context.graph, text, at, &ids)) {
+            edits.push_back({std::move(command), false});
+            m_selection = std::set<std::string>(ids.begin(), ids.end());
+        }
+    }
+    if (letterPressed(GLFW_KEY_F) && !io.KeyCtrl) m_frameRequest = m_selection.empty() ? Frame::All : Frame::Selection;
+    if (keyPressed(ImGuiKey_Home)) m_frameRequest = Frame::All;
+    if (hovered && ((io.KeyShift && letterPressed(GLFW_KEY_A)) || keyPressed(ImGuiKey_Tab))) m_search.open(mouseGrid);
+}
+
+void Canvas::applyFrame(const Layouts& layouts, ImVec2 size) {
+    if (m_frameRequest == Frame::None || size.x <= 0.0f || size.y <= 0.0f) return;
+    ImVec2 lo(1e30f, 1e30f), hi(-1e30f, -1e30f);
+    for (const auto& [id, index] : layouts.index) {
+        if (m_frameRequest == Frame::Selection && !m_selection.count(id)) continue;
+        lo = ImVec2(std::min(lo.x, layouts.nodes[index].min.x), std::min(lo.y, layouts.nodes[index].min.y));
+        hi = ImVec2(std::max(hi.x, layouts.nodes[index].max.x), std::max(hi.y, layouts.nodes[index].max.y));
+    }
+    m_frameRequest = Frame::None;
+    if (lo.x > hi.x) return;
+    constexpr float kMargin = 60.0f;
+    m_view.zoom = std::clamp(std::min(size.x / (hi.x - lo.x + 2 * kMargin), size.y / (hi.y - lo.y + 2 * kMargin)), 0.2f, 1.0f);
+    const ImVec2 centre((lo.x + hi.x) * 0.5f, (lo.y + hi.y) * 0.5f);
+    m_view.pan = ImVec2(size.x * 0.5f - centre.x * m_view.zoom, size.y * 0.5f - centre.y * m_view.zoom);
+}
+
+// [SECTION] Drawing
+
+void Canvas::drawGrid(ImDrawList* draw, ImVec2 size) const {
+    const ImVec2 o = m_view.origin;
+    draw->AddRectFilled(o, add(o, size), IM_COL32(32, 32, 36, 255));
+    const float step = 32.0f * m_view.zoom;
+    if (step < 6.0f) return;
+    const ImU32 line = IM_COL32(50, 50, 56, 255);
+    for (float x = std::fmod(m_view.pan.x, step); x < size.x; x += step) draw->AddLine(ImVec2(o.x + x, o.y), ImVec2(o.x + x, o.y + size.y), line);
+    for (float y = std::fmod(m_view.pan.y, step); y < size.y; y += step) draw->AddLine(ImVec2(o.x, o.y + y), ImVec2(o.x + size.x, o.y + y), line);
+}
+
+void Canvas::drawLinks(const CanvasContext& context, const Layouts& layouts, ImDrawList* draw) const {
+    for (size_t i = 0; i < context.graph.nodes.size(); ++i) {
+        const graph::Node& node = context.graph.nodes[i];
+        for (const PinLayout& pin : layouts.nodes[i].inputs) {
+            const graph::InputValue* value = node.input(pin.name);
+            const graph::Link* link = value ? graph::asLink(*value) : nullptr;
+            if (!link || !layouts.index.count(link->node)) continue;
+            if (m_interaction == Interaction::DraggingLink && m_detached && m_detached->node == node.id && m_detached->input == pin.name) continue;
+            const size_t from = layouts.index.at(link->node);
+            const int out = layouts.defs[from] ? layouts.defs[from]->outputIndex(link->output) : -1;
+            if (out < 0) continue;
+            const ImVec2 p0 = m_view.gridToScreen(layouts.nodes[from].outputs[static_cast<size_t>(out)].pos);
+            const ImVec2 p3 = m_view.gridToScreen(pin.pos);
+            ImVec2 p1, p2;
+            linkCurve(p0, p3, m_view.zoom, &p1, &p2);
+            const std::optional<graph::ValueType> type = outputType(context, link->node, out);
+            const bool selected = m_selectedLink && m_selectedLink->node == node.id && m_selectedLink->input == pin.name;
+            const ImU32 colour = selected ? IM_COL32(255, 160, 60, 255) : type ? typeColor(*type) : IM_COL32(200, 60, 60, 255);
+            draw->AddBezierCubic(p0, p1, p2, p3, colour, (selected ? 4.0f : 2.5f) * std::max(0.6f, m_view.zoom));
+        }
+    }
+}
+
+void Canvas::drawNode(const CanvasContext& context, const Layouts& layouts, size_t index, ImDrawList* draw) const {
+    const graph::Node& node = context.graph.nodes[index];
+    const NodeLayout& layout = layouts.nodes[index];
+    const graph::NodeDefinition* def = layouts.defs[index];
+    const graph::NodeTyping* typing = context.typing.find(node.id);
+    const float z = m_view.zoom;
+    const ImVec2 min = m_view.gridToScreen(layout.min), max = m_view.gridToScreen(layout.max);
+    const float rounding = 5.0f * z;
+    const float fontSize = ImGui::GetFontSize() * std::clamp(z, 0.5f, 1.6f);
+    ImFont* font = ImGui::GetFont();
+    const bool selected = m_selection.count(node.id) > 0;
+
+    draw->AddRectFilled(add(min, ImVec2(3, 4)), add(max, ImVec2(3, 4)), IM_COL32(0, 0, 0, 70), rounding);
+    draw->AddRectFilled(min, max, IM_COL32(48, 48, 52, 240), rounding);
+    const ImVec2 headerMax = m_view.gridToScreen(ImVec2(layout.max.x, layout.min.y + kHeaderHeight));
+    draw->AddRectFilled(min, headerMax, def ? categoryColor(def->category) : IM_COL32(160, 30, 30, 255), rounding,
+                        ImDrawFlags_RoundCornersTop);
+    draw->PushClipRect(min, ImVec2(headerMax.x - 22.0f * z, headerMax.y), true);
+    const std::string title = node.id == node.type || node.type.empty() ? node.id : node.id + "  " + node.type;
+    draw->AddText(font, fontSize, ImVec2(min.x + 8 * z, min.y + (kHeaderHeight * z - fontSize) * 0.5f), IM_COL32_WHITE, title.c_str());
+    draw->PopClipRect();
+    draw->AddRect(min, max, selected ? IM_COL32(255, 170, 60, 255) : IM_COL32(20, 20, 20, 255), rounding, 0, selected ? 2.5f : 1.0f);
+
+    if (def && !def->outputs.empty()) {
+        // The thumbnail toggle: a small square, filled when the thumbnail shows.
+        const ImVec2 tmin = m_view.gridToScreen(layout.toggleMin), tmax = m_view.gridToScreen(layout.toggleMax);
+        if (layout.hasThumbnail()) draw->AddRectFilled(tmin, tmax, IM_COL32(255, 255, 255, 140), 2.0f);
+        else draw->AddRect(tmin, tmax, IM_COL32(255, 255, 255, 140), 2.0f);
+    }
+    if (layout.hasThumbnail()) {
+        const ImVec2 tmin = m_view.gridToScreen(layout.thumbnailMin), tmax = m_view.gridToScreen(layout.thumbnailMax);
+        const ImTextureID texture = context.thumbnail ? context.thumbnail(node.id) : nullptr;
+        if (texture) draw->AddImage(texture, tmin, tmax, ImVec2(0, 1), ImVec2(1, 0));
+        else draw->AddRectFilled(tmin, tmax, IM_COL32(30, 30, 30, 255));
+    }
+
+    const float labelOffset = (kRowHeight * z - fontSize) * 0.5f;
+    for (const PinLayout& pin : layout.outputs) {
+        const ImVec2 p = m_view.gridToScreen(pin.pos);
+        const bool typed = typing && pin.index < static_cast<int>(typing->outputs.size());
+        draw->AddCircleFilled(p, kPinRadius * z, typed ? typeColor(typing->outputs[static_cast<size_t>(pin.index)]) : IM_COL32(200, 60, 60, 255));
+        const ImVec2 text = font->CalcTextSizeA(fontSize, FLT_MAX, 0.0f, pin.name.c_str());
+        draw->AddText(font, fontSize, ImVec2(p.x - text.x - 10 * z, p.y - kRowHeight * z * 0.5f + labelOffset), IM_COL32(220, 220, 220, 255), pin.name.c_str());
+    }
+    for (const PinLayout& pin : layout.inputs) {
+        const ImVec2 p = m_view.gridToScreen(pin.pos);
+        const bool typed = typing && pin.index < static_cast<int>(typing->inputs.size());
+        ImU32 colour = typed ? typeColor(typing->inputs[static_cast<size_t>(pin.index)]) : IM_COL32(200, 60, 60, 255);
+        if (m_interaction == Interaction::DraggingLink && !accepts(context, PinRef{node.id, pin.index, false})) colour = withAlpha(colour, 50);
+        draw->AddCircleFilled(p, kPinRadius * z, colour);
+        const graph::InputValue* value = node.input(pin.name);
+        std::string label = pin.name;
+        const graph::InputDef& input = def->inputs[static_cast<size_t>(pin.index)];
+        const graph::Value* constant = value ? graph::asConstant(*value) : nullptr;
+        if (!value && input.contextDefault.empty()) constant = &input.defaultValue;
+        if (constant && input.isColor && constant->size >= 3) {
+            const ImVec2 swatch(min.x + (kNodeWidth - 30) * z, p.y - 6 * z);
+            draw->AddRectFilled(swatch, add(swatch, ImVec2(20 * z, 12 * z)),
+                                ImGui::ColorConvertFloat4ToU32(ImVec4(float(constant->v[0]), float(constant->v[1]), float(constant->v[2]), 1.0f)));
+        } else if (constant) {
+            label += "  " + valueText(*constant);
+        }
+        draw->AddText(font, fontSize, ImVec2(p.x + 10 * z, p.y - kRowHeight * z * 0.5f + labelOffset), IM_COL32(200, 200, 200, 255), label.c_str());
+    }
+
+    if (auto error = context.errors.find(node.id); error != context.errors.end()) {
+        const ImVec2 badge(max.x - 2.0f, min.y + 2.0f);
+        const float r = 9.0f * std::max(0.7f, z);
+        draw->AddCircleFilled(badge, r, IM_COL32(220, 40, 40, 255));
+        draw->AddText(font, fontSize, ImVec2(badge.x - fontSize * 0.15f, badge.y - fontSize * 0.5f), IM_COL32_WHITE, "!");
+        if (distanceSq(ImGui::GetIO().MousePos, badge) < r * r * 2.0f) ImGui::SetTooltip("%s", error->second.c_str());
+    }
+}
+
+void Canvas::drawDragFeedback(const CanvasContext& context, const Layouts& layouts, ImDrawList* draw) const {
+    const ImVec2 mouse = ImGui::GetIO().MousePos;
+    if (m_interaction == Interaction::DraggingLink) {
+        const NodeLayout& from = layouts.nodes[layouts.index.at(m_linkFrom.node)];
+        const ImVec2 p0 = m_view.gridToScreen(from.outputs[static_cast<size_t>(m_linkFrom.index)].pos);
+        ImVec2 p1, p2;
+        linkCurve(p0, mouse, m_view.zoom, &p1, &p2);
+        const std::optional<graph::ValueType> type = outputType(context, m_linkFrom.node, m_linkFrom.index);
+        draw->AddBezierCubic(p0, p1, p2, mouse, type ? typeColor(*type) : IM_COL32_WHITE, 2.5f);
+    }
+    if (m_interaction == Interaction::BoxSelect) {
+        const ImVec2 start = m_view.gridToScreen(m_boxStart);
+        draw->AddRectFilled(start, mouse, IM_COL32(255, 170, 60, 40));
+        draw->AddRect(start, mouse, IM_COL32(255, 170, 60, 200));
+    }
+}
+
+}  // namespace editor

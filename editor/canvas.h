@@ -1,0 +1,125 @@
+// The node canvas, drawn on ImGui's draw list. It draws the graph::Graph it is given and returns
+// edit commands; it never changes the graph itself. It is the only code that knows how nodes look.
+//
+// Features: pan (middle drag, Alt+drag), zoom about the cursor (wheel), nodes coloured by
+// category, pins by type, bezier links, link by dragging output -> input (incompatible pins
+// dimmed), drag a link off an input to detach or move it, click/box select, multi-drag (one
+// undo step), delete (X, Delete), duplicate (Ctrl+D), copy/paste (Ctrl+C/V, as graph JSON),
+// frame selection (F) / all (Home), add-node search (Shift+A, Tab, or a link dropped on empty
+// canvas), per-node thumbnails, compile-error badges.
+#pragma once
+
+#include <functional>
+#include <map>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include <imgui.h>
+
+#include "editor/node_layout.h"
+#include "editor/node_search.h"
+#include "graph/commands.h"
+#include "graph/node_registry.h"
+#include "graph/validate.h"
+
+namespace editor {
+
+// Screen = origin + pan + grid * zoom. Grid units are node-position units (pixels at zoom 1).
+struct CanvasView {
+    ImVec2 origin;          // screen position of the canvas's top-left corner
+    ImVec2 pan{40.0f, 60.0f};
+    float zoom = 1.0f;
+
+    ImVec2 gridToScreen(ImVec2 g) const { return ImVec2(origin.x + pan.x + g.x * zoom, origin.y + pan.y + g.y * zoom); }
+    ImVec2 screenToGrid(ImVec2 s) const { return ImVec2((s.x - origin.x - pan.x) / zoom, (s.y - origin.y - pan.y) / zoom); }
+    // Zooms to `zoom` keeping the grid point under `screen` where it is.
+    void zoomAbout(ImVec2 screen, float zoom);
+};
+
+struct CanvasEdit {
+    graph::CommandPtr command;
+    bool merge = false;  // continues the previous edit (a drag): History::execute's merge
+};
+
+// What the canvas reads besides the graph.
+struct CanvasContext {
+    const graph::Graph& graph;
+    const graph::NodeRegistry& registry;
+    const graph::GraphTyping& typing;
+    const std::map<std::string, std::string>& errors;  // node id -> compile error text (badges)
+    bool thumbnails = true;                             // global switch
+    // The thumbnail of a node, or null while it is not ready.
+    std::function<ImTextureID(const std::string& node)> thumbnail;
+};
+
+class Canvas {
+public:
+    // Draws into the current window, filling `size`, and returns the edits the user made.
+    std::vector<CanvasEdit> draw(const CanvasContext& context, ImVec2 size);
+
+    const std::set<std::string>& selection() const { return m_selection; }
+    void select(const std::string& id);  // selects only this node and frames it
+    void frameAll() { m_frameRequest = Frame::All; }
+    const CanvasView& view() const { return m_view; }
+    bool thumbnailShown(const std::string& id) const { return !m_hiddenThumbnails.count(id); }
+
+    // Screen positions of a pin and of a node's header, for scripted tests that aim the mouse.
+    std::optional<ImVec2> pinScreenPos(const CanvasContext& context, const std::string& node, const std::string& pin,
+                                       bool output) const;
+    std::optional<ImVec2> headerScreenPos(const CanvasContext& context, const std::string& node) const;
+
+private:
+    enum class Interaction { Idle, DraggingNodes, DraggingLink, BoxSelect, Panning };
+    enum class Frame { None, All, Selection };
+
+    struct PinRef {
+        std::string node;
+        int index = 0;
+        bool output = false;
+    };
+    struct LinkRef {  // an input with a link in it
+        std::string node;
+        std::string input;
+    };
+
+    struct Layouts;
+    Layouts layoutAll(const CanvasContext& context) const;
+    std::optional<PinRef> hitPin(const Layouts& layouts, ImVec2 grid) const;
+    std::optional<std::string> hitNode(const Layouts& layouts, ImVec2 grid) const;
+    std::optional<LinkRef> hitLink(const CanvasContext& context, const Layouts& layouts, ImVec2 screen) const;
+    std::optional<graph::ValueType> outputType(const CanvasContext& context, const std::string& node, int index) const;
+    bool accepts(const CanvasContext& context, const PinRef& input) const;
+
+    void handleMouse(const CanvasContext& context, const Layouts& layouts, std::vector<CanvasEdit>& edits);
+    void handleKeys(const CanvasContext& context, std::vector<CanvasEdit>& edits);
+    void finishLinkDrag(const CanvasContext& context, const Layouts& layouts, std::vector<CanvasEdit>& edits);
+    void applyFrame(const Layouts& layouts, ImVec2 size);
+
+    void drawGrid(ImDrawList* draw, ImVec2 size) const;
+    void drawLinks(const CanvasContext& context, const Layouts& layouts, ImDrawList* draw) const;
+    void drawNode(const CanvasContext& context, const Layouts& layouts, size_t index, ImDrawList* draw) const;
+    void drawDragFeedback(const CanvasContext& context, const Layouts& layouts, ImDrawList* draw) const;
+
+    CanvasView m_view;
+    Interaction m_interaction = Interaction::Idle;
+    Frame m_frameRequest = Frame::All;
+    std::set<std::string> m_selection;
+    std::optional<LinkRef> m_selectedLink;
+    std::set<std::string> m_hiddenThumbnails;
+
+    // DraggingNodes: the nodes moved (sorted, so merged moves match) and whether it moved yet.
+    std::vector<std::string> m_dragIds;
+    bool m_dragMoved = false;
+    std::string m_pressedNode;  // a click without a drag selects only this node
+    // DraggingLink: from this output; m_detached is the input it was pulled off, if any.
+    PinRef m_linkFrom;
+    std::optional<LinkRef> m_detached;
+    // BoxSelect: start corner in grid units.
+    ImVec2 m_boxStart;
+
+    NodeSearch m_search;
+};
+
+}  // namespace editor

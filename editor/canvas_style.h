@@ -1,0 +1,15 @@
+// The canvas's colours: one per node category, one per value type (Blender's conventions).
+#pragma once
+
+#include <string>
+
+#include <imgui.h>
+
+#include "graph/value_type.h"
+
+namespace editor {
+
+ImU32 categoryColor(const std::string& category);
+ImU32 typeColor(graph::ValueType type);
+
+}  // namespace editor

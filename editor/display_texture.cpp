@@ -1,0 +1,128 @@
+// sRGB encoding pass (one full-screen triangle) and the error checker texture.
+#include "editor/display_texture.h"
+
+#include <cstdint>
+#include <cstdio>
+#include <vector>
+
+namespace editor {
+
+namespace {
+
+constexpr const char* kVertex = R"(#version 330 core
+out vec2 v_uv;
+void main() {
+    vec2 p = vec2((gl_VertexID << 1) & 2, gl_VertexID & 2);
+    v_uv = p;
+    gl_Position = vec4(p * 2.0 - 1.0, 0.0, 1.0);
+})";
+
+// The exact sRGB transfer function, as render/srgb.h applies it to PNG output.
+constexpr const char* kFragment = R"(#version 330 core
+in vec2 v_uv;
+out vec4 frag_color;
+uniform sampler2D u_linear;
+vec3 encode(vec3 c) {
+    c = clamp(c, 0.0, 1.0);
+    return mix(c * 12.92, 1.055 * pow(c, vec3(1.0 / 2.4)) - 0.055, step(vec3(0.0031308), c));
+}
+void main() {
+    vec4 c = texture(u_linear, v_uv);
+    frag_color = vec4(encode(c.rgb), 1.0);
+})";
+
+GLuint compile(GLenum stage, const char* source) {
+    const GLuint shader = glCreateShader(stage);
+    glShaderSource(shader, 1, &source, nullptr);
+    glCompileShader(shader);
+    GLint ok = 0;
+    glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
+    if (!ok) {
+        char log[2048];
+        glGetShaderInfoLog(shader, sizeof log, nullptr, log);
+        fprintf(stderr, "shadegraph-editor: display shader does not compile:\n%s\n", log);
+    }
+    return shader;
+}
+
+// The program and an empty vertex array (core profile needs one bound), made once per process.
+struct EncodePass {
+    GLuint program = 0, vao = 0;
+    EncodePass() {
+        program = glCreateProgram();
+        const GLuint vs = compile(GL_VERTEX_SHADER, kVertex), fs = compile(GL_FRAGMENT_SHADER, kFragment);
+        glAttachShader(program, vs);
+        glAttachShader(program, fs);
+        glLinkProgram(program);
+        glDeleteShader(vs);
+        glDeleteShader(fs);
+        glGenVertexArrays(1, &vao);
+    }
+};
+
+EncodePass& encodePass() {
+    static EncodePass pass;
+    return pass;
+}
+
+}  // namespace
+
+DisplayTexture::~DisplayTexture() {
+    if (m_fbo) glDeleteFramebuffers(1, &m_fbo);
+    if (m_texture) glDeleteTextures(1, &m_texture);
+}
+
+ImTextureID DisplayTexture::imguiId() const { return reinterpret_cast<ImTextureID>(static_cast<intptr_t>(m_texture)); }
+
+void DisplayTexture::encode(GLuint linear, int width, int height) {
+    if (width != m_width || height != m_height) {
+        if (!m_texture) glGenTextures(1, &m_texture);
+        glBindTexture(GL_TEXTURE_2D, m_texture);
+        glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, width, height, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+        if (!m_fbo) glGenFramebuffers(1, &m_fbo);
+        glBindFramebuffer(GL_FRAMEBUFFER, m_fbo);
+        glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, m_texture, 0);
+        m_width = width;
+        m_height = height;
+    }
+    const EncodePass& pass = encodePass();
+    glBindFramebuffer(GL_FRAMEBUFFER, m_fbo);
+    glViewport(0, 0, width, height);
+    glDisable(GL_DEPTH_TEST);
+    glDisable(GL_BLEND);
+    glDisable(GL_FRAMEBUFFER_SRGB);
+    glUseProgram(pass.program);
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_2D, linear);
+    glBindSampler(0, 0);
+    glUniform1i(glGetUniformLocation(pass.program, "u_linear"), 0);
+    glBindVertexArray(pass.vao);
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    glBindVertexArray(0);
+    glUseProgram(0);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+}
+
+ImTextureID errorCheckerTexture() {
+    static GLuint texture = [] {
+        constexpr int kSize = 64, kCell = 8;
+        std::vector<std::uint32_t> pixels(kSize * kSize);
+        for (int y = 0; y < kSize; ++y)
+            for (int x = 0; x < kSize; ++x)
+                pixels[static_cast<size_t>(y * kSize + x)] = ((x / kCell + y / kCell) % 2) ? 0xffff00ffu : 0xff200020u;
+        GLuint id = 0;
+        glGenTextures(1, &id);
+        glBindTexture(GL_TEXTURE_2D, id);
+        glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, kSize, kSize, 0, GL_RGBA, GL_UNSIGNED_BYTE, pixels.data());
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+        return id;
+    }();
+    return reinterpret_cast<ImTextureID>(static_cast<intptr_t>(texture));
+}
+
+}  // namespace editor

@@ -1,0 +1,37 @@
+// Textures ImGui can show as they are: sRGB-encoded 8-bit copies of the renderer's linear float
+// output (so the editor looks like `shadegraph render`'s PNGs), and the error checker.
+#pragma once
+
+#include <epoxy/gl.h>
+#include <imgui.h>
+
+namespace editor {
+
+// An RGBA8 texture with a framebuffer to draw into it; owns both.
+class DisplayTexture {
+public:
+    DisplayTexture() = default;
+    ~DisplayTexture();
+    DisplayTexture(const DisplayTexture&) = delete;
+    DisplayTexture& operator=(const DisplayTexture&) = delete;
+
+    // Copies `linear` (any GL texture holding linear light) into this texture, sRGB-encoded and
+    // resized to width x height. Rows stay in GL order (bottom-up): show with flippedUv().
+    void encode(GLuint linear, int width, int height);
+    GLuint id() const { return m_texture; }
+    ImTextureID imguiId() const;
+    bool valid() const { return m_texture != 0; }
+
+private:
+    GLuint m_texture = 0, m_fbo = 0;
+    int m_width = 0, m_height = 0;
+};
+
+// ImGui::Image uvs that show a bottom-up GL texture upright.
+inline ImVec2 flippedUvMin() { return ImVec2(0.0f, 1.0f); }
+inline ImVec2 flippedUvMax() { return ImVec2(1.0f, 0.0f); }
+
+// A magenta and black checker shown in place of a render that failed; created on first use.
+ImTextureID errorCheckerTexture();
+
+}  // namespace editor

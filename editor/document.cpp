@@ -1,0 +1,99 @@
+// The open document: open, save (atomic), undoable edits and the dirty state.
+#include "editor/document.h"
+
+#include "graph/json_io.h"
+#include "graph/node_registry.h"
+
+namespace editor {
+
+namespace {
+
+// Rewrites relative file settings so that they name the same files from `folder`.
+void rebaseFiles(graph::Graph& g, const std::filesystem::path& folder) {
+    if (g.baseDir.empty() || g.baseDir == folder) {
+        g.baseDir = folder;
+        return;
+    }
+    const graph::NodeRegistry& registry = graph::NodeRegistry::builtin();
+    for (graph::Node& node : g.nodes) {
+        const graph::NodeDefinition* def = registry.find(node.type);
+        if (!def) continue;
+        for (const graph::SettingDef& setting : def->settings) {
+            const graph::Json* value = node.setting(setting.name);
+            if (setting.kind != graph::SettingDef::Kind::File || !value || !value->is_string()) continue;
+            const std::filesystem::path file = value->get<std::string>();
+            if (file.empty() || file.is_absolute()) continue;
+            node.setSetting(setting.name, (g.baseDir / file).lexically_normal().lexically_relative(folder).generic_string());
+        }
+    }
+    g.baseDir = folder;
+}
+
+}  // namespace
+
+Document::Document(graph::Graph graph) { replace(std::move(graph), {}); }
+
+void Document::replace(graph::Graph graph, const std::filesystem::path& path) {
+    m_graph = std::move(graph);
+    m_history.clear();
+    m_path = path;
+    m_savedRevision = m_history.revision();
+    ++m_generation;
+    rememberDiskTime();
+}
+
+void Document::rememberDiskTime() {
+    std::error_code ec;
+    m_diskTime = m_path.empty() ? std::filesystem::file_time_type{} : std::filesystem::last_write_time(m_path, ec);
+}
+
+bool Document::open(const std::filesystem::path& path, std::string* error) {
+    graph::LoadResult loaded = graph::loadGraphFile(std::filesystem::absolute(path));
+    if (!loaded.ok()) {
+        std::string message;
+        for (const graph::Diagnostic& d : loaded.diagnostics)
+            if (d.severity == graph::Severity::Error) message += d.format() + "\n";
+        if (error) *error = message;
+        return false;
+    }
+    replace(std::move(loaded.graph), std::filesystem::absolute(path));
+    return true;
+}
+
+void Document::adoptUnsaved(graph::Graph graph, const std::filesystem::path& path) {
+    replace(std::move(graph), path);
+    // One revision past the saved one: the title shows "*" and closing asks first.
+    m_savedRevision = m_history.revision() - 1;
+}
+
+bool Document::save(std::string* error) {
+    if (m_path.empty()) {
+        if (error) *error = "the document has no file name yet (use Save As)";
+        return false;
+    }
+    return saveAs(m_path, error);
+}
+
+bool Document::saveAs(const std::filesystem::path& path, std::string* error) {
+    const std::filesystem::path absolute = std::filesystem::absolute(path);
+    // File settings (textures) are relative to the graph's folder; saving elsewhere rebases them.
+    graph::Graph copy = m_graph;
+    rebaseFiles(copy, absolute.parent_path());
+    if (!graph::saveGraphFile(copy, absolute, error)) return false;
+    m_graph = std::move(copy);
+    m_path = absolute;
+    m_savedRevision = m_history.revision();
+    rememberDiskTime();
+    return true;
+}
+
+void Document::execute(graph::CommandPtr command, bool merge) { m_history.execute(m_graph, std::move(command), merge); }
+bool Document::undo() { return m_history.undo(m_graph); }
+bool Document::redo() { return m_history.redo(m_graph); }
+
+std::string Document::title() const {
+    std::string name = m_path.empty() ? "untitled" : m_path.filename().string();
+    return (dirty() ? "*" : "") + name + " - shadegraph";
+}
+
+}  // namespace editor

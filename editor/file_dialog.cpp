@@ -1,0 +1,92 @@
+// File browser popup.
+#include "editor/file_dialog.h"
+
+#include <algorithm>
+#include <cctype>
+
+#include <imgui.h>
+#include <imgui_stdlib.h>
+
+namespace editor {
+
+namespace {
+
+std::string lowerExtension(const std::filesystem::path& p) {
+    std::string ext = p.extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    return ext;
+}
+
+}  // namespace
+
+void FileDialog::open(const std::string& title, const std::filesystem::path& folder, std::vector<std::string> extensions,
+                      bool save, const std::string& name) {
+    m_requested = true;
+    m_title = title;
+    m_folder = std::filesystem::absolute(folder).lexically_normal();
+    m_extensions = std::move(extensions);
+    m_save = save;
+    m_name = name;
+    list();
+}
+
+void FileDialog::list() {
+    m_folders.clear();
+    m_files.clear();
+    std::error_code ec;
+    for (const auto& entry : std::filesystem::directory_iterator(m_folder, ec)) {
+        if (entry.path().filename().string().rfind('.', 0) == 0) continue;  // hidden
+        if (entry.is_directory(ec)) m_folders.push_back(entry.path());
+        else if (m_extensions.empty() || std::count(m_extensions.begin(), m_extensions.end(), lowerExtension(entry.path())))
+            m_files.push_back(entry.path());
+    }
+    std::sort(m_folders.begin(), m_folders.end());
+    std::sort(m_files.begin(), m_files.end());
+}
+
+std::optional<std::string> FileDialog::draw() {
+    const std::string id = m_title + "###file_dialog";
+    if (m_requested) {
+        ImGui::OpenPopup(id.c_str());
+        m_requested = false;
+    }
+    ImGui::SetNextWindowSize(ImVec2(560, 420), ImGuiCond_Appearing);
+    if (!ImGui::BeginPopupModal(id.c_str())) return std::nullopt;
+
+    std::optional<std::string> chosen;
+    std::string folder = m_folder.string();
+    ImGui::SetNextItemWidth(-1);
+    if (ImGui::InputText("##folder", &folder, ImGuiInputTextFlags_EnterReturnsTrue)) {
+        m_folder = folder;
+        list();
+    }
+    ImGui::BeginChild("entries", ImVec2(0, -ImGui::GetFrameHeightWithSpacing() * (m_save ? 2.2f : 1.2f)), true);
+    std::optional<std::filesystem::path> enter;
+    if (ImGui::Selectable("../")) enter = m_folder.parent_path();
+    for (const auto& f : m_folders)
+        if (ImGui::Selectable((f.filename().string() + "/").c_str())) enter = f;
+    for (const auto& f : m_files) {
+        if (ImGui::Selectable(f.filename().string().c_str(), f.filename() == m_name, ImGuiSelectableFlags_AllowDoubleClick)) {
+            m_name = f.filename().string();
+            if (ImGui::IsMouseDoubleClicked(ImGuiMouseButton_Left) || !m_save) chosen = f.string();
+        }
+    }
+    ImGui::EndChild();
+    if (enter) {
+        m_folder = *enter;
+        list();
+    }
+    if (m_save) {
+        ImGui::SetNextItemWidth(-1);
+        if (ImGui::InputTextWithHint("##name", "file name", &m_name, ImGuiInputTextFlags_EnterReturnsTrue) && !m_name.empty())
+            chosen = (m_folder / m_name).string();
+    }
+    if (ImGui::Button(m_save ? "Save" : "Open") && !m_name.empty()) chosen = (m_folder / m_name).string();
+    ImGui::SameLine();
+    if (ImGui::Button("Cancel") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) ImGui::CloseCurrentPopup();
+    if (chosen) ImGui::CloseCurrentPopup();
+    ImGui::EndPopup();
+    return chosen;
+}
+
+}  // namespace editor

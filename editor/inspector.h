@@ -1,0 +1,36 @@
+// The inspector: the selected node's inputs and settings, built from its definition (sliders with
+// the definition's ranges, colour pickers, enum combos, texture file with a thumbnail).
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "editor/display_texture.h"
+#include "editor/document.h"
+#include "editor/edit_tracker.h"
+#include "editor/file_dialog.h"
+#include "graph/node_registry.h"
+#include "render/texture_cache.h"
+
+namespace editor {
+
+class Inspector {
+public:
+    // Draws the inspector for node `id` ("" for none); every edit goes to `document`.
+    void draw(Document& document, const graph::NodeRegistry& registry, const std::string& id);
+
+private:
+    void drawInput(Document& document, const graph::Node& node, const graph::NodeDefinition& def, const graph::InputDef& input);
+    void drawSetting(Document& document, const graph::Node& node, const graph::SettingDef& setting);
+    void drawTextureThumbnail(const std::string& path, const std::string& colorspace);
+
+    EditTracker m_edits;
+    FileDialog m_fileDialog;
+    std::string m_fileDialogTarget;  // "node/setting" the open dialog will set
+    // Texture thumbnails: the textures as the renderer would load them, shown sRGB-encoded.
+    std::unique_ptr<render::TextureCache> m_textures;
+    DisplayTexture m_thumbnail;
+    std::string m_thumbnailKey;
+};
+
+}  // namespace editor

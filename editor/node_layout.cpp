@@ -1,0 +1,29 @@
+// Node layout: header, optional thumbnail, one row per output, then one row per input.
+#include "editor/node_layout.h"
+
+namespace editor {
+
+NodeLayout layoutNode(const graph::Node& node, const graph::NodeDefinition* def, bool thumbnail) {
+    NodeLayout layout;
+    const ImVec2 origin(static_cast<float>(node.pos[0]), static_cast<float>(node.pos[1]));
+    layout.min = origin;
+    layout.toggleMin = ImVec2(origin.x + kNodeWidth - 20.0f, origin.y + 4.0f);
+    layout.toggleMax = ImVec2(origin.x + kNodeWidth - 4.0f, origin.y + kHeaderHeight - 4.0f);
+    float y = origin.y + kHeaderHeight;
+    if (thumbnail) {
+        const float x = origin.x + (kNodeWidth - kThumbnailSize) * 0.5f;
+        layout.thumbnailMin = ImVec2(x, y + 4.0f);
+        layout.thumbnailMax = ImVec2(x + kThumbnailSize, y + 4.0f + kThumbnailSize);
+        y += kThumbnailSize + 8.0f;
+    }
+    if (def) {
+        for (size_t i = 0; i < def->outputs.size(); ++i, y += kRowHeight)
+            layout.outputs.push_back({def->outputs[i].name, static_cast<int>(i), ImVec2(origin.x + kNodeWidth, y + kRowHeight * 0.5f)});
+        for (size_t i = 0; i < def->inputs.size(); ++i, y += kRowHeight)
+            layout.inputs.push_back({def->inputs[i].name, static_cast<int>(i), ImVec2(origin.x, y + kRowHeight * 0.5f)});
+    }
+    layout.max = ImVec2(origin.x + kNodeWidth, y + 6.0f);
+    return layout;
+}
+
+}  // namespace editor

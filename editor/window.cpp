@@ -1,0 +1,118 @@
+// GLFW window and context, ImGui's GLFW and OpenGL3 backends, drops and screenshots.
+#include "editor/window.h"
+
+#include <cstring>
+
+#include <epoxy/gl.h>
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+#include <imgui_impl_glfw.h>
+#include <imgui_impl_opengl3.h>
+
+namespace editor {
+
+namespace {
+
+void onGlfwError(int code, const char* message) { fprintf(stderr, "shadegraph-editor: GLFW error %d: %s\n", code, message); }
+
+void onDrop(GLFWwindow* glfwWindow, int count, const char** paths) {
+    auto* self = static_cast<std::vector<std::string>*>(glfwGetWindowUserPointer(glfwWindow));
+    for (int i = 0; i < count; ++i) self->emplace_back(paths[i]);
+}
+
+}  // namespace
+
+std::unique_ptr<Window> Window::create(int width, int height, std::string* error) {
+    glfwSetErrorCallback(onGlfwError);
+    if (!glfwInit()) {
+        if (error) *error = "cannot initialise GLFW (is DISPLAY set? under CI use xvfb-run)";
+        return nullptr;
+    }
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
+    glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+    glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
+    std::unique_ptr<Window> window(new Window);
+    window->m_window = glfwCreateWindow(width, height, "shadegraph", nullptr, nullptr);
+    if (!window->m_window) {
+        if (error) *error = "cannot create a window with an OpenGL 3.3 core context";
+        glfwTerminate();
+        return nullptr;
+    }
+    glfwMakeContextCurrent(window->m_window);
+    glfwSwapInterval(1);
+    glfwSetWindowUserPointer(window->m_window, &window->m_drops);
+    glfwSetDropCallback(window->m_window, onDrop);
+
+    IMGUI_CHECKVERSION();
+    ImGui::CreateContext();
+    ImGuiIO& io = ImGui::GetIO();
+    io.IniFilename = nullptr;  // the layout is fixed; nothing to remember between runs
+    ImGui::StyleColorsDark();
+    ImGui_ImplGlfw_InitForOpenGL(window->m_window, true);
+    ImGui_ImplOpenGL3_Init("#version 330 core");
+    return window;
+}
+
+Window::~Window() {
+    ImGui_ImplOpenGL3_Shutdown();
+    ImGui_ImplGlfw_Shutdown();
+    ImGui::DestroyContext();
+    glfwDestroyWindow(m_window);
+    glfwTerminate();
+}
+
+void Window::beginFrame(SyntheticInput* input) {
+    glfwPollEvents();
+    ImGui_ImplOpenGL3_NewFrame();
+    ImGui_ImplGlfw_NewFrame();
+    if (input) input->apply(ImGui::GetIO());
+    ImGui::NewFrame();
+}
+
+void Window::render() {
+    ImGui::Render();
+    int width = 0, height = 0;
+    glfwGetFramebufferSize(m_window, &width, &height);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glViewport(0, 0, width, height);
+    glClearColor(0.08f, 0.08f, 0.09f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
+    ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+}
+
+void Window::present() { glfwSwapBuffers(m_window); }
+
+Screenshot Window::capture() const {
+    Screenshot shot;
+    glfwGetFramebufferSize(m_window, &shot.width, &shot.height);
+    const size_t row = static_cast<size_t>(shot.width) * 4;
+    std::vector<unsigned char> bottomUp(row * static_cast<size_t>(shot.height));
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+    glReadBuffer(GL_BACK);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(0, 0, shot.width, shot.height, GL_RGBA, GL_UNSIGNED_BYTE, bottomUp.data());
+    shot.rgba.resize(bottomUp.size());
+    for (int y = 0; y < shot.height; ++y)
+        std::memcpy(shot.rgba.data() + static_cast<size_t>(y) * row,
+                    bottomUp.data() + static_cast<size_t>(shot.height - 1 - y) * row, row);
+    return shot;
+}
+
+bool Window::closeRequested() const { return glfwWindowShouldClose(m_window); }
+void Window::cancelClose() { glfwSetWindowShouldClose(m_window, GLFW_FALSE); }
+void Window::setVsync(bool on) { glfwSwapInterval(on ? 1 : 0); }
+
+void Window::setTitle(const std::string& title) {
+    if (title == m_title) return;
+    m_title = title;
+    glfwSetWindowTitle(m_window, title.c_str());
+}
+
+std::vector<std::string> Window::takeDrops() {
+    std::vector<std::string> drops;
+    drops.swap(m_drops);
+    return drops;
+}
+
+}  // namespace editor
