@@ -7,7 +7,9 @@
 namespace render {
 
 // Owns an EGL display and a config-less, surface-less GL context. Rendering goes into FBOs.
-// libepoxy resolves every GL and EGL entry point, so nothing else must load GL.
+// libepoxy resolves every GL and EGL entry point, so nothing else must load GL. One per
+// process at a time: EGL hands every caller the same surfaceless display, and destroying a
+// context terminates it.
 class EglContext {
 public:
     // Creates the context and makes it current on this thread. On failure returns nullptr and

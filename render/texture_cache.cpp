@@ -184,7 +184,16 @@ const Texture* TextureCache::texture(const std::string& path, const std::string&
     auto found = m_textures.find(key);
     if (found == m_textures.end()) {
         Entry entry;
-        if (std::optional<MipChain> chain = loadMipChain(path, colorspace, &entry.error)) {
+        std::optional<MipChain> chain = loadMipChain(path, colorspace, &entry.error);
+        GLint maxSize = 0;
+        glGetIntegerv(GL_MAX_TEXTURE_SIZE, &maxSize);
+        if (chain && (chain->levels[0].width > maxSize || chain->levels[0].height > maxSize)) {
+            entry.error = "texture \"" + path + "\" is " + std::to_string(chain->levels[0].width) + "x" +
+                          std::to_string(chain->levels[0].height) + ", larger than this GL's limit of " +
+                          std::to_string(maxSize);
+            chain.reset();
+        }
+        if (chain) {
             Texture& t = entry.texture;
             t.width = chain->levels[0].width;
             t.height = chain->levels[0].height;

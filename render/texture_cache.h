@@ -65,8 +65,8 @@ public:
     TextureCache(const TextureCache&) = delete;
     TextureCache& operator=(const TextureCache&) = delete;
 
-    // The texture, loaded and uploaded on first use. A failure is remembered too (so a missing
-    // file is not retried every frame) until invalidate() or clear().
+    // The texture, loaded and uploaded on first use; the pointer stays valid until invalidate()
+    // or clear(). A failure is remembered too (so a missing file is not retried every frame).
     const Texture* texture(const std::string& path, const std::string& colorspace, std::string* error);
 
     // A sampler object with exactly this state, plus the maximum anisotropy (up to 16) when the

@@ -91,6 +91,43 @@ TEST_F(RenderRenderer, EyeSpaceNormalsOfSphereAndPlane) {
     EXPECT_EQ(renderer.programs().size(), 1u);
 }
 
+TEST_F(RenderRenderer, EveryMeshAndTheCoarseDetail) {
+    render::Renderer renderer;
+    const codegen::Program program = makeProgram(kNormalShader);
+    graph::Preview preview;
+    preview.background = {0, 0, 0};
+    std::string error;
+
+    preview.mesh = "cube";
+    auto cube = renderer.render(program, preview, small(), &error);
+    ASSERT_TRUE(cube) << error;
+    expectPixel(cube->at(32, 32), {0.5f, 0.5f, 1.0f}, 1e-5f);  // the +Z face, flat
+
+    preview.mesh = "torus";
+    auto torus = renderer.render(program, preview, small(), &error);
+    ASSERT_TRUE(torus) << error;
+    expectPixel(torus->at(32, 32), {0, 0, 0}, 0.0f);  // the hole faces the camera
+    // Over the tube's centre line (x = 1) the ray meets the tube's front head on.
+    const int tube = 32 + static_cast<int>(std::lround(32.0 * 1.0 / (3.0 - render::kTorusMinorRadius) /
+                                                        std::tan(glm::radians(22.5))));
+    expectPixel(torus->at(tube, 32), {0.5f, 0.5f, 1.0f}, 0.05f);
+
+    // The coarse sphere is visibly a polygon: its silhouette, inscribed in the circle, covers less.
+    auto coverage = [](const render::Image& image) {
+        int covered = 0;
+        for (std::size_t i = 2; i < image.pixels.size(); i += 4) covered += image.pixels[i] > 0.0f;
+        return covered;
+    };
+    preview.mesh = "sphere";
+    auto fine = renderer.render(program, preview, small(), &error);
+    ASSERT_TRUE(fine) << error;
+    render::RenderSettings coarseSettings = small();
+    coarseSettings.detail = render::MeshDetail::Coarse;
+    auto coarse = renderer.render(program, preview, coarseSettings, &error);
+    ASSERT_TRUE(coarse) << error;
+    EXPECT_LT(coverage(*coarse), coverage(*fine) - 20);
+}
+
 // With non-uniform scale, normals carried by M^-T stay perpendicular to the surface (whose
 // directions are dFdx/dFdy of the eye-space position); carried by M they do not. The second
 // program is the control that shows the check can fail.
