@@ -6,6 +6,7 @@
 
 #include "cli/commands.h"
 #include "codegen/codegen.h"
+#include "codegen/glsl_check.h"
 #include "graph/json_io.h"
 #include "graph/node_registry.h"
 #include "graph/validate.h"
@@ -35,7 +36,7 @@ int runCompile(const CompileArgs& args) {
         graph::Node* n = loaded.graph.find(args.node);
         auto link = graph::parseLinkText(args.node);
         if (n) {
-            const graph::NodeDefinition* def = registry.find(n->type);
+            const graph::NodeDefinition* def = registry.resolve(*n);
             if (!def || def->outputs.empty()) {
                 std::fprintf(stderr, "%s: error: node \"%s\" has no output to compile\n", args.graph.c_str(), args.node.c_str());
                 return kInvalid;
@@ -49,6 +50,10 @@ int runCompile(const CompileArgs& args) {
         }
     }
     codegen::Result result = codegen::generate(loaded.graph, registry, options);
+    if (result.ok()) {
+        auto glslang = codegen::checkWithGlslang(result.program, loaded.graph);
+        result.diagnostics.insert(result.diagnostics.end(), glslang.begin(), glslang.end());
+    }
     printDiagnostics(result.diagnostics, args.graph);
     if (!result.ok()) return kInvalid;
     codegen::Stage stage = result.program.graphStage;
@@ -74,6 +79,11 @@ int runValidate(const std::vector<std::string>& graphs) {
         graph::LoadResult loaded = graph::loadGraphFile(file);
         std::vector<graph::Diagnostic> diagnostics = loaded.diagnostics;
         if (loaded.ok()) diagnostics = graph::validateGraph(loaded.graph, registry);
+        if (!graph::hasErrors(diagnostics)) {  // the reference compiler has the last word (custom code)
+            codegen::Result generated = codegen::generate(loaded.graph, registry);
+            diagnostics = generated.diagnostics;
+            if (generated.ok()) diagnostics = codegen::checkWithGlslang(generated.program, loaded.graph);
+        }
         printDiagnostics(diagnostics, file);
         if (graph::hasErrors(diagnostics)) {
             ++invalid;

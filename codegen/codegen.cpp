@@ -158,7 +158,7 @@ private:
         m_diagnostics.push_back(std::move(d));
     }
 
-    const NodeDefinition* def(size_t i) const { return m_registry.find(m_graph.nodes[i].type); }
+    const NodeDefinition* def(size_t i) const { return m_registry.resolve(m_graph.nodes[i]); }
 
     bool findRoot() {
         if (m_options.root) {

@@ -216,6 +216,7 @@ std::optional<NodeDefinition> parseNodeDefinition(const std::string& jsonText, c
         def.samplers = r.strings(j, "samplers", "");
         def.glslVersion = j.value("glsl_version", 330);
         def.isOutput = j.value("output", false);
+        def.portsFromCode = j.value("ports_from", "") == "code";
         auto list = [&](const char* key) -> const Json& {
             static const Json empty = Json::array();
             auto it = j.find(key);
@@ -238,7 +239,7 @@ std::optional<NodeDefinition> parseNodeDefinition(const std::string& jsonText, c
 
     // Cross-checks: every output is computed somehow, every $setting type names an enum setting.
     for (const auto& out : def.outputs)
-        if (out.expr.empty() && def.function.empty())
+        if (out.expr.empty() && def.function.empty() && !def.portsFromCode)
             r.fail("/outputs", "output \"" + out.name + "\" has no expr and the node has no function");
     auto checkSettingType = [&](const PortType& t, const std::string& port) {
         if (t.kind != PortType::Kind::FromSetting) return;
@@ -252,11 +253,109 @@ std::optional<NodeDefinition> parseNodeDefinition(const std::string& jsonText, c
     };
     for (const auto& in : def.inputs) checkSettingType(in.type, in.name);
     for (const auto& out : def.outputs) checkSettingType(out.type, out.name);
-    if (!def.function.empty() && def.glsl.find(def.function) == std::string::npos)
+    if (!def.function.empty() && !def.portsFromCode && def.glsl.find(def.function) == std::string::npos)
         r.fail("/function", "function \"" + def.function + "\" is not in the node's .glsl file");
     if (def.isOutput && !def.outputs.empty()) r.fail("/outputs", "an output node has no outputs");
     if (!r.ok()) return std::nullopt;
     return def;
+}
+
+namespace {
+
+// GLSL text with comments blanked out (same length, so offsets still match the code).
+std::string withoutComments(const std::string& code) {
+    std::string out = code;
+    for (size_t i = 0; i + 1 < out.size(); ++i) {
+        if (out[i] == '/' && out[i + 1] == '/') {
+            while (i < out.size() && out[i] != '\n') out[i++] = ' ';
+        } else if (out[i] == '/' && out[i + 1] == '*') {
+            const size_t end = out.find("*/", i + 2);
+            const size_t stop = end == std::string::npos ? out.size() : end + 2;
+            for (; i < stop; ++i)
+                if (out[i] != '\n') out[i] = ' ';
+        }
+    }
+    return out;
+}
+
+bool isIdentifier(const std::string& s) {
+    if (s.empty() || !(std::isalpha(static_cast<unsigned char>(s[0])) || s[0] == '_')) return false;
+    return std::all_of(s.begin(), s.end(), [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; });
+}
+
+std::vector<std::string> words(const std::string& s) {
+    std::vector<std::string> out;
+    std::string word;
+    for (char c : s + " ") {
+        if (std::isspace(static_cast<unsigned char>(c))) {
+            if (!word.empty()) out.push_back(word);
+            word.clear();
+        } else {
+            word += c;
+        }
+    }
+    return out;
+}
+
+}  // namespace
+
+bool definePortsFromCode(const std::string& code, const std::string& functionName, NodeDefinition& def,
+                         std::string* error) {
+    auto fail = [&](const std::string& why) {
+        if (error) *error = why;
+        return false;
+    };
+    const std::string text = withoutComments(code);
+    const size_t open = text.find('(');
+    const size_t close = text.find(')', open == std::string::npos ? 0 : open);
+    if (open == std::string::npos || close == std::string::npos)
+        return fail("expected a function: void name(float a, out vec3 result) { ... }");
+    const std::vector<std::string> head = words(text.substr(0, open));
+    if (head.size() != 2 || head[0] != "void" || !isIdentifier(head[1]))
+        return fail("the code must start with \"void name(\" (a function returning its results as out parameters)");
+    if (text.find('{', close) == std::string::npos) return fail("the function has no body { ... }");
+    def.inputs.clear();
+    def.outputs.clear();
+    std::string params = text.substr(open + 1, close - open - 1);
+    size_t start = 0;
+    while (start <= params.size()) {
+        size_t comma = params.find(',', start);
+        if (comma == std::string::npos) comma = params.size();
+        std::vector<std::string> w = words(params.substr(start, comma - start));
+        start = comma + 1;
+        if (w.empty()) {
+            if (comma == params.size() && def.inputs.empty() && def.outputs.empty()) break;
+            return fail("empty parameter in the function's parameter list");
+        }
+        bool isOut = false;
+        if (w[0] == "in" || w[0] == "out" || w[0] == "inout") {
+            isOut = w[0] != "in";
+            w.erase(w.begin());
+        }
+        if (w.size() != 2 || !isIdentifier(w[1])) return fail("cannot read parameter \"" + params.substr(0, 40) + "\"");
+        const auto type = parseTypeName(w[0]);
+        if (!type) return fail("parameter \"" + w[1] + "\" has type " + w[0] + "; ports are float, vec2, vec3 or vec4");
+        if (isOut) {
+            OutputDef out;
+            out.name = w[1];
+            out.type.fixed = *type;
+            out.doc = "out " + w[0] + " " + w[1];
+            def.outputs.push_back(out);
+        } else {
+            InputDef in;
+            in.name = w[1];
+            in.type.fixed = *type;
+            in.defaultValue.size = componentCount(*type);
+            in.doc = w[0] + " " + w[1];
+            def.inputs.push_back(in);
+        }
+    }
+    if (def.outputs.empty()) return fail("the function needs at least one out parameter (the node's outputs)");
+    def.function = functionName;
+    // Rename the function so that several custom nodes never clash.
+    def.glsl = code.substr(0, code.find(head[1], text.find("void") + 4)) + functionName +
+               code.substr(code.find(head[1], text.find("void") + 4) + head[1].size());
+    return true;
 }
 
 Json definitionToJson(const NodeDefinition& def) {
@@ -304,6 +403,7 @@ Json definitionToJson(const NodeDefinition& def) {
     }
     j["glsl_version"] = def.glslVersion;
     if (def.isOutput) j["output"] = true;
+    if (def.portsFromCode) j["ports_from"] = "code";
     return j;
 }
 

@@ -78,6 +78,9 @@ struct NodeDefinition {
     std::vector<std::string> uses;      // shaders/lib modules the node's GLSL needs
     int glslVersion = 330;
     bool isOutput = false;  // the graph's root: exactly one per graph
+    // The ports come from the GLSL function in the node's `code` setting (the custom node):
+    // in-parameters are inputs, out-parameters outputs. NodeRegistry::resolve() builds them.
+    bool portsFromCode = false;
 
     const InputDef* findInput(const std::string& name) const;
     const OutputDef* findOutput(const std::string& name) const;
@@ -90,6 +93,11 @@ struct NodeDefinition {
 std::optional<NodeDefinition> parseNodeDefinition(const std::string& jsonText, const std::string& glsl,
                                                   const std::string& file,
                                                   std::vector<Diagnostic>& diagnostics);
+
+// A user's GLSL function read as ports: `void name(float a, vec3 b, out vec3 c) { ... }`.
+// On success `def` gets inputs, outputs, `function` and `glsl` (renamed to `functionName`).
+bool definePortsFromCode(const std::string& code, const std::string& functionName, NodeDefinition& def,
+                         std::string* error);
 
 // The definition as the machine-readable catalogue prints it.
 Json definitionToJson(const NodeDefinition& def);

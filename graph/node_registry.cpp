@@ -62,6 +62,45 @@ const NodeDefinition* NodeRegistry::find(std::string_view type) const {
     return it == m_byType.end() ? nullptr : &m_definitions[it->second];
 }
 
+NodeRegistry::NodeRegistry(NodeRegistry&& other) noexcept
+    : m_definitions(std::move(other.m_definitions)), m_byType(std::move(other.m_byType)), m_fromCode(std::move(other.m_fromCode)) {}
+
+NodeRegistry& NodeRegistry::operator=(NodeRegistry&& other) noexcept {
+    m_definitions = std::move(other.m_definitions);
+    m_byType = std::move(other.m_byType);
+    m_fromCode = std::move(other.m_fromCode);
+    return *this;
+}
+
+const NodeDefinition* NodeRegistry::resolve(const Node& node, std::string* error) const {
+    const NodeDefinition* base = find(node.type);
+    if (!base || !base->portsFromCode) return base;
+    const Json* code = node.setting("code");
+    const SettingDef* codeSetting = base->findSetting("code");
+    const std::string text = code && code->is_string() ? code->get<std::string>()
+                             : codeSetting                ? codeSetting->defaultValue
+                                                          : "";
+    const std::string key = node.type + std::string(1, '\0') + text;
+    std::lock_guard<std::mutex> lock(m_codeMutex);
+    auto it = m_fromCode.find(key);
+    if (it == m_fromCode.end()) {
+        auto def = std::make_unique<NodeDefinition>(*base);
+        // Named by a hash of the code: deterministic, and equal code shares one function.
+        uint32_t hash = 2166136261u;
+        for (unsigned char c : text) hash = (hash ^ c) * 16777619u;
+        char name[32];
+        std::snprintf(name, sizeof name, "nd_%s_%08x", base->type.c_str(), hash);
+        std::string why;
+        if (!definePortsFromCode(text, name, *def, &why)) {
+            def.reset();
+            if (error) *error = why;
+            return base;
+        }
+        it = m_fromCode.emplace(key, std::move(def)).first;
+    }
+    return it->second.get();
+}
+
 std::vector<std::string> NodeRegistry::typeNames() const {
     std::vector<std::string> names;
     for (const auto& d : m_definitions) names.push_back(d.type);

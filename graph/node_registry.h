@@ -1,6 +1,9 @@
 // The catalogue of node types, in one place, loaded from the embedded shaders/nodes/ files.
 #pragma once
 
+#include <map>
+#include <memory>
+#include <mutex>
 #include <string>
 #include <string_view>
 #include <unordered_map>
@@ -20,12 +23,23 @@ public:
                                   std::vector<Diagnostic>& diagnostics);
 
     const NodeDefinition* find(std::string_view type) const;
+
+    // The definition that applies to `node`: its type's, or for a type whose ports come from
+    // code (custom) one built from the node's `code` setting, cached by code. If that code cannot
+    // be read, the type's definition (no ports) and the reason in *error.
+    const NodeDefinition* resolve(const Node& node, std::string* error = nullptr) const;
     const std::vector<NodeDefinition>& all() const { return m_definitions; }  // sorted by category, type
     std::vector<std::string> typeNames() const;
+
+    NodeRegistry() = default;
+    NodeRegistry(NodeRegistry&& other) noexcept;
+    NodeRegistry& operator=(NodeRegistry&& other) noexcept;
 
 private:
     std::vector<NodeDefinition> m_definitions;
     std::unordered_map<std::string, size_t> m_byType;
+    mutable std::mutex m_codeMutex;
+    mutable std::map<std::string, std::unique_ptr<NodeDefinition>> m_fromCode;  // "type\0code" -> definition
 };
 
 }  // namespace graph

@@ -107,7 +107,11 @@ private:
             if (!fresh)
                 error(nodePath(i) + "/id", "node \"" + n.id + "\": duplicate id (also node " + std::to_string(it->second) +
                                                "); ids must be unique", n.id, "id");
-            m_defs[i] = m_registry.find(n.type);
+            std::string codeError;
+            m_defs[i] = m_registry.resolve(n, &codeError);
+            if (!codeError.empty())
+                error(nodePath(i) + "/settings/code", "node \"" + n.id + "\" (" + n.type + "): setting \"code\": " + codeError,
+                      n.id, "code");
             if (!m_defs[i] && !n.type.empty())
                 error(nodePath(i) + "/type", "node \"" + n.id + "\": unknown node type \"" + n.type + "\"" +
                                                  suggestion(n.type, m_registry.typeNames()) +

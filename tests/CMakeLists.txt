@@ -2,11 +2,10 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-add_library(shadegraph_test_support STATIC support/glslang_check.cpp)
-target_include_directories(shadegraph_test_support PUBLIC ${PROJECT_SOURCE_DIR})
-target_compile_definitions(shadegraph_test_support PUBLIC SHADEGRAPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(shadegraph_test_support PUBLIC shadegraph_codegen glslang::glslang
-  glslang::glslang-default-resource-limits GTest::gtest Threads::Threads PRIVATE shadegraph_warnings)
+add_library(shadegraph_test_support INTERFACE)
+target_include_directories(shadegraph_test_support INTERFACE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(shadegraph_test_support INTERFACE SHADEGRAPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(shadegraph_test_support INTERFACE shadegraph_codegen GTest::gtest)
 
 function(shadegraph_test name label)
   add_executable(${name} ${ARGN})
@@ -25,10 +24,15 @@ shadegraph_test(codegen_tests codegen
   codegen/codegen_test.cpp
   codegen/glslang_test.cpp)
 
+add_subdirectory(nodes)
+
 shadegraph_test(cli_tests cli cli/cli_test.cpp)
 target_compile_definitions(cli_tests PRIVATE SHADEGRAPH_CLI="$<TARGET_FILE:shadegraph>")
 add_dependencies(cli_tests shadegraph)
 
 if(SHADEGRAPH_RENDER AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/render/CMakeLists.txt)
   add_subdirectory(render)
+endif()
+if(SHADEGRAPH_RENDER)
+  add_subdirectory(editor)
 endif()

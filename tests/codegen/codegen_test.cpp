@@ -2,6 +2,8 @@
 #include <gtest/gtest.h>
 
 #include "codegen/codegen.h"
+#include "codegen/glsl_check.h"
+#include "graph/validate.h"
 #include "graph/json_io.h"
 
 namespace {
@@ -267,6 +269,68 @@ TEST(Codegen, NestedFunctionInputs) {
     const std::string& s = r.program.fragmentSource;
     EXPECT_NE(s.find("float n_inner_height_fn(vec2 st);"), std::string::npos);
     EXPECT_NE(s.find("n_inner_height_fn(st + vec2(u_inner_delta, 0.0))"), std::string::npos) << s;
+}
+
+}  // namespace
+
+namespace {
+
+const char* kCustomGraph = R"({"format": "shadegraph", "version": 1, "nodes": [
+    {"id": "c", "type": "custom", "settings": {"code": "// tint\nvoid tint(vec3 base, float amount, out vec3 color, out float grey) {\n    color = base * amount;\n    grey = dot(color, vec3(0.333));\n}\n"},
+     "inputs": {"base": [1, 0.5, 0], "amount": 0.5}},
+    {"id": "out", "type": "output", "inputs": {"color": {"link": "c.color"}, "alpha": {"link": "c.grey"}}}]})";
+
+TEST(Custom, PortsComeFromTheFunctionSignature) {
+    LoadResult lr = parseGraph(kCustomGraph);
+    ASSERT_TRUE(lr.ok());
+    const NodeDefinition* def = NodeRegistry::builtin().resolve(*lr.graph.find("c"));
+    ASSERT_NE(def, nullptr);
+    ASSERT_EQ(def->inputs.size(), 2u);
+    EXPECT_EQ(def->inputs[0].name, "base");
+    EXPECT_EQ(def->inputs[0].type.fixed, ValueType::Vec3);
+    ASSERT_EQ(def->outputs.size(), 2u);
+    EXPECT_EQ(def->outputs[1].name, "grey");
+    auto r = codegen::generate(lr.graph, NodeRegistry::builtin());
+    ASSERT_TRUE(r.ok()) << r.diagnostics[0].format();
+    EXPECT_NE(r.program.fragmentSource.find("(vec3 base, float amount, out vec3 color, out float grey)"), std::string::npos);
+    EXPECT_EQ(r.program.fragmentSource.find("void tint("), std::string::npos) << "renamed so custom nodes never clash";
+    EXPECT_TRUE(codegen::checkWithGlslang(r.program, lr.graph).empty());
+}
+
+TEST(Custom, UnreadableSignatureIsAnErrorOnTheNode) {
+    for (const char* code : {"float f(float x) { return x; }", "void f(float x) { }", "void f(sampler2D s, out vec3 c) {}", "garbage"}) {
+        Graph g;
+        Node n;
+        n.id = "c";
+        n.type = "custom";
+        n.setSetting("code", code);
+        g.nodes.push_back(n);
+        auto problems = validateGraph(g, NodeRegistry::builtin());
+        bool found = false;
+        for (const auto& d : problems) found = found || (d.node == "c" && d.field == "code");
+        EXPECT_TRUE(found) << code;
+    }
+}
+
+TEST(Custom, GlslangErrorsNameTheNodeAndTheLineInItsCode) {
+    LoadResult lr = parseGraph(R"({"format": "shadegraph", "version": 1, "nodes": [
+        {"id": "mine", "type": "custom", "settings": {"code": "void f(vec3 a, out vec3 c) {\n    c = a;\n    c += undefined_thing;\n}\n"}},
+        {"id": "out", "type": "output", "inputs": {"color": {"link": "mine.c"}}}]})");
+    ASSERT_TRUE(lr.ok());
+    auto r = codegen::generate(lr.graph, NodeRegistry::builtin());
+    ASSERT_TRUE(r.ok());
+    auto problems = codegen::checkWithGlslang(r.program, lr.graph);
+    ASSERT_FALSE(problems.empty());
+    EXPECT_EQ(problems[0].node, "mine");
+    EXPECT_EQ(problems[0].field, "code");
+    EXPECT_EQ(problems[0].line, 3);
+    EXPECT_NE(problems[0].message.find("undefined_thing"), std::string::npos) << problems[0].message;
+}
+
+TEST(Custom, DefaultCodeWorks) {
+    auto r = compile(R"({"id": "c", "type": "custom"}, {"id": "out", "type": "output", "inputs": {"color": {"link": "c.result"}}})");
+    ASSERT_TRUE(r.ok());
+    EXPECT_TRUE(codegen::checkWithGlslang(r.program, Graph{}).empty());
 }
 
 }  // namespace
