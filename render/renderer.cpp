@@ -147,7 +147,6 @@ bool Renderer::draw(const codegen::Program& program, const graph::Preview& previ
     // flips the normal of back faces with gl_FrontFacing.
     glDisable(GL_CULL_FACE);
     glDisable(GL_BLEND);
-    glDisable(GL_FRAMEBUFFER_SRGB);  // the FBO holds linear light; encoding happens on output
     const graph::Vec3d& bg = preview.background;
     glClearColor(static_cast<float>(bg[0]), static_cast<float>(bg[1]), static_cast<float>(bg[2]), 1.0f);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);

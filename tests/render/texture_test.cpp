@@ -26,7 +26,9 @@ void writeImage(const std::string& path, int width, int height, int channels, OI
     }
     auto out = OIIO::ImageOutput::create(path);
     ASSERT_TRUE(out) << OIIO::geterror();
-    ASSERT_TRUE(out->open(path, OIIO::ImageSpec(width, height, channels, type))) << out->geterror();
+    OIIO::ImageSpec spec(width, height, channels, type);
+    spec.attribute("oiio:UnassociatedAlpha", 1);  // the values are straight colour: store them as given
+    ASSERT_TRUE(out->open(path, spec)) << out->geterror();
     ASSERT_TRUE(out->write_image(OIIO::TypeDescFromC<T>::value(), pixels.data())) << out->geterror();
     ASSERT_TRUE(out->close());
 }
@@ -67,6 +69,24 @@ TEST(RenderTexture, MipChainIsFilteredInLinearLight) {
     const auto linear = render::loadMipChain(path, "linear", &error);
     ASSERT_TRUE(linear) << error;
     EXPECT_NEAR(linear->levels.back().rgba[0], 0.5f, 0.02f);
+}
+
+TEST(RenderTexture, MipChainFiltersWithPremultipliedAlpha) {
+    TempDir dir;
+    // Opaque red beside transparent green: the green has no coverage and must not tint the red.
+    const std::string path = dir.file("cutout.png");
+    writeImage<std::uint8_t>(path, 2, 1, 4, OIIO::TypeDesc::UINT8, [](int x, int) {
+        return x == 0 ? std::array<std::uint8_t, 4>{255, 0, 0, 255} : std::array<std::uint8_t, 4>{0, 255, 0, 0};
+    });
+    std::string error;
+    const auto chain = render::loadMipChain(path, "linear", &error);
+    ASSERT_TRUE(chain) << error;
+    ASSERT_EQ(chain->levels.size(), 2u);
+    EXPECT_EQ(chain->levels[0].rgba[5], 1.0f) << "straight colour is read as stored";
+    const std::vector<float>& top = chain->levels[1].rgba;
+    EXPECT_NEAR(top[0], 1.0f, 1e-4f);
+    EXPECT_NEAR(top[1], 0.0f, 1e-4f);
+    EXPECT_NEAR(top[3], 0.5f, 0.02f);
 }
 
 TEST(RenderTexture, MipChainOfNonPowerOfTwoHalvesDownToOne) {
