@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <fstream>
 
+#define GLFW_INCLUDE_NONE  // GL comes from libepoxy
 #include <GLFW/glfw3.h>
 #include <imgui.h>
 #include <imgui_stdlib.h>
@@ -110,11 +111,11 @@ bool App::frame(SyntheticInput* input, Screenshot* capture) {
     m_sideWidth = std::clamp(m_sideWidth, 240.0f, std::max(240.0f, width - m_paletteWidth - 300.0f));
     drawPalette();
     ImGui::SameLine(0, 0);
-    splitter("split_left", true, kSplitter, &m_paletteWidth, 1.0f, 120.0f, width * 0.4f);
+    splitter("split_left", true, kSplitter, ImGui::GetContentRegionAvail().y, &m_paletteWidth, 1.0f, 120.0f, width * 0.4f);
     ImGui::SameLine(0, 0);
     drawCentre();
     ImGui::SameLine(0, 0);
-    splitter("split_right", true, kSplitter, &m_sideWidth, -1.0f, 240.0f, width * 0.6f);
+    splitter("split_right", true, kSplitter, ImGui::GetContentRegionAvail().y, &m_sideWidth, -1.0f, 240.0f, width * 0.6f);
     ImGui::SameLine(0, 0);
     drawSidePanel();
     handleShortcuts();
@@ -170,7 +171,7 @@ void App::drawCentre() {
     m_canvasCentre = m_canvas.view().screenToGrid(ImVec2(m_canvas.view().origin.x + size.x * 0.5f, m_canvas.view().origin.y + size.y * 0.5f));
     ImGui::EndChild();
     ImGui::PushID("bottom");
-    splitter("split_bottom", false, kSplitter, &m_bottomHeight, -1.0f, 60.0f, height - 150.0f);
+    splitter("split_bottom", false, kSplitter, width, &m_bottomHeight, -1.0f, 60.0f, height - 150.0f);
     ImGui::PopID();
     ImGui::BeginChild("bottom_panels", ImVec2(width, m_bottomHeight), true);
     if (ImGui::BeginTabBar("bottom_tabs")) {

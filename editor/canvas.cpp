@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#define GLFW_INCLUDE_NONE  // GL comes from libepoxy
 #include <GLFW/glfw3.h>
 
 #include "editor/canvas_style.h"
@@ -176,7 +177,9 @@ std::vector<CanvasEdit> Canvas::draw(const CanvasContext& context, ImVec2 size) 
     applyFrame(layouts, size);
 
     handleMouse(context, layouts, edits);
-    if (ImGui::IsWindowFocused() && !ImGui::GetIO().WantTextInput && !m_search.isOpen()) handleKeys(context, edits);
+    // Keys act on the canvas it is focused or under the mouse (Blender's rule: the hovered editor).
+    const bool active = ImGui::IsWindowFocused() || ImGui::IsWindowHovered();
+    if (active && !ImGui::GetIO().WantTextInput && !m_search.isOpen()) handleKeys(context, edits);
 
     ImDrawList* draw = ImGui::GetWindowDrawList();
     draw->PushClipRect(m_view.origin, add(m_view.origin, size), true);

@@ -45,7 +45,9 @@ GLuint compile(GLenum stage, const char* source) {
     return shader;
 }
 
-// The program and an empty vertex array (core profile needs one bound), made once per process.
+}  // namespace
+
+// The program and an empty vertex array (core profile needs one bound).
 struct EncodePass {
     GLuint program = 0, vao = 0;
     EncodePass() {
@@ -58,10 +60,20 @@ struct EncodePass {
         glDeleteShader(fs);
         glGenVertexArrays(1, &vao);
     }
+    ~EncodePass() {
+        glDeleteProgram(program);
+        glDeleteVertexArrays(1, &vao);
+    }
+    EncodePass(const EncodePass&) = delete;
+    EncodePass& operator=(const EncodePass&) = delete;
 };
 
-EncodePass& encodePass() {
-    static EncodePass pass;
+namespace {
+
+std::shared_ptr<const EncodePass> sharedEncodePass() {
+    static std::weak_ptr<const EncodePass> shared;
+    std::shared_ptr<const EncodePass> pass = shared.lock();
+    if (!pass) shared = pass = std::make_shared<const EncodePass>();
     return pass;
 }
 
@@ -74,22 +86,37 @@ DisplayTexture::~DisplayTexture() {
 
 ImTextureID DisplayTexture::imguiId() const { return reinterpret_cast<ImTextureID>(static_cast<intptr_t>(m_texture)); }
 
+void DisplayTexture::allocate(int width, int height, const void* pixels) {
+    if (!m_texture) glGenTextures(1, &m_texture);
+    glBindTexture(GL_TEXTURE_2D, m_texture);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, width, height, 0, GL_RGBA, GL_UNSIGNED_BYTE, pixels);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, pixels ? GL_NEAREST : GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, pixels ? GL_NEAREST : GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, pixels ? GL_REPEAT : GL_CLAMP_TO_EDGE);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, pixels ? GL_REPEAT : GL_CLAMP_TO_EDGE);
+    glBindTexture(GL_TEXTURE_2D, 0);
+    m_width = width;
+    m_height = height;
+}
+
+void DisplayTexture::makeChecker() {
+    constexpr int kSize = 64, kCell = 8;
+    std::vector<std::uint32_t> pixels(kSize * kSize);
+    for (int y = 0; y < kSize; ++y)
+        for (int x = 0; x < kSize; ++x)
+            pixels[static_cast<size_t>(y * kSize + x)] = ((x / kCell + y / kCell) % 2) ? 0xffff00ffu : 0xff200020u;
+    allocate(kSize, kSize, pixels.data());
+}
+
 void DisplayTexture::encode(GLuint linear, int width, int height) {
-    if (width != m_width || height != m_height) {
-        if (!m_texture) glGenTextures(1, &m_texture);
-        glBindTexture(GL_TEXTURE_2D, m_texture);
-        glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, width, height, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
-        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    if (!m_pass) m_pass = sharedEncodePass();
+    if (width != m_width || height != m_height || !m_fbo) {
+        allocate(width, height, nullptr);
         if (!m_fbo) glGenFramebuffers(1, &m_fbo);
         glBindFramebuffer(GL_FRAMEBUFFER, m_fbo);
         glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, m_texture, 0);
-        m_width = width;
-        m_height = height;
     }
-    const EncodePass& pass = encodePass();
+    const EncodePass& pass = *m_pass;
     glBindFramebuffer(GL_FRAMEBUFFER, m_fbo);
     glViewport(0, 0, width, height);
     glDisable(GL_DEPTH_TEST);
@@ -105,24 +132,6 @@ void DisplayTexture::encode(GLuint linear, int width, int height) {
     glBindVertexArray(0);
     glUseProgram(0);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
-}
-
-ImTextureID errorCheckerTexture() {
-    static GLuint texture = [] {
-        constexpr int kSize = 64, kCell = 8;
-        std::vector<std::uint32_t> pixels(kSize * kSize);
-        for (int y = 0; y < kSize; ++y)
-            for (int x = 0; x < kSize; ++x)
-                pixels[static_cast<size_t>(y * kSize + x)] = ((x / kCell + y / kCell) % 2) ? 0xffff00ffu : 0xff200020u;
-        GLuint id = 0;
-        glGenTextures(1, &id);
-        glBindTexture(GL_TEXTURE_2D, id);
-        glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, kSize, kSize, 0, GL_RGBA, GL_UNSIGNED_BYTE, pixels.data());
-        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-        return id;
-    }();
-    return reinterpret_cast<ImTextureID>(static_cast<intptr_t>(texture));
 }
 
 }  // namespace editor

@@ -2,12 +2,17 @@
 // output (so the editor looks like `shadegraph render`'s PNGs), and the error checker.
 #pragma once
 
+#include <memory>
+
 #include <epoxy/gl.h>
 #include <imgui.h>
 
 namespace editor {
 
-// An RGBA8 texture with a framebuffer to draw into it; owns both.
+struct EncodePass;
+
+// An RGBA8 texture with a framebuffer to draw into it; owns both. The encoding shader is shared
+// by all display textures alive, and goes with the last of them (so with its GL context).
 class DisplayTexture {
 public:
     DisplayTexture() = default;
@@ -18,11 +23,16 @@ public:
     // Copies `linear` (any GL texture holding linear light) into this texture, sRGB-encoded and
     // resized to width x height. Rows stay in GL order (bottom-up): show with flippedUv().
     void encode(GLuint linear, int width, int height);
+    // Fills it with a magenta and black checker: what is shown in place of a failed render.
+    void makeChecker();
     GLuint id() const { return m_texture; }
     ImTextureID imguiId() const;
     bool valid() const { return m_texture != 0; }
 
 private:
+    void allocate(int width, int height, const void* pixels);
+
+    std::shared_ptr<const EncodePass> m_pass;
     GLuint m_texture = 0, m_fbo = 0;
     int m_width = 0, m_height = 0;
 };
@@ -30,8 +40,5 @@ private:
 // ImGui::Image uvs that show a bottom-up GL texture upright.
 inline ImVec2 flippedUvMin() { return ImVec2(0.0f, 1.0f); }
 inline ImVec2 flippedUvMax() { return ImVec2(1.0f, 0.0f); }
-
-// A magenta and black checker shown in place of a render that failed; created on first use.
-ImTextureID errorCheckerTexture();
 
 }  // namespace editor

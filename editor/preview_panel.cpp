@@ -72,7 +72,8 @@ void PreviewPanel::drawImage(Document& document, float size) {
     if (m_drawnOk) {
         draw->AddImage(m_display.imguiId(), min, max, flippedUvMin(), flippedUvMax());
     } else {
-        draw->AddImage(errorCheckerTexture(), min, max, ImVec2(0, 0), ImVec2(size / 64.0f, size / 64.0f));
+        if (!m_checker.valid()) m_checker.makeChecker();
+        draw->AddImage(m_checker.imguiId(), min, max, ImVec2(0, 0), ImVec2(size / 64.0f, size / 64.0f));
         const char* why = !m_live.ok() ? "graph has errors (see Problems)"
                           : !m_compileMessages.empty() ? "shader does not compile (see Problems)"
                                                        : m_renderError.c_str();

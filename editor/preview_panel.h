@@ -47,6 +47,7 @@ private:
     LiveProgram m_live;
     LiveProgram::Change m_lastChange = LiveProgram::Change::None;
     DisplayTexture m_display;
+    DisplayTexture m_checker;
     EditTracker m_edits;
     unsigned long long m_programRevision = ~0ull;
     unsigned long long m_drawnRevision = ~0ull;

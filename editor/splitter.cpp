@@ -7,9 +7,9 @@
 
 namespace editor {
 
-void splitter(const char* id, bool vertical, float thickness, float* size, float sign, float minSize, float maxSize) {
-    const ImVec2 avail = ImGui::GetContentRegionAvail();
-    const ImVec2 extent = vertical ? ImVec2(thickness, avail.y) : ImVec2(avail.x, thickness);
+void splitter(const char* id, bool vertical, float thickness, float length, float* size, float sign, float minSize,
+              float maxSize) {
+    const ImVec2 extent = vertical ? ImVec2(thickness, length) : ImVec2(length, thickness);
     ImGui::InvisibleButton(id, extent);
     const bool hot = ImGui::IsItemActive() || ImGui::IsItemHovered();
     if (hot) ImGui::SetMouseCursor(vertical ? ImGuiMouseCursor_ResizeEW : ImGuiMouseCursor_ResizeNS);

@@ -1,6 +1,7 @@
 // Scripted input written into ImGui's IO exactly as the GLFW backend would write real input.
 #include "editor/synthetic_input.h"
 
+#define GLFW_INCLUDE_NONE  // GL comes from libepoxy
 #include <GLFW/glfw3.h>
 
 namespace editor {

@@ -4,6 +4,7 @@
 #include <cstring>
 
 #include <epoxy/gl.h>
+#define GLFW_INCLUDE_NONE  // GL comes from libepoxy
 #include <GLFW/glfw3.h>
 #include <imgui.h>
 #include <imgui_impl_glfw.h>

@@ -1,0 +1,25 @@
+# tests/editor/: the editor's parts without a display (canvas, clipboard, document, live program;
+# ImGui runs headless), and the whole application in a real GLFW window under Xvfb.
+shadegraph_test(editor_tests editor
+  canvas_test.cpp
+  clipboard_test.cpp
+  document_test.cpp
+  live_program_test.cpp)
+target_link_libraries(editor_tests PRIVATE shadegraph_editor_lib)
+
+add_executable(editor_window_test editor_window_test.cpp)
+target_link_libraries(editor_window_test PRIVATE shadegraph_editor_lib shadegraph_test_support GTest::gtest_main
+  shadegraph_warnings)
+target_compile_definitions(editor_window_test PRIVATE EDITOR_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+
+# A real window needs an X server: Xvfb through xvfb-run. Without it the test fails and says so,
+# rather than skipping: the window test is the editor's acceptance test.
+find_program(XVFB_RUN xvfb-run)
+if(XVFB_RUN)
+  add_test(NAME editor_window COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1000x24" $<TARGET_FILE:editor_window_test>)
+else()
+  add_test(NAME editor_window COMMAND sh -c
+    "echo 'editor_window needs xvfb-run (Debian packages xvfb and xauth; run scripts/setup.sh)' >&2; exit 1")
+endif()
+set_tests_properties(editor_window PROPERTIES LABELS "editor;window" TIMEOUT 180
+  ENVIRONMENT "LIBGL_ALWAYS_SOFTWARE=1;MESA_SHADER_CACHE_DIR=${CMAKE_CURRENT_BINARY_DIR}/mesa_shader_cache")

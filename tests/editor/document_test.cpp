@@ -1,0 +1,105 @@
+// Document state (dirty marker, save, reopen), recent files and crash recovery.
+#include <filesystem>
+#include <fstream>
+
+#include <gtest/gtest.h>
+
+#include "editor/document.h"
+#include "editor/recent_files.h"
+#include "editor/recovery.h"
+#include "editor/starter_graph.h"
+#include "graph/json_io.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+class DocumentTest : public ::testing::Test {
+protected:
+    void SetUp() override {
+        dir = fs::temp_directory_path() / ("shadegraph_document_test_" + std::to_string(::getpid()));
+        fs::remove_all(dir);
+        fs::create_directories(dir);
+    }
+    void TearDown() override { fs::remove_all(dir); }
+    fs::path dir;
+};
+
+TEST_F(DocumentTest, DirtyUntilSavedAndTitleShowsIt) {
+    editor::Document doc(editor::starterGraph());
+    EXPECT_FALSE(doc.dirty());
+    EXPECT_EQ(doc.title(), "untitled - shadegraph");
+    doc.execute(graph::moveNodes({"base"}, {10, 0}));
+    EXPECT_TRUE(doc.dirty());
+    EXPECT_EQ(doc.title(), "*untitled - shadegraph");
+    std::string error;
+    EXPECT_FALSE(doc.save(&error)) << "no path yet";
+    ASSERT_TRUE(doc.saveAs(dir / "a.json", &error)) << error;
+    EXPECT_FALSE(doc.dirty());
+    EXPECT_EQ(doc.title(), "a.json - shadegraph");
+
+    editor::Document reopened(editor::starterGraph());
+    ASSERT_TRUE(reopened.open(dir / "a.json", &error)) << error;
+    EXPECT_EQ(graph::serializeGraph(reopened.graph()), graph::serializeGraph(doc.graph()));
+    EXPECT_EQ(reopened.graph().find("base")->pos[0], 10.0);
+}
+
+TEST_F(DocumentTest, OpenFailureKeepsTheDocument) {
+    editor::Document doc(editor::starterGraph());
+    std::ofstream(dir / "bad.json") << "{ not json";
+    std::string error;
+    EXPECT_FALSE(doc.open(dir / "bad.json", &error));
+    EXPECT_FALSE(error.empty());
+    EXPECT_EQ(doc.graph().nodes.size(), 3u);
+}
+
+TEST_F(DocumentTest, SaveAsElsewhereRebasesTexturePaths) {
+    editor::Document doc(editor::starterGraph());
+    std::string error;
+    fs::create_directories(dir / "a" / "tex");
+    ASSERT_TRUE(doc.saveAs(dir / "a" / "g.json", &error)) << error;
+    graph::Node tex;
+    tex.id = "tex";
+    tex.type = "texture";
+    tex.setSetting("file", graph::Json("tex/brick.png"));
+    doc.execute(graph::addNode(tex));
+    fs::create_directories(dir / "b");
+    ASSERT_TRUE(doc.saveAs(dir / "b" / "g.json", &error)) << error;
+    EXPECT_EQ(doc.graph().find("tex")->setting("file")->get<std::string>(), "../a/tex/brick.png");
+}
+
+TEST_F(DocumentTest, RecentFilesMostRecentFirstWithoutDuplicates) {
+    {
+        editor::RecentFiles recent(dir);
+        recent.add(dir / "one.json");
+        recent.add(dir / "two.json");
+        recent.add(dir / "one.json");
+    }
+    editor::RecentFiles again(dir);
+    ASSERT_EQ(again.files().size(), 2u);
+    EXPECT_EQ(fs::path(again.files()[0]).filename(), "one.json");
+}
+
+TEST_F(DocumentTest, RecoveryWritesAfterDirtyTimeAndRestores) {
+    editor::Document doc(editor::starterGraph());
+    ASSERT_TRUE(doc.saveAs(dir / "g.json", nullptr));
+    editor::Recovery recovery(dir / "config", 30.0);
+    recovery.tick(doc, 100.0);
+    EXPECT_FALSE(recovery.pending()) << "a clean document is not autosaved";
+    doc.execute(graph::moveNodes({"out"}, {5, 5}));
+    recovery.tick(doc, 20.0);
+    EXPECT_FALSE(recovery.pending());
+    recovery.tick(doc, 11.0);
+    std::optional<editor::RecoveredGraph> found = recovery.pending();
+    ASSERT_TRUE(found);
+    EXPECT_EQ(found->originalPath, doc.path());
+    EXPECT_EQ(graph::serializeGraph(found->graph), graph::serializeGraph(doc.graph()));
+
+    editor::Document restored(editor::starterGraph());
+    restored.adoptUnsaved(std::move(found->graph), found->originalPath);
+    EXPECT_TRUE(restored.dirty());
+    recovery.discard();
+    EXPECT_FALSE(recovery.pending());
+}
+
+}  // namespace

@@ -1,0 +1,209 @@
+// The editor in a real GLFW window (under Xvfb), driven through ImGui's input like a user: add a
+// node from the search popup, link it by dragging, edit a parameter, undo, redo, save, reopen,
+// and check that the preview shows a shaded mesh in a screenshot.
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <gtest/gtest.h>
+
+#include "editor/screenshot.h"
+#include "editor/starter_graph.h"
+#include "graph/json_io.h"
+#include "window_driver.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using editor_test::WindowDriver;
+
+std::string readFile(const fs::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+const graph::Link* linkOf(const graph::Graph& g, const std::string& node, const std::string& input) {
+    const graph::Node* n = g.find(node);
+    const graph::InputValue* v = n ? n->input(input) : nullptr;
+    return v ? graph::asLink(*v) : nullptr;
+}
+
+double constantOf(const graph::Graph& g, const std::string& node, const std::string& input) {
+    const graph::Node* n = g.find(node);
+    const graph::InputValue* v = n ? n->input(input) : nullptr;
+    const graph::Value* c = v ? graph::asConstant(*v) : nullptr;
+    return c ? c->v[0] : -1.0;
+}
+
+ImVec2 centre(const std::string& probeName) {
+    std::optional<editor::probe::Rect> rect = editor::probe::find(probeName);
+    EXPECT_TRUE(rect) << "nothing named " << probeName << " was drawn";
+    return rect ? rect->center() : ImVec2(0, 0);
+}
+
+class EditorWindow : public ::testing::Test {
+protected:
+    void SetUp() override {
+        m_dir = fs::temp_directory_path() / ("shadegraph_editor_test_" + std::to_string(::getpid()));
+        fs::remove_all(m_dir);
+        fs::create_directories(m_dir / "config");
+        m_file = m_dir / "graph.json";
+        std::string error;
+        ASSERT_TRUE(graph::saveGraphFile(editor::starterGraph(), m_file, &error)) << error;
+        m_window = editor::Window::create(1600, 1000, &error);
+        ASSERT_TRUE(m_window) << error;
+        m_window->setVsync(false);
+    }
+    void TearDown() override {
+        m_window.reset();
+        fs::remove_all(m_dir);
+    }
+    editor::AppOptions options() const {
+        editor::AppOptions o;
+        o.file = m_file.string();
+        o.configDir = m_dir / "config";
+        return o;
+    }
+
+    fs::path m_dir, m_file;
+    std::unique_ptr<editor::Window> m_window;
+};
+
+TEST_F(EditorWindow, BuildEditUndoSaveReopen) {
+    editor::App app(*m_window, options());
+    WindowDriver ui(app);
+    ui.frames(5);
+    const graph::Graph& g = app.document().graph();
+    ASSERT_EQ(g.nodes.size(), 3u);
+    EXPECT_EQ(app.document().title(), "graph.json - shadegraph");
+
+    // Add a checker from the Shift+A search at an empty spot of the canvas.
+    const editor::probe::Rect canvas = *editor::probe::find("canvas");
+    const ImVec2 emptySpot(canvas.min.x + 120, canvas.max.y - 160);
+    ui.moveTo(emptySpot);
+    ui.key(GLFW_KEY_A, {GLFW_KEY_LEFT_SHIFT});
+    ui.frames(2);
+    ui.type("checker");
+    ui.key(GLFW_KEY_ENTER);
+    ASSERT_TRUE(g.find("checker")) << "the search popup did not place a checker";
+    EXPECT_EQ(g.nodes.size(), 4u);
+    EXPECT_EQ(app.document().title(), "*graph.json - shadegraph");
+
+    // Link checker.color into shade.kd by dragging from pin to pin.
+    std::optional<ImVec2> from = app.canvas().pinScreenPos(app.canvasContext(), "checker", "color", true);
+    std::optional<ImVec2> to = app.canvas().pinScreenPos(app.canvasContext(), "shade", "kd", false);
+    ASSERT_TRUE(from && to);
+    ui.drag(*from, *to);
+    const graph::Link* kd = linkOf(g, "shade", "kd");
+    ASSERT_TRUE(kd);
+    EXPECT_EQ(kd->node, "checker");
+    EXPECT_EQ(kd->output, "color");
+
+    // Select the shader node and drag its shininess slider: one drag is one undo step.
+    ui.click(*app.canvas().headerScreenPos(app.canvasContext(), "shade"));
+    ASSERT_EQ(app.canvas().selection().count("shade"), 1u);
+    ui.frames(2);
+    const size_t programsBefore = app.preview().compiledPrograms();
+    const ImVec2 slider = centre("inspector/shininess");
+    ui.drag(slider, ImVec2(slider.x + 60, slider.y), 10);
+    const double dragged = constantOf(g, "shade", "shininess");
+    EXPECT_GT(dragged, 40.0);
+    ui.frames(2);
+    EXPECT_EQ(app.preview().lastChange(), editor::LiveProgram::Change::Uniforms);
+    EXPECT_EQ(app.preview().compiledPrograms(), programsBefore) << "a parameter edit must not recompile";
+    ui.key(GLFW_KEY_Z, {GLFW_KEY_LEFT_CONTROL});
+    EXPECT_DOUBLE_EQ(constantOf(g, "shade", "shininess"), 40.0) << "the whole drag should undo in one step";
+    ui.key(GLFW_KEY_Z, {GLFW_KEY_LEFT_CONTROL, GLFW_KEY_LEFT_SHIFT});
+    EXPECT_DOUBLE_EQ(constantOf(g, "shade", "shininess"), dragged);
+
+    // Type an exact value: Ctrl+click turns the slider into a text field.
+    ui.moveTo(centre("inspector/shininess"), 2);
+    ui.input().keys.insert(GLFW_KEY_LEFT_CONTROL);
+    ui.press();
+    ui.release();
+    ui.input().keys.erase(GLFW_KEY_LEFT_CONTROL);
+    ui.frames(2);
+    ui.key(GLFW_KEY_A, {GLFW_KEY_LEFT_CONTROL});
+    ui.type("12");
+    ui.key(GLFW_KEY_ENTER);
+    EXPECT_DOUBLE_EQ(constantOf(g, "shade", "shininess"), 12.0);
+
+    // Undo twice (value, then the link comes back to base.color), redo twice.
+    ui.moveTo(emptySpot);
+    ui.key(GLFW_KEY_Z, {GLFW_KEY_LEFT_CONTROL});
+    EXPECT_DOUBLE_EQ(constantOf(g, "shade", "shininess"), dragged);
+    ui.key(GLFW_KEY_Z, {GLFW_KEY_LEFT_CONTROL});
+    ui.key(GLFW_KEY_Z, {GLFW_KEY_LEFT_CONTROL});
+    ASSERT_TRUE(linkOf(g, "shade", "kd"));
+    EXPECT_EQ(linkOf(g, "shade", "kd")->node, "base");
+    ui.key(GLFW_KEY_Y, {GLFW_KEY_LEFT_CONTROL});
+    ui.key(GLFW_KEY_Z, {GLFW_KEY_LEFT_CONTROL, GLFW_KEY_LEFT_SHIFT});
+    ui.key(GLFW_KEY_Z, {GLFW_KEY_LEFT_CONTROL, GLFW_KEY_LEFT_SHIFT});
+    EXPECT_EQ(linkOf(g, "shade", "kd")->node, "checker");
+    EXPECT_DOUBLE_EQ(constantOf(g, "shade", "shininess"), 12.0);
+
+    // Save with Ctrl+S: the file is the canonical text of the graph, and the title is clean.
+    ui.key(GLFW_KEY_S, {GLFW_KEY_LEFT_CONTROL});
+    EXPECT_FALSE(app.document().dirty());
+    EXPECT_EQ(readFile(m_file), graph::serializeGraph(g));
+
+    // A screenshot: the preview shows a lit mesh, not the background or the error checker.
+    ui.moveTo(ImVec2(canvas.min.x + 5, canvas.min.y + 5));
+    ui.frames(8);  // thumbnails render a few per frame
+    editor::Screenshot shot;
+    app.frame(&ui.input(), &shot);
+    std::string error;
+    ASSERT_TRUE(editor::writeScreenshotPng(std::string(EDITOR_TEST_OUTPUT_DIR) + "/editor.png", shot, &error)) << error;
+    const editor::probe::Rect preview = *editor::probe::find("preview/image");
+    auto luma = [&](int x, int y) {
+        const unsigned char* p = &shot.rgba[(static_cast<size_t>(y) * static_cast<size_t>(shot.width) + static_cast<size_t>(x)) * 4];
+        return 0.2126 * p[0] + 0.7152 * p[1] + 0.0722 * p[2];
+    };
+    const int cx = static_cast<int>(preview.center().x), cy = static_cast<int>(preview.center().y);
+    const double corner = luma(static_cast<int>(preview.min.x) + 3, static_cast<int>(preview.min.y) + 3);
+    double lo = 1e9, hi = -1e9;
+    const int radius = static_cast<int>((preview.max.x - preview.min.x) * 0.3f);
+    for (int dy = -radius; dy <= radius; dy += 4)
+        for (int dx = -radius; dx <= radius; dx += 4) {
+            lo = std::min(lo, luma(cx + dx, cy + dy));
+            hi = std::max(hi, luma(cx + dx, cy + dy));
+        }
+    EXPECT_NEAR(corner, 255.0 * 0.35, 12.0) << "the corner should show the background (0.1 linear = ~89 sRGB)";
+    EXPECT_GT(hi - lo, 60.0) << "the sphere should be shaded: bright highlight to dark side";
+    EXPECT_GT(std::abs(luma(cx, cy) - corner), 10.0) << "the mesh should cover the centre";
+
+    // Reopen in a fresh editor: the same graph.
+    const std::string saved = graph::serializeGraph(g);
+    editor::App reopened(*m_window, options());
+    WindowDriver ui2(reopened);
+    ui2.frames(2);
+    EXPECT_EQ(graph::serializeGraph(reopened.document().graph()), saved);
+    EXPECT_FALSE(reopened.document().dirty());
+}
+
+TEST_F(EditorWindow, LinkDroppedOnEmptyCanvasOffersNodesThatTakeIt) {
+    editor::App app(*m_window, options());
+    WindowDriver ui(app);
+    ui.frames(3);
+    std::optional<ImVec2> from = app.canvas().pinScreenPos(app.canvasContext(), "base", "color", true);
+    ASSERT_TRUE(from);
+    ui.drag(*from, ImVec2(from->x - 200, from->y + 150));  // below-left of every node
+    ui.frames(2);
+    ui.type("mix");
+    ui.key(GLFW_KEY_ENTER);
+    const graph::Graph& g = app.document().graph();
+    ASSERT_TRUE(g.find("mix"));
+    const graph::Link* a = linkOf(g, "mix", "a");
+    ASSERT_TRUE(a);
+    EXPECT_EQ(a->node, "base");
+
+    // Dragging the link off mix.a and dropping it on empty canvas detaches it.
+    std::optional<ImVec2> pin = app.canvas().pinScreenPos(app.canvasContext(), "mix", "a", false);
+    ASSERT_TRUE(pin);
+    ui.drag(*pin, ImVec2(pin->x - 120, pin->y + 60));
+    EXPECT_FALSE(linkOf(g, "mix", "a"));
+}
+
+}  // namespace

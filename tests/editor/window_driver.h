@@ -1,0 +1,75 @@
+// Drives the real editor in its real GLFW window with scripted input: every event goes through
+// ImGui's input (mouse position, buttons, keys, characters), frame by frame, as a user's would.
+#pragma once
+
+#define GLFW_INCLUDE_NONE  // GL comes from libepoxy
+#include <GLFW/glfw3.h>
+
+#include "editor/app.h"
+#include "editor/probe.h"
+#include "editor/screenshot.h"
+
+namespace editor_test {
+
+class WindowDriver {
+public:
+    explicit WindowDriver(editor::App& app) : m_app(app) {}
+
+    void frames(int n) {
+        for (int i = 0; i < n; ++i) m_app.frame(&m_input);
+    }
+    void moveTo(ImVec2 p, int steps = 4) {
+        const ImVec2 from = m_input.mouse.x < 0 ? p : m_input.mouse;
+        for (int i = 1; i <= steps; ++i) {
+            const float t = static_cast<float>(i) / static_cast<float>(steps);
+            m_input.mouse = ImVec2(from.x + (p.x - from.x) * t, from.y + (p.y - from.y) * t);
+            frames(1);
+        }
+    }
+    void press(int button = 0) {
+        m_input.buttons[button] = true;
+        frames(1);
+    }
+    void release(int button = 0) {
+        m_input.buttons[button] = false;
+        frames(2);
+    }
+    void click(ImVec2 p) {
+        moveTo(p, 2);
+        press();
+        release();
+    }
+    void drag(ImVec2 from, ImVec2 to, int steps = 12) {
+        moveTo(from, 2);
+        press();
+        moveTo(to, steps);
+        release();
+    }
+    // Holds `modifiers` and taps `key`.
+    void key(int key, std::initializer_list<int> modifiers = {}) {
+        for (int m : modifiers) m_input.keys.insert(m);
+        frames(1);
+        m_input.keys.insert(key);
+        frames(1);
+        m_input.keys.erase(key);
+        for (int m : modifiers) m_input.keys.erase(m);
+        frames(2);
+    }
+    void type(const std::string& text) {
+        m_input.text = text;
+        frames(2);
+    }
+    // Renders a frame and writes it as PNG (for looking at what a failing step saw).
+    void screenshot(const std::string& path) {
+        editor::Screenshot shot;
+        m_app.frame(&m_input, &shot);
+        editor::writeScreenshotPng(path, shot, nullptr);
+    }
+    editor::SyntheticInput& input() { return m_input; }
+
+private:
+    editor::App& m_app;
+    editor::SyntheticInput m_input;
+};
+
+}  // namespace editor_test
