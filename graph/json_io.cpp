@@ -294,6 +294,10 @@ bool inlineText(const Json& j, std::string& out, int depth = 0) {
 
 // Our own documents are at most a few levels deep (settings hold only scalars), so recursion is bounded.
 void write(const Json& j, std::string& out, int indent) {
+    if (j.is_primitive()) {  // however long (a custom node's code): a scalar is never broken up
+        out += scalarText(j);
+        return;
+    }
     std::string flat;
     if (inlineText(j, flat) && flat.size() + indent <= kInlineWidth) {
         out += flat;

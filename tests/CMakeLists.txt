@@ -24,7 +24,10 @@ shadegraph_test(codegen_tests codegen
   codegen/codegen_test.cpp
   codegen/glslang_test.cpp)
 
-add_subdirectory(nodes)
+# Suites that live in their own folders join when they exist.
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/nodes/CMakeLists.txt)
+  add_subdirectory(nodes)
+endif()
 
 shadegraph_test(cli_tests cli cli/cli_test.cpp)
 target_compile_definitions(cli_tests PRIVATE SHADEGRAPH_CLI="$<TARGET_FILE:shadegraph>")
@@ -33,6 +36,6 @@ add_dependencies(cli_tests shadegraph)
 if(SHADEGRAPH_RENDER AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/render/CMakeLists.txt)
   add_subdirectory(render)
 endif()
-if(SHADEGRAPH_RENDER)
+if(SHADEGRAPH_RENDER AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/editor/CMakeLists.txt)
   add_subdirectory(editor)
 endif()

@@ -169,3 +169,22 @@ TEST(JsonIo, FilePathsAreRelativeToTheFile) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(JsonIo, LongStringSettingsRoundTrip) {
+    graph::Graph g;
+    graph::Node n;
+    n.id = "c";
+    n.type = "custom";
+    const std::string code(500, 'x');
+    n.setSetting("code", code + "\n\"quoted\"");
+    g.nodes.push_back(n);
+    const std::string text = graph::serializeGraph(g);
+    graph::LoadResult r = graph::parseGraph(text);
+    ASSERT_TRUE(r.ok());
+    EXPECT_EQ(r.graph.nodes[0].setting("code")->get<std::string>(), code + "\n\"quoted\"");
+    EXPECT_EQ(graph::serializeGraph(r.graph), text);
+}
+
+}  // namespace
