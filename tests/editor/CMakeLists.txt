@@ -23,3 +23,9 @@ else()
 endif()
 set_tests_properties(editor_window PROPERTIES LABELS "editor;window" TIMEOUT 180
   ENVIRONMENT "LIBGL_ALWAYS_SOFTWARE=1;MESA_SHADER_CACHE_DIR=${CMAKE_CURRENT_BINARY_DIR}/mesa_shader_cache")
+
+# Benchmarks report and never fail (tests/bench holds them; built here because they need the editor).
+find_package(benchmark REQUIRED)
+add_executable(editor_bench ${PROJECT_SOURCE_DIR}/tests/bench/editor_bench.cpp)
+target_include_directories(editor_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(editor_bench PRIVATE shadegraph_editor_lib benchmark::benchmark shadegraph_warnings)

@@ -206,4 +206,40 @@ TEST_F(EditorWindow, LinkDroppedOnEmptyCanvasOffersNodesThatTakeIt) {
     EXPECT_FALSE(linkOf(g, "mix", "a"));
 }
 
+// The lecture's bumpy orange, opened from a file: the screenshot in the README comes from here.
+TEST_F(EditorWindow, BumpyOrangeShowsInPreviewAndThumbnails) {
+    const char* bumpy = R"({
+  "format": "shadegraph", "version": 1, "name": "Bumpy orange", "shading": "fragment",
+  "preview": {"mesh": "sphere", "camera": {"yaw": 30, "pitch": 15, "distance": 3.0, "fov": 45},
+              "lights": [{"type": "point", "position": [2, 3, 4], "color": [1, 1, 1], "intensity": 1.0}],
+              "background": [0.1, 0.1, 0.12]},
+  "nodes": [
+    {"id": "uv", "type": "texcoord", "pos": [0, 0]},
+    {"id": "n", "type": "noise", "pos": [220, 0], "inputs": {"uv": {"link": "uv.uv"}, "scale": 40.0}},
+    {"id": "bump", "type": "bump", "pos": [440, 0], "inputs": {"height": {"link": "n.value"}, "strength": 0.02}},
+    {"id": "shade", "type": "blinn_phong", "pos": [660, 0],
+     "inputs": {"kd": [1.0, 0.5, 0.0], "ks": [0.3, 0.3, 0.3], "shininess": 40.0, "normal": {"link": "bump.normal"}}},
+    {"id": "out", "type": "output", "pos": [880, 0], "inputs": {"color": {"link": "shade.color"}}}
+  ]
+})";
+    std::ofstream(m_file) << bumpy;
+    editor::App app(*m_window, options());
+    WindowDriver ui(app);
+    ui.frames(12);  // the preview, then the thumbnails two per frame
+    ASSERT_EQ(app.document().graph().nodes.size(), 5u);
+    ui.click(*app.canvas().headerScreenPos(app.canvasContext(), "shade"));
+    ui.moveTo(ImVec2(5, 500));
+    ui.frames(4);
+    editor::Screenshot shot;
+    app.frame(&ui.input(), &shot);
+    std::string error;
+    ASSERT_TRUE(editor::writeScreenshotPng(std::string(EDITOR_TEST_OUTPUT_DIR) + "/bumpy_orange.png", shot, &error)) << error;
+    EXPECT_TRUE(app.preview().compileMessages().empty());
+    EXPECT_TRUE(app.preview().renderError().empty()) << app.preview().renderError();
+    // Orange: at the centre of the preview red is well above blue.
+    const ImVec2 c = editor::probe::find("preview/image")->center();
+    const unsigned char* p = &shot.rgba[(static_cast<size_t>(c.y) * static_cast<size_t>(shot.width) + static_cast<size_t>(c.x)) * 4];
+    EXPECT_GT(p[0], p[2] + 60) << "expected an orange sphere at the preview's centre";
+}
+
 }  // namespace
