@@ -6,8 +6,8 @@ void nd_bump(float h_s_plus, float h_s_minus, float h_t_plus, float h_t_minus, f
     vec3 n = normalize(normal);
     float b_s = strength * (h_s_plus - h_s_minus) / (2.0 * delta);
     float b_t = strength * (h_t_plus - h_t_minus) / (2.0 * delta);
-    if (b_s == 0.0 && b_t == 0.0) {  // a flat height field (or strength 0) leaves n exactly as it was
-        bumped = n;
+    if (b_s == 0.0 && b_t == 0.0) {  // a flat height field (or strength 0) passes the normal on untouched
+        bumped = normal;
         return;
     }
     vec3 p_s = sg_tangent;

@@ -4,8 +4,8 @@ void nd_normal_map(vec3 color, float strength, vec3 normal, out vec3 mapped) {
     vec3 n = normalize(normal);
     vec3 local = color * 2.0 - 1.0;
     local.xy *= strength;
-    if (local.x == 0.0 && local.y == 0.0) {  // a flat map leaves n exactly as it was
-        mapped = n;
+    if (local.x == 0.0 && local.y == 0.0) {  // a flat map passes the normal on untouched
+        mapped = normal;
         return;
     }
     vec3 t = normalize(sg_tangent - n * dot(n, sg_tangent));

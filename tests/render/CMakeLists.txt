@@ -1,24 +1,30 @@
-# tests/render/: render module tests — CPU geometry and camera maths, then headless GL on EGL (llvmpipe).
+# tests/render/: render module tests — CPU geometry and camera maths, then headless GL on EGL (llvmpipe);
+# whole-pipeline analytic checks and the golden images of every example.
 pkg_check_modules(OpenImageIO REQUIRED IMPORTED_TARGET OpenImageIO)
+include(GoogleTest)
 
-add_executable(render_tests
+add_library(render_test_support STATIC gl_fixture.cpp graph_render.cpp)
+target_link_libraries(render_test_support PUBLIC shadegraph_render shadegraph_shaders shadegraph_test_support
+  PkgConfig::OpenImageIO GTest::gtest PRIVATE shadegraph_warnings)
+# Mesa's shader cache goes to the build tree rather than the user's home; the fixture sets it
+# (gtest_discover_tests cannot pass a second ENVIRONMENT entry in CMake 3.25).
+target_compile_definitions(render_test_support PUBLIC
+  SHADEGRAPH_TEST_SHADER_CACHE="${CMAKE_CURRENT_BINARY_DIR}/mesa_shader_cache"
+  SHADEGRAPH_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+
+# Software GL so that a machine with a GPU renders the same pixels as CI.
+function(shadegraph_render_test name label)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE render_test_support GTest::gtest_main shadegraph_warnings)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${label} ENVIRONMENT "LIBGL_ALWAYS_SOFTWARE=1")
+endfunction()
+
+shadegraph_render_test(render_tests render
   camera_test.cpp
-  gl_fixture.cpp
   image_output_test.cpp
   mesh_test.cpp
   program_cache_test.cpp
   renderer_test.cpp
-  texture_test.cpp
-)
-target_link_libraries(render_tests PRIVATE shadegraph_render shadegraph_shaders PkgConfig::OpenImageIO
-  GTest::gtest_main shadegraph_warnings)
-
-# Mesa's shader cache goes to the build tree rather than the user's home; the fixture sets it
-# (gtest_discover_tests cannot pass a second ENVIRONMENT entry in CMake 3.25).
-target_compile_definitions(render_tests PRIVATE
-  SHADEGRAPH_TEST_SHADER_CACHE="${CMAKE_CURRENT_BINARY_DIR}/mesa_shader_cache")
-
-include(GoogleTest)
-# Software GL so that a machine with a GPU renders the same pixels as CI.
-gtest_discover_tests(render_tests DISCOVERY_TIMEOUT 60
-  PROPERTIES LABELS render ENVIRONMENT "LIBGL_ALWAYS_SOFTWARE=1")
+  texture_test.cpp)
+shadegraph_render_test(pipeline_tests render pipeline_test.cpp)
+shadegraph_render_test(golden_tests golden golden_test.cpp)
