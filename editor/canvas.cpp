@@ -67,7 +67,7 @@ Canvas::Layouts Canvas::layoutAll(const CanvasContext& context) const {
     layouts.nodes.reserve(context.graph.nodes.size());
     for (size_t i = 0; i < context.graph.nodes.size(); ++i) {
         const graph::Node& node = context.graph.nodes[i];
-        const graph::NodeDefinition* def = context.registry.find(node.type);
+        const graph::NodeDefinition* def = context.registry.resolve(node);
         const bool thumbnail = context.thumbnails && def && !def->outputs.empty() && thumbnailShown(node.id);
         layouts.nodes.push_back(layoutNode(node, def, thumbnail));
         layouts.defs.push_back(def);
@@ -129,7 +129,7 @@ std::optional<graph::ValueType> Canvas::outputType(const CanvasContext& context,
 bool Canvas::accepts(const CanvasContext& context, const PinRef& input) const {
     if (input.node == m_linkFrom.node) return false;
     const graph::Node* node = context.graph.find(input.node);
-    const graph::NodeDefinition* def = node ? context.registry.find(node->type) : nullptr;
+    const graph::NodeDefinition* def = node ? context.registry.resolve(*node) : nullptr;
     const std::optional<graph::ValueType> from = outputType(context, m_linkFrom.node, m_linkFrom.index);
     if (!def || !from) return false;
     const graph::PortType& port = def->inputs[static_cast<size_t>(input.index)].type;
@@ -226,7 +226,7 @@ void Canvas::handleMouse(const CanvasContext& context, const Layouts& layouts, s
             const graph::InputValue* value = node->input(name);
             const graph::Link* link = value ? graph::asLink(*value) : nullptr;
             const graph::Node* source = link ? context.graph.find(link->node) : nullptr;
-            const graph::NodeDefinition* sourceDef = source ? context.registry.find(source->type) : nullptr;
+            const graph::NodeDefinition* sourceDef = source ? context.registry.resolve(*source) : nullptr;
             if (sourceDef && sourceDef->outputIndex(link->output) >= 0) {
                 // Pull the link off this input; where it is dropped decides what happens to it.
                 m_linkFrom = PinRef{link->node, sourceDef->outputIndex(link->output), true};

@@ -34,7 +34,7 @@ void Inspector::draw(Document& document, const graph::NodeRegistry& registry, co
         ImGui::TextDisabled("select a node to edit it");
         return;
     }
-    const graph::NodeDefinition* def = registry.find(node->type);
+    const graph::NodeDefinition* def = registry.resolve(*node);
     ImGui::Text("%s", node->id.c_str());
     ImGui::SameLine();
     ImGui::TextDisabled("%s", node->type.c_str());
@@ -146,9 +146,11 @@ void Inspector::drawSetting(Document& document, const graph::Node& node, const g
         break;
     }
     case graph::SettingDef::Kind::String: {
+        // Multi-line (custom GLSL); applied when the field is left, so every keystroke does not recompile.
         std::string text = value;
-        if (ImGui::InputText(setting.name.c_str(), &text, ImGuiInputTextFlags_EnterReturnsTrue))
-            document.execute(graph::setSetting(node.id, setting.name, graph::Json(text)));
+        ImGui::TextUnformatted(setting.name.c_str());
+        ImGui::InputTextMultiline("##text", &text, ImVec2(-1.0f, ImGui::GetTextLineHeight() * 8));
+        if (ImGui::IsItemDeactivatedAfterEdit()) document.execute(graph::setSetting(node.id, setting.name, graph::Json(text)));
         break;
     }
     }

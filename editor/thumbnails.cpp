@@ -20,7 +20,7 @@ void Thumbnails::update(const Document& document, const graph::NodeRegistry& reg
         const std::string sceneKey = graph::serializeGraph(scene);
         std::map<std::string, Entry> next;
         for (const graph::Node& node : graph.nodes) {
-            const graph::NodeDefinition* def = registry.find(node.type);
+            const graph::NodeDefinition* def = registry.resolve(node);
             if (!def || def->outputs.empty() || !wanted(node.id)) continue;
             Entry entry;
             if (auto old = m_entries.find(node.id); old != m_entries.end()) entry = std::move(old->second);
