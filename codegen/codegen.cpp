@@ -479,7 +479,10 @@ private:
             for (int c = 0; c < graph::componentCount(u.type); ++c) init += (c ? ", " : "") + glslFloat(u.value[c]);
             init += ")";
             if (u.type == ValueType::Float) init = glslFloat(u.value[0]);
-            e.line("uniform " + std::string(graph::typeName(u.type)) + " " + u.name + " = " + init + ";", u.node);
+            if (m_options.initializeUniforms)
+                e.line("uniform " + std::string(graph::typeName(u.type)) + " " + u.name + " = " + init + ";", u.node);
+            else
+                e.line("uniform " + std::string(graph::typeName(u.type)) + " " + u.name + ";", u.node);
         }
         for (const auto& s : m_samplers) e.line("uniform sampler2D " + s.name + ";", s.node);
         appendLines(e, functions);

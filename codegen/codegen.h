@@ -17,6 +17,10 @@ struct Options {
     // Compile the graph cut at this node output (per-node previews): its value becomes the colour.
     // Unset: the graph's output node is the root.
     std::optional<graph::Link> root;
+    // Uniforms declared with their values as initializers, so the shader stands alone (what
+    // `shadegraph compile` prints). Off, a value edit leaves the source byte-identical, so a
+    // program cache keyed by source never recompiles for it: the renderer sets the values.
+    bool initializeUniforms = true;
 };
 
 struct Result {

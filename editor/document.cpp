@@ -37,7 +37,6 @@ void Document::replace(graph::Graph graph, const std::filesystem::path& path) {
     m_graph = std::move(graph);
     m_history.clear();
     m_path = path;
-    m_savedRevision = m_history.revision();
     ++m_generation;
     rememberDiskTime();
 }
@@ -62,8 +61,8 @@ bool Document::open(const std::filesystem::path& path, std::string* error) {
 
 void Document::adoptUnsaved(graph::Graph graph, const std::filesystem::path& path) {
     replace(std::move(graph), path);
-    // One revision past the saved one: the title shows "*" and closing asks first.
-    m_savedRevision = m_history.revision() - 1;
+    // Never saved: the title shows "*" and closing asks first.
+    m_history.markDirty();
 }
 
 bool Document::save(std::string* error) {
@@ -82,7 +81,7 @@ bool Document::saveAs(const std::filesystem::path& path, std::string* error) {
     if (!graph::saveGraphFile(copy, absolute, error)) return false;
     m_graph = std::move(copy);
     m_path = absolute;
-    m_savedRevision = m_history.revision();
+    m_history.markClean();
     rememberDiskTime();
     return true;
 }

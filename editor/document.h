@@ -31,7 +31,7 @@ public:
     const graph::History& history() const { return m_history; }
     const std::filesystem::path& path() const { return m_path; }
     bool hasPath() const { return !m_path.empty(); }
-    bool dirty() const { return m_history.revision() != m_savedRevision; }
+    bool dirty() const { return !m_history.isClean(); }
     // Changes whenever the graph does (edits, undo, redo, open): what caches key on.
     unsigned long long revision() const { return m_generation * 1000003ull + m_history.revision(); }
 
@@ -47,7 +47,6 @@ private:
     graph::Graph m_graph;
     graph::History m_history;
     std::filesystem::path m_path;
-    unsigned m_savedRevision = 0;
     unsigned long long m_generation = 0;  // bumped when the whole graph is replaced
     std::filesystem::file_time_type m_diskTime{};
 };

@@ -260,13 +260,16 @@ void History::execute(Graph& graph, CommandPtr command, bool merge) {
     command->apply(graph);
     ++m_revision;
     m_undone.clear();
-    if (merge && !m_done.empty() && m_done.back()->mergeWith(*command)) return;
-    m_done.push_back(std::move(command));
+    if (merge && !m_done.empty() && m_done.back().command->mergeWith(*command)) {
+        m_done.back().id = m_nextId++;  // the merged command ends in a new state
+        return;
+    }
+    m_done.push_back({std::move(command), m_nextId++});
 }
 
 bool History::undo(Graph& graph) {
     if (m_done.empty()) return false;
-    m_done.back()->revert(graph);
+    m_done.back().command->revert(graph);
     m_undone.push_back(std::move(m_done.back()));
     m_done.pop_back();
     ++m_revision;
@@ -275,19 +278,20 @@ bool History::undo(Graph& graph) {
 
 bool History::redo(Graph& graph) {
     if (m_undone.empty()) return false;
-    m_undone.back()->apply(graph);
+    m_undone.back().command->apply(graph);
     m_done.push_back(std::move(m_undone.back()));
     m_undone.pop_back();
     ++m_revision;
     return true;
 }
 
-std::string History::undoLabel() const { return m_done.empty() ? "" : m_done.back()->label(); }
-std::string History::redoLabel() const { return m_undone.empty() ? "" : m_undone.back()->label(); }
+std::string History::undoLabel() const { return m_done.empty() ? "" : m_done.back().command->label(); }
+std::string History::redoLabel() const { return m_undone.empty() ? "" : m_undone.back().command->label(); }
 
 void History::clear() {
     m_done.clear();
     m_undone.clear();
+    m_cleanState = 0;
 }
 
 }  // namespace graph

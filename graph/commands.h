@@ -50,13 +50,26 @@ public:
     std::string undoLabel() const;
     std::string redoLabel() const;
     void clear();
-    // Bumped on every change; a document compares it with the value at its last save.
+    // Bumped on every change, undo and redo included: "something to redraw".
     unsigned revision() const { return m_revision; }
+    // Marks the current state as saved; isClean() tells whether undo/redo/edits left it there,
+    // so undoing back to the save clears a dirty marker.
+    void markClean() { m_cleanState = state(); }
+    void markDirty() { m_cleanState = ~0ull; }  // e.g. recovered work that was never saved
+    bool isClean() const { return state() == m_cleanState; }
 
 private:
-    std::vector<CommandPtr> m_done;
-    std::vector<CommandPtr> m_undone;
+    struct Entry {
+        CommandPtr command;
+        unsigned long long id;  // names the state after the command; 0 is the empty history
+    };
+    unsigned long long state() const { return m_done.empty() ? 0 : m_done.back().id; }
+
+    std::vector<Entry> m_done;
+    std::vector<Entry> m_undone;
     unsigned m_revision = 0;
+    unsigned long long m_nextId = 1;
+    unsigned long long m_cleanState = 0;
 };
 
 }  // namespace graph

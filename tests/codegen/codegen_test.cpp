@@ -334,3 +334,17 @@ TEST(Custom, DefaultCodeWorks) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(Codegen, WithoutInitializersAValueEditKeepsTheSource) {
+    codegen::Options o;
+    o.initializeUniforms = false;
+    auto a = compile(R"({"id": "c", "type": "color", "inputs": {"value": [1, 0, 0]}}, {"id": "out", "type": "output", "inputs": {"color": {"link": "c.color"}}})", o);
+    auto b = compile(R"({"id": "c", "type": "color", "inputs": {"value": [0, 1, 0]}}, {"id": "out", "type": "output", "inputs": {"color": {"link": "c.color"}}})", o);
+    EXPECT_EQ(a.program.fragmentSource, b.program.fragmentSource);
+    EXPECT_NE(a.program.fragmentSource.find("uniform vec3 u_c_value;"), std::string::npos);
+    EXPECT_FLOAT_EQ(b.program.uniforms[0].value[1], 1.0f) << "the values travel in the uniform table";
+}
+
+}  // namespace

@@ -136,3 +136,29 @@ TEST(Commands, UniqueId) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(Commands, UndoingBackToTheSaveIsClean) {
+    Graph g = sample();
+    History h;
+    EXPECT_TRUE(h.isClean());
+    h.execute(g, moveNodes({"c"}, {1, 0}));
+    EXPECT_FALSE(h.isClean());
+    h.markClean();  // saved here
+    h.execute(g, moveNodes({"out"}, {1, 0}));
+    EXPECT_FALSE(h.isClean());
+    h.undo(g);
+    EXPECT_TRUE(h.isClean()) << "back at the saved state";
+    h.undo(g);
+    EXPECT_FALSE(h.isClean());
+    h.redo(g);
+    EXPECT_TRUE(h.isClean());
+    // A drag merging into the saved command still changes the document.
+    h.execute(g, moveNodes({"c"}, {5, 0}), true);
+    EXPECT_FALSE(h.isClean());
+    h.markDirty();
+    EXPECT_FALSE(h.isClean());
+}
+
+}  // namespace
