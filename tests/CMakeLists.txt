@@ -24,6 +24,8 @@ shadegraph_test(codegen_tests codegen
   codegen/codegen_test.cpp
   codegen/glslang_test.cpp)
 
+add_subdirectory(bench)
+
 # Suites that live in their own folders join when they exist.
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/nodes/CMakeLists.txt)
   add_subdirectory(nodes)

@@ -1,0 +1,67 @@
+// Large graphs for benchmarks: a chain and a wide random DAG of math nodes into one output.
+#pragma once
+
+#include <random>
+#include <string>
+
+#include "graph/graph.h"
+
+namespace bench {
+
+// n `sin`/`add`/`multiply` nodes, each fed by the one before, into an output node.
+inline graph::Graph chainGraph(int n) {
+    graph::Graph g;
+    g.name = "chain of " + std::to_string(n);
+    const char* types[] = {"sin", "add", "multiply"};
+    g.nodes.reserve(n + 1);
+    for (int i = 0; i < n; ++i) {
+        graph::Node node;
+        node.id = "n" + std::to_string(i);
+        node.type = types[i % 3];
+        node.pos = {i * 200.0, 0.0};
+        const std::string input = node.type == "sin" ? "x" : "a";
+        if (i > 0) node.setInput(input, graph::Link{"n" + std::to_string(i - 1), "value"});
+        if (node.type != "sin") node.setInput("b", graph::Value::scalar(0.5 + i % 7));
+        g.nodes.push_back(std::move(node));
+    }
+    graph::Node out;
+    out.id = "out";
+    out.type = "output";
+    out.setInput("color", graph::Link{"n" + std::to_string(n - 1), "value"});
+    g.nodes.push_back(out);
+    return g;
+}
+
+// n binary math nodes, each linking both inputs to random earlier nodes (or constants), and
+// the last few summed into the output: wide, with shared subexpressions. Reproducible.
+inline graph::Graph wideGraph(int n, unsigned seed = 1) {
+    std::mt19937 random(seed);
+    graph::Graph g;
+    g.name = "wide DAG of " + std::to_string(n);
+    const char* types[] = {"add", "multiply", "max", "min", "subtract"};
+    g.nodes.reserve(n + 2);
+    graph::Node uv;
+    uv.id = "uv";
+    uv.type = "texcoord";
+    g.nodes.push_back(uv);
+    for (int i = 0; i < n; ++i) {
+        graph::Node node;
+        node.id = "w" + std::to_string(i);
+        node.type = types[random() % 5];
+        node.pos = {double(i % 100) * 200.0, double(i / 100) * 150.0};
+        for (const char* input : {"a", "b"}) {
+            if (i > 0 && random() % 4 != 0) node.setInput(input, graph::Link{"w" + std::to_string(random() % i), "value"});
+            else if (random() % 2) node.setInput(input, graph::Link{"uv", "uv"});
+            else node.setInput(input, graph::Value::scalar(double(random() % 100) / 100.0));
+        }
+        g.nodes.push_back(std::move(node));
+    }
+    graph::Node out;
+    out.id = "out";
+    out.type = "output";
+    out.setInput("color", graph::Link{"w" + std::to_string(n - 1), "value"});
+    g.nodes.push_back(out);
+    return g;
+}
+
+}  // namespace bench

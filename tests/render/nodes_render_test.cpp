@@ -1,0 +1,137 @@
+// The lecture's nodes checked through Mesa against independent answers: Gooch against its formula
+// on a ray-traced sphere, the number of toon bands, the outline ring's width, checker anti-aliasing.
+#include <cmath>
+#include <set>
+
+#include <glm/glm.hpp>
+#include <gtest/gtest.h>
+
+#include "render/camera.h"
+#include "tests/render/gl_fixture.h"
+#include "tests/render/graph_render.h"
+
+namespace {
+
+using rendertest::graphFrom;
+using rendertest::renderGraph;
+
+class Nodes : public rendertest::GlTest {};
+
+const char* kLitSphere = R"({"mesh": "sphere", "camera": {"yaw": 0, "pitch": 0, "distance": 3, "fov": 45},
+    "lights": [{"type": "directional", "direction": [-1, -0.5, -0.6], "color": [1, 1, 1], "intensity": 1}],
+    "background": [0, 0, 0]})";
+
+// The unit-sphere point seen through the centre of pixel (x, y), if the ray hits it well inside.
+std::optional<glm::dvec3> spherePoint(const graph::Camera& camera, int x, int y, int size) {
+    const glm::dmat4 inverse = glm::inverse(glm::dmat4(render::projectionMatrix(camera, 1.0f)));
+    glm::dvec4 p = inverse * glm::dvec4((x + 0.5) / size * 2 - 1, 1 - (y + 0.5) / size * 2, 1, 1);
+    const glm::dvec3 d = glm::normalize(glm::dvec3(p) / p.w), eye(0, 0, camera.distance);
+    const double b = glm::dot(d, eye), disc = b * b - glm::dot(eye, eye) + 1;
+    if (disc < 0.05) return std::nullopt;
+    return eye + d * (-b - std::sqrt(disc));
+}
+
+TEST_F(Nodes, GoochMatchesTheFormulaOf1998) {
+    const graph::Graph g = graphFrom(R"({"id": "g", "type": "gooch", "inputs": {"kd": [0.8, 0.2, 0.1], "cool": [0, 0, 0.55],
+        "warm": [0.3, 0.3, 0], "alpha": 0.25, "beta": 0.5}}, {"id": "out", "type": "output", "inputs": {"color": {"link": "g.color"}}})",
+                                     kLitSphere);
+    const int size = 96;
+    auto image = renderGraph(g, size);
+    ASSERT_TRUE(image);
+    const glm::dvec3 kd(0.8, 0.2, 0.1), kCool = glm::dvec3(0, 0, 0.55) + 0.25 * kd, kWarm = glm::dvec3(0.3, 0.3, 0) + 0.5 * kd;
+    const glm::dvec3 toLight = glm::normalize(glm::dvec3(1, 0.5, 0.6));
+    double worst = 0;
+    int compared = 0;
+    for (int y = 3; y < size; y += 6)
+        for (int x = 3; x < size; x += 6) {
+            auto p = spherePoint(g.preview.camera, x, y, size);
+            if (!p) continue;
+            const double t = (1 + glm::dot(glm::normalize(*p), toLight)) / 2;
+            const glm::dvec3 expected = glm::mix(kCool, kWarm, t);
+            for (int k = 0; k < 3; ++k) worst = std::max(worst, std::fabs(image->at(x, y)[k] - expected[k]));
+            ++compared;
+        }
+    EXPECT_GT(compared, 100);
+    EXPECT_LT(worst, 0.01);
+}
+
+TEST_F(Nodes, ToonShowsExactlyBandsShades) {
+    for (int bands : {2, 3, 5}) {
+        const graph::Graph g = graphFrom(R"({"id": "t", "type": "toon", "inputs": {"color": [1, 0.5, 0.25], "bands": )" +
+                                             std::to_string(bands) + R"(, "spec_threshold": 2}},
+            {"id": "out", "type": "output", "inputs": {"color": {"link": "t.color"}}})",
+                                         kLitSphere);
+        auto image = renderGraph(g, 128, 1);
+        ASSERT_TRUE(image);
+        std::set<float> shades;
+        for (int y = 0; y < 128; ++y)
+            for (int x = 0; x < 128; ++x)
+                if (image->at(x, y)[0] > 0) shades.insert(image->at(x, y)[0]);  // the background is black
+        EXPECT_EQ(shades.size(), static_cast<size_t>(bands)) << "bands = " << bands;
+    }
+}
+
+// Width in pixels of the outline along the middle row, from the sphere's left edge inwards.
+int outlineWidth(double threshold, bool* centreIsInside) {
+    const graph::Graph g = graphFrom(R"({"id": "o", "type": "outline", "inputs": {"color": [0, 1, 0], "outline_color": [1, 0, 0],
+        "threshold": )" + std::to_string(threshold) + R"(}}, {"id": "out", "type": "output", "inputs": {"color": {"link": "o.color"}}})",
+                                     kLitSphere);
+    auto image = renderGraph(g, 160, 1);
+    if (!image) return -1;
+    const int y = 80;
+    int x = 0, width = 0;
+    while (x < 160 && image->at(x, y)[0] == 0 && image->at(x, y)[1] == 0) ++x;  // background
+    while (x < 160 && image->at(x, y)[0] == 1) ++x, ++width;
+    *centreIsInside = image->at(80, 80)[1] == 1 && image->at(80, 80)[0] == 0;
+    return width;
+}
+
+TEST_F(Nodes, OutlineRingAtTheSilhouetteGrowsWithTheThreshold) {
+    bool centre1 = false, centre2 = false, centre3 = false;
+    const int thin = outlineWidth(0.15, &centre1), medium = outlineWidth(0.3, &centre2), wide = outlineWidth(0.6, &centre3);
+    EXPECT_GT(thin, 0);
+    EXPECT_GT(medium, thin);
+    EXPECT_GT(wide, medium);
+    EXPECT_TRUE(centre1 && centre2 && centre3) << "no outline where the normal faces the viewer";
+    // Seen from far, |N.V| = sqrt(1 - r^2) at radius fraction r: the ring starts at r = sqrt(1 - t^2).
+    // At distance 3 the sphere's radius on screen is about 43 pixels of 160.
+    const double radius = 160 / 2 / std::tan(22.5 * 3.14159265 / 180) * (1 / std::sqrt(8.0));
+    EXPECT_NEAR(wide, radius * (1 - std::sqrt(1 - 0.36)), radius * 0.08);
+}
+
+// Mean and variance of the red channel over the four floor rows at the horizon, where a
+// checker square is far smaller than a pixel.
+std::pair<double, double> horizonStatistics(double antialias) {
+    const graph::Graph g = graphFrom(R"({"id": "c", "type": "checker", "inputs": {"scale": 64, "color_a": [1, 1, 1], "color_b": [0, 0, 0],
+        "antialias": )" + std::to_string(antialias) + R"(}}, {"id": "out", "type": "output", "inputs": {"color": {"link": "c.color"}}})",
+                                     R"({"mesh": "plane", "camera": {"yaw": 0, "pitch": 8, "distance": 2.2, "fov": 50},
+        "model": {"scale": [8, 8, 1], "rotation": [-90, 0, 0]}, "background": [0.5, 0.5, 0.5]})");
+    auto image = renderGraph(g, 128, 1);
+    if (!image) return {0, 0};
+    // Find the first floor row below the horizon (background is exactly 0.5 in every channel).
+    int top = 0;
+    while (top < 128 && image->at(64, top)[1] == 0.5f) ++top;
+    double sum = 0, squares = 0;
+    int count = 0;
+    for (int y = top + 1; y < top + 5 && y < 128; ++y)
+        for (int x = 0; x < 128; ++x) {
+            const double v = image->at(x, y)[0];
+            sum += v;
+            squares += v * v;
+            ++count;
+        }
+    const double mean = sum / count;
+    return {mean, squares / count - mean * mean};
+}
+
+TEST_F(Nodes, AntiAliasedCheckerAveragesToGreyAtAGrazingAngle) {
+    const auto [aaMean, aaVariance] = horizonStatistics(1);
+    const auto [rawMean, rawVariance] = horizonStatistics(0);
+    EXPECT_NEAR(aaMean, 0.5, 0.05);
+    EXPECT_LT(aaVariance, 0.01) << "box-filtered: nearly uniform grey near the horizon";
+    EXPECT_GT(rawVariance, 0.15) << "point-sampled: moire, pixels still black or white";
+    std::printf("checker near the horizon: anti-aliased mean %.3f variance %.4f; aliased mean %.3f variance %.4f\n", aaMean,
+                aaVariance, rawMean, rawVariance);
+}
+
+}  // namespace
