@@ -51,7 +51,11 @@ std::string identifierPart(const std::string& id) {
 }
 
 // A comment-safe, ASCII, one-line rendering of user text.
-std::string quoted(const std::string& s) { return graph::Json(s).dump(-1, ' ', true, graph::Json::error_handler_t::replace); }
+std::string quoted(const std::string& s) {
+    const bool plain = std::all_of(s.begin(), s.end(), [](char c) { return c >= 0x20 && c < 0x7f && c != '"' && c != '\\'; });
+    if (plain) return "\"" + s + "\"";
+    return graph::Json(s).dump(-1, ' ', true, graph::Json::error_handler_t::replace);
+}
 
 class NameTable {
 public:
@@ -68,32 +72,26 @@ private:
 // Generated source as lines, each remembering the node it came from.
 class Emitter {
 public:
-    void line(const std::string& text, const std::string& node = "") {
-        size_t start = 0;
-        while (true) {
-            const size_t end = text.find('\n', start);
-            m_lines.push_back(text.substr(start, end == std::string::npos ? std::string::npos : end - start));
-            m_nodes.push_back(node);
-            if (end == std::string::npos) break;
-            start = end + 1;
-        }
+    void line(std::string_view text, const std::string& node = "") {
+        m_text.append(text.data(), text.size());
+        m_text += '\n';
+        const size_t lines = 1 + static_cast<size_t>(std::count(text.begin(), text.end(), '\n'));
+        m_nodes.insert(m_nodes.end(), lines, node);
     }
     void block(std::string_view text, const std::string& node = "") {
-        std::string t(text);
-        while (!t.empty() && t.back() == '\n') t.pop_back();
-        line(t, node);
+        while (!text.empty() && text.back() == '\n') text.remove_suffix(1);
+        line(text, node);
     }
-    std::string source() const {
-        std::string out;
-        for (const auto& l : m_lines) out += l + "\n";
-        return out;
+    void append(const Emitter& other) {
+        m_text += other.m_text;
+        m_nodes.insert(m_nodes.end(), other.m_nodes.begin(), other.m_nodes.end());
     }
+    const std::string& source() const { return m_text; }
     const std::vector<std::string>& nodes() const { return m_nodes; }
-    const std::vector<std::string>& lines() const { return m_lines; }
 
 private:
-    std::vector<std::string> m_lines;
-    std::vector<std::string> m_nodes;
+    std::string m_text;
+    std::vector<std::string> m_nodes;  // per line
 };
 
 // Where node code is being emitted: main() or a function input's function of (s, t).
@@ -115,7 +113,13 @@ public:
     Result run() {
         Result result;
         m_diagnostics = graph::validateGraph(m_graph, m_registry, &m_typing, /*checkFiles=*/false);
-        for (size_t i = 0; i < m_graph.nodes.size(); ++i) m_index.emplace(m_graph.nodes[i].id, i);
+        m_index.reserve(m_graph.nodes.size());
+        m_defs.reserve(m_graph.nodes.size());
+        for (size_t i = 0; i < m_graph.nodes.size(); ++i) {
+            m_index.emplace(m_graph.nodes[i].id, i);
+            m_defs.push_back(m_registry.resolve(m_graph.nodes[i]));
+        }
+        m_usedOutputs.resize(m_graph.nodes.size());
         if (!findRoot()) {
             result.diagnostics = std::move(m_diagnostics);
             return result;
@@ -158,7 +162,7 @@ private:
         m_diagnostics.push_back(std::move(d));
     }
 
-    const NodeDefinition* def(size_t i) const { return m_registry.resolve(m_graph.nodes[i]); }
+    const NodeDefinition* def(size_t i) const { return m_defs[i]; }
 
     bool findRoot() {
         if (m_options.root) {
@@ -196,7 +200,7 @@ private:
                 if (!link) continue;
                 auto it = m_index.find(link->node);
                 if (it == m_index.end()) continue;
-                m_usedOutputs.insert(link->node + "." + link->output);
+                markUsed(it->second, link->output);
                 if (d->inputs[k].isFunction()) {
                     queueFunction(node, k);
                     continue;
@@ -225,7 +229,7 @@ private:
             std::vector<size_t> sub = postOrder(m_index.at(link->node));
             m_functions[f].order = std::move(sub);
         }
-        if (m_options.root) m_usedOutputs.insert(m_options.root->node + "." + m_options.root->output);
+        if (m_options.root) markUsed(m_index.at(m_options.root->node), m_options.root->output);
         std::unordered_set<size_t> all;
         auto add = [&](size_t i) {
             if (all.insert(i).second) m_allNodes.push_back(i);
@@ -243,7 +247,23 @@ private:
                             m_diagnostics.end());
     }
 
-    bool outputUsed(const Node& n, const OutputDef& out) const { return m_usedOutputs.count(n.id + "." + out.name) > 0; }
+    void markUsed(size_t node, const std::string& output) {
+        const NodeDefinition* d = def(node);
+        if (!d) return;
+        const int k = d->outputIndex(output);
+        if (k < 0) return;
+        auto& used = m_usedOutputs[node];
+        if (used.size() < d->outputs.size()) used.resize(d->outputs.size(), false);
+        used[k] = true;
+    }
+
+    bool outputUsed(const Node& n, const OutputDef& out) const {
+        const size_t node = static_cast<size_t>(&n - m_graph.nodes.data());
+        const NodeDefinition* d = def(node);
+        const auto& used = m_usedOutputs[node];
+        const size_t k = static_cast<size_t>(&out - d->outputs.data());
+        return k < used.size() && used[k];
+    }
 
     void nameEverything() {
         for (size_t i : m_allNodes) m_idents[i] = m_names.claim("n_" + identifierPart(m_graph.nodes[i].id));
@@ -282,7 +302,7 @@ private:
             const graph::ContextValue* ctx = graph::findContextValue(in.contextDefault);
             return graph::coerceExpression(contextExpression(*ctx, scope), ctx->type, want);
         }
-        const std::string key = std::to_string(i) + "/" + in.name;
+        const uint64_t key = (static_cast<uint64_t>(i) << 16) | k;
         if (auto it = m_uniformFor.find(key); it != m_uniformFor.end()) {
             const UniformInfo& u = m_uniforms[it->second];
             return graph::coerceExpression(u.name, u.type, want);
@@ -485,17 +505,13 @@ private:
                 e.line("uniform " + std::string(graph::typeName(u.type)) + " " + u.name + ";", u.node);
         }
         for (const auto& s : m_samplers) e.line("uniform sampler2D " + s.name + ";", s.node);
-        appendLines(e, functions);
+        e.append(functions);
 
         e.line("void main() {");
         e.line("    sg_init_context();");
-        appendLines(e, body);
+        e.append(body);
         e.line("}");
         return e;
-    }
-
-    static void appendLines(Emitter& to, const Emitter& from) {
-        for (size_t k = 0; k < from.lines().size(); ++k) to.line(from.lines()[k], from.nodes()[k]);
     }
 
     Emitter emitFixedStage(Stage graphStage) const {
@@ -516,13 +532,14 @@ private:
     std::vector<Diagnostic> m_diagnostics;
     graph::GraphTyping m_typing;
     std::unordered_map<std::string, size_t> m_index;
+    std::vector<const NodeDefinition*> m_defs;  // per node, resolved once
     size_t m_root = 0;
     std::vector<size_t> m_order;     // main()'s nodes, dependencies first
     std::vector<size_t> m_allNodes;  // main's and every function subgraph's
     std::vector<FunctionInput> m_functions;
-    std::unordered_map<std::string, size_t> m_uniformFor;  // "node/input" -> index in m_uniforms
+    std::unordered_map<uint64_t, size_t> m_uniformFor;  // (node << 16 | input) -> index in m_uniforms
     std::unordered_set<std::string> m_inOrder;
-    std::unordered_set<std::string> m_usedOutputs;
+    std::vector<std::vector<bool>> m_usedOutputs;  // per node, per output of its definition
     std::unordered_map<size_t, std::string> m_idents;
     NameTable m_names;
     std::vector<UniformInfo> m_uniforms;
