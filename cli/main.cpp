@@ -1,13 +1,30 @@
 // shadegraph: compile, validate, render and list node graphs from the command line.
+// Built twice: `shadegraph` starts fast (no GL, no OpenImageIO: their libraries take ~0.4 s to
+// load) and hands `render` and `bake-normal` to `shadegraph-gl` beside it, which does everything.
 #include <cstdio>
 #include <filesystem>
+#include <cerrno>
+#include <cstring>
+#include <unistd.h>
 
 #include <CLI/CLI.hpp>
 
 #include "cli/commands.h"
-#ifdef SHADEGRAPH_HAS_RENDER
 #include "cli/render_command.h"
+#ifdef SHADEGRAPH_HAS_RENDER
 #include "render/normal_bake.h"
+#endif
+
+#ifndef SHADEGRAPH_HAS_RENDER
+// Runs the same command line in shadegraph-gl, which lives beside this executable.
+static int delegateToGl(char** argv) {
+    std::error_code ec;
+    const auto self = std::filesystem::read_symlink("/proc/self/exe", ec);
+    const auto gl = (ec ? std::filesystem::path(argv[0]) : self).parent_path() / "shadegraph-gl";
+    ::execv(gl.c_str(), argv);
+    std::fprintf(stderr, "error: cannot run %s, which renders: %s\n", gl.c_str(), std::strerror(errno));
+    return cli::kSystem;
+}
 #endif
 
 int main(int argc, char** argv) {
@@ -37,7 +54,6 @@ int main(int argc, char** argv) {
     formatCmd->add_option("graphs", formatFiles, "graph JSON files")->required();
     formatCmd->add_flag("--check", formatCheck, "only report files that are not canonical (exit 1)");
 
-#ifdef SHADEGRAPH_HAS_RENDER
     cli::RenderArgs render;
     std::string mesh;
     auto* renderCmd = app.add_subcommand("render", "Render graphs headlessly to PNG, JPEG or EXR images");
@@ -59,7 +75,6 @@ int main(int argc, char** argv) {
     bakeCmd->add_option("--strength", bakeStrength, "height scale, as bump's strength (default 1)");
     bakeCmd->add_option("--extent", bakeExtent, "surface length the image spans along s and t (the preview plane: 2)")
         ->check(CLI::PositiveNumber);
-#endif
 
     try {
         app.parse(argc, argv);
@@ -71,7 +86,9 @@ int main(int argc, char** argv) {
     if (*validateCmd) return cli::runValidate(validateFiles);
     if (*nodesCmd) return cli::runNodes(nodesJson);
     if (*formatCmd) return cli::runFormat(formatFiles, formatCheck);
-#ifdef SHADEGRAPH_HAS_RENDER
+#ifndef SHADEGRAPH_HAS_RENDER
+    if (*renderCmd || *bakeCmd) return delegateToGl(argv);
+#else
     if (*renderCmd) {
         if (!mesh.empty()) render.mesh = mesh;
         return cli::runRender(render);

@@ -41,3 +41,11 @@ endif()
 if(SHADEGRAPH_RENDER AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/editor/CMakeLists.txt)
   add_subdirectory(editor)
 endif()
+
+# Robustness (docs/robustness.md): fuzz target and its regressions, deep inputs, random-graph properties.
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/CMakeLists.txt)
+  add_subdirectory(fuzz)
+endif()
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/property/CMakeLists.txt)
+  add_subdirectory(property)
+endif()

@@ -1,5 +1,6 @@
 // The command line as a user runs it: exit codes and messages.
 #include <array>
+#include <cstdlib>
 #include <cstdio>
 #include <memory>
 
@@ -16,7 +17,7 @@ struct CliRun {
 };
 
 CliRun run(const std::string& args) {
-    const std::string command = std::string(SHADEGRAPH_CLI) + " " + args + " 2>&1";
+    const std::string command = "LIBGL_ALWAYS_SOFTWARE=1 " + std::string(SHADEGRAPH_CLI) + " " + args + " 2>&1";
     CliRun r{0, ""};
     FILE* pipe = ::popen(command.c_str(), "r");
     std::array<char, 4096> buf{};
@@ -99,6 +100,48 @@ TEST(Cli, NodesJsonIsCompleteAndMachineReadable) {
 
 TEST(Cli, FormatCheck) {
     EXPECT_EQ(run("format --check " + example("blinn_phong_sphere.json")).code, 0);
+}
+
+}  // namespace
+
+namespace {
+
+TEST(Cli, CompiledExamplesPassGlslangValidator) {
+    // The Khronos reference compiler as a separate program, on what `compile` prints for each stage.
+    const auto dir = std::filesystem::temp_directory_path() / "sg_cli_glslang";
+    std::filesystem::create_directories(dir);
+    for (const auto& file : testing_support::exampleFiles()) {
+        for (const char* stage : {"vertex", "fragment"}) {
+            const auto shader = dir / (testing_support::testName(file) + (stage[0] == 'v' ? ".vert" : ".frag"));
+            CliRun c = run("compile " + example(file) + " --stage " + stage + " -o " + shader.string());
+            ASSERT_EQ(c.code, 0) << file << ": " << c.output;
+            const int status = std::system(("glslangValidator " + shader.string() + " > /dev/null").c_str());
+            EXPECT_EQ(status, 0) << "glslangValidator rejects " << shader.string();
+        }
+    }
+    std::filesystem::remove_all(dir);
+}
+
+TEST(Cli, RenderBatchGoesOnPastAFailureAndExits1) {
+    const auto dir = std::filesystem::temp_directory_path() / "sg_cli_render";
+    std::filesystem::remove_all(dir);
+    CliRun r = run("render " + example("blinn_phong_sphere.json") + " " + bad("missing_texture.json") + " " +
+                   example("toon_outline.json") + " -o " + dir.string() + " --size 32 --samples 1");
+    EXPECT_EQ(r.code, 1) << r.output;
+    EXPECT_TRUE(std::filesystem::file_size(dir / "blinn_phong_sphere.png") > 0);
+    EXPECT_TRUE(std::filesystem::file_size(dir / "toon_outline.png") > 0) << "the batch goes on after a failure";
+    EXPECT_FALSE(std::filesystem::exists(dir / "missing_texture.png"));
+    EXPECT_NE(r.output.find("node \"tex\""), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("1 of 3 graphs failed"), std::string::npos) << r.output;
+    size_t files = 0;
+    for ([[maybe_unused]] const auto& e : std::filesystem::directory_iterator(dir)) ++files;
+    EXPECT_EQ(files, 2u) << "no temporary or partial file left";
+    CliRun one = run("render " + example("gooch_sphere.json") + " -o " + (dir / "g.exr").string() + " --size 16");
+    EXPECT_EQ(one.code, 0) << one.output;
+    EXPECT_TRUE(std::filesystem::exists(dir / "g.exr"));
+    EXPECT_EQ(run("render " + example("gooch_sphere.json") + " " + example("marble.json") + " -o " + (dir / "x.png").string()).code, 2)
+        << "one image for two graphs is a usage error";
+    std::filesystem::remove_all(dir);
 }
 
 }  // namespace

@@ -6,7 +6,10 @@
 #include <glm/glm.hpp>
 #include <gtest/gtest.h>
 
+#include "codegen/codegen.h"
+#include "graph/node_registry.h"
 #include "render/camera.h"
+#include "tests/support/test_paths.h"
 #include "tests/render/gl_fixture.h"
 #include "tests/render/graph_render.h"
 
@@ -133,5 +136,42 @@ TEST_F(Nodes, AntiAliasedCheckerAveragesToGreyAtAGrazingAngle) {
     std::printf("checker near the horizon: anti-aliased mean %.3f variance %.4f; aliased mean %.3f variance %.4f\n", aaMean,
                 aaVariance, rawMean, rawVariance);
 }
+
+}  // namespace
+
+namespace {
+
+// Every node type, each output previewed, in both stages: Mesa compiles and links what glslang accepted.
+class EveryNodeTypeOnTheDriver : public rendertest::GlTest, public ::testing::WithParamInterface<std::string> {};
+
+TEST_P(EveryNodeTypeOnTheDriver, CompilesAndLinks) {
+    const graph::NodeRegistry& registry = graph::NodeRegistry::builtin();
+    const graph::NodeDefinition* def = registry.find(GetParam());
+    ASSERT_NE(def, nullptr);
+    for (const auto shading : {graph::Shading::Fragment, graph::Shading::Vertex}) {
+        graph::Graph g;
+        g.shading = shading;
+        graph::Node n;
+        n.id = "n";
+        n.type = def->type;
+        if (!def->samplers.empty()) n.setSetting("file", (testing_support::examplesDir() / "textures/checker.png").string());
+        g.nodes.push_back(n);
+        std::vector<std::optional<graph::Link>> roots;
+        for (const auto& out : def->outputs) roots.push_back(graph::Link{"n", out.name});
+        if (def->isOutput) roots.push_back(std::nullopt);
+        for (const auto& root : roots) {
+            codegen::Options options;
+            options.root = root;
+            codegen::Result r = codegen::generate(g, registry, options);
+            ASSERT_TRUE(r.ok()) << r.diagnostics[0].format();
+            render::ProgramError error;
+            EXPECT_NE(rendertest::renderer().programs().get(r.program, &error), 0u)
+                << def->type << (root ? "." + root->output : "") << (shading == graph::Shading::Vertex ? " per vertex" : "")
+                << ": " << error.summary();
+        }
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(Driver, EveryNodeTypeOnTheDriver, ::testing::ValuesIn(graph::NodeRegistry::builtin().typeNames()));
 
 }  // namespace
