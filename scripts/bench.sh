@@ -1,0 +1,10 @@
+#!/usr/bin/env bash
+# Builds the benchmarks in Release (build-release/) and runs them; figures go to docs/performance.md by hand.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/setup.sh
+SHADEGRAPH_BUILD_DIR=build-release bash scripts/build.sh -DCMAKE_BUILD_TYPE=Release
+export LIBGL_ALWAYS_SOFTWARE=1 MESA_SHADER_CACHE_DISABLE=true
+nproc; grep -m1 "model name" /proc/cpuinfo || true; uptime
+build-release/tests/bench/codegen_bench "$@"
+build-release/tests/bench/render_bench "$@"
