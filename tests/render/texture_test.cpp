@@ -271,3 +271,35 @@ TEST_F(RenderTextureGl, MissingTextureNamesNodeAndFile) {
 }
 
 }  // namespace
+
+namespace {
+
+// Every file type the texture node documents loads into a full MIP chain in its colour space.
+TEST(RenderTexture, EveryDocumentedFormatLoads) {
+    rendertest::TempDir dir;
+    struct Case {
+        const char* file;
+        const char* colorspace;
+        bool floating;
+    };
+    for (const Case c : {Case{"t.png", "srgb", false}, Case{"t.jpg", "srgb", false}, Case{"t.tif", "linear", false},
+                         Case{"t.exr", "linear", true}, Case{"t.hdr", "linear", true}}) {
+        const std::string path = dir.file(c.file);
+        if (c.floating)
+            writeImage<float>(path, 16, 8, 3, OIIO::TypeDesc::FLOAT, [](int x, int y) {
+                return std::array<float, 4>{0.25f * static_cast<float>(x % 4), 2.0f, 0.5f * static_cast<float>(y % 2), 1.0f};
+            });
+        else
+            writeImage<std::uint8_t>(path, 16, 8, 3, OIIO::TypeDesc::UINT8, [](int x, int y) {
+                return std::array<std::uint8_t, 4>{static_cast<std::uint8_t>(16 * x), 128, static_cast<std::uint8_t>(30 * y), 255};
+            });
+        std::string error;
+        const auto chain = render::loadMipChain(path, c.colorspace, &error);
+        ASSERT_TRUE(chain) << c.file << ": " << error;
+        EXPECT_EQ(chain->levels.size(), 5u) << c.file << ": 16x8 halves to 1x1 in 5 levels";
+        EXPECT_EQ(chain->levels[0].width, 16);
+        EXPECT_EQ(chain->srgb, std::string(c.colorspace) == "srgb") << c.file;
+    }
+}
+
+}  // namespace
