@@ -106,6 +106,9 @@ struct FunctionInput {
     std::string name;           // GLSL function name
 };
 
+constexpr size_t kPlainUniformLimit = 512;
+constexpr const char* kPackedArray = "u_params";
+
 class Generator {
 public:
     Generator(const graph::Graph& g, const graph::NodeRegistry& r, const Options& o) : m_graph(g), m_registry(r), m_options(o) {}
@@ -138,6 +141,10 @@ public:
         Emitter fixedStage = emitFixedStage(p.graphStage);
         p.uniforms = m_uniforms;
         p.samplers = m_samplers;
+        if (m_packedSlots > 0) {
+            p.packedArray = kPackedArray;
+            p.packedSlots = m_packedSlots;
+        }
         if (p.graphStage == Stage::Fragment) {
             p.fragmentSource = graphStage.source();
             p.sourceMap.fragmentLines = graphStage.nodes();
@@ -494,16 +501,8 @@ private:
         for (size_t k = 0; k < defs.size(); ++k)
             if (!defs[k]->glsl.empty()) e.block(defs[k]->glsl, m_graph.nodes[firstUse[k]].id);
 
-        for (const auto& u : m_uniforms) {
-            std::string init = std::string(graph::typeName(u.type)) + "(";
-            for (int c = 0; c < graph::componentCount(u.type); ++c) init += (c ? ", " : "") + glslFloat(u.value[c]);
-            init += ")";
-            if (u.type == ValueType::Float) init = glslFloat(u.value[0]);
-            if (m_options.initializeUniforms)
-                e.line("uniform " + std::string(graph::typeName(u.type)) + " " + u.name + " = " + init + ";", u.node);
-            else
-                e.line("uniform " + std::string(graph::typeName(u.type)) + " " + u.name + ";", u.node);
-        }
+        if (m_uniforms.size() > kPlainUniformLimit) declarePackedUniforms(e);
+        else declarePlainUniforms(e);
         for (const auto& s : m_samplers) e.line("uniform sampler2D " + s.name + ";", s.node);
         e.append(functions);
 
@@ -512,6 +511,55 @@ private:
         e.append(body);
         e.line("}");
         return e;
+    }
+
+    static std::string literal(const UniformInfo& u) {
+        if (u.type == ValueType::Float) return glslFloat(u.value[0]);
+        std::string init = std::string(graph::typeName(u.type)) + "(";
+        for (int c = 0; c < graph::componentCount(u.type); ++c) init += (c ? ", " : "") + glslFloat(u.value[c]);
+        return init + ")";
+    }
+
+    void declarePlainUniforms(Emitter& e) const {
+        for (const auto& u : m_uniforms) {
+            const std::string head = "uniform " + std::string(graph::typeName(u.type)) + " " + u.name;
+            e.line(m_options.initializeUniforms ? head + " = " + literal(u) + ";" : head + ";", u.node);
+        }
+    }
+
+    // Past kPlainUniformLimit uniforms, drivers run out of uniform slots (llvmpipe: 16,384 components,
+    // and a lone float may take a whole vec4): every value goes into one vec4 array instead, packed
+    // without straddling a vec4, and each uniform's name becomes a #define of its components there.
+    void declarePackedUniforms(Emitter& e) {
+        int offset = 0;
+        for (auto& u : m_uniforms) {
+            const int n = graph::componentCount(u.type);
+            if (offset % 4 + n > 4) offset += 4 - offset % 4;
+            u.packedOffset = offset;
+            offset += n;
+        }
+        const int slots = (offset + 3) / 4;
+        m_packedSlots = slots;
+        std::string head = "uniform vec4 " + std::string(kPackedArray) + "[" + std::to_string(slots) + "]";
+        if (m_options.initializeUniforms) {
+            std::vector<float> values(static_cast<size_t>(slots) * 4, 0.0f);
+            for (const auto& u : m_uniforms)
+                for (int c = 0; c < graph::componentCount(u.type); ++c) values[u.packedOffset + c] = u.value[c];
+            head += " = vec4[" + std::to_string(slots) + "](";
+            for (int k = 0; k < slots; ++k) {
+                head += k ? ", vec4(" : "vec4(";
+                for (int c = 0; c < 4; ++c) head += (c ? ", " : "") + glslFloat(values[k * 4 + c]);
+                head += ")";
+            }
+            head += ")";
+        }
+        e.line(head + ";");
+        for (const auto& u : m_uniforms) {
+            const int n = graph::componentCount(u.type);
+            e.line("#define " + u.name + " " + kPackedArray + "[" + std::to_string(u.packedOffset / 4) + "]." +
+                       std::string("xyzw").substr(u.packedOffset % 4, n),
+                   u.node);
+        }
     }
 
     Emitter emitFixedStage(Stage graphStage) const {
@@ -543,6 +591,7 @@ private:
     std::unordered_map<size_t, std::string> m_idents;
     NameTable m_names;
     std::vector<UniformInfo> m_uniforms;
+    int m_packedSlots = 0;
     std::vector<SamplerInfo> m_samplers;
     std::unordered_map<std::string, std::string> m_samplerNames;
 };

@@ -19,6 +19,9 @@ struct UniformInfo {
     std::array<float, 4> value{};  // the first componentCount(type) are used
     std::string node;              // node id
     std::string input;             // input name
+    // In a graph with very many uniforms the values live in one vec4 array (Program::packedArray):
+    // the float index of this one's first component there, or -1 for a plain uniform.
+    int packedOffset = -1;
 };
 
 // A texture a node samples: a sampler2D uniform plus what the renderer needs to set it up.
@@ -48,6 +51,8 @@ struct Program {
     std::string vertexSource;
     std::string fragmentSource;
     std::vector<UniformInfo> uniforms;
+    std::string packedArray;  // "" or the vec4 array holding every uniform (see UniformInfo::packedOffset)
+    int packedSlots = 0;      // its length in vec4s
     std::vector<SamplerInfo> samplers;
     SourceMap sourceMap;
 };

@@ -2,8 +2,10 @@
 #include "render/program_cache.h"
 
 #include <algorithm>
+#include <cassert>
 #include <regex>
 #include <sstream>
+#include <vector>
 
 namespace render {
 
@@ -143,6 +145,7 @@ void ProgramCache::clear() {
 }
 
 void setUniform(GLuint glProgram, const codegen::UniformInfo& uniform) {
+    assert(uniform.packedOffset < 0 && "a packed uniform is set with setUniforms(), which uploads the whole array");
     const GLint location = glGetUniformLocation(glProgram, uniform.name.c_str());
     if (location < 0) return;  // optimised out: the value cannot matter
     const float* v = uniform.value.data();
@@ -156,7 +159,15 @@ void setUniform(GLuint glProgram, const codegen::UniformInfo& uniform) {
 
 void setUniforms(GLuint glProgram, const codegen::Program& program) {
     glUseProgram(glProgram);
-    for (const codegen::UniformInfo& uniform : program.uniforms) setUniform(glProgram, uniform);
+    if (program.packedSlots > 0) {  // one upload of the whole parameter array
+        std::vector<float> values(static_cast<size_t>(program.packedSlots) * 4, 0.0f);
+        for (const codegen::UniformInfo& u : program.uniforms)
+            for (int c = 0; c < graph::componentCount(u.type); ++c) values[u.packedOffset + c] = u.value[c];
+        const GLint location = glGetUniformLocation(glProgram, program.packedArray.c_str());
+        if (location >= 0) glUniform4fv(location, program.packedSlots, values.data());
+    } else {
+        for (const codegen::UniformInfo& uniform : program.uniforms) setUniform(glProgram, uniform);
+    }
     for (const codegen::SamplerInfo& sampler : program.samplers) {
         const GLint location = glGetUniformLocation(glProgram, sampler.name.c_str());
         if (location >= 0) glUniform1i(location, sampler.unit);

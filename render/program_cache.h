@@ -66,7 +66,7 @@ private:
 // optimised out are skipped) and every sampler of program.samplers to its texture unit.
 void setUniforms(GLuint glProgram, const codegen::Program& program);
 
-// One uniform, for a live edit; `glProgram` must be current.
+// One plain uniform (packedOffset < 0), for a live edit; `glProgram` must be current.
 void setUniform(GLuint glProgram, const codegen::UniformInfo& uniform);
 
 }  // namespace render

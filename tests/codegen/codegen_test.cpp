@@ -1,4 +1,6 @@
 // Code generation: pruning, ordering, uniforms, samplers, source map, determinism, coercion, cut-at-node.
+#include <set>
+
 #include <gtest/gtest.h>
 
 #include "codegen/codegen.h"
@@ -345,6 +347,39 @@ TEST(Codegen, WithoutInitializersAValueEditKeepsTheSource) {
     EXPECT_EQ(a.program.fragmentSource, b.program.fragmentSource);
     EXPECT_NE(a.program.fragmentSource.find("uniform vec3 u_c_value;"), std::string::npos);
     EXPECT_FLOAT_EQ(b.program.uniforms[0].value[1], 1.0f) << "the values travel in the uniform table";
+}
+
+}  // namespace
+
+namespace {
+
+// A chain of n `add` nodes, each with its own constant: n uniforms.
+std::string addChain(int n) {
+    std::string nodes;
+    for (int i = 0; i < n; ++i) {
+        nodes += R"({"id": "a)" + std::to_string(i) + R"(", "type": "add", "inputs": {"b": )" + std::to_string(i % 5) + ".5";
+        if (i > 0) nodes += R"(, "a": {"link": "a)" + std::to_string(i - 1) + R"(.value"})";
+        nodes += "}},";
+    }
+    return nodes + R"({"id": "out", "type": "output", "inputs": {"color": {"link": "a)" + std::to_string(n - 1) + R"(.value"}}})";
+}
+
+TEST(Codegen, ManyUniformsArePackedIntoOneArray) {
+    auto r = compile(addChain(600));
+    const std::string& s = r.program.fragmentSource;
+    EXPECT_EQ(r.program.packedArray, "u_params");
+    EXPECT_GT(r.program.packedSlots, 0);
+    EXPECT_EQ(s.find("uniform float u_a1_b"), std::string::npos) << "no plain uniform per input any more";
+    EXPECT_NE(s.find("#define u_a1_b u_params["), std::string::npos);
+    std::set<int> offsets;
+    for (const auto& u : r.program.uniforms) {
+        EXPECT_GE(u.packedOffset, 0);
+        EXPECT_LE(u.packedOffset % 4 + graph::componentCount(u.type), 4) << "no uniform straddles a vec4";
+        EXPECT_TRUE(offsets.insert(u.packedOffset).second);
+    }
+    EXPECT_EQ(codegen::checkWithGlslang(r.program, Graph{}).size(), 0u);
+    auto small = compile(addChain(20));
+    EXPECT_TRUE(small.program.packedArray.empty()) << "small graphs keep readable plain uniforms";
 }
 
 }  // namespace

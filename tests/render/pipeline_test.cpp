@@ -232,3 +232,36 @@ TEST_F(Pipeline, GouraudInterpolatesColoursPhongInterpolatesNormals) {
 }
 
 }  // namespace
+
+namespace {
+
+class PipelineLarge : public rendertest::GlTest {};
+
+TEST_F(PipelineLarge, PackedUniformsOfAThousandNodeChainReachTheShader) {
+    // sin -> add -> multiply -> sin ...: 1,000 uniforms, more than plain uniforms allow, so packed.
+    const int n = 1500;
+    graph::Graph g;
+    double expected = 0.0;
+    for (int i = 0; i < n; ++i) {
+        graph::Node node;
+        node.id = "n" + std::to_string(i);
+        const int kind = i % 3;
+        node.type = kind == 0 ? "sin" : kind == 1 ? "add" : "multiply";
+        const double b = kind == 1 ? 0.5 + i % 7 : 0.999;
+        if (i > 0) node.setInput(kind == 0 ? "x" : "a", graph::Link{"n" + std::to_string(i - 1), "value"});
+        if (kind != 0) node.setInput("b", graph::Value::scalar(b));
+        expected = kind == 0 ? std::sin(i > 0 ? expected : 0.0) : kind == 1 ? expected + b : expected * b;
+        g.nodes.push_back(node);
+    }
+    graph::Node out;
+    out.id = "out";
+    out.type = "output";
+    out.setInput("color", graph::Link{"n" + std::to_string(n - 1), "value"});
+    g.nodes.push_back(out);
+    g.preview.background = {0, 0, 0};
+    auto image = renderGraph(g, 16);
+    ASSERT_TRUE(image);
+    EXPECT_NEAR(image->at(8, 8)[0], expected, 2e-3) << "the chain's value, computed on the CPU";
+}
+
+}  // namespace
