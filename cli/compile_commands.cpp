@@ -8,6 +8,7 @@
 #include "codegen/codegen.h"
 #include "codegen/glsl_check.h"
 #include "graph/json_io.h"
+#include "graph/json_locate.h"
 #include "graph/node_registry.h"
 #include "graph/validate.h"
 
@@ -78,7 +79,11 @@ int runValidate(const std::vector<std::string>& graphs) {
     for (const auto& file : graphs) {
         graph::LoadResult loaded = graph::loadGraphFile(file);
         std::vector<graph::Diagnostic> diagnostics = loaded.diagnostics;
-        if (loaded.ok()) diagnostics = graph::validateGraph(loaded.graph, registry);
+        if (loaded.ok()) {
+            diagnostics = graph::validateGraph(loaded.graph, registry);
+            std::ifstream in(file, std::ios::binary);
+            graph::addLineNumbers(diagnostics, std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>()));
+        }
         if (!graph::hasErrors(diagnostics)) {  // the reference compiler has the last word (custom code)
             codegen::Result generated = codegen::generate(loaded.graph, registry);
             diagnostics = generated.diagnostics;

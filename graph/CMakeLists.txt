@@ -3,6 +3,7 @@ add_library(shadegraph_graph STATIC
   diagnostic.cpp
   graph.cpp
   json_io.cpp
+  json_locate.cpp
   node_definition.cpp
   node_registry.cpp
   validate.cpp

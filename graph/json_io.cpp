@@ -1,6 +1,8 @@
 // Graph JSON load and canonical save.
 #include "graph/json_io.h"
 
+#include "graph/json_locate.h"
+
 #include <cmath>
 #include <cstdio>
 #include <fcntl.h>
@@ -366,6 +368,7 @@ LoadResult parseGraph(std::string_view text, const std::string& file, const std:
     }
     try {
         GraphReader(result, file).document(j);
+        addLineNumbers(result.diagnostics, text);
     } catch (const Json::exception& e) {  // a shape the reader did not foresee: still an error, not a crash
         result.diagnostics.push_back({Severity::Error, std::string("unreadable graph: ") + e.what(), "", "", "", file});
     }

@@ -217,13 +217,20 @@ private:
 
     void reportCycles(const std::vector<size_t>& pending) {
         std::vector<bool> reported(pending.size(), false);
+        std::vector<bool> walked(pending.size(), false);  // so that each node is walked once: linear
         for (size_t start = 0; start < pending.size(); ++start) {
-            if (pending[start] == 0 || reported[start]) continue;
+            if (pending[start] == 0 || walked[start]) continue;
             // Walk upstream along links into blocked nodes until a node repeats: that loop is a cycle.
+            // A walk that reaches a node an earlier walk went through would find that walk's cycle.
             std::vector<size_t> walk;
             std::unordered_map<size_t, size_t> seenAt;
             size_t current = start;
+            bool joinedEarlierWalk = false;
             while (!seenAt.count(current)) {
+                if (walked[current]) {
+                    joinedEarlierWalk = true;
+                    break;
+                }
                 seenAt[current] = walk.size();
                 walk.push_back(current);
                 size_t next = current;
@@ -237,6 +244,8 @@ private:
                 }
                 current = next;
             }
+            for (size_t w : walk) walked[w] = true;
+            if (joinedEarlierWalk) continue;
             // The loop in data-flow order, starting from its first node in the file.
             std::vector<size_t> cycle(walk.rbegin(), walk.rend() - static_cast<long>(seenAt[current]));
             if (std::any_of(cycle.begin(), cycle.end(), [&](size_t c) { return reported[c]; })) continue;

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "graph/json_io.h"
+#include "graph/validate.h"
 #include "tests/support/test_paths.h"
 
 namespace {
@@ -185,6 +186,32 @@ TEST(JsonIo, LongStringSettingsRoundTrip) {
     ASSERT_TRUE(r.ok());
     EXPECT_EQ(r.graph.nodes[0].setting("code")->get<std::string>(), code + "\n\"quoted\"");
     EXPECT_EQ(graph::serializeGraph(r.graph), text);
+}
+
+}  // namespace
+
+#include "graph/json_locate.h"
+
+namespace {
+
+TEST(JsonLocate, FindsTheValueOfAPointer) {
+    const std::string text = "{\n  \"nodes\": [\n    {\"id\": \"a\"},\n    {\"id\": \"b\", \"inputs\": {\"kd\": [1, 2]}}\n  ]\n}\n";
+    EXPECT_EQ(graph::locateJsonPointer(text, "/nodes/1/inputs/kd"), std::make_pair(4, 34));
+    EXPECT_EQ(graph::locateJsonPointer(text, "/nodes/0"), std::make_pair(3, 5));
+    EXPECT_EQ(graph::locateJsonPointer(text, "/nodes/1/missing"), std::make_pair(4, 5)) << "the closest parent";
+    EXPECT_TRUE(graph::locateJsonPointer(std::string(200000, '['), "/0/0/0"));
+}
+
+TEST(JsonLocate, ValidationProblemsGetLines) {
+    const auto path = testing_support::sourceDir() / "tests/data/bad/wrong_shape.json";
+    graph::LoadResult r = graph::loadGraphFile(path);
+    ASSERT_TRUE(r.ok());
+    auto problems = graph::validateGraph(r.graph, graph::NodeRegistry::builtin());
+    ASSERT_FALSE(problems.empty());
+    std::ifstream in(path);
+    graph::addLineNumbers(problems, std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>()));
+    EXPECT_EQ(problems[0].line, 1);
+    EXPECT_GT(problems[0].column, 60) << "at the kd value on the one line of that file";
 }
 
 }  // namespace
