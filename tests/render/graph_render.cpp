@@ -1,11 +1,14 @@
 // The whole pipeline, as the command line runs it, for render tests.
 #include "tests/render/graph_render.h"
 
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 #include "codegen/codegen.h"
 #include "graph/json_io.h"
 #include "graph/validate.h"
+#include "render/camera.h"
 
 namespace rendertest {
 
@@ -42,6 +45,15 @@ std::optional<render::Image> renderGraphFile(const std::string& path, int size, 
         return std::nullopt;
     }
     return renderGraph(loaded.graph, size, samples);
+}
+
+std::optional<glm::dvec3> spherePoint(const graph::Camera& camera, int x, int y, int size) {
+    const glm::dmat4 inverse = glm::inverse(glm::dmat4(render::projectionMatrix(camera, 1.0f)));
+    const glm::dvec4 p = inverse * glm::dvec4((x + 0.5) / size * 2 - 1, 1 - (y + 0.5) / size * 2, 1, 1);
+    const glm::dvec3 d = glm::normalize(glm::dvec3(p) / p.w), eye(0, 0, camera.distance);
+    const double b = glm::dot(d, eye), disc = b * b - glm::dot(eye, eye) + 1;
+    if (disc < 0.05) return std::nullopt;
+    return eye + d * (-b - std::sqrt(disc));
 }
 
 graph::Graph graphFrom(const std::string& nodes, const std::string& preview) {

@@ -24,16 +24,6 @@ const char* kLitSphere = R"({"mesh": "sphere", "camera": {"yaw": 0, "pitch": 0, 
     "lights": [{"type": "directional", "direction": [-1, -0.5, -0.6], "color": [1, 1, 1], "intensity": 1}],
     "background": [0, 0, 0]})";
 
-// The unit-sphere point seen through the centre of pixel (x, y), if the ray hits it well inside.
-std::optional<glm::dvec3> spherePoint(const graph::Camera& camera, int x, int y, int size) {
-    const glm::dmat4 inverse = glm::inverse(glm::dmat4(render::projectionMatrix(camera, 1.0f)));
-    glm::dvec4 p = inverse * glm::dvec4((x + 0.5) / size * 2 - 1, 1 - (y + 0.5) / size * 2, 1, 1);
-    const glm::dvec3 d = glm::normalize(glm::dvec3(p) / p.w), eye(0, 0, camera.distance);
-    const double b = glm::dot(d, eye), disc = b * b - glm::dot(eye, eye) + 1;
-    if (disc < 0.05) return std::nullopt;
-    return eye + d * (-b - std::sqrt(disc));
-}
-
 TEST_F(Nodes, GoochMatchesTheFormulaOf1998) {
     const graph::Graph g = graphFrom(R"({"id": "g", "type": "gooch", "inputs": {"kd": [0.8, 0.2, 0.1], "cool": [0, 0, 0.55],
         "warm": [0.3, 0.3, 0], "alpha": 0.25, "beta": 0.5}}, {"id": "out", "type": "output", "inputs": {"color": {"link": "g.color"}}})",
@@ -47,7 +37,7 @@ TEST_F(Nodes, GoochMatchesTheFormulaOf1998) {
     int compared = 0;
     for (int y = 3; y < size; y += 6)
         for (int x = 3; x < size; x += 6) {
-            auto p = spherePoint(g.preview.camera, x, y, size);
+            auto p = rendertest::spherePoint(g.preview.camera, x, y, size);
             if (!p) continue;
             const double t = (1 + glm::dot(glm::normalize(*p), toLight)) / 2;
             const glm::dvec3 expected = glm::mix(kCool, kWarm, t);

@@ -23,14 +23,6 @@ class Pipeline : public rendertest::GlTest {};
 
 constexpr double kPi = 3.14159265358979323846;
 
-// The eye-space ray through the centre of pixel (x, y) (row 0 at the top) of a size x size image.
-glm::dvec3 pixelRay(const graph::Camera& camera, int x, int y, int size) {
-    const glm::dmat4 inverse = glm::inverse(glm::dmat4(render::projectionMatrix(camera, 1.0f)));
-    const glm::dvec4 ndc((x + 0.5) / size * 2.0 - 1.0, 1.0 - (y + 0.5) / size * 2.0, 1.0, 1.0);
-    glm::dvec4 p = inverse * ndc;
-    return glm::normalize(glm::dvec3(p) / p.w);
-}
-
 TEST_F(Pipeline, BlinnPhongMatchesItsFormulaOnARayTracedSphere) {
     const std::string preview = R"({"mesh": "sphere", "camera": {"yaw": 0, "pitch": 0, "distance": 3, "fov": 45},
         "lights": [{"type": "directional", "direction": [-1, -1, -1], "color": [1, 1, 1], "intensity": 1}]})";
@@ -44,11 +36,9 @@ TEST_F(Pipeline, BlinnPhongMatchesItsFormulaOnARayTracedSphere) {
     double worst = 0;
     for (int y = 4; y < size; y += 8)
         for (int x = 4; x < size; x += 8) {
-            // World space is eye space shifted by the camera distance here (yaw 0, pitch 0).
-            const glm::dvec3 d = pixelRay(g.preview.camera, x, y, size);
-            const double b = glm::dot(d, eye), c = glm::dot(eye, eye) - 1.0, disc = b * b - c;
-            if (disc < 0.05) continue;  // background, or too near the silhouette to trust a facet
-            const glm::dvec3 p = eye + d * (-b - std::sqrt(disc));
+            const auto hit = rendertest::spherePoint(g.preview.camera, x, y, size);
+            if (!hit) continue;
+            const glm::dvec3 p = *hit;
             const glm::dvec3 n = glm::normalize(p), v = glm::normalize(eye - p), h = glm::normalize(toLight + v);
             const double ndl = glm::dot(n, toLight);
             glm::dvec3 expected(0.0);
