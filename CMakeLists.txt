@@ -9,6 +9,9 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(SHADEGRAPH_WERROR "Treat warnings as errors" OFF)
 option(SHADEGRAPH_RENDER "Build the GL renderer (EGL) and the render command" ON)
+# scripts/sanitize.sh and scripts/fuzz.sh (docs/robustness.md) build with these in their own folders.
+option(SHADEGRAPH_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(SHADEGRAPH_FUZZ "Build the libFuzzer targets (clang; implies SHADEGRAPH_SANITIZE)" OFF)
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
@@ -17,6 +20,18 @@ endif()
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+
+if(SHADEGRAPH_SANITIZE OR SHADEGRAPH_FUZZ)
+  # Every UB report stops the program, so a test that triggers one fails whatever UBSAN_OPTIONS says.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(SHADEGRAPH_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "SHADEGRAPH_FUZZ needs clang (libFuzzer): configure with CXX=clang++")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)  # coverage instrumentation; the fuzz targets link libFuzzer
 endif()
 
 add_library(shadegraph_warnings INTERFACE)
@@ -35,6 +50,10 @@ include(cmake/embed.cmake)
 add_subdirectory(shaders)
 add_subdirectory(graph)
 add_subdirectory(codegen)
+if(SHADEGRAPH_SANITIZE OR SHADEGRAPH_FUZZ)
+  # Debian's glslang is built without RTTI: UBSan's vptr check there would need its typeinfo.
+  set_property(SOURCE codegen/glsl_check.cpp DIRECTORY codegen APPEND PROPERTY COMPILE_OPTIONS -fno-sanitize=vptr)
+endif()
 if(SHADEGRAPH_RENDER)
   add_subdirectory(render)
   add_subdirectory(editor)

@@ -29,6 +29,13 @@ namespace {
 
 // [SECTION] Reading
 
+// A value as a message quotes it: a scalar in full, a container by its kind only (dumping one
+// would recurse as deep as the file nests).
+std::string shown(const Json& j) {
+    if (j.is_primitive()) return j.dump();
+    return j.is_array() ? "an array" : "an object";
+}
+
 class GraphReader {
 public:
     GraphReader(LoadResult& result, std::string file) : m_result(result), m_file(std::move(file)) {}
@@ -89,12 +96,12 @@ public:
         checkKeys(j, {"mesh", "detail", "camera", "lights", "background", "model"}, path, "preview");
         if (auto it = j.find("detail"); it != j.end()) {
             if (*it == "fine" || *it == "coarse") p.detail = it->get<std::string>();
-            else error(path + "/detail", "preview: unknown detail " + it->dump() + " (expected one of: fine, coarse)", "", "detail");
+            else error(path + "/detail", "preview: unknown detail " + shown(*it) + " (expected one of: fine, coarse)", "", "detail");
         }
         if (auto it = j.find("mesh"); it != j.end()) {
             const auto& names = meshNames();
             if (!it->is_string() || std::find(names.begin(), names.end(), it->get<std::string>()) == names.end())
-                error(path + "/mesh", "preview: unknown mesh " + it->dump() + " (expected one of: sphere, plane, cube, torus)",
+                error(path + "/mesh", "preview: unknown mesh " + shown(*it) + " (expected one of: sphere, plane, cube, torus)",
                       "", "mesh");
             else
                 p.mesh = it->get<std::string>();
@@ -147,7 +154,7 @@ public:
             if (t == "point") l.type = LightType::Point;
             else if (t == "directional") l.type = LightType::Directional;
             else if (t == "spot") l.type = LightType::Spot;
-            else error(path + "/type", "light: unknown type " + it->dump() + " (expected one of: point, directional, spot)", "", "type");
+            else error(path + "/type", "light: unknown type " + shown(*it) + " (expected one of: point, directional, spot)", "", "type");
         }
         vec3(j, "position", l.position, path, "light");
         vec3(j, "direction", l.direction, path, "light");
@@ -246,7 +253,7 @@ public:
         if (auto shading = j.find("shading"); shading != j.end()) {
             if (*shading == "fragment") g.shading = Shading::Fragment;
             else if (*shading == "vertex") g.shading = Shading::Vertex;
-            else error("/shading", "unknown shading " + shading->dump() + " (expected one of: fragment, vertex)", "", "shading");
+            else error("/shading", "unknown shading " + shown(*shading) + " (expected one of: fragment, vertex)", "", "shading");
         }
         if (auto preview = j.find("preview"); preview != j.end()) this->preview(*preview, g.preview);
         auto nodes = j.find("nodes");
@@ -344,11 +351,44 @@ Json toJson(const Light& l) {
     return j;
 }
 
+// JSON nested deeper than this is refused before it is parsed: ordered_json copies an object's
+// values (recursively) when the object grows, so a deep value would become stack depth. Graph
+// files nest six levels at most.
+constexpr int kMaxNesting = 100;
+
+// The offset of the bracket that opens level kMaxNesting + 1, or npos. Brackets in strings do not count.
+size_t tooDeepAt(std::string_view text) {
+    int depth = 0;
+    bool inString = false;
+    for (size_t i = 0; i < text.size(); ++i) {
+        const char c = text[i];
+        if (inString) {
+            if (c == '\\') ++i;
+            else if (c == '"') inString = false;
+        } else if (c == '"') {
+            inString = true;
+        } else if (c == '[' || c == '{') {
+            if (++depth > kMaxNesting) return i;
+        } else if (c == ']' || c == '}') {
+            --depth;
+        }
+    }
+    return std::string_view::npos;
+}
+
 }  // namespace
 
 LoadResult parseGraph(std::string_view text, const std::string& file, const std::filesystem::path& baseDir) {
     LoadResult result;
     result.graph.baseDir = baseDir;
+    if (const size_t deep = tooDeepAt(text); deep != std::string_view::npos) {
+        Diagnostic d;
+        d.file = file;
+        std::tie(d.line, d.column) = lineAndColumn(text, deep);
+        d.message = "malformed JSON: nested deeper than " + std::to_string(kMaxNesting) + " levels";
+        result.diagnostics.push_back(d);
+        return result;
+    }
     Json j;
     try {
         j = Json::parse(text.begin(), text.end());
