@@ -76,6 +76,9 @@ bool writeImage(const std::string& path, const Image& image, std::string* error,
         // Our alpha is straight, as PNG stores it: OIIO must not divide the colour by it.
         spec.attribute("oiio:UnassociatedAlpha", 1);
         if (format == Format::Jpeg) spec.attribute("CompressionQuality", 95);
+        // zlib level 3: renders are smooth images, and level 6 (the default) took as long as a
+        // draw in the batch benchmark for a few percent smaller files.
+        if (format == Format::Png) spec.attribute("png:compressionLevel", 3);
     }
 
     // The plugin is chosen by the real name; the bytes go to the temporary one.
