@@ -2,6 +2,7 @@
 # parses the command line and runs the frame loop.
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 find_package(glfw3 REQUIRED)
+find_package(Threads REQUIRED)  # the render worker's thread
 
 add_library(shadegraph_editor_lib STATIC
   app.cpp
@@ -23,6 +24,7 @@ add_library(shadegraph_editor_lib STATIC
   problems_panel.cpp
   recent_files.cpp
   recovery.cpp
+  render_worker.cpp
   screenshot.cpp
   splitter.cpp
   starter_graph.cpp
@@ -33,7 +35,7 @@ add_library(shadegraph_editor_lib STATIC
 target_include_directories(shadegraph_editor_lib PUBLIC ${PROJECT_SOURCE_DIR} /usr/include/imgui/backends)
 # imgui.pc names libstb only under Requires; the font rasteriser and stb_image_write live there.
 target_link_libraries(shadegraph_editor_lib
-  PUBLIC shadegraph_render PkgConfig::IMGUI glfw stb
+  PUBLIC shadegraph_render PkgConfig::IMGUI glfw stb Threads::Threads
   PRIVATE shadegraph_warnings)
 
 add_executable(shadegraph-editor main.cpp)

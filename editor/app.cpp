@@ -67,7 +67,16 @@ App::App(Window& window, AppOptions options)
       m_document(starterGraph()),
       m_recent(m_options.configDir),
       m_recovery(m_options.configDir, m_options.autosaveSeconds),
-      m_preview(std::make_unique<PreviewPanel>()) {
+      m_renderContext(m_window.createOffscreenContext(&m_renderContextError)),
+      m_worker([this](bool enter, std::string* error) {
+          if (!m_renderContext) {
+              if (error) *error = m_renderContextError;
+              return false;
+          }
+          return m_renderContext->makeCurrent(enter, error);
+      }),
+      m_preview(std::make_unique<PreviewPanel>(m_worker)),
+      m_thumbnails(m_worker) {
     m_recoverable = m_recovery.pending();
     if (!m_options.file.empty()) openFile(m_options.file);
 }
@@ -76,6 +85,8 @@ App::~App() {
     // A clean exit: nothing to recover next time (unsaved changes were confirmed away).
     m_recovery.discard();
 }
+
+bool App::rendering() const { return m_preview->rendering() || (m_thumbnailsOn && m_thumbnails.rendering()); }
 
 CanvasContext App::canvasContext() const {
     return CanvasContext{m_document.graph(), m_registry, m_typing, m_preview->nodeErrors(), m_thumbnailsOn,
@@ -96,6 +107,10 @@ bool App::frame(SyntheticInput* input, Screenshot* capture) {
     checkDisk(dt);
     refreshAnalysis();
     m_preview->update(m_document, m_registry);
+    for (const auto& [path, error] : m_preview->takeExported()) {
+        if (error.empty()) m_status = "exported " + path;
+        else m_error = "cannot export " + path + ":\n" + error;
+    }
     if (m_thumbnailsOn)
         m_thumbnails.update(m_document, m_registry, [this](const std::string& id) { return m_canvas.thumbnailShown(id); });
 
@@ -248,7 +263,7 @@ void App::drawMenuBar() {
             m_dialog.open("Export preview image", std::filesystem::current_path(), {".png", ".exr", ".jpg"}, true, "preview.png");
             m_dialogDone = [this](const std::string& path) {
                 std::string error;
-                if (m_preview->exportImage(m_document, withExtension(path, ".png"), 1024, &error)) m_status = "exported " + path;
+                if (m_preview->exportImage(m_document, withExtension(path, ".png"), 1024, &error)) m_status = "exporting " + path;
                 else m_error = error;
             };
         }

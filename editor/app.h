@@ -20,6 +20,7 @@
 #include "editor/preview_panel.h"
 #include "editor/recent_files.h"
 #include "editor/recovery.h"
+#include "editor/render_worker.h"
 #include "editor/thumbnails.h"
 #include "editor/window.h"
 
@@ -44,6 +45,8 @@ public:
     Document& document() { return m_document; }
     Canvas& canvas() { return m_canvas; }
     PreviewPanel& preview() { return *m_preview; }
+    // A render the UI waits for is still on the worker (the preview's, or a thumbnail's).
+    bool rendering() const;
     // What the canvas was drawn with this frame (for tests to locate pins).
     CanvasContext canvasContext() const;
     const std::string& status() const { return m_status; }
@@ -77,6 +80,11 @@ private:
     RecentFiles m_recent;
     Recovery m_recovery;
     FileWatch m_watch;
+
+    // Renders happen on the worker's thread and context; the panels below post to it.
+    std::string m_renderContextError;
+    std::unique_ptr<OffscreenContext> m_renderContext;
+    RenderWorker m_worker;
 
     Canvas m_canvas;
     Inspector m_inspector;

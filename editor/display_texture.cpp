@@ -86,14 +86,16 @@ DisplayTexture::~DisplayTexture() {
 
 ImTextureID DisplayTexture::imguiId() const { return reinterpret_cast<ImTextureID>(static_cast<intptr_t>(m_texture)); }
 
-void DisplayTexture::allocate(int width, int height, const void* pixels) {
+void DisplayTexture::allocate(int width, int height, const void* pixels, bool tiled) {
     if (!m_texture) glGenTextures(1, &m_texture);
     glBindTexture(GL_TEXTURE_2D, m_texture);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+    glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
     glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, width, height, 0, GL_RGBA, GL_UNSIGNED_BYTE, pixels);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, pixels ? GL_NEAREST : GL_LINEAR);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, pixels ? GL_NEAREST : GL_LINEAR);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, pixels ? GL_REPEAT : GL_CLAMP_TO_EDGE);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, pixels ? GL_REPEAT : GL_CLAMP_TO_EDGE);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, tiled ? GL_NEAREST : GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, tiled ? GL_NEAREST : GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, tiled ? GL_REPEAT : GL_CLAMP_TO_EDGE);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, tiled ? GL_REPEAT : GL_CLAMP_TO_EDGE);
     glBindTexture(GL_TEXTURE_2D, 0);
     m_width = width;
     m_height = height;
@@ -105,13 +107,25 @@ void DisplayTexture::makeChecker() {
     for (int y = 0; y < kSize; ++y)
         for (int x = 0; x < kSize; ++x)
             pixels[static_cast<size_t>(y * kSize + x)] = ((x / kCell + y / kCell) % 2) ? 0xffff00ffu : 0xff200020u;
-    allocate(kSize, kSize, pixels.data());
+    allocate(kSize, kSize, pixels.data(), true);
+}
+
+void DisplayTexture::upload(const unsigned char* rgba, int width, int height) {
+    if (m_texture && width == m_width && height == m_height) {
+        glBindTexture(GL_TEXTURE_2D, m_texture);
+        glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+        glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
+        glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, rgba);
+        glBindTexture(GL_TEXTURE_2D, 0);
+        return;
+    }
+    allocate(width, height, rgba, false);
 }
 
 void DisplayTexture::encode(GLuint linear, int width, int height) {
     if (!m_pass) m_pass = sharedEncodePass();
     if (width != m_width || height != m_height || !m_fbo) {
-        allocate(width, height, nullptr);
+        allocate(width, height, nullptr, false);
         if (!m_fbo) glGenFramebuffers(1, &m_fbo);
         glBindFramebuffer(GL_FRAMEBUFFER, m_fbo);
         glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, m_texture, 0);

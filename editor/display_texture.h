@@ -23,6 +23,8 @@ public:
     // Copies `linear` (any GL texture holding linear light) into this texture, sRGB-encoded and
     // resized to width x height. Rows stay in GL order (bottom-up): show with flippedUv().
     void encode(GLuint linear, int width, int height);
+    // Replaces it with width x height RGBA8 pixels as they are (already encoded; rows bottom-up).
+    void upload(const unsigned char* rgba, int width, int height);
     // Fills it with a magenta and black checker: what is shown in place of a failed render.
     void makeChecker();
     GLuint id() const { return m_texture; }
@@ -30,7 +32,8 @@ public:
     bool valid() const { return m_texture != 0; }
 
 private:
-    void allocate(int width, int height, const void* pixels);
+    // Filtered and clamped, or with `tiled` nearest and repeating (the checker).
+    void allocate(int width, int height, const void* pixels, bool tiled);
 
     std::shared_ptr<const EncodePass> m_pass;
     GLuint m_texture = 0, m_fbo = 0;

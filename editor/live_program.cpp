@@ -1,32 +1,33 @@
 // Regeneration with shape-only sources, so that uniform edits keep the compiled program.
 #include "editor/live_program.h"
 
+#include <cstdio>
+
 namespace editor {
 
-std::string withoutUniformInitializers(const std::string& source) {
-    std::string out;
-    out.reserve(source.size());
-    size_t start = 0;
-    while (start < source.size()) {
-        size_t end = source.find('\n', start);
-        if (end == std::string::npos) end = source.size();
-        const std::string_view line(source.data() + start, end - start);
-        const size_t equals = line.find(" = ");
-        if (line.rfind("uniform ", 0) == 0 && equals != std::string_view::npos && line.back() == ';') {
-            out.append(line.substr(0, equals));
-            out += ';';
-        } else {
-            out.append(line);
+std::string bindingsKey(const codegen::Program& program) {
+    std::string key;
+    char number[32];
+    for (const codegen::UniformInfo& u : program.uniforms) {
+        key += u.name;
+        // Exact bits, so that any edit counts (a %g text could round two values together).
+        for (float v : u.value) {
+            std::snprintf(number, sizeof number, " %a", static_cast<double>(v));
+            key += number;
         }
-        if (end < source.size()) out += '\n';
-        start = end + 1;
+        key += '\n';
     }
-    return out;
+    for (const codegen::SamplerInfo& s : program.samplers)
+        key += s.name + " " + s.resolvedFile + " " + s.colorspace + " " + s.minFilter + " " + s.magFilter + " " +
+               s.wrapS + " " + s.wrapT + " " + std::to_string(s.unit) + '\n';
+    return key;
 }
 
 LiveProgram::Change LiveProgram::update(const graph::Graph& graph, const graph::NodeRegistry& registry,
                                         const codegen::Options& options) {
-    codegen::Result result = codegen::generate(graph, registry, options);
+    codegen::Options liveOptions = options;
+    liveOptions.initializeUniforms = false;
+    codegen::Result result = codegen::generate(graph, registry, liveOptions);
     const bool wasOk = m_ok;
     m_ok = result.ok();
     m_diagnostics = std::move(result.diagnostics);
@@ -35,16 +36,14 @@ LiveProgram::Change LiveProgram::update(const graph::Graph& graph, const graph::
         m_live = {};
         return wasOk ? Change::Shaders : Change::None;
     }
-    codegen::Program live = result.program;
-    live.vertexSource = withoutUniformInitializers(live.vertexSource);
-    live.fragmentSource = withoutUniformInitializers(live.fragmentSource);
-    const bool sameShape = wasOk && live.vertexSource == m_live.vertexSource &&
-                           live.fragmentSource == m_live.fragmentSource;
-    const bool sameValues = sameShape && result.program.vertexSource == m_generated.vertexSource &&
-                            result.program.fragmentSource == m_generated.fragmentSource;
-    m_generated = std::move(result.program);
-    m_live = std::move(live);
-    if (sameValues) return Change::None;
+    const bool sameShape = wasOk && result.program.vertexSource == m_live.vertexSource &&
+                           result.program.fragmentSource == m_live.fragmentSource;
+    const bool sameBindings = sameShape && bindingsKey(result.program) == bindingsKey(m_live);
+    m_live = std::move(result.program);
+    if (sameBindings) return Change::None;
+    codegen::Options standalone = options;
+    standalone.initializeUniforms = true;
+    m_generated = codegen::generate(graph, registry, standalone).program;
     return sameShape ? Change::Uniforms : Change::Shaders;
 }
 

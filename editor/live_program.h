@@ -11,20 +11,21 @@
 
 namespace editor {
 
-// Generated shaders declare each uniform with its value as initializer, so editing a value would
-// change the source and, through ProgramCache (keyed by source), recompile. The live program
-// drops the initializers (the renderer sets every uniform before each draw anyway): its sources
-// then depend only on the graph's shape.
+// The live sources are generated without uniform initializers (codegen's initializeUniforms =
+// false; the renderer sets every uniform before each draw), so they depend only on the graph's
+// shape, and ProgramCache, keyed by source, keeps the compiled program across value edits.
 class LiveProgram {
 public:
     enum class Change { None, Uniforms, Shaders };
 
-    // Regenerates from `graph` and says what changed since the last update.
+    // Regenerates from `graph` and says what changed since the last update: the sources
+    // (Shaders), or only what they are drawn with, uniform values and textures (Uniforms).
     Change update(const graph::Graph& graph, const graph::NodeRegistry& registry, const codegen::Options& options = {});
 
-    // What the renderer draws: stable sources, current uniform values. Meaningful when ok().
+    // What the renderer draws: shape-only sources, current uniform values. Meaningful when ok().
     const codegen::Program& program() const { return m_live; }
-    // The generator's own output (initializers included): what the GLSL panel shows and exports.
+    // The same graph with the values as initializers, a shader that stands alone: what the GLSL
+    // panel shows and exports. Regenerated only when program() changed.
     const codegen::Program& generated() const { return m_generated; }
     bool ok() const { return m_ok; }
     const std::vector<graph::Diagnostic>& diagnostics() const { return m_diagnostics; }
@@ -36,8 +37,8 @@ private:
     bool m_ok = false;
 };
 
-// `source` with every "uniform T name = value;" declaration cut to "uniform T name;", line for
-// line (the source map stays valid).
-std::string withoutUniformInitializers(const std::string& source);
+// What a program is drawn with besides its sources, as text: uniform values, and each sampler's
+// file and filtering. Two programs with equal sources and equal keys draw the same picture.
+std::string bindingsKey(const codegen::Program& program);
 
 }  // namespace editor

@@ -1,4 +1,4 @@
-// Preview panel: draws only when the graph, the scene or the size changed (llvmpipe frames cost).
+// Preview panel: asks the worker for a render only when the graph, the scene or the size changed.
 #include "editor/preview_panel.h"
 
 #include <algorithm>
@@ -8,7 +8,6 @@
 
 #include "editor/probe.h"
 #include "graph/commands.h"
-#include "render/image_output.h"
 
 namespace editor {
 
@@ -27,33 +26,54 @@ const char* kLightTypes[] = {"point", "directional", "spot"};
 }  // namespace
 
 void PreviewPanel::update(const Document& document, const graph::NodeRegistry& registry) {
+    for (const RenderResult& result : m_worker.take(RenderKind::Preview)) receive(result);
     if (document.revision() == m_programRevision) return;
     m_programRevision = document.revision();
     m_lastChange = m_live.update(document.graph(), registry);
+    if (m_lastChange == LiveProgram::Change::Shaders) m_programChanged = true;
+    if (!m_live.ok()) {
+        // Nothing to render: the fallback shows at once, and renders still on their way are dropped.
+        m_shownTicket = m_postedTicket;
+        m_shownOk = false;
+        m_renderError.clear();
+        m_compileMessages.clear();
+        m_nodeErrors.clear();
+    }
+}
+
+void PreviewPanel::receive(const RenderResult& result) {
+    if (result.ticket <= m_shownTicket) return;
+    m_shownTicket = result.ticket;
+    m_shownOk = result.ok;
+    m_shownSeconds = result.seconds;
     m_compileMessages.clear();
     m_nodeErrors.clear();
-    if (!m_live.ok()) return;
-    // A cache hit unless the graph's shape changed; errors are cached too, so this is cheap.
-    render::ProgramError error;
-    if (m_renderer.programs().get(m_live.program(), &error)) return;
-    for (const render::ShaderMessage& message : error.messages) {
+    for (const render::ShaderMessage& message : result.compileError.messages) {
         if (!message.error) continue;
         m_compileMessages.push_back(message);
         std::string& text = m_nodeErrors[message.node];
         text += (text.empty() ? "" : "\n") + message.text;
     }
+    // A compile failure shows as its messages; anything else (a missing texture) as the error.
+    m_renderError = result.ok || !m_compileMessages.empty() ? std::string() : result.error;
+    if (result.ok) m_display.upload(result.rgba.data(), result.width, result.height);
 }
 
 void PreviewPanel::render(const Document& document, int size) {
-    if (document.revision() == m_drawnRevision && size == m_drawnSize) return;
-    m_drawnRevision = document.revision();
-    m_drawnSize = size;
-    m_drawnOk = false;
-    m_renderError.clear();
-    if (!m_live.ok() || !m_compileMessages.empty()) return;
+    // Keyed on the revision m_live was made from: an edit made later in this frame (the canvas
+    // draws before the preview) is posted next frame, with its program.
+    if (!m_live.ok() || (m_programRevision == m_postedRevision && size == m_postedSize)) return;
+    m_postedRevision = m_programRevision;
+    m_postedSize = size;
     const graph::Graph& graph = document.graph();
-    m_drawnOk = m_renderer.draw(m_live.program(), graph.preview, settingsFor(graph, size, 4), &m_renderError);
-    if (m_drawnOk) m_display.encode(m_renderer.resolvedTexture(), size, size);
+    RenderJob job;
+    job.kind = RenderKind::Preview;
+    job.program = m_live.program();
+    job.preview = graph.preview;
+    job.settings = settingsFor(graph, size, 4);
+    m_postedTicket = m_worker.post(std::move(job));
+    if (m_programChanged) m_shaderTicket = m_postedTicket;
+    m_programChanged = false;
 }
 
 void PreviewPanel::draw(Document& document) {
@@ -69,15 +89,27 @@ void PreviewPanel::drawImage(Document& document, float size) {
     ImGui::InvisibleButton("preview_image", ImVec2(size, size));
     probe::recordItem("preview/image");
     ImDrawList* draw = ImGui::GetWindowDrawList();
-    if (m_drawnOk) {
+    const ImU32 white = IM_COL32(255, 255, 255, 255);
+    if (m_live.ok() && m_shownOk) {
         draw->AddImage(m_display.imguiId(), min, max, flippedUvMin(), flippedUvMax());
+    } else if (m_live.ok() && m_shownTicket == 0) {
+        draw->AddRectFilled(min, max, IM_COL32(24, 24, 28, 255));  // the first render is on its way
     } else {
         if (!m_checker.valid()) m_checker.makeChecker();
         draw->AddImage(m_checker.imguiId(), min, max, ImVec2(0, 0), ImVec2(size / 64.0f, size / 64.0f));
         const char* why = !m_live.ok() ? "graph has errors (see Problems)"
                           : !m_compileMessages.empty() ? "shader does not compile (see Problems)"
                                                        : m_renderError.c_str();
-        draw->AddText(ImVec2(min.x + 8, min.y + 8), IM_COL32(255, 255, 255, 255), why);
+        draw->AddText(ImVec2(min.x + 8, min.y + 8), white, why);
+    }
+    // The previous picture stays until the new program is compiled and drawn on the worker.
+    if (m_live.ok() && m_shownTicket < m_shaderTicket) {
+        const char* note = "compiling shader...";
+        const ImVec2 at(min.x + 8, max.y - ImGui::GetTextLineHeight() - 8);
+        const ImVec2 text = ImGui::CalcTextSize(note);
+        draw->AddRectFilled(ImVec2(at.x - 4, at.y - 2), ImVec2(at.x + text.x + 4, at.y + text.y + 2),
+                            IM_COL32(0, 0, 0, 160), 3.0f);
+        draw->AddText(at, white, note);
     }
 
     graph::Preview preview = document.graph().preview;
@@ -181,9 +213,21 @@ bool PreviewPanel::exportImage(const Document& document, const std::string& path
         return false;
     }
     const graph::Graph& graph = document.graph();
-    std::optional<render::Image> image = m_renderer.render(m_live.program(), graph.preview, settingsFor(graph, size, 4), error);
-    m_drawnRevision = ~0ull;  // the renderer's target now has another size
-    return image && render::writeImage(path, *image, error);
+    RenderJob job;
+    job.kind = RenderKind::Export;
+    job.program = m_live.program();
+    job.preview = graph.preview;
+    job.settings = settingsFor(graph, size, 4);
+    job.exportPath = path;
+    m_worker.post(std::move(job));
+    return true;
+}
+
+std::vector<std::pair<std::string, std::string>> PreviewPanel::takeExported() {
+    std::vector<std::pair<std::string, std::string>> done;
+    for (const RenderResult& result : m_worker.take(RenderKind::Export))
+        done.emplace_back(result.exportPath, result.ok ? "" : result.error);
+    return done;
 }
 
 }  // namespace editor

@@ -1,58 +1,75 @@
 // The live preview: the graph rendered on the preview mesh, orbit camera, mesh, shading and light
-// controls, compile errors mapped to nodes, and PNG export.
+// controls, compile errors mapped to nodes, and image export. The renders happen on the
+// RenderWorker's thread; the panel shows the newest finished image until the next one is ready.
 #pragma once
 
 #include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "editor/display_texture.h"
 #include "editor/document.h"
 #include "editor/edit_tracker.h"
 #include "editor/live_program.h"
+#include "editor/render_worker.h"
 #include "graph/node_registry.h"
-#include "render/renderer.h"
 
 namespace editor {
 
 class PreviewPanel {
 public:
-    // Needs the window's GL context to be current for its whole life.
-    PreviewPanel() = default;
+    // Needs the window's GL context to be current for its whole life; `worker` outlives it.
+    explicit PreviewPanel(RenderWorker& worker) : m_worker(worker) {}
 
-    // Regenerates the program when the document changed; call once per frame before drawing.
+    // Regenerates the program when the document changed and takes the worker's finished
+    // renders; call once per frame before drawing.
     void update(const Document& document, const graph::NodeRegistry& registry);
     // Draws the image (dragging orbits, the wheel zooms) and the scene controls.
     void draw(Document& document);
 
     const LiveProgram& live() const { return m_live; }
-    // Driver compile errors of the current program, and the same per node id (for badges).
+    // Driver compile errors of the program last rendered, and the same per node id (for badges).
     const std::vector<render::ShaderMessage>& compileMessages() const { return m_compileMessages; }
     const std::map<std::string, std::string>& nodeErrors() const { return m_nodeErrors; }
     // Why the last render failed ("" when it did not), e.g. a missing texture.
     const std::string& renderError() const { return m_renderError; }
     LiveProgram::Change lastChange() const { return m_lastChange; }
-    // How many distinct programs were compiled so far: a parameter edit must not add one.
-    size_t compiledPrograms() { return m_renderer.programs().size(); }
+    // How many distinct programs the preview compiled so far: a parameter edit must not add one.
+    size_t compiledPrograms() const { return m_worker.previewPrograms(); }
+    // Whether the image shown is older than the graph and scene: a render is on its way.
+    bool rendering() const { return m_postedTicket > m_shownTicket; }
+    // Worker seconds of the render shown (a new program's include its compile and JIT).
+    double lastRenderSeconds() const { return m_shownSeconds; }
 
-    // Renders the current program at size x size and writes it (PNG, EXR, JPEG by extension).
+    // Renders the current program at size x size on the worker, which writes `path` (PNG, EXR,
+    // JPEG by extension); false and *error if there is nothing to render. takeExported() reports.
     bool exportImage(const Document& document, const std::string& path, int size, std::string* error);
+    // Finished exports: the path, and "" or why it failed.
+    std::vector<std::pair<std::string, std::string>> takeExported();
 
 private:
     void drawImage(Document& document, float size);
     void drawControls(Document& document);
+    // Posts a render when the program, the scene or the size changed since the last post.
     void render(const Document& document, int size);
+    void receive(const RenderResult& result);
 
-    render::Renderer m_renderer;
+    RenderWorker& m_worker;
     LiveProgram m_live;
     LiveProgram::Change m_lastChange = LiveProgram::Change::None;
     DisplayTexture m_display;
     DisplayTexture m_checker;
     EditTracker m_edits;
     unsigned long long m_programRevision = ~0ull;
-    unsigned long long m_drawnRevision = ~0ull;
-    int m_drawnSize = 0;
-    bool m_drawnOk = false;
+    unsigned long long m_postedRevision = ~0ull;
+    int m_postedSize = 0;
+    unsigned long long m_postedTicket = 0;  // the newest render asked for
+    unsigned long long m_shownTicket = 0;   // the render on screen (results older than it are dropped)
+    unsigned long long m_shaderTicket = 0;  // the newest render asked for with a new program
+    bool m_programChanged = false;          // since the last post
+    bool m_shownOk = false;                 // the render on screen succeeded
+    double m_shownSeconds = 0.0;
     std::string m_renderError;
     std::vector<render::ShaderMessage> m_compileMessages;
     std::map<std::string, std::string> m_nodeErrors;

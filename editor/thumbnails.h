@@ -1,6 +1,6 @@
 // Per-node preview thumbnails: the graph cut at each node's first output (codegen's Options.root),
-// rendered small on the preview mesh, cached by generated source so an unchanged node is not
-// redrawn, and at most a few renders per frame so that the UI stays responsive.
+// rendered small on the preview mesh by the RenderWorker, keyed by what they show so that an
+// unchanged node is not redrawn.
 #pragma once
 
 #include <functional>
@@ -12,31 +12,39 @@
 
 #include "editor/display_texture.h"
 #include "editor/document.h"
+#include "editor/render_worker.h"
 #include "graph/node_registry.h"
-#include "render/renderer.h"
 
 namespace editor {
 
 class Thumbnails {
 public:
-    // Brings thumbnails of the nodes `wanted` says yes to up to date, rendering at most
-    // `budget` of them now (the rest on later frames). Needs the GL context.
+    // `worker` outlives it; needs the window's GL context for its whole life.
+    explicit Thumbnails(RenderWorker& worker) : m_worker(worker) {}
+
+    // Takes finished thumbnails, and asks for those of the nodes `wanted` says yes to that are
+    // out of date (the worker renders them after the preview, newest request per node).
     void update(const Document& document, const graph::NodeRegistry& registry,
-                const std::function<bool(const std::string&)>& wanted, int budget = 2);
+                const std::function<bool(const std::string&)>& wanted);
     // The node's thumbnail, or null if it has none yet (or its cut graph does not compile).
     ImTextureID get(const std::string& node) const;
+    // Thumbnails asked for and not received yet.
+    bool rendering() const;
 
 private:
     struct Entry {
-        std::string key;       // generated sources with values: changes when the picture would
-        std::string drawnKey;  // the key of what the texture shows
+        std::string key;        // sources, values and scene: changes when the picture would
+        std::string postedKey;  // the key of the last request
+        unsigned long long postedTicket = 0;
+        unsigned long long shownTicket = 0;
         codegen::Program program;
         std::unique_ptr<DisplayTexture> texture;
-        bool ok = false;
+        bool ok = false;  // the cut graph generates and its last render succeeded
     };
-    std::unique_ptr<render::Renderer> m_renderer;  // its own: the thumbnail size never changes
+    RenderWorker& m_worker;
     std::map<std::string, Entry> m_entries;
     unsigned long long m_revision = ~0ull;
+    std::string m_shown;  // the ids wanted at m_revision
 };
 
 }  // namespace editor

@@ -16,6 +16,13 @@ namespace {
 
 void onGlfwError(int code, const char* message) { fprintf(stderr, "shadegraph-editor: GLFW error %d: %s\n", code, message); }
 
+void requestCoreContext() {
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
+    glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+    glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
+}
+
 void onDrop(GLFWwindow* glfwWindow, int count, const char** paths) {
     auto* self = static_cast<std::vector<std::string>*>(glfwGetWindowUserPointer(glfwWindow));
     for (int i = 0; i < count; ++i) self->emplace_back(paths[i]);
@@ -29,10 +36,8 @@ std::unique_ptr<Window> Window::create(int width, int height, std::string* error
         if (error) *error = "cannot initialise GLFW (is DISPLAY set? under CI use xvfb-run)";
         return nullptr;
     }
-    glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
-    glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
-    glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
-    glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
+    glfwDefaultWindowHints();
+    requestCoreContext();
     std::unique_ptr<Window> window(new Window);
     window->m_window = glfwCreateWindow(width, height, "shadegraph", nullptr, nullptr);
     if (!window->m_window) {
@@ -53,6 +58,29 @@ std::unique_ptr<Window> Window::create(int width, int height, std::string* error
     ImGui_ImplGlfw_InitForOpenGL(window->m_window, true);
     ImGui_ImplOpenGL3_Init("#version 330 core");
     return window;
+}
+
+OffscreenContext::~OffscreenContext() { glfwDestroyWindow(m_window); }
+
+bool OffscreenContext::makeCurrent(bool current, std::string* error) {
+    glfwMakeContextCurrent(current ? m_window : nullptr);
+    if (!current || glfwGetCurrentContext() == m_window) return true;
+    if (error) *error = "cannot make the offscreen GL context current";
+    return false;
+}
+
+std::unique_ptr<OffscreenContext> Window::createOffscreenContext(std::string* error) {
+    glfwDefaultWindowHints();
+    requestCoreContext();
+    glfwWindowHint(GLFW_VISIBLE, GLFW_FALSE);
+    std::unique_ptr<OffscreenContext> context(new OffscreenContext);
+    context->m_window = glfwCreateWindow(1, 1, "shadegraph render worker", nullptr, nullptr);
+    glfwDefaultWindowHints();
+    if (!context->m_window) {
+        if (error) *error = "cannot create an offscreen OpenGL 3.3 core context";
+        return nullptr;
+    }
+    return context;
 }
 
 Window::~Window() {

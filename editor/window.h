@@ -1,5 +1,5 @@
 // The platform side: a GLFW window with a GL 3.3 core context, Dear ImGui on it, file drops,
-// and back-buffer capture. The renderer and the UI share this one context.
+// back-buffer capture, and a second, offscreen context for the render worker's thread.
 #pragma once
 
 #include <memory>
@@ -19,6 +19,24 @@ struct Screenshot {
     std::vector<unsigned char> rgba;
 };
 
+// A GL 3.3 core context of its own (not shared) for another thread: GLFW makes contexts only with
+// windows, so it is a hidden 1x1 one. Created and destroyed on the main thread, as GLFW requires;
+// makeCurrent() works on any thread, and the context must be released before destruction.
+class OffscreenContext {
+public:
+    ~OffscreenContext();
+    OffscreenContext(const OffscreenContext&) = delete;
+    OffscreenContext& operator=(const OffscreenContext&) = delete;
+
+    // Makes the context current on the calling thread, or with `current` false releases it there.
+    bool makeCurrent(bool current, std::string* error);
+
+private:
+    friend class Window;
+    OffscreenContext() = default;
+    GLFWwindow* m_window = nullptr;
+};
+
 class Window {
 public:
     // Opens the window, makes its context current and sets ImGui up; nullptr and *error on failure.
@@ -26,6 +44,9 @@ public:
     ~Window();
     Window(const Window&) = delete;
     Window& operator=(const Window&) = delete;
+
+    // A context for a worker thread; nullptr and *error on failure. Destroy it before the Window.
+    std::unique_ptr<OffscreenContext> createOffscreenContext(std::string* error);
 
     // Polls events and starts an ImGui frame (with `input` replacing the real mouse and keys).
     void beginFrame(SyntheticInput* input = nullptr);

@@ -1,11 +1,14 @@
-# tests/editor/: the editor's parts without a display (canvas, clipboard, document, live program;
-# ImGui runs headless), and the whole application in a real GLFW window under Xvfb.
+# tests/editor/: the editor's parts without a display (canvas, clipboard, document, live program,
+# render worker on EGL; ImGui runs headless), and the whole application in a real GLFW window under Xvfb.
 shadegraph_test(editor_tests editor
   canvas_test.cpp
   clipboard_test.cpp
   document_test.cpp
-  live_program_test.cpp)
+  live_program_test.cpp
+  render_worker_test.cpp)
 target_link_libraries(editor_tests PRIVATE shadegraph_editor_lib)
+# Mesa's shader cache goes to the build tree rather than the user's home.
+target_compile_definitions(editor_tests PRIVATE EDITOR_TEST_SHADER_CACHE="${CMAKE_CURRENT_BINARY_DIR}/mesa_shader_cache")
 
 add_executable(editor_window_test editor_window_test.cpp)
 target_link_libraries(editor_window_test PRIVATE shadegraph_editor_lib shadegraph_test_support GTest::gtest_main
@@ -21,7 +24,9 @@ else()
   add_test(NAME editor_window COMMAND sh -c
     "echo 'editor_window needs xvfb-run (Debian packages xvfb and xauth; run scripts/setup.sh)' >&2; exit 1")
 endif()
-set_tests_properties(editor_window PROPERTIES LABELS "editor;window" TIMEOUT 180
+# RUN_SERIAL: it times UI frames while the render worker compiles; other tests' rendering would
+# compete for the same cores.
+set_tests_properties(editor_window PROPERTIES LABELS "editor;window" TIMEOUT 180 RUN_SERIAL TRUE
   ENVIRONMENT "LIBGL_ALWAYS_SOFTWARE=1;MESA_SHADER_CACHE_DIR=${CMAKE_CURRENT_BINARY_DIR}/mesa_shader_cache")
 
 # Benchmarks report and never fail (tests/bench holds them; built here because they need the editor).

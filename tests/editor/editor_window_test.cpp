@@ -1,14 +1,20 @@
 // The editor in a real GLFW window (under Xvfb), driven through ImGui's input like a user: add a
 // node from the search popup, link it by dragging, edit a parameter, undo, redo, save, reopen,
 // and check that the preview shows a shaded mesh in a screenshot.
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <thread>
 
 #include <gtest/gtest.h>
 
 #include "editor/screenshot.h"
 #include "editor/starter_graph.h"
+#include "graph/commands.h"
 #include "graph/json_io.h"
 #include "window_driver.h"
 
@@ -104,13 +110,13 @@ TEST_F(EditorWindow, BuildEditUndoSaveReopen) {
     // Select the shader node and drag its shininess slider: one drag is one undo step.
     ui.click(*app.canvas().headerScreenPos(app.canvasContext(), "shade"));
     ASSERT_EQ(app.canvas().selection().count("shade"), 1u);
-    ui.frames(2);
+    ASSERT_TRUE(ui.settle());
     const size_t programsBefore = app.preview().compiledPrograms();
     const ImVec2 slider = centre("inspector/shininess");
     ui.drag(slider, ImVec2(slider.x + 60, slider.y), 10);
     const double dragged = constantOf(g, "shade", "shininess");
     EXPECT_GT(dragged, 40.0);
-    ui.frames(2);
+    ASSERT_TRUE(ui.settle());
     EXPECT_EQ(app.preview().lastChange(), editor::LiveProgram::Change::Uniforms);
     EXPECT_EQ(app.preview().compiledPrograms(), programsBefore) << "a parameter edit must not recompile";
     ui.key(GLFW_KEY_Z, {GLFW_KEY_LEFT_CONTROL});
@@ -151,7 +157,7 @@ TEST_F(EditorWindow, BuildEditUndoSaveReopen) {
 
     // A screenshot: the preview shows a lit mesh, not the background or the error checker.
     ui.moveTo(ImVec2(canvas.min.x + 5, canvas.min.y + 5));
-    ui.frames(8);  // thumbnails render a few per frame
+    ASSERT_TRUE(ui.settle());
     editor::Screenshot shot;
     app.frame(&ui.input(), &shot);
     std::string error;
@@ -206,6 +212,115 @@ TEST_F(EditorWindow, LinkDroppedOnEmptyCanvasOffersNodesThatTakeIt) {
     EXPECT_FALSE(linkOf(g, "mix", "a"));
 }
 
+// A topology edit recompiles on the render worker's thread: frames keep coming, each under 100 ms
+// of UI time, the preview keeps its previous picture meanwhile, then shows the new shader.
+TEST_F(EditorWindow, TopologyEditRecompilesWithoutFreezingTheCanvas) {
+    editor::App app(*m_window, options());
+    WindowDriver ui(app);
+    ASSERT_TRUE(ui.settle());
+    const graph::Graph& g = app.document().graph();
+
+    // A custom node whose code has a constant no earlier run had, so that no shader cache helps:
+    // each compile and JIT below is cold, as for a user's new shader.
+    unsigned unique = static_cast<unsigned>(
+        std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::steady_clock::now().time_since_epoch()).count() % 9000);
+    auto freshCode = [&] {
+        return "void tint(vec3 a, out vec3 result) {\n    result = vec3(0.8, 0.2, 0.6) * (1.0 + 1e-6 * " +
+               std::to_string(++unique) + ".0) + a * 0.0;\n}\n";
+    };
+    const editor::probe::Rect canvas = *editor::probe::find("canvas");
+    ui.moveTo(ImVec2(canvas.min.x + 120, canvas.max.y - 160));
+    ui.key(GLFW_KEY_A, {GLFW_KEY_LEFT_SHIFT});
+    ui.frames(2);
+    ui.type("custom");
+    ui.key(GLFW_KEY_ENTER);
+    ASSERT_TRUE(g.find("custom"));
+    app.document().execute(graph::setSetting("custom", "code", graph::Json(freshCode())));
+    ASSERT_TRUE(ui.settle());  // the new node's thumbnail (another shader); the preview's is unchanged
+    const size_t programs = app.preview().compiledPrograms();
+    const ImVec2 centre = editor::probe::find("preview/image")->center();
+    auto pixel = [&](const editor::Screenshot& shot) {
+        const size_t i = static_cast<size_t>(centre.y) * static_cast<size_t>(shot.width) + static_cast<size_t>(centre.x);
+        return std::array<int, 3>{shot.rgba[i * 4], shot.rgba[i * 4 + 1], shot.rgba[i * 4 + 2]};
+    };
+
+    // Frames at 60 Hz, as with vsync, from the edit until the worker has the new shader drawn. The
+    // first one is captured (a read-back a user's frames do not have, so it is not timed).
+    struct Measured {
+        std::vector<double> frames;  // seconds of UI time each
+        double worst = 0.0;
+        std::array<int, 3> during{};
+    };
+    auto measure = [&]() {
+        Measured m;
+        ui.frames(1);  // regenerates the program and posts it to the worker
+        EXPECT_TRUE(app.preview().rendering());
+        const auto begin = std::chrono::steady_clock::now();
+        bool captured = false;
+        while (app.preview().rendering() && std::chrono::steady_clock::now() - begin < std::chrono::seconds(30)) {
+            const auto start = std::chrono::steady_clock::now();
+            if (!captured) {
+                editor::Screenshot shot;
+                app.frame(&ui.input(), &shot);
+                m.during = pixel(shot);
+                captured = true;
+            } else {
+                ui.frames(1);
+            }
+            std::this_thread::sleep_until(start + std::chrono::milliseconds(16));
+        }
+        EXPECT_FALSE(app.preview().rendering()) << "the new shader did not arrive within 30 s";
+        m.frames = ui.frameSeconds();
+        m.worst = *std::max_element(m.frames.begin(), m.frames.end());
+        double sum = 0.0;
+        for (double t : m.frames) sum += t;
+        std::printf("shader change: the worker compiled and drew it in %.0f ms; meanwhile %zu UI frames, "
+                    "UI time per frame mean %.1f ms, worst %.1f ms:",
+                    app.preview().lastRenderSeconds() * 1000.0, m.frames.size(), sum / double(m.frames.size()) * 1000.0,
+                    m.worst * 1000.0);
+        for (double t : m.frames) std::printf(" %.0f", t * 1000.0);
+        std::printf("\n");
+        return m;
+    };
+
+    // The edit: link custom.result into the shader's kd by dragging.
+    std::optional<ImVec2> from = app.canvas().pinScreenPos(app.canvasContext(), "custom", "result", true);
+    std::optional<ImVec2> to = app.canvas().pinScreenPos(app.canvasContext(), "shade", "kd", false);
+    ASSERT_TRUE(from && to);
+    ui.moveTo(*from, 2);
+    ui.press();
+    ui.moveTo(*to, 6);
+    ui.frameSeconds().clear();  // from the frame that makes the edit on
+    ui.input().buttons[0] = false;
+    ui.frames(1);
+    ASSERT_TRUE(linkOf(g, "shade", "kd"));
+    ASSERT_EQ(linkOf(g, "shade", "kd")->node, "custom");
+    Measured first = measure();
+    EXPECT_GE(first.frames.size(), 5u) << "the frame loop should have kept running while the shader compiled";
+    EXPECT_GT(first.during[0], first.during[2] + 60) << "while compiling, the preview should keep its previous (orange) picture";
+    EXPECT_EQ(app.preview().compiledPrograms(), programs + 1);
+    EXPECT_TRUE(app.preview().compileMessages().empty());
+
+    // A frame blocked by the compile would take its whole JIT (hundreds of ms) every time; another
+    // process's burst on a shared machine rarely hits three edits in a row. So the best of up to
+    // three cold shader changes (the others edit the custom code) must stay under 100 ms.
+    double best = first.worst;
+    for (int attempt = 1; attempt < 3 && best >= 0.1; ++attempt) {
+        ui.frameSeconds().clear();
+        app.document().execute(graph::setSetting("custom", "code", graph::Json(freshCode())));
+        best = std::min(best, measure().worst);
+    }
+    EXPECT_LT(best, 0.1) << "the worst UI frame of the best attempt took " << best * 1000.0 << " ms";
+
+    // The new shader on screen: the sphere lit in the custom node's pink (0.8, 0.2, 0.6), not orange.
+    ASSERT_TRUE(ui.settle());
+    editor::Screenshot shot;
+    app.frame(&ui.input(), &shot);
+    const std::array<int, 3> after = pixel(shot);
+    EXPECT_GT(after[2], first.during[2] + 60) << "blue: " << first.during[2] << " before, " << after[2] << " after";
+    EXPECT_GT(after[2], after[1] + 40);
+}
+
 // The lecture's bumpy orange, opened from a file: the screenshot in the README comes from here.
 TEST_F(EditorWindow, BumpyOrangeShowsInPreviewAndThumbnails) {
     const char* bumpy = R"({
@@ -225,11 +340,11 @@ TEST_F(EditorWindow, BumpyOrangeShowsInPreviewAndThumbnails) {
     std::ofstream(m_file) << bumpy;
     editor::App app(*m_window, options());
     WindowDriver ui(app);
-    ui.frames(12);  // the preview, then the thumbnails two per frame
+    ASSERT_TRUE(ui.settle());
     ASSERT_EQ(app.document().graph().nodes.size(), 5u);
     ui.click(*app.canvas().headerScreenPos(app.canvasContext(), "shade"));
     ui.moveTo(ImVec2(5, 500));
-    ui.frames(4);
+    ASSERT_TRUE(ui.settle());
     editor::Screenshot shot;
     app.frame(&ui.input(), &shot);
     std::string error;

@@ -1,4 +1,6 @@
 // The live program: parameter edits change uniforms only; shape edits change the shaders.
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 #include "editor/live_program.h"
@@ -7,9 +9,40 @@
 
 namespace {
 
-TEST(LiveProgram, StripsUniformInitializersLineForLine) {
-    const std::string in = "uniform vec3 u_a = vec3(1.0, 2.0, 3.0);\nuniform float u_b;\nfloat x = 1.0;\n";
-    EXPECT_EQ(editor::withoutUniformInitializers(in), "uniform vec3 u_a;\nuniform float u_b;\nfloat x = 1.0;\n");
+TEST(LiveProgram, LiveSourcesDeclareUniformsWithoutValuesAndTheGeneratedOnesWith) {
+    const graph::NodeRegistry& registry = graph::NodeRegistry::builtin();
+    graph::Graph g = editor::starterGraph();
+    editor::LiveProgram live;
+    live.update(g, registry);
+    ASSERT_TRUE(live.ok());
+    EXPECT_NE(live.program().fragmentSource.find("uniform float u_shade_shininess;"), std::string::npos)
+        << live.program().fragmentSource;
+    EXPECT_NE(live.generated().fragmentSource.find("uniform float u_shade_shininess = "), std::string::npos)
+        << live.generated().fragmentSource;
+    // Line for line the same shader otherwise, so that errors map to the same nodes in both.
+    EXPECT_EQ(live.program().sourceMap.fragmentLines, live.generated().sourceMap.fragmentLines);
+
+    // The standalone text follows value edits; the live one does not change.
+    const std::string before = live.generated().fragmentSource;
+    graph::setInput("shade", "shininess", graph::InputValue(graph::Value::scalar(7.0)))->apply(g);
+    live.update(g, registry);
+    EXPECT_NE(live.generated().fragmentSource, before);
+    EXPECT_NE(live.generated().fragmentSource.find("uniform float u_shade_shininess = 7.0;"), std::string::npos);
+}
+
+TEST(LiveProgram, BindingsKeyTellsValuesApart) {
+    codegen::Program a;
+    a.uniforms.push_back(codegen::UniformInfo{"u_x", graph::ValueType::Float, {0.5f, 0, 0, 0}, "n", "x"});
+    codegen::Program b = a;
+    EXPECT_EQ(editor::bindingsKey(a), editor::bindingsKey(b));
+    b.uniforms[0].value[0] = std::nextafter(0.5f, 1.0f);
+    EXPECT_NE(editor::bindingsKey(a), editor::bindingsKey(b)) << "the smallest value change must count";
+    b = a;
+    b.samplers.push_back(codegen::SamplerInfo{});
+    b.samplers[0].resolvedFile = "/tmp/a.png";
+    codegen::Program c = b;
+    c.samplers[0].resolvedFile = "/tmp/b.png";
+    EXPECT_NE(editor::bindingsKey(b), editor::bindingsKey(c)) << "another texture file draws another picture";
 }
 
 TEST(LiveProgram, ParameterEditChangesOnlyUniforms) {

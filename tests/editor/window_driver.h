@@ -2,6 +2,10 @@
 // ImGui's input (mouse position, buttons, keys, characters), frame by frame, as a user's would.
 #pragma once
 
+#include <chrono>
+#include <thread>
+#include <vector>
+
 #define GLFW_INCLUDE_NONE  // GL comes from libepoxy
 #include <GLFW/glfw3.h>
 
@@ -16,7 +20,27 @@ public:
     explicit WindowDriver(editor::App& app) : m_app(app) {}
 
     void frames(int n) {
-        for (int i = 0; i < n; ++i) m_app.frame(&m_input);
+        for (int i = 0; i < n; ++i) {
+            const auto start = std::chrono::steady_clock::now();
+            m_app.frame(&m_input);
+            m_frameSeconds.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+        }
+    }
+    // Wall time of every frame run so far (clear it to time a stretch).
+    std::vector<double>& frameSeconds() { return m_frameSeconds; }
+    // Runs frames until the preview and the thumbnails show what the graph is now (the worker
+    // renders them on its thread), then one more to draw them; false if that took over `seconds`.
+    bool settle(double seconds = 30.0) {
+        const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+        do {
+            frames(1);
+            if (!m_app.rendering()) {
+                frames(1);
+                return true;
+            }
+            std::this_thread::sleep_for(std::chrono::milliseconds(5));
+        } while (std::chrono::steady_clock::now() < deadline);
+        return false;
     }
     void moveTo(ImVec2 p, int steps = 4) {
         const ImVec2 from = m_input.mouse.x < 0 ? p : m_input.mouse;
@@ -70,6 +94,7 @@ public:
 private:
     editor::App& m_app;
     editor::SyntheticInput m_input;
+    std::vector<double> m_frameSeconds;
 };
 
 }  // namespace editor_test

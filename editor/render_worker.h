@@ -1,0 +1,110 @@
+// Renders the live preview, its exports and the node thumbnails on a thread of its own, in a GL
+// context of its own, so that a shader change never stalls the UI.
+//
+// Why a whole render and not only the compile: on llvmpipe a new program costs ~150-300 ms of JIT
+// at its first draw, and that JIT is per GL context: a program compiled and warmed up in a second
+// (even shared) context is JIT-compiled again at its first draw in the UI's. So the UI thread never
+// draws a graph's shader. It posts jobs and shows the finished images (sRGB-encoded pixels, the
+// only thing that crosses between the threads), keeping the previous image until the next arrives.
+//
+// Jobs coalesce: one pending job per (kind, node), a newer one replacing it, so a slider dragged
+// for a second renders only as often as the worker keeps up. The preview goes first, then
+// exports, then thumbnails.
+#pragma once
+
+#include <condition_variable>
+#include <functional>
+#include <map>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <utility>
+#include <vector>
+
+#include "codegen/program.h"
+#include "graph/preview.h"
+#include "render/program_cache.h"
+#include "render/renderer.h"
+
+namespace editor {
+
+// In priority order. Preview and Export share one renderer (so an export reuses the preview's
+// compiled program), thumbnails have their own (their size never changes).
+enum class RenderKind { Preview, Export, Thumbnail };
+
+struct RenderJob {
+    RenderKind kind = RenderKind::Preview;
+    std::string node;  // Thumbnail: whose thumbnail it is
+    codegen::Program program;
+    graph::Preview preview;
+    render::RenderSettings settings;
+    std::string exportPath;  // Export: written there (PNG, EXR or JPEG by extension)
+};
+
+struct RenderResult {
+    RenderKind kind = RenderKind::Preview;
+    std::string node;
+    std::string exportPath;
+    unsigned long long ticket = 0;  // post()'s return value for the job
+    bool ok = false;
+    // Preview and Thumbnail: settings.width x settings.height sRGB-encoded RGBA8, rows bottom-up
+    // (GL's order, as DisplayTexture shows them).
+    int width = 0;
+    int height = 0;
+    std::vector<unsigned char> rgba;
+    render::ProgramError compileError;  // messages and logs when the program does not build
+    std::string error;                  // why the job failed; "" when ok
+    double seconds = 0.0;               // worker time, compile and JIT included
+};
+
+// Runs on the worker's thread: first with enter = true, to make a GL 3.3 core context current
+// there (returning false with *error if it cannot; every job then fails with that error); last with
+// enter = false, after the worker's GL objects are gone, to release it.
+using ThreadContext = std::function<bool(bool enter, std::string* error)>;
+
+class RenderWorker {
+public:
+    explicit RenderWorker(ThreadContext context);
+    // Finishes the job in hand, drops the pending ones, frees its GL objects and joins.
+    ~RenderWorker();
+    RenderWorker(const RenderWorker&) = delete;
+    RenderWorker& operator=(const RenderWorker&) = delete;
+
+    // Queues `job` in place of any pending job of the same kind and node; returns its ticket
+    // (increasing across all jobs).
+    unsigned long long post(RenderJob job);
+    // Drops the pending job of this kind and node, if there is one.
+    void cancel(RenderKind kind, const std::string& node = "");
+    // Finished results of `kind` not taken yet, oldest first; of each (kind, node) only the newest
+    // is kept.
+    std::vector<RenderResult> take(RenderKind kind);
+    // Nothing pending and nothing in hand (results may still wait to be taken).
+    bool idle() const;
+    // Programs the preview's renderer has built (compiled and linked, or failed) so far.
+    size_t previewPrograms() const;
+    // Jobs rendered so far (coalesced ones are not).
+    size_t rendered() const;
+
+private:
+    using Slot = std::pair<RenderKind, std::string>;
+    struct Pending {
+        unsigned long long ticket = 0;
+        RenderJob job;
+    };
+
+    void run();
+
+    ThreadContext m_context;
+    mutable std::mutex m_mutex;
+    std::condition_variable m_wake;
+    std::map<Slot, Pending> m_pending;
+    std::vector<RenderResult> m_done;
+    unsigned long long m_lastTicket = 0;
+    size_t m_previewPrograms = 0;
+    size_t m_rendered = 0;
+    bool m_busy = false;
+    bool m_stop = false;
+    std::thread m_thread;  // last: it starts once everything above exists
+};
+
+}  // namespace editor
