@@ -45,6 +45,7 @@ std::string identifierPart(const std::string& id) {
     for (unsigned char c : id) {
         if (std::isalnum(c) && c < 128) out += static_cast<char>(c);
         else if (!out.empty() && out.back() != '_') out += '_';
+        if (out.size() == 48) break;  // a readable prefix: glslang refuses names past 1024 characters
     }
     while (!out.empty() && out.back() == '_') out.pop_back();
     return out.empty() ? "x" : out;

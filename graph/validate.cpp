@@ -2,6 +2,8 @@
 #include "graph/validate.h"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 #include <unordered_set>
 
 namespace graph {
@@ -150,12 +152,21 @@ private:
                                               "\" of node \"" + link->node + "\" (outputs: " + joined(namesOf(src->outputs)) + ")",
                           n.id, name);
                 }
-            } else if (in->type.kind != PortType::Kind::Generic) {
-                const int want = componentCount(resolveSettingType(n, *def, in->type));
-                const int got = asConstant(value)->size;
-                if (want != got)
-                    error(path, label(n) + ": input \"" + name + "\" expects " + std::string(typeName(*typeWithComponents(want))) +
-                                    " (" + shapeName(want) + "), got " + shapeName(got), n.id, name);
+            } else {
+                const Value& constant = *asConstant(value);
+                // Shaders compute in 32-bit floats: a larger constant would be infinite (and not GLSL).
+                for (int c = 0; c < constant.size; ++c)
+                    if (!(std::fabs(constant.v[c]) <= std::numeric_limits<float>::max())) {
+                        error(path, label(n) + ": input \"" + name + "\": " + Json(constant.v[c]).dump() +
+                                        " is beyond the range of a 32-bit float (about 3.4e38)", n.id, name);
+                        break;
+                    }
+                if (in->type.kind != PortType::Kind::Generic) {
+                    const int want = componentCount(resolveSettingType(n, *def, in->type));
+                    if (want != constant.size)
+                        error(path, label(n) + ": input \"" + name + "\" expects " + std::string(typeName(*typeWithComponents(want))) +
+                                        " (" + shapeName(want) + "), got " + shapeName(constant.size), n.id, name);
+                }
             }
         }
         if (m_checkFiles)

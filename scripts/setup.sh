@@ -8,6 +8,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev libepoxy-dev glslang-dev glslang-tools
   libcli11-dev libegl-dev libgl-dev libopengl-dev libegl1-mesa-dev libgl1-mesa-dri
   xvfb xauth mesa-utils fonts-dejavu-core
+  clang libclang-rt-14-dev
 )
 
 missing=()

@@ -55,4 +55,15 @@ TEST(FuzzRegressions, SeedCorpusIsHandled) {
         }
 }
 
+// The first finding: 1e39 became "inf.0" in the shader. A constant a 32-bit float cannot hold is an error.
+TEST(FuzzRegressions, ConstantBeyondFloatRangeIsAValidationError) {
+    const auto file = testing_support::sourceDir() / "tests/data/fuzz_regressions/constant_beyond_float_range.json";
+    const fuzzing::Outcome out = fuzzing::runPipeline(readBytes(file), fuzzing::Glslang::Always);
+    ASSERT_FALSE(out.generated);
+    ASSERT_FALSE(out.diagnostics.empty());
+    EXPECT_EQ(out.diagnostics[0].node, "c");
+    EXPECT_EQ(out.diagnostics[0].field, "value");
+    EXPECT_NE(out.diagnostics[0].message.find("32-bit float"), std::string::npos) << out.diagnostics[0].message;
+}
+
 }  // namespace
