@@ -93,7 +93,9 @@ graph::CommandPtr NodeSearch::draw(const graph::Graph& graph, const graph::NodeR
     m_highlight = std::clamp(m_highlight, 0, std::max(0, static_cast<int>(matches.size()) - 1));
 
     const graph::NodeDefinition* chosen = nullptr;
-    if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Enter)) && !matches.empty()) chosen = matches[static_cast<size_t>(m_highlight)];
+    const bool enter = ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Enter)) ||
+                       ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_KeyPadEnter));
+    if (enter && !matches.empty()) chosen = matches[static_cast<size_t>(m_highlight)];
     ImGui::BeginChild("matches", ImVec2(260, 240));
     std::string category;
     for (size_t i = 0; i < matches.size(); ++i) {

@@ -23,12 +23,25 @@ void requestCoreContext() {
     glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
 }
 
-void onDrop(GLFWwindow* glfwWindow, int count, const char** paths) {
-    auto* self = static_cast<std::vector<std::string>*>(glfwGetWindowUserPointer(glfwWindow));
-    for (int i = 0; i < count; ++i) self->emplace_back(paths[i]);
+}  // namespace
+
+void Window::onDrop(GLFWwindow* glfwWindow, int count, const char** paths) {
+    auto* self = static_cast<Window*>(glfwGetWindowUserPointer(glfwWindow));
+    for (int i = 0; i < count; ++i) self->m_drops.emplace_back(paths[i]);
 }
 
-}  // namespace
+void Window::onKey(GLFWwindow* glfwWindow, int key, int scancode, int action, int mods) {
+    auto* self = static_cast<Window*>(glfwGetWindowUserPointer(glfwWindow));
+    if (action == GLFW_PRESS) self->m_keyWentDown = true;
+    // After a press that no frame has seen yet, releases wait for the next frame: the pressed key
+    // is then seen down for one frame, together with the modifiers held with it (xdotool's
+    // "shift+a" may release Shift in the same poll as A goes down).
+    if (action == GLFW_RELEASE && self->m_keyWentDown) {
+        self->m_heldReleases.push_back(KeyEvent{key, scancode, mods});
+        return;
+    }
+    ImGui_ImplGlfw_KeyCallback(glfwWindow, key, scancode, action, mods);
+}
 
 std::unique_ptr<Window> Window::create(int width, int height, std::string* error) {
     glfwSetErrorCallback(onGlfwError);
@@ -47,7 +60,7 @@ std::unique_ptr<Window> Window::create(int width, int height, std::string* error
     }
     glfwMakeContextCurrent(window->m_window);
     glfwSwapInterval(1);
-    glfwSetWindowUserPointer(window->m_window, &window->m_drops);
+    glfwSetWindowUserPointer(window->m_window, window.get());
     glfwSetDropCallback(window->m_window, onDrop);
 
     IMGUI_CHECKVERSION();
@@ -56,6 +69,8 @@ std::unique_ptr<Window> Window::create(int width, int height, std::string* error
     io.IniFilename = nullptr;  // the layout is fixed; nothing to remember between runs
     ImGui::StyleColorsDark();
     ImGui_ImplGlfw_InitForOpenGL(window->m_window, true);
+    // In place of the backend's own key callback, which onKey passes the events on to.
+    glfwSetKeyCallback(window->m_window, onKey);
     ImGui_ImplOpenGL3_Init("#version 330 core");
     return window;
 }
@@ -92,6 +107,9 @@ Window::~Window() {
 }
 
 void Window::beginFrame(SyntheticInput* input) {
+    for (const KeyEvent& e : m_heldReleases) ImGui_ImplGlfw_KeyCallback(m_window, e.key, e.scancode, GLFW_RELEASE, e.mods);
+    m_heldReleases.clear();
+    m_keyWentDown = false;
     glfwPollEvents();
     ImGui_ImplOpenGL3_NewFrame();
     ImGui_ImplGlfw_NewFrame();
@@ -127,6 +145,8 @@ Screenshot Window::capture() const {
                     bottomUp.data() + static_cast<size_t>(shot.height - 1 - y) * row, row);
     return shot;
 }
+
+void Window::position(int* x, int* y) const { glfwGetWindowPos(m_window, x, y); }
 
 bool Window::closeRequested() const { return glfwWindowShouldClose(m_window); }
 void Window::cancelClose() { glfwSetWindowShouldClose(m_window, GLFW_FALSE); }

@@ -1,5 +1,10 @@
 // The platform side: a GLFW window with a GL 3.3 core context, Dear ImGui on it, file drops,
 // back-buffer capture, and a second, offscreen context for the render worker's thread.
+//
+// Keys: ImGui 1.86's GLFW backend keeps keys as state (io.KeysDown), so a key pressed and released
+// within one event poll (a quick tap during a slow llvmpipe frame, or xdotool's "key shift+a") was
+// never seen down, and Shift released in the poll where A went down made Shift+A a plain A. So once
+// a key went down in a poll, the releases that follow it wait for the next frame.
 #pragma once
 
 #include <memory>
@@ -55,6 +60,9 @@ public:
     void present();
     Screenshot capture() const;
 
+    // The client area's top-left corner on the screen (for tests that send real X events).
+    void position(int* x, int* y) const;
+
     bool closeRequested() const;
     void cancelClose();
     void setTitle(const std::string& title);
@@ -63,10 +71,18 @@ public:
     std::vector<std::string> takeDrops();
 
 private:
+    struct KeyEvent {
+        int key = 0, scancode = 0, mods = 0;
+    };
+    static void onKey(GLFWwindow* glfwWindow, int key, int scancode, int action, int mods);
+    static void onDrop(GLFWwindow* glfwWindow, int count, const char** paths);
+
     Window() = default;
     GLFWwindow* m_window = nullptr;
     std::string m_title;
     std::vector<std::string> m_drops;
+    bool m_keyWentDown = false;            // since this frame's events were polled
+    std::vector<KeyEvent> m_heldReleases;  // passed on as the next frame begins
 };
 
 }  // namespace editor

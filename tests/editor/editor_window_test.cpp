@@ -1,14 +1,22 @@
 // The editor in a real GLFW window (under Xvfb), driven through ImGui's input like a user: add a
 // node from the search popup, link it by dragging, edit a parameter, undo, redo, save, reopen,
-// and check that the preview shows a shaded mesh in a screenshot.
+// and check that the preview shows a shaded mesh in a screenshot. Then the same through the X
+// server with xdotool, and frame times while a new shader compiles on the render worker.
 #include <algorithm>
 #include <array>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <thread>
+#include <vector>
+
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <gtest/gtest.h>
 
@@ -47,6 +55,54 @@ ImVec2 centre(const std::string& probeName) {
     std::optional<editor::probe::Rect> rect = editor::probe::find(probeName);
     EXPECT_TRUE(rect) << "nothing named " << probeName << " was drawn";
     return rect ? rect->center() : ImVec2(0, 0);
+}
+
+// Real X input: xdotool sends events through the X server (XTEST) as a keyboard and a mouse
+// would, while the editor runs frames from its own event loop (no synthetic input).
+class RealInput {
+public:
+    RealInput(editor::App& app, const editor::Window& window) : m_app(app) { window.position(&m_x, &m_y); }
+
+    static bool available() { return std::system("command -v xdotool > /dev/null 2>&1") == 0; }
+
+    // Runs `xdotool args...`, drawing frames until it exits, then `after` frames more.
+    bool run(const std::vector<std::string>& args, int after = 3) {
+        std::vector<std::string> all{"xdotool"};
+        all.insert(all.end(), args.begin(), args.end());
+        std::vector<char*> argv;
+        for (std::string& a : all) argv.push_back(a.data());
+        argv.push_back(nullptr);
+        pid_t pid = 0;
+        if (posix_spawnp(&pid, "xdotool", nullptr, nullptr, argv.data(), environ) != 0) return false;
+        int status = 0;
+        const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+        while (waitpid(pid, &status, WNOHANG) == 0) {
+            if (std::chrono::steady_clock::now() > deadline) kill(pid, SIGKILL);
+            m_app.frame();
+        }
+        for (int i = 0; i < after; ++i) m_app.frame();
+        return WIFEXITED(status) && WEXITSTATUS(status) == 0;
+    }
+    // xdotool's arguments for moving the pointer to a window position.
+    std::vector<std::string> moveTo(ImVec2 p) const {
+        return {"mousemove", std::to_string(m_x + static_cast<int>(p.x)), std::to_string(m_y + static_cast<int>(p.y))};
+    }
+    bool settle() {
+        const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+        m_app.frame();
+        while (m_app.rendering() && std::chrono::steady_clock::now() < deadline) m_app.frame();
+        m_app.frame();
+        return !m_app.rendering();
+    }
+
+private:
+    editor::App& m_app;
+    int m_x = 0, m_y = 0;
+};
+
+std::vector<std::string> operator+(std::vector<std::string> a, const std::vector<std::string>& b) {
+    a.insert(a.end(), b.begin(), b.end());
+    return a;
 }
 
 class EditorWindow : public ::testing::Test {
@@ -212,6 +268,54 @@ TEST_F(EditorWindow, LinkDroppedOnEmptyCanvasOffersNodesThatTakeIt) {
     EXPECT_FALSE(linkOf(g, "mix", "a"));
 }
 
+// The same editing through the X server with xdotool, against the real event loop. Its "key"
+// presses and releases a key back to back, within one frame's events (and "shift+a" may release
+// Shift in the poll where A goes down): ImGui 1.86 kept keys as state and never saw them down.
+TEST_F(EditorWindow, RealXEventsAddLinkUndoAndSave) {
+    ASSERT_TRUE(RealInput::available()) << "xdotool is not installed (Debian package xdotool; run scripts/setup.sh)";
+    editor::App app(*m_window, options());
+    RealInput x(app, *m_window);
+    ASSERT_TRUE(x.settle());
+    const graph::Graph& g = app.document().graph();
+    const editor::probe::Rect canvas = *editor::probe::find("canvas");
+
+    ASSERT_TRUE(x.run(x.moveTo(ImVec2(canvas.min.x + 120, canvas.max.y - 160)) + std::vector<std::string>{"click", "1"}));
+    ASSERT_TRUE(x.run({"key", "shift+a"}));
+    ASSERT_TRUE(x.run({"type", "--delay", "20", "checker"}));
+    ASSERT_TRUE(x.run({"key", "Return"}));
+    ASSERT_TRUE(g.find("checker")) << "Shift+A, typing and Return should have placed a checker";
+
+    // Tab opens the search too, and the keypad's Enter places.
+    ASSERT_TRUE(x.run(x.moveTo(ImVec2(canvas.min.x + 420, canvas.max.y - 160))));
+    ASSERT_TRUE(x.run({"key", "Tab"}));
+    ASSERT_TRUE(x.run({"type", "--delay", "20", "noise"}));
+    ASSERT_TRUE(x.run({"key", "KP_Enter"}));
+    ASSERT_TRUE(g.find("noise")) << "Tab, typing and keypad Enter should have placed a noise";
+
+    // Drag checker.color onto shade.kd with the pointer: press, move in steps, release.
+    std::optional<ImVec2> from = app.canvas().pinScreenPos(app.canvasContext(), "checker", "color", true);
+    std::optional<ImVec2> to = app.canvas().pinScreenPos(app.canvasContext(), "shade", "kd", false);
+    ASSERT_TRUE(from && to);
+    ASSERT_TRUE(x.run(x.moveTo(*from) + std::vector<std::string>{"mousedown", "1"}));
+    for (int i = 1; i <= 8; ++i) {
+        const float t = static_cast<float>(i) / 8.0f;
+        ASSERT_TRUE(x.run(x.moveTo(ImVec2(from->x + (to->x - from->x) * t, from->y + (to->y - from->y) * t)), 1));
+    }
+    ASSERT_TRUE(x.run({"mouseup", "1"}));
+    ASSERT_TRUE(linkOf(g, "shade", "kd"));
+    EXPECT_EQ(linkOf(g, "shade", "kd")->node, "checker") << "the dragged link should have reached shade.kd";
+
+    // Undo and redo from the keyboard, then save.
+    ASSERT_TRUE(x.run({"key", "ctrl+z"}));
+    ASSERT_TRUE(linkOf(g, "shade", "kd"));
+    EXPECT_EQ(linkOf(g, "shade", "kd")->node, "base");
+    ASSERT_TRUE(x.run({"key", "ctrl+shift+z"}));
+    EXPECT_EQ(linkOf(g, "shade", "kd")->node, "checker");
+    ASSERT_TRUE(x.run({"key", "ctrl+s"}));
+    EXPECT_FALSE(app.document().dirty());
+    EXPECT_EQ(readFile(m_file), graph::serializeGraph(g));
+}
+
 // A topology edit recompiles on the render worker's thread: frames keep coming, each under 100 ms
 // of UI time, the preview keeps its previous picture meanwhile, then shows the new shader.
 TEST_F(EditorWindow, TopologyEditRecompilesWithoutFreezingTheCanvas) {
@@ -247,8 +351,8 @@ TEST_F(EditorWindow, TopologyEditRecompilesWithoutFreezingTheCanvas) {
     // Frames at 60 Hz, as with vsync, from the edit until the worker has the new shader drawn. The
     // first one is captured (a read-back a user's frames do not have, so it is not timed).
     struct Measured {
-        std::vector<double> frames;  // seconds of UI time each
-        double worst = 0.0;
+        std::vector<double> wall, cpu;  // seconds per frame: elapsed, and the UI thread's own CPU
+        double worstWall = 0.0, worstCpu = 0.0, worker = 0.0;
         std::array<int, 3> during{};
     };
     auto measure = [&]() {
@@ -270,15 +374,18 @@ TEST_F(EditorWindow, TopologyEditRecompilesWithoutFreezingTheCanvas) {
             std::this_thread::sleep_until(start + std::chrono::milliseconds(16));
         }
         EXPECT_FALSE(app.preview().rendering()) << "the new shader did not arrive within 30 s";
-        m.frames = ui.frameSeconds();
-        m.worst = *std::max_element(m.frames.begin(), m.frames.end());
+        m.wall = ui.frameSeconds();
+        m.cpu = ui.frameCpuSeconds();
+        m.worstWall = *std::max_element(m.wall.begin(), m.wall.end());
+        m.worstCpu = *std::max_element(m.cpu.begin(), m.cpu.end());
+        m.worker = app.preview().lastRenderSeconds();
         double sum = 0.0;
-        for (double t : m.frames) sum += t;
-        std::printf("shader change: the worker compiled and drew it in %.0f ms; meanwhile %zu UI frames, "
-                    "UI time per frame mean %.1f ms, worst %.1f ms:",
-                    app.preview().lastRenderSeconds() * 1000.0, m.frames.size(), sum / double(m.frames.size()) * 1000.0,
-                    m.worst * 1000.0);
-        for (double t : m.frames) std::printf(" %.0f", t * 1000.0);
+        for (double t : m.wall) sum += t;
+        std::printf("shader change: compiled and drawn on the worker in %.0f ms; meanwhile %zu UI frames, "
+                    "mean %.1f ms, worst %.1f ms (UI thread CPU: worst %.1f ms):",
+                    m.worker * 1000.0, m.wall.size(), sum / double(m.wall.size()) * 1000.0, m.worstWall * 1000.0,
+                    m.worstCpu * 1000.0);
+        for (double t : m.wall) std::printf(" %.0f", t * 1000.0);
         std::printf("\n");
         return m;
     };
@@ -291,26 +398,35 @@ TEST_F(EditorWindow, TopologyEditRecompilesWithoutFreezingTheCanvas) {
     ui.press();
     ui.moveTo(*to, 6);
     ui.frameSeconds().clear();  // from the frame that makes the edit on
+    ui.frameCpuSeconds().clear();
     ui.input().buttons[0] = false;
     ui.frames(1);
     ASSERT_TRUE(linkOf(g, "shade", "kd"));
     ASSERT_EQ(linkOf(g, "shade", "kd")->node, "custom");
     Measured first = measure();
-    EXPECT_GE(first.frames.size(), 5u) << "the frame loop should have kept running while the shader compiled";
+    EXPECT_GE(first.wall.size(), 5u) << "the frame loop should have kept running while the shader compiled";
     EXPECT_GT(first.during[0], first.during[2] + 60) << "while compiling, the preview should keep its previous (orange) picture";
     EXPECT_EQ(app.preview().compiledPrograms(), programs + 1);
     EXPECT_TRUE(app.preview().compileMessages().empty());
 
-    // A frame blocked by the compile would take its whole JIT (hundreds of ms) every time; another
-    // process's burst on a shared machine rarely hits three edits in a row. So the best of up to
-    // three cold shader changes (the others edit the custom code) must stay under 100 ms.
-    double best = first.worst;
-    for (int attempt = 1; attempt < 3 && best >= 0.1; ++attempt) {
+    // The UI thread's own work stays far from the compile's: under 100 ms a frame in CPU time,
+    // which other processes cannot inflate. In elapsed time a frame that waited for the compile
+    // would take about as long as it: a frame must stay under 100 ms, or, when the machine is so
+    // busy that the compile itself took seconds, under half of it. A burst of another process
+    // rarely hits three edits in a row, so the best of up to three cold shader changes counts
+    // (the later ones edit the custom code).
+    auto fine = [](const Measured& m) { return m.worstCpu < 0.1 && m.worstWall < std::max(0.1, 0.5 * m.worker); };
+    Measured best = first;
+    for (int attempt = 1; attempt < 3 && !fine(best); ++attempt) {
         ui.frameSeconds().clear();
+        ui.frameCpuSeconds().clear();
         app.document().execute(graph::setSetting("custom", "code", graph::Json(freshCode())));
-        best = std::min(best, measure().worst);
+        Measured m = measure();
+        if (fine(m) || m.worstWall < best.worstWall) best = m;
     }
-    EXPECT_LT(best, 0.1) << "the worst UI frame of the best attempt took " << best * 1000.0 << " ms";
+    EXPECT_LT(best.worstCpu, 0.1) << "the UI thread spent " << best.worstCpu * 1000.0 << " ms of CPU in one frame";
+    EXPECT_LT(best.worstWall, std::max(0.1, 0.5 * best.worker))
+        << "a frame took " << best.worstWall * 1000.0 << " ms while the worker took " << best.worker * 1000.0 << " ms";
 
     // The new shader on screen: the sphere lit in the custom node's pink (0.8, 0.2, 0.6), not orange.
     ASSERT_TRUE(ui.settle());

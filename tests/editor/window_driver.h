@@ -3,6 +3,7 @@
 #pragma once
 
 #include <chrono>
+#include <ctime>
 #include <thread>
 #include <vector>
 
@@ -22,12 +23,21 @@ public:
     void frames(int n) {
         for (int i = 0; i < n; ++i) {
             const auto start = std::chrono::steady_clock::now();
+            const double cpu = threadCpuSeconds();
             m_app.frame(&m_input);
             m_frameSeconds.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+            m_frameCpuSeconds.push_back(threadCpuSeconds() - cpu);
         }
     }
-    // Wall time of every frame run so far (clear it to time a stretch).
+    // Wall time of every frame run so far, and the CPU time the UI thread itself spent in each
+    // (what other processes on a busy machine cannot inflate). Clear both to time a stretch.
     std::vector<double>& frameSeconds() { return m_frameSeconds; }
+    std::vector<double>& frameCpuSeconds() { return m_frameCpuSeconds; }
+    static double threadCpuSeconds() {
+        timespec t{};
+        clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+        return static_cast<double>(t.tv_sec) + static_cast<double>(t.tv_nsec) * 1e-9;
+    }
     // Runs frames until the preview and the thumbnails show what the graph is now (the worker
     // renders them on its thread), then one more to draw them; false if that took over `seconds`.
     bool settle(double seconds = 30.0) {
@@ -95,6 +105,7 @@ private:
     editor::App& m_app;
     editor::SyntheticInput m_input;
     std::vector<double> m_frameSeconds;
+    std::vector<double> m_frameCpuSeconds;
 };
 
 }  // namespace editor_test
