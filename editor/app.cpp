@@ -190,11 +190,14 @@ void App::drawCentre() {
     ImGui::PopID();
     ImGui::BeginChild("bottom_panels", ImVec2(width, m_bottomHeight), true);
     if (ImGui::BeginTabBar("bottom_tabs")) {
-        const size_t problems = m_diagnostics.size() + m_preview->compileMessages().size();
-        const std::string problemsLabel = "Problems (" + std::to_string(problems) + ")###problems";
+        // Validation's findings; when there are none, the generator's and glslang's.
+        std::vector<graph::Diagnostic> diagnostics = m_diagnostics.empty() ? m_preview->live().diagnostics() : m_diagnostics;
+        if (m_diagnostics.empty())
+            diagnostics.insert(diagnostics.end(), m_preview->shaderDiagnostics().begin(), m_preview->shaderDiagnostics().end());
+        m_problems = collectProblems(diagnostics, m_preview->compileMessages(), m_preview->renderError());
+        const std::string problemsLabel = "Problems (" + std::to_string(m_problems.size()) + ")###problems";
         if (ImGui::BeginTabItem(problemsLabel.c_str())) {
-            const std::vector<graph::Diagnostic>& list = m_diagnostics.empty() ? m_preview->live().diagnostics() : m_diagnostics;
-            const std::string clicked = drawProblems(list, m_preview->compileMessages(), m_preview->renderError());
+            const std::string clicked = drawProblems(m_problems);
             if (!clicked.empty() && m_document.graph().find(clicked)) m_canvas.select(clicked);
             ImGui::EndTabItem();
         }

@@ -18,6 +18,7 @@
 #include "editor/file_watch.h"
 #include "editor/inspector.h"
 #include "editor/preview_panel.h"
+#include "editor/problems_panel.h"
 #include "editor/recent_files.h"
 #include "editor/recovery.h"
 #include "editor/render_worker.h"
@@ -50,6 +51,8 @@ public:
     // What the canvas was drawn with this frame (for tests to locate pins).
     CanvasContext canvasContext() const;
     const std::string& status() const { return m_status; }
+    // What the Problems tab lists this frame.
+    const std::vector<Problem>& problems() const { return m_problems; }
 
 private:
     void refreshAnalysis();
@@ -99,6 +102,7 @@ private:
     unsigned long long m_analysedRevision = ~0ull;
     std::vector<graph::Diagnostic> m_diagnostics;
     graph::GraphTyping m_typing;
+    std::vector<Problem> m_problems;
 
     // Layout sizes, changed by the splitters.
     float m_paletteWidth = 190.0f, m_sideWidth = 420.0f, m_bottomHeight = 230.0f;

@@ -491,7 +491,13 @@ void Canvas::drawNode(const CanvasContext& context, const Layouts& layouts, size
         const float r = 9.0f * std::max(0.7f, z);
         draw->AddCircleFilled(badge, r, IM_COL32(220, 40, 40, 255));
         draw->AddText(font, fontSize, ImVec2(badge.x - fontSize * 0.15f, badge.y - fontSize * 0.5f), IM_COL32_WHITE, "!");
-        if (distanceSq(ImGui::GetIO().MousePos, badge) < r * r * 2.0f) ImGui::SetTooltip("%s", error->second.c_str());
+        probe::record("canvas/badge/" + node.id, ImVec2(badge.x - r, badge.y - r), ImVec2(badge.x + r, badge.y + r));
+        if (distanceSq(ImGui::GetIO().MousePos, badge) < r * r * 2.0f) {
+            ImGui::BeginTooltip();
+            ImGui::TextUnformatted(error->second.c_str());
+            probe::recordItem("canvas/badge_tooltip/" + node.id);
+            ImGui::EndTooltip();
+        }
     }
 }
 

@@ -6,6 +6,7 @@
 
 #include <imgui.h>
 
+#include "codegen/glsl_check.h"
 #include "editor/probe.h"
 #include "graph/commands.h"
 
@@ -30,15 +31,36 @@ void PreviewPanel::update(const Document& document, const graph::NodeRegistry& r
     if (document.revision() == m_programRevision) return;
     m_programRevision = document.revision();
     m_lastChange = m_live.update(document.graph(), registry);
-    if (m_lastChange == LiveProgram::Change::Shaders) m_programChanged = true;
+    if (m_lastChange == LiveProgram::Change::Shaders) {
+        m_programChanged = true;
+        // A couple of ms in-process (glslang is laxer than Mesa: the driver's verdict still comes).
+        m_glslang = m_live.ok() ? codegen::checkWithGlslang(m_live.program(), document.graph()) : std::vector<graph::Diagnostic>();
+        // glslang's trailer after the first error ("'' : compilation terminated") says nothing more.
+        m_glslang.erase(std::remove_if(m_glslang.begin(), m_glslang.end(),
+                                       [](const graph::Diagnostic& d) {
+                                           return d.message.find("'' : compilation terminated") != std::string::npos;
+                                       }),
+                        m_glslang.end());
+    }
     if (!m_live.ok()) {
         // Nothing to render: the fallback shows at once, and renders still on their way are dropped.
         m_shownTicket = m_postedTicket;
         m_shownOk = false;
         m_renderError.clear();
         m_compileMessages.clear();
-        m_nodeErrors.clear();
     }
+    rebuildNodeErrors();
+}
+
+void PreviewPanel::rebuildNodeErrors() {
+    m_nodeErrors.clear();
+    auto add = [this](const std::string& node, const std::string& text) {
+        std::string& all = m_nodeErrors[node];
+        all += (all.empty() ? "" : "\n") + text;
+    };
+    for (const graph::Diagnostic& d : m_glslang)
+        if (d.severity == graph::Severity::Error && !d.node.empty()) add(d.node, d.message);
+    for (const render::ShaderMessage& message : m_compileMessages) add(message.node, message.text);
 }
 
 void PreviewPanel::receive(const RenderResult& result) {
@@ -47,13 +69,9 @@ void PreviewPanel::receive(const RenderResult& result) {
     m_shownOk = result.ok;
     m_shownSeconds = result.seconds;
     m_compileMessages.clear();
-    m_nodeErrors.clear();
-    for (const render::ShaderMessage& message : result.compileError.messages) {
-        if (!message.error) continue;
-        m_compileMessages.push_back(message);
-        std::string& text = m_nodeErrors[message.node];
-        text += (text.empty() ? "" : "\n") + message.text;
-    }
+    for (const render::ShaderMessage& message : result.compileError.messages)
+        if (message.error) m_compileMessages.push_back(message);
+    rebuildNodeErrors();
     // A compile failure shows as its messages; anything else (a missing texture) as the error.
     m_renderError = result.ok || !m_compileMessages.empty() ? std::string() : result.error;
     if (result.ok) m_display.upload(result.rgba.data(), result.width, result.height);

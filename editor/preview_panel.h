@@ -29,8 +29,12 @@ public:
     void draw(Document& document);
 
     const LiveProgram& live() const { return m_live; }
-    // Driver compile errors of the program last rendered, and the same per node id (for badges).
+    // glslang's errors in the current program, each on its node (with the line in a custom node's
+    // code): known as soon as the graph changed, before the driver's compile on the worker.
+    const std::vector<graph::Diagnostic>& shaderDiagnostics() const { return m_glslang; }
+    // Driver compile errors of the program last rendered.
     const std::vector<render::ShaderMessage>& compileMessages() const { return m_compileMessages; }
+    // Both per node id, glslang's first (the canvas's badges).
     const std::map<std::string, std::string>& nodeErrors() const { return m_nodeErrors; }
     // Why the last render failed ("" when it did not), e.g. a missing texture.
     const std::string& renderError() const { return m_renderError; }
@@ -54,6 +58,7 @@ private:
     // Posts a render when the program, the scene or the size changed since the last post.
     void render(const Document& document, int size);
     void receive(const RenderResult& result);
+    void rebuildNodeErrors();
 
     RenderWorker& m_worker;
     LiveProgram m_live;
@@ -71,6 +76,7 @@ private:
     bool m_shownOk = false;                 // the render on screen succeeded
     double m_shownSeconds = 0.0;
     std::string m_renderError;
+    std::vector<graph::Diagnostic> m_glslang;
     std::vector<render::ShaderMessage> m_compileMessages;
     std::map<std::string, std::string> m_nodeErrors;
 };

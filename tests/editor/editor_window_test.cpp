@@ -9,6 +9,8 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <set>
 #include <sstream>
 #include <thread>
 #include <vector>
@@ -435,6 +437,66 @@ TEST_F(EditorWindow, TopologyEditRecompilesWithoutFreezingTheCanvas) {
     const std::array<int, 3> after = pixel(shot);
     EXPECT_GT(after[2], first.during[2] + 60) << "blue: " << first.during[2] << " before, " << after[2] << " after";
     EXPECT_GT(after[2], after[1] + 40);
+}
+
+// A custom node whose code does not compile: glslang's error is on the node (a red badge, the
+// message on hover) and in the Problems tab with the line in the node's code from the frame after
+// the edit, before the driver's compile on the worker has said anything; then the driver agrees.
+TEST_F(EditorWindow, BrokenCustomCodeGetsABadgeAndAProblemBeforeTheDriverCompiles) {
+    editor::App app(*m_window, options());
+    WindowDriver ui(app);
+    ASSERT_TRUE(ui.settle());
+    graph::Node custom;
+    custom.id = "tint";
+    custom.type = "custom";
+    custom.pos = {0, 220};
+    custom.setSetting("code", graph::Json("void tint(vec3 a, out vec3 c) {\n    c = a;\n    c += undefined_thing;\n}\n"));
+    custom.setInput("a", graph::Link{"base", "color"});
+    std::vector<graph::CommandPtr> steps;
+    steps.push_back(graph::addNode(custom));
+    steps.push_back(graph::connect("tint", "c", "shade", "kd"));
+    app.document().execute(graph::group("add a broken tint", std::move(steps)));
+    ui.frames(1);  // regenerates, checks with glslang, posts to the worker (whose results come next frame)
+    EXPECT_TRUE(app.preview().compileMessages().empty()) << "the driver's verdict cannot be in yet";
+
+    const std::map<std::string, std::string>& errors = app.preview().nodeErrors();
+    ASSERT_TRUE(errors.count("tint")) << "no badge text for the broken node";
+    EXPECT_NE(errors.at("tint").find("code line 3"), std::string::npos) << errors.at("tint");
+    EXPECT_NE(errors.at("tint").find("undefined_thing"), std::string::npos) << errors.at("tint");
+    int entry = -1;
+    for (size_t i = 0; i < app.problems().size(); ++i) {
+        const editor::Problem& p = app.problems()[i];
+        if (p.node == "tint" && p.text.find("node \"tint\"") != std::string::npos && p.text.find("code line 3") != std::string::npos)
+            entry = static_cast<int>(i);
+    }
+    ASSERT_GE(entry, 0) << "no problem entry names the node and the line in its code";
+
+    // The badge is drawn red on the node, and hovering it shows the message.
+    const std::optional<editor::probe::Rect> badge = editor::probe::find("canvas/badge/tint");
+    ASSERT_TRUE(badge) << "no badge drawn on the node";
+    editor::Screenshot shot;
+    app.frame(&ui.input(), &shot);
+    int red = 0;
+    for (float dx : {-0.6f, -0.4f, 0.4f, 0.6f}) {
+        const ImVec2 c = badge->center();
+        const float r = (badge->max.x - badge->min.x) * 0.5f;
+        const size_t i = static_cast<size_t>(c.y) * static_cast<size_t>(shot.width) + static_cast<size_t>(c.x + dx * r);
+        red += shot.rgba[i * 4] > 180 && shot.rgba[i * 4 + 1] < 90 && shot.rgba[i * 4 + 2] < 90;
+    }
+    EXPECT_GE(red, 3) << "the badge should be red";
+    ui.moveTo(badge->center());
+    ui.frames(2);
+    EXPECT_TRUE(editor::probe::find("canvas/badge_tooltip/tint")) << "hovering the badge should show the message";
+    ui.screenshot(std::string(EDITOR_TEST_OUTPUT_DIR) + "/broken_custom.png");  // to look at
+
+    // Clicking the entry selects its node.
+    ui.click(centre("problems/" + std::to_string(entry)));
+    EXPECT_EQ(app.canvas().selection(), std::set<std::string>{"tint"});
+
+    // The driver's compile fails too: the preview shows the error look and its message joins.
+    ASSERT_TRUE(ui.settle());
+    EXPECT_FALSE(app.preview().compileMessages().empty());
+    EXPECT_GT(app.problems().size(), 1u);
 }
 
 // The lecture's bumpy orange, opened from a file: the screenshot in the README comes from here.
