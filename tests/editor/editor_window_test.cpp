@@ -487,7 +487,7 @@ TEST_F(EditorWindow, BrokenCustomCodeGetsABadgeAndAProblemBeforeTheDriverCompile
     ui.moveTo(badge->center());
     ui.frames(2);
     EXPECT_TRUE(editor::probe::find("canvas/badge_tooltip/tint")) << "hovering the badge should show the message";
-    ui.screenshot(std::string(EDITOR_TEST_OUTPUT_DIR) + "/broken_custom.png");  // to look at
+    ui.screenshot(std::string(EDITOR_TEST_OUTPUT_DIR) + "/broken_custom.png");  // docs/editor_errors.png
 
     // Clicking the entry selects its node.
     ui.click(centre("problems/" + std::to_string(entry)));
