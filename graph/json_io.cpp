@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <fcntl.h>
 #include <fstream>
+#include <optional>
 #include <sstream>
 #include <unistd.h>
 
@@ -355,10 +356,16 @@ Json toJson(const Light& l) {
 // values (recursively) when the object grows, so a deep value would become stack depth. Graph
 // files nest six levels at most.
 constexpr int kMaxNesting = 100;
+// And objects with more members than this: ordered_json looks keys up one by one, so reading an
+// object takes time quadratic in its size. Graph objects have a dozen members; arrays (the
+// nodes) are not limited.
+constexpr int kMaxMembers = 10000;
 
-// The offset of the bracket that opens level kMaxNesting + 1, or npos. Brackets in strings do not count.
-size_t tooDeepAt(std::string_view text) {
-    int depth = 0;
+// Where the text first nests too deep or holds too large an object, and which; nothing if neither.
+// Brackets and commas in strings do not count.
+std::optional<std::pair<size_t, std::string>> shapeProblem(std::string_view text) {
+    std::string open;           // the open brackets, innermost last
+    std::vector<int> members;   // commas seen in each open bracket
     bool inString = false;
     for (size_t i = 0; i < text.size(); ++i) {
         const char c = text[i];
@@ -368,12 +375,17 @@ size_t tooDeepAt(std::string_view text) {
         } else if (c == '"') {
             inString = true;
         } else if (c == '[' || c == '{') {
-            if (++depth > kMaxNesting) return i;
-        } else if (c == ']' || c == '}') {
-            --depth;
+            if (static_cast<int>(open.size()) == kMaxNesting) return std::pair{i, "nested deeper than " + std::to_string(kMaxNesting) + " levels"};
+            open += c;
+            members.push_back(0);
+        } else if ((c == ']' || c == '}') && !open.empty()) {
+            open.pop_back();
+            members.pop_back();
+        } else if (c == ',' && !open.empty() && open.back() == '{' && ++members.back() >= kMaxMembers) {
+            return std::pair{i, "an object with more than " + std::to_string(kMaxMembers) + " members"};
         }
     }
-    return std::string_view::npos;
+    return std::nullopt;
 }
 
 }  // namespace
@@ -381,11 +393,11 @@ size_t tooDeepAt(std::string_view text) {
 LoadResult parseGraph(std::string_view text, const std::string& file, const std::filesystem::path& baseDir) {
     LoadResult result;
     result.graph.baseDir = baseDir;
-    if (const size_t deep = tooDeepAt(text); deep != std::string_view::npos) {
+    if (const auto problem = shapeProblem(text)) {
         Diagnostic d;
         d.file = file;
-        std::tie(d.line, d.column) = lineAndColumn(text, deep);
-        d.message = "malformed JSON: nested deeper than " + std::to_string(kMaxNesting) + " levels";
+        std::tie(d.line, d.column) = lineAndColumn(text, problem->first);
+        d.message = "malformed JSON: " + problem->second;
         result.diagnostics.push_back(d);
         return result;
     }

@@ -141,4 +141,25 @@ TEST(DeepInput, MillionNestedObjectsAreAnError) {
     EXPECT_FALSE(closed.ok());
 }
 
+// ordered_json reads an object in time quadratic in its members: a 100,000-member object (1 MB)
+// took minutes. Objects past 10,000 members are refused at once; arrays are not limited.
+TEST(DeepInput, ObjectOf100000MembersIsRefusedPromptly) {
+    auto text = [](int members) {
+        std::string t = R"({"format": "shadegraph", "version": 1, "nodes": [{"id": "a", "type": "sin", "inputs": {)";
+        for (int i = 0; i < members; ++i) t += (i ? ", \"k" : "\"k") + std::to_string(i) + "\": 1";
+        return t + "}}]}";
+    };
+    const auto start = std::chrono::steady_clock::now();
+    LoadResult huge = parseGraph(text(100000));
+    EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 5.0);
+    ASSERT_EQ(huge.diagnostics.size(), 1u);
+    EXPECT_NE(huge.diagnostics[0].message.find("more than 10000 members"), std::string::npos)
+        << huge.diagnostics[0].message;
+    EXPECT_GT(huge.diagnostics[0].column, 1);
+
+    LoadResult large = parseGraph(text(10000));  // at the limit: read, and every unknown input reported
+    EXPECT_TRUE(large.ok());
+    EXPECT_EQ(validateGraph(large.graph, NodeRegistry::builtin()).size(), 10001u);  // and no output node
+}
+
 }  // namespace
