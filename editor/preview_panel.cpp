@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <unordered_set>
 
 #include <imgui.h>
 
@@ -24,6 +25,33 @@ render::RenderSettings settingsFor(const graph::Graph& graph, int size, int samp
 
 const char* kLightTypes[] = {"point", "directional", "spot"};
 
+// The ids of the nodes the output node depends on (through links, function inputs included).
+std::unordered_set<std::string> nodesFeedingOutput(const graph::Graph& graph, const graph::NodeRegistry& registry) {
+    std::vector<const graph::Node*> pending;
+    for (const graph::Node& n : graph.nodes)
+        if (const graph::NodeDefinition* d = registry.resolve(n); d && d->isOutput) pending.push_back(&n);
+    std::unordered_set<std::string> seen;
+    for (const graph::Node* n : pending) seen.insert(n->id);
+    while (!pending.empty()) {
+        const graph::Node* n = pending.back();
+        pending.pop_back();
+        for (const auto& input : n->inputs)
+            if (const graph::Link* link = graph::asLink(input.second))
+                if (const graph::Node* source = graph.find(link->node); source && seen.insert(source->id).second)
+                    pending.push_back(source);
+    }
+    return seen;
+}
+
+// glslang's trailer after the first error ("'' : compilation terminated") says nothing more.
+void dropTrailers(std::vector<graph::Diagnostic>& diagnostics) {
+    diagnostics.erase(std::remove_if(diagnostics.begin(), diagnostics.end(),
+                                     [](const graph::Diagnostic& d) {
+                                         return d.message.find("'' : compilation terminated") != std::string::npos;
+                                     }),
+                      diagnostics.end());
+}
+
 }  // namespace
 
 void PreviewPanel::update(const Document& document, const graph::NodeRegistry& registry) {
@@ -34,13 +62,13 @@ void PreviewPanel::update(const Document& document, const graph::NodeRegistry& r
     if (m_lastChange == LiveProgram::Change::Shaders) {
         m_programChanged = true;
         // A couple of ms in-process (glslang is laxer than Mesa: the driver's verdict still comes).
-        m_glslang = m_live.ok() ? codegen::checkWithGlslang(m_live.program(), document.graph()) : std::vector<graph::Diagnostic>();
-        // glslang's trailer after the first error ("'' : compilation terminated") says nothing more.
-        m_glslang.erase(std::remove_if(m_glslang.begin(), m_glslang.end(),
-                                       [](const graph::Diagnostic& d) {
-                                           return d.message.find("'' : compilation terminated") != std::string::npos;
-                                       }),
-                        m_glslang.end());
+        m_programGlslang = m_live.ok() ? codegen::checkWithGlslang(m_live.program(), document.graph()) : std::vector<graph::Diagnostic>();
+        dropTrailers(m_programGlslang);
+    }
+    m_glslang = m_programGlslang;
+    if (m_live.ok()) {
+        const std::vector<graph::Diagnostic> detached = checkDetachedCustomCode(document.graph(), registry);
+        m_glslang.insert(m_glslang.end(), detached.begin(), detached.end());
     }
     if (!m_live.ok()) {
         // Nothing to render: the fallback shows at once, and renders still on their way are dropped.
@@ -52,6 +80,40 @@ void PreviewPanel::update(const Document& document, const graph::NodeRegistry& r
     rebuildNodeErrors();
 }
 
+// A custom node that does not (yet) feed the output is not in the program, so glslang has not seen
+// its code: it is checked in the graph cut at its first output, and its own errors are kept.
+// Any edit can change those cut graphs; a cut graph's sources key glslang's verdict on it, so
+// only new code is parsed again.
+std::vector<graph::Diagnostic> PreviewPanel::checkDetachedCustomCode(const graph::Graph& graph,
+                                                                     const graph::NodeRegistry& registry) {
+    std::vector<graph::Diagnostic> out;
+    std::map<std::string, std::vector<graph::Diagnostic>> verdicts;
+    const std::unordered_set<std::string> used = nodesFeedingOutput(graph, registry);
+    for (const graph::Node& n : graph.nodes) {
+        const graph::NodeDefinition* d = registry.resolve(n);
+        if (!d || !d->portsFromCode || d->outputs.empty() || used.count(n.id)) continue;
+        codegen::Options options;
+        options.root = graph::Link{n.id, d->outputs.front().name};
+        options.initializeUniforms = false;
+        const codegen::Result cut = codegen::generate(graph, registry, options);
+        if (!cut.ok()) continue;  // validation's findings are listed already
+        const std::string key = n.id + '\0' + cut.program.vertexSource + '\0' + cut.program.fragmentSource;
+        auto known = m_detachedVerdicts.find(key);
+        std::vector<graph::Diagnostic> verdict;
+        if (known != m_detachedVerdicts.end()) {
+            verdict = known->second;
+        } else {
+            for (graph::Diagnostic& diagnostic : codegen::checkWithGlslang(cut.program, graph))
+                if (diagnostic.node == n.id) verdict.push_back(std::move(diagnostic));
+            dropTrailers(verdict);
+        }
+        out.insert(out.end(), verdict.begin(), verdict.end());
+        verdicts.emplace(key, std::move(verdict));
+    }
+    m_detachedVerdicts = std::move(verdicts);
+    return out;
+}
+
 void PreviewPanel::rebuildNodeErrors() {
     m_nodeErrors.clear();
     auto add = [this](const std::string& node, const std::string& text) {
@@ -60,7 +122,15 @@ void PreviewPanel::rebuildNodeErrors() {
     };
     for (const graph::Diagnostic& d : m_glslang)
         if (d.severity == graph::Severity::Error && !d.node.empty()) add(d.node, d.message);
-    for (const render::ShaderMessage& message : m_compileMessages) add(message.node, message.text);
+    // The driver usually says again what glslang said, in other words: a node glslang has
+    // flagged keeps glslang's message (it has the line in the node's code), and a message on no
+    // node adds nothing when glslang already rejected the program.
+    m_driverMessages.clear();
+    for (const render::ShaderMessage& message : m_compileMessages) {
+        const bool repeated = message.node.empty() ? graph::hasErrors(m_programGlslang) : m_nodeErrors.count(message.node) > 0;
+        if (!repeated) m_driverMessages.push_back(message);
+    }
+    for (const render::ShaderMessage& message : m_driverMessages) add(message.node, message.text);
 }
 
 void PreviewPanel::receive(const RenderResult& result) {

@@ -30,10 +30,13 @@ public:
 
     const LiveProgram& live() const { return m_live; }
     // glslang's errors in the current program, each on its node (with the line in a custom node's
-    // code): known as soon as the graph changed, before the driver's compile on the worker.
+    // code), and in custom nodes that do not feed the output yet: known as soon as the graph
+    // changed, before the driver's compile on the worker.
     const std::vector<graph::Diagnostic>& shaderDiagnostics() const { return m_glslang; }
     // Driver compile errors of the program last rendered.
     const std::vector<render::ShaderMessage>& compileMessages() const { return m_compileMessages; }
+    // Those of them that glslang has not already reported (what the Problems panel lists).
+    const std::vector<render::ShaderMessage>& driverMessages() const { return m_driverMessages; }
     // Both per node id, glslang's first (the canvas's badges).
     const std::map<std::string, std::string>& nodeErrors() const { return m_nodeErrors; }
     // Why the last render failed ("" when it did not), e.g. a missing texture.
@@ -59,6 +62,7 @@ private:
     void render(const Document& document, int size);
     void receive(const RenderResult& result);
     void rebuildNodeErrors();
+    std::vector<graph::Diagnostic> checkDetachedCustomCode(const graph::Graph& graph, const graph::NodeRegistry& registry);
 
     RenderWorker& m_worker;
     LiveProgram m_live;
@@ -77,7 +81,11 @@ private:
     double m_shownSeconds = 0.0;
     std::string m_renderError;
     std::vector<graph::Diagnostic> m_glslang;
+    std::vector<graph::Diagnostic> m_programGlslang;  // glslang's errors in the program itself
+    // glslang's errors per cut graph of an unconnected custom node (see checkDetachedCustomCode)
+    std::map<std::string, std::vector<graph::Diagnostic>> m_detachedVerdicts;
     std::vector<render::ShaderMessage> m_compileMessages;
+    std::vector<render::ShaderMessage> m_driverMessages;
     std::map<std::string, std::string> m_nodeErrors;
 };
 

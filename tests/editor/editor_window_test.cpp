@@ -493,10 +493,45 @@ TEST_F(EditorWindow, BrokenCustomCodeGetsABadgeAndAProblemBeforeTheDriverCompile
     ui.click(centre("problems/" + std::to_string(entry)));
     EXPECT_EQ(app.canvas().selection(), std::set<std::string>{"tint"});
 
-    // The driver's compile fails too: the preview shows the error look and its message joins.
+    // The driver's compile fails too (the preview shows the error look), but what it says about
+    // the node glslang has already said: the node's entries stay glslang's, listed once.
+    const size_t problems = app.problems().size();
     ASSERT_TRUE(ui.settle());
     EXPECT_FALSE(app.preview().compileMessages().empty());
-    EXPECT_GT(app.problems().size(), 1u);
+    EXPECT_TRUE(app.preview().driverMessages().empty());
+    EXPECT_EQ(app.problems().size(), problems);
+    EXPECT_EQ(app.preview().nodeErrors().at("tint").find("error: `undefined_thing'"), std::string::npos)
+        << "the driver's repetition is on the badge: " << app.preview().nodeErrors().at("tint");
+}
+
+// A custom node that does not feed the output yet is not in the program, but its code is still
+// checked: broken, it gets its badge and its problem while the preview keeps rendering.
+TEST_F(EditorWindow, BrokenCustomCodeThatFeedsNothingStillGetsItsBadge) {
+    editor::App app(*m_window, options());
+    WindowDriver ui(app);
+    ASSERT_TRUE(ui.settle());
+    graph::Node custom;
+    custom.id = "loose";
+    custom.type = "custom";
+    custom.pos = {0, 260};
+    custom.setSetting("code", graph::Json("void loose(float a, out float b) {\n    b = a * missing_value;\n}\n"));
+    app.document().execute(graph::addNode(custom));
+    ui.frames(1);
+    const std::map<std::string, std::string>& errors = app.preview().nodeErrors();
+    ASSERT_TRUE(errors.count("loose")) << "no badge text for the unconnected broken node";
+    EXPECT_NE(errors.at("loose").find("code line 2"), std::string::npos) << errors.at("loose");
+    EXPECT_NE(errors.at("loose").find("missing_value"), std::string::npos) << errors.at("loose");
+    bool listed = false;
+    for (const editor::Problem& p : app.problems()) listed |= p.node == "loose" && p.text.find("code line 2") != std::string::npos;
+    EXPECT_TRUE(listed) << "no problem entry for the unconnected broken node";
+    ASSERT_TRUE(ui.settle());
+    EXPECT_TRUE(app.preview().compileMessages().empty()) << "the program itself does not contain the node";
+    EXPECT_TRUE(app.preview().renderError().empty()) << app.preview().renderError();
+
+    // Fixed code: the badge goes.
+    app.document().execute(graph::setSetting("loose", "code", graph::Json("void loose(float a, out float b) {\n    b = a * 2.0;\n}\n")));
+    ui.frames(1);
+    EXPECT_FALSE(app.preview().nodeErrors().count("loose"));
 }
 
 // The lecture's bumpy orange, opened from a file: the screenshot in the README comes from here.
