@@ -14,5 +14,5 @@ if(TARGET render_test_support)
   target_link_libraries(property_render_tests PRIVATE shadegraph_random_graph render_test_support GTest::gtest_main
     shadegraph_warnings)
   gtest_discover_tests(property_render_tests DISCOVERY_TIMEOUT 60
-    PROPERTIES LABELS property ENVIRONMENT "LIBGL_ALWAYS_SOFTWARE=1")
+    PROPERTIES LABELS render ENVIRONMENT "LIBGL_ALWAYS_SOFTWARE=1")
 endif()
