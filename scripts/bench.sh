@@ -8,3 +8,4 @@ export LIBGL_ALWAYS_SOFTWARE=1 MESA_SHADER_CACHE_DISABLE=true
 nproc; grep -m1 "model name" /proc/cpuinfo || true; uptime
 build-release/tests/bench/codegen_bench "$@"
 build-release/tests/bench/render_bench "$@"
+build-release/tests/bench/cache_bench "$@"  # sets up its own Mesa cache folder
