@@ -6,6 +6,7 @@ find_package(Threads REQUIRED)  # the render worker's thread
 
 add_library(shadegraph_editor_lib STATIC
   app.cpp
+  arrange.cpp
   canvas.cpp
   canvas_style.cpp
   clipboard.cpp

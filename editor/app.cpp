@@ -9,6 +9,7 @@
 #include <imgui.h>
 #include <imgui_stdlib.h>
 
+#include "editor/arrange.h"
 #include "editor/canvas_style.h"
 #include "editor/problems_panel.h"
 #include "editor/splitter.h"
@@ -247,6 +248,22 @@ void App::drawHelp() {
     ImGui::End();
 }
 
+// [SECTION] Arrange
+
+void App::arrange() {
+    const auto shown = [this](const graph::Node& node, const graph::NodeDefinition*) {
+        return m_thumbnailsOn && m_canvas.thumbnailShown(node.id);
+    };
+    std::vector<graph::CommandPtr> moves;
+    for (const auto& [id, pos] : arrangeNodes(m_document.graph(), m_registry, shown)) {
+        const graph::Node* node = m_document.graph().find(id);
+        const std::array<double, 2> delta{pos[0] - node->pos[0], pos[1] - node->pos[1]};
+        if (delta[0] != 0.0 || delta[1] != 0.0) moves.push_back(graph::moveNodes({id}, delta));
+    }
+    if (!moves.empty()) m_document.execute(graph::group("arrange nodes", std::move(moves)));
+    m_canvas.frameAll();
+}
+
 // [SECTION] Menus and shortcuts
 
 void App::drawMenuBar() {
@@ -278,6 +295,8 @@ void App::drawMenuBar() {
         const std::string undo = "Undo " + m_document.history().undoLabel(), redo = "Redo " + m_document.history().redoLabel();
         if (ImGui::MenuItem(undo.c_str(), "Ctrl+Z", false, m_document.history().canUndo())) m_document.undo();
         if (ImGui::MenuItem(redo.c_str(), "Ctrl+Shift+Z", false, m_document.history().canRedo())) m_document.redo();
+        ImGui::Separator();
+        if (ImGui::MenuItem("Arrange nodes", nullptr, false, !m_document.graph().nodes.empty())) arrange();
         ImGui::EndMenu();
     }
     if (ImGui::BeginMenu("View")) {

@@ -53,6 +53,8 @@ public:
     const std::string& status() const { return m_status; }
     // What the Problems tab lists this frame.
     const std::vector<Problem>& problems() const { return m_problems; }
+    // Edit > Arrange nodes: the whole graph laid out left to right, as one undo step.
+    void arrange();
 
 private:
     void refreshAnalysis();

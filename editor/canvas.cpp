@@ -155,6 +155,14 @@ std::optional<ImVec2> Canvas::headerScreenPos(const CanvasContext& context, cons
     return m_view.gridToScreen(ImVec2(layout.min.x + 40.0f, layout.min.y + kHeaderHeight * 0.5f));
 }
 
+std::optional<std::pair<ImVec2, ImVec2>> Canvas::nodeScreenRect(const CanvasContext& context, const std::string& node) const {
+    const Layouts layouts = layoutAll(context);
+    auto found = layouts.index.find(node);
+    if (found == layouts.index.end()) return std::nullopt;
+    const NodeLayout& layout = layouts.nodes[found->second];
+    return std::make_pair(m_view.gridToScreen(layout.min), m_view.gridToScreen(layout.max));
+}
+
 void Canvas::select(const std::string& id) {
     m_selection = {id};
     m_selectedLink.reset();

@@ -69,6 +69,8 @@ public:
     std::optional<ImVec2> pinScreenPos(const CanvasContext& context, const std::string& node, const std::string& pin,
                                        bool output) const;
     std::optional<ImVec2> headerScreenPos(const CanvasContext& context, const std::string& node) const;
+    // A node's box on screen (top-left, bottom-right), thumbnail included.
+    std::optional<std::pair<ImVec2, ImVec2>> nodeScreenRect(const CanvasContext& context, const std::string& node) const;
 
 private:
     enum class Interaction { Idle, DraggingNodes, DraggingLink, BoxSelect, Panning };

@@ -2,6 +2,7 @@
 # render worker on EGL; ImGui runs headless), and the whole application in a real GLFW window under Xvfb.
 shadegraph_test(editor_tests editor
   canvas_test.cpp
+  arrange_test.cpp
   clipboard_test.cpp
   document_test.cpp
   live_program_test.cpp

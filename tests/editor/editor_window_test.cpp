@@ -534,6 +534,34 @@ TEST_F(EditorWindow, BrokenCustomCodeThatFeedsNothingStillGetsItsBadge) {
     EXPECT_FALSE(app.preview().nodeErrors().count("loose"));
 }
 
+// Edit > Arrange nodes on a pile of nodes: laid out without overlaps in one undo step.
+TEST_F(EditorWindow, ArrangeNodesUnpilesTheGraphInOneUndoStep) {
+    editor::App app(*m_window, options());
+    WindowDriver ui(app);
+    ASSERT_TRUE(ui.settle());
+    std::vector<std::string> ids;
+    for (const graph::Node& n : app.document().graph().nodes) ids.push_back(n.id);
+    ASSERT_GE(ids.size(), 3u);
+    for (const std::string& id : ids) {
+        const graph::Node* n = app.document().graph().find(id);
+        app.document().execute(graph::moveNodes({id}, {-n->pos[0], -n->pos[1]}));
+    }
+    const graph::Graph piled = app.document().graph();
+    app.arrange();
+    ui.frames(2);
+    const graph::Graph& g = app.document().graph();
+    for (size_t i = 0; i < g.nodes.size(); ++i)
+        for (size_t j = i + 1; j < g.nodes.size(); ++j) {
+            const auto a = app.canvas().nodeScreenRect(app.canvasContext(), g.nodes[i].id);
+            const auto b = app.canvas().nodeScreenRect(app.canvasContext(), g.nodes[j].id);
+            ASSERT_TRUE(a && b);
+            EXPECT_FALSE(a->first.x < b->second.x && b->first.x < a->second.x && a->first.y < b->second.y && b->first.y < a->second.y)
+                << g.nodes[i].id << " and " << g.nodes[j].id << " overlap on screen";
+        }
+    ASSERT_TRUE(app.document().undo());
+    for (const graph::Node& n : app.document().graph().nodes) EXPECT_EQ(n.pos, piled.find(n.id)->pos) << n.id;
+}
+
 // The lecture's bumpy orange, opened from a file: the screenshot in the README comes from here.
 TEST_F(EditorWindow, BumpyOrangeShowsInPreviewAndThumbnails) {
     const char* bumpy = R"({
