@@ -30,6 +30,7 @@ add_library(shadegraph_editor_lib STATIC
   splitter.cpp
   starter_graph.cpp
   synthetic_input.cpp
+  texture_preview.cpp
   thumbnails.cpp
   window.cpp
 )

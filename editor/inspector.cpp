@@ -159,22 +159,25 @@ void Inspector::drawSetting(Document& document, const graph::Node& node, const g
 }
 
 void Inspector::drawTextureThumbnail(const std::string& path, const std::string& colorspace) {
-    if (!m_textures) m_textures = std::make_unique<render::TextureCache>();
-    std::string error;
-    const render::Texture* texture = m_textures->texture(path, colorspace, &error);
-    if (!texture || !texture->id) {
-        ImGui::TextColored(ImVec4(1, 0.4f, 0.4f, 1), "%s", error.c_str());
+    const TexturePreview* preview = m_textures.get(path, colorspace);
+    if (!preview) {
+        ImGui::TextDisabled("reading %s...", std::filesystem::path(path).filename().string().c_str());
         return;
     }
-    constexpr int kSize = 128;
-    if (m_thumbnailKey != path + "|" + colorspace) {
-        m_thumbnailKey = path + "|" + colorspace;
-        m_thumbnail.encode(texture->id, kSize, kSize * texture->height / std::max(1, texture->width));
+    if (!preview->error.empty()) {
+        ImGui::TextColored(ImVec4(1, 0.4f, 0.4f, 1), "%s", preview->error.c_str());
+        return;
     }
-    ImGui::Image(m_thumbnail.imguiId(), ImVec2(kSize, float(kSize * texture->height / std::max(1, texture->width))),
-                 flippedUvMin(), flippedUvMax());
+    if (m_thumbnailOf != preview) {
+        m_thumbnailOf = preview;
+        m_thumbnail.upload(preview->rgba.data(), preview->previewWidth, preview->previewHeight);
+    }
+    const float scale = float(TexturePreview::kSize) / float(std::max(preview->previewWidth, preview->previewHeight));
+    ImGui::Image(m_thumbnail.imguiId(), ImVec2(preview->previewWidth * scale, preview->previewHeight * scale), flippedUvMin(),
+                 flippedUvMax());
+    probe::recordItem("inspector/texture_thumbnail");
     ImGui::SameLine();
-    ImGui::TextDisabled("%d x %d\n%d levels", texture->width, texture->height, texture->levels);
+    ImGui::TextDisabled("%d x %d\n%d levels", preview->width, preview->height, preview->levels);
 }
 
 }  // namespace editor

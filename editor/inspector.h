@@ -10,7 +10,7 @@
 #include "editor/edit_tracker.h"
 #include "editor/file_dialog.h"
 #include "graph/node_registry.h"
-#include "render/texture_cache.h"
+#include "editor/texture_preview.h"
 
 namespace editor {
 
@@ -27,10 +27,10 @@ private:
     EditTracker m_edits;
     FileDialog m_fileDialog;
     std::string m_fileDialogTarget;  // "node/setting" the open dialog will set
-    // Texture thumbnails: the textures as the renderer would load them, shown sRGB-encoded.
-    std::unique_ptr<render::TextureCache> m_textures;
+    // Texture thumbnails: the textures as the renderer would load them, read on threads of their own.
+    TexturePreviews m_textures;
     DisplayTexture m_thumbnail;
-    std::string m_thumbnailKey;
+    const TexturePreview* m_thumbnailOf = nullptr;  // what m_thumbnail holds
 };
 
 }  // namespace editor

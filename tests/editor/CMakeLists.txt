@@ -6,6 +6,7 @@ shadegraph_test(editor_tests editor
   clipboard_test.cpp
   document_test.cpp
   live_program_test.cpp
+  texture_preview_test.cpp
   render_worker_test.cpp)
 target_link_libraries(editor_tests PRIVATE shadegraph_editor_lib)
 # Mesa's shader cache goes to the build tree rather than the user's home.
