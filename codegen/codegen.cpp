@@ -117,12 +117,6 @@ public:
     Result run() {
         Result result;
         m_diagnostics = graph::validateGraph(m_graph, m_registry, &m_typing, /*checkFiles=*/false);
-        m_index.reserve(m_graph.nodes.size());
-        m_defs.reserve(m_graph.nodes.size());
-        for (size_t i = 0; i < m_graph.nodes.size(); ++i) {
-            m_index.emplace(m_graph.nodes[i].id, i);
-            m_defs.push_back(m_registry.resolve(m_graph.nodes[i]));
-        }
         m_usedOutputs.resize(m_graph.nodes.size());
         if (!findRoot()) {
             result.diagnostics = std::move(m_diagnostics);
@@ -170,18 +164,19 @@ private:
         m_diagnostics.push_back(std::move(d));
     }
 
-    const NodeDefinition* def(size_t i) const { return m_defs[i]; }
+    const NodeDefinition* def(size_t i) const { return m_typing.definitions[i]; }
+    const graph::NodeTyping& typesOf(size_t i) const { return *m_typing.at(i); }  // emitted nodes are typed
 
     bool findRoot() {
         if (m_options.root) {
-            auto it = m_index.find(m_options.root->node);
-            const NodeDefinition* d = it == m_index.end() ? nullptr : def(it->second);
+            const int root = m_typing.indexOf(m_options.root->node);
+            const NodeDefinition* d = root < 0 ? nullptr : def(static_cast<size_t>(root));
             if (!d || !d->findOutput(m_options.root->output)) {
                 fail("cannot preview \"" + m_options.root->node + "." + m_options.root->output + "\": no such node output",
                      m_options.root->node);
                 return false;
             }
-            m_root = it->second;
+            m_root = static_cast<size_t>(root);
             return true;
         }
         for (size_t i = 0; i < m_graph.nodes.size(); ++i)
@@ -197,23 +192,25 @@ private:
     std::vector<size_t> postOrder(size_t start) {
         std::vector<size_t> out;
         std::vector<std::pair<size_t, size_t>> stack{{start, 0}};
-        std::unordered_set<size_t> seen{start};
+        std::vector<bool> seen(m_graph.nodes.size(), false);
+        seen[start] = true;
         while (!stack.empty()) {
             auto& [node, next] = stack.back();
             const NodeDefinition* d = def(node);
             if (d && next < d->inputs.size()) {
                 const size_t k = next++;
-                const graph::InputValue* v = m_graph.nodes[node].input(d->inputs[k].name);
-                const graph::Link* link = v ? graph::asLink(*v) : nullptr;
-                if (!link) continue;
-                auto it = m_index.find(link->node);
-                if (it == m_index.end()) continue;
-                markUsed(it->second, link->output);
+                const graph::LinkTarget& link = m_typing.link(node, k);
+                if (link.node < 0) continue;
+                const size_t src = static_cast<size_t>(link.node);
+                markUsed(src, link.output);
                 if (d->inputs[k].isFunction()) {
                     queueFunction(node, k);
                     continue;
                 }
-                if (seen.insert(it->second).second) stack.emplace_back(it->second, 0);
+                if (!seen[src]) {
+                    seen[src] = true;
+                    stack.emplace_back(src, 0);
+                }
                 continue;
             }
             out.push_back(node);
@@ -232,34 +229,33 @@ private:
     void order() {
         m_order = postOrder(m_root);
         for (size_t f = 0; f < m_functions.size(); ++f) {
-            const graph::Link* link = graph::asLink(*m_graph.nodes[m_functions[f].node].input(
-                def(m_functions[f].node)->inputs[m_functions[f].input].name));
-            std::vector<size_t> sub = postOrder(m_index.at(link->node));
+            std::vector<size_t> sub = postOrder(static_cast<size_t>(m_typing.link(m_functions[f].node, m_functions[f].input).node));
             m_functions[f].order = std::move(sub);
         }
-        if (m_options.root) markUsed(m_index.at(m_options.root->node), m_options.root->output);
-        std::unordered_set<size_t> all;
+        if (m_options.root) markUsed(m_root, def(m_root)->outputIndex(m_options.root->output));
+        std::vector<bool> added(m_graph.nodes.size(), false);
         auto add = [&](size_t i) {
-            if (all.insert(i).second) m_allNodes.push_back(i);
+            if (!added[i]) m_allNodes.push_back(i);
+            added[i] = true;
         };
         for (size_t i : m_order) add(i);
         for (const auto& f : m_functions)
             for (size_t i : f.order) add(i);
-        for (size_t i : m_allNodes) m_inOrder.insert(m_graph.nodes[i].id);
     }
 
     // A per-node preview only cares about problems in the part of the graph it compiles.
     void keepRelevantDiagnostics() {
+        std::unordered_set<std::string> relevant;
+        for (size_t i : m_allNodes) relevant.insert(m_graph.nodes[i].id);
         m_diagnostics.erase(std::remove_if(m_diagnostics.begin(), m_diagnostics.end(),
-                                           [&](const Diagnostic& d) { return !m_inOrder.count(d.node); }),
+                                           [&](const Diagnostic& d) { return !relevant.count(d.node); }),
                             m_diagnostics.end());
     }
 
-    void markUsed(size_t node, const std::string& output) {
+    // Output k (indexed like the definition's outputs; -1: none) of `node` is read by some node.
+    void markUsed(size_t node, int k) {
         const NodeDefinition* d = def(node);
-        if (!d) return;
-        const int k = d->outputIndex(output);
-        if (k < 0) return;
+        if (!d || k < 0) return;
         auto& used = m_usedOutputs[node];
         if (used.size() < d->outputs.size()) used.resize(d->outputs.size(), false);
         used[k] = true;
@@ -301,10 +297,9 @@ private:
         const graph::InputValue* v = n.input(in.name);
         if (v) {
             if (const graph::Link* link = graph::asLink(*v)) {
-                const size_t src = m_index.at(link->node);
-                const NodeDefinition* sd = def(src);
-                const ValueType have = m_typing.find(link->node)->outputs[sd->outputIndex(link->output)];
-                return graph::coerceExpression(outputVar(src, link->output), have, want);
+                const graph::LinkTarget& t = m_typing.link(i, k);
+                const ValueType have = typesOf(static_cast<size_t>(t.node)).outputs[static_cast<size_t>(t.output)];
+                return graph::coerceExpression(outputVar(static_cast<size_t>(t.node), link->output), have, want);
             }
         } else if (!in.contextDefault.empty()) {
             const graph::ContextValue* ctx = graph::findContextValue(in.contextDefault);
@@ -405,7 +400,7 @@ private:
     void emitNode(Emitter& body, size_t i, const Scope& scope) {
         const Node& n = m_graph.nodes[i];
         const NodeDefinition* d = def(i);
-        const graph::NodeTyping& types = *m_typing.find(n.id);
+        const graph::NodeTyping& types = typesOf(i);
         body.line("    // node " + quoted(n.id) + " (" + d->type + ")", n.id);
         std::vector<std::string> args;
         for (size_t k = 0; k < d->inputs.size(); ++k) {
@@ -458,16 +453,17 @@ private:
             functions.line(type + " " + f.name + "(vec2 st) {  // input " + quoted(in.name) + " of node " + quoted(owner) +
                                " as a function of (s, t)", owner);
             for (size_t i : f.order) emitNode(functions, i, Scope{"st"});
-            const graph::Link* link = graph::asLink(*m_graph.nodes[f.node].input(in.name));
-            const size_t src = m_index.at(link->node);
-            const ValueType have = m_typing.find(link->node)->outputs[def(src)->outputIndex(link->output)];
-            functions.line("    return " + graph::coerceExpression(outputVar(src, link->output), have, in.type.fixed) + ";", owner);
+            const graph::LinkTarget& t = m_typing.link(f.node, f.input);
+            const size_t src = static_cast<size_t>(t.node);
+            const ValueType have = typesOf(src).outputs[static_cast<size_t>(t.output)];
+            const std::string& output = def(src)->outputs[static_cast<size_t>(t.output)].name;
+            functions.line("    return " + graph::coerceExpression(outputVar(src, output), have, in.type.fixed) + ";", owner);
             functions.line("}", owner);
         }
         if (m_options.root) {
-            const size_t i = m_index.at(m_options.root->node);
+            const size_t i = m_root;
             const NodeDefinition* d = def(i);
-            const ValueType t = m_typing.find(m_options.root->node)->outputs[d->outputIndex(m_options.root->output)];
+            const ValueType t = typesOf(i).outputs[static_cast<size_t>(d->outputIndex(m_options.root->output))];
             const std::string color = graph::coerceExpression(outputVar(i, m_options.root->output), t, ValueType::Vec3);
             body.line("    sg_emit(vec4(" + color + ", 1.0));  // preview of " + quoted(m_options.root->node + "." + m_options.root->output),
                       m_options.root->node);
@@ -580,14 +576,11 @@ private:
     const Options& m_options;
     std::vector<Diagnostic> m_diagnostics;
     graph::GraphTyping m_typing;
-    std::unordered_map<std::string, size_t> m_index;
-    std::vector<const NodeDefinition*> m_defs;  // per node, resolved once
     size_t m_root = 0;
     std::vector<size_t> m_order;     // main()'s nodes, dependencies first
     std::vector<size_t> m_allNodes;  // main's and every function subgraph's
     std::vector<FunctionInput> m_functions;
     std::unordered_map<uint64_t, size_t> m_uniformFor;  // (node << 16 | input) -> index in m_uniforms
-    std::unordered_set<std::string> m_inOrder;
     std::vector<std::vector<bool>> m_usedOutputs;  // per node, per output of its definition
     std::unordered_map<size_t, std::string> m_idents;
     NameTable m_names;

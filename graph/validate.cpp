@@ -9,8 +9,17 @@
 namespace graph {
 
 const NodeTyping* GraphTyping::find(const std::string& id) const {
-    auto it = nodes.find(id);
-    return it == nodes.end() ? nullptr : &it->second;
+    const int i = indexOf(id);
+    return i < 0 ? nullptr : at(static_cast<size_t>(i));
+}
+
+int GraphTyping::indexOf(const std::string& id) const {
+    auto it = index.find(id);
+    return it == index.end() ? -1 : static_cast<int>(it->second);
+}
+
+size_t GraphTyping::typedCount() const {
+    return static_cast<size_t>(std::count_if(nodes.begin(), nodes.end(), [](const auto& t) { return t.has_value(); }));
 }
 
 std::string settingValue(const Node& node, const SettingDef& def) {
@@ -77,14 +86,15 @@ std::string shapeName(int size) {
 
 class Validator {
 public:
-    Validator(const Graph& g, const NodeRegistry& r, bool checkFiles) : m_graph(g), m_registry(r), m_checkFiles(checkFiles) {}
+    Validator(const Graph& g, const NodeRegistry& r, bool checkFiles, GraphTyping& typing)
+        : m_graph(g), m_registry(r), m_checkFiles(checkFiles), m_typing(typing) {}
 
-    std::vector<Diagnostic> run(GraphTyping* typing) {
+    std::vector<Diagnostic> run() {
         indexNodes();
         for (size_t i = 0; i < m_graph.nodes.size(); ++i) checkNode(i);
         checkOutputs();
         const std::vector<size_t> order = topologicalOrder();
-        typeNodes(order, typing);
+        typeNodes(order);
         return std::move(m_diagnostics);
     }
 
@@ -101,55 +111,76 @@ private:
         m_diagnostics.push_back(std::move(d));
     }
 
+    // Ids, definitions, and a slot per definition input for the links checkNode() resolves.
     void indexNodes() {
-        m_defs.assign(m_graph.nodes.size(), nullptr);
-        for (size_t i = 0; i < m_graph.nodes.size(); ++i) {
+        const size_t count = m_graph.nodes.size();
+        m_typing = {};
+        m_typing.index.reserve(count);
+        m_typing.definitions.assign(count, nullptr);
+        m_typing.nodes.resize(count);
+        m_typing.firstInput.resize(count);
+        m_duplicate.assign(count, false);
+        size_t inputs = 0;
+        for (size_t i = 0; i < count; ++i) {
             const Node& n = m_graph.nodes[i];
-            auto [it, fresh] = m_index.emplace(n.id, i);
-            if (!fresh)
+            auto [it, fresh] = m_typing.index.emplace(n.id, i);
+            if (!fresh) {
+                m_duplicate[i] = true;
                 error(nodePath(i) + "/id", "node \"" + n.id + "\": duplicate id (also node " + std::to_string(it->second) +
                                                "); ids must be unique", n.id, "id");
+            }
             std::string codeError;
-            m_defs[i] = m_registry.resolve(n, &codeError);
+            const NodeDefinition* def = m_registry.resolve(n, &codeError);
+            m_typing.definitions[i] = def;
             if (!codeError.empty())
                 error(nodePath(i) + "/settings/code", "node \"" + n.id + "\" (" + n.type + "): setting \"code\": " + codeError,
                       n.id, "code");
-            if (!m_defs[i] && !n.type.empty())
+            if (!def && !n.type.empty())
                 error(nodePath(i) + "/type", "node \"" + n.id + "\": unknown node type \"" + n.type + "\"" +
                                                  suggestion(n.type, m_registry.typeNames()) +
                                                  "; `shadegraph nodes` lists the types", n.id, "type");
+            m_typing.firstInput[i] = inputs;
+            if (def) inputs += def->inputs.size();
         }
+        m_typing.links.resize(inputs);
     }
 
-    // The node a link points at, if it exists and has that output.
-    const NodeDefinition* linkTarget(const Link& link, size_t& index) const {
-        auto it = m_index.find(link.node);
-        if (it == m_index.end()) return nullptr;
-        index = it->second;
-        const NodeDefinition* def = m_defs[index];
-        return def && def->findOutput(link.output) ? def : nullptr;
+    const NodeDefinition* def(size_t i) const { return m_typing.definitions[i]; }
+
+    // The link's target by name; the slow way, for the error paths that walk links in file order.
+    LinkTarget target(const Link& link) const {
+        LinkTarget t;
+        auto it = m_typing.index.find(link.node);
+        if (it == m_typing.index.end()) return t;
+        t.node = static_cast<int>(it->second);
+        if (const NodeDefinition* d = def(it->second)) t.output = d->outputIndex(link.output);
+        return t;
     }
 
     void checkNode(size_t i) {
         const Node& n = m_graph.nodes[i];
-        const NodeDefinition* def = m_defs[i];
+        const NodeDefinition* def = this->def(i);
         if (!def) return;
         for (const auto& [name, value] : n.inputs) {
-            const std::string path = nodePath(i) + "/inputs/" + name;
-            const InputDef* in = def->findInput(name);
-            if (!in) {
-                error(path, label(n) + ": unknown input \"" + name + "\"" + suggestion(name, namesOf(def->inputs)) +
-                                " (inputs: " + joined(namesOf(def->inputs)) + ")", n.id, name);
+            // Paths and labels only when there is something to report: this loop runs for every input.
+            auto path = [&, &name = name] { return nodePath(i) + "/inputs/" + name; };
+            const int k = def->inputIndex(name);
+            if (k < 0) {
+                error(path(), label(n) + ": unknown input \"" + name + "\"" + suggestion(name, namesOf(def->inputs)) +
+                                  " (inputs: " + joined(namesOf(def->inputs)) + ")", n.id, name);
                 continue;
             }
+            const InputDef& in = def->inputs[static_cast<size_t>(k)];
             if (const Link* link = asLink(value)) {
-                auto it = m_index.find(link->node);
-                if (it == m_index.end()) {
-                    error(path + "/link", label(n) + ": input \"" + name + "\" links to missing node \"" + link->node + "\"",
+                const LinkTarget t = target(*link);
+                // The slot follows Node::input(name), which finds the first input of that name.
+                if (&value == n.input(name)) m_typing.links[m_typing.firstInput[i] + static_cast<size_t>(k)] = t;
+                if (t.node < 0) {
+                    error(path() + "/link", label(n) + ": input \"" + name + "\" links to missing node \"" + link->node + "\"",
                           n.id, name);
-                } else if (const NodeDefinition* src = m_defs[it->second]; src && !src->findOutput(link->output)) {
-                    error(path + "/link", label(n) + ": input \"" + name + "\" links to unknown output \"" + link->output +
-                                              "\" of node \"" + link->node + "\" (outputs: " + joined(namesOf(src->outputs)) + ")",
+                } else if (const NodeDefinition* src = this->def(static_cast<size_t>(t.node)); src && t.output < 0) {
+                    error(path() + "/link", label(n) + ": input \"" + name + "\" links to unknown output \"" + link->output +
+                                                "\" of node \"" + link->node + "\" (outputs: " + joined(namesOf(src->outputs)) + ")",
                           n.id, name);
                 }
             } else {
@@ -157,15 +188,15 @@ private:
                 // Shaders compute in 32-bit floats: a larger constant would be infinite (and not GLSL).
                 for (int c = 0; c < constant.size; ++c)
                     if (!(std::fabs(constant.v[c]) <= std::numeric_limits<float>::max())) {
-                        error(path, label(n) + ": input \"" + name + "\": " + Json(constant.v[c]).dump() +
-                                        " is beyond the range of a 32-bit float (about 3.4e38)", n.id, name);
+                        error(path(), label(n) + ": input \"" + name + "\": " + Json(constant.v[c]).dump() +
+                                          " is beyond the range of a 32-bit float (about 3.4e38)", n.id, name);
                         break;
                     }
-                if (in->type.kind != PortType::Kind::Generic) {
-                    const int want = componentCount(resolveSettingType(n, *def, in->type));
+                if (in.type.kind != PortType::Kind::Generic) {
+                    const int want = componentCount(resolveSettingType(n, *def, in.type));
                     if (want != constant.size)
-                        error(path, label(n) + ": input \"" + name + "\" expects " + std::string(typeName(*typeWithComponents(want))) +
-                                        " (" + shapeName(want) + "), got " + shapeName(constant.size), n.id, name);
+                        error(path(), label(n) + ": input \"" + name + "\" expects " + std::string(typeName(*typeWithComponents(want))) +
+                                          " (" + shapeName(want) + "), got " + shapeName(constant.size), n.id, name);
                 }
             }
         }
@@ -173,17 +204,17 @@ private:
             for (const auto& s : def->settings)
                 if (s.kind == SettingDef::Kind::File) checkFile(i, s);
         for (const auto& [name, value] : n.settings) {
-            const std::string path = nodePath(i) + "/settings/" + name;
+            auto path = [&, &name = name] { return nodePath(i) + "/settings/" + name; };
             const SettingDef* s = def->findSetting(name);
             if (!s) {
-                error(path, label(n) + ": unknown setting \"" + name + "\"" + suggestion(name, namesOf(def->settings)) +
-                                " (settings: " + joined(namesOf(def->settings)) + ")", n.id, name);
+                error(path(), label(n) + ": unknown setting \"" + name + "\"" + suggestion(name, namesOf(def->settings)) +
+                                  " (settings: " + joined(namesOf(def->settings)) + ")", n.id, name);
             } else if (!value.is_string()) {
-                error(path, label(n) + ": setting \"" + name + "\" must be a string", n.id, name);
+                error(path(), label(n) + ": setting \"" + name + "\" must be a string", n.id, name);
             } else if (s->kind == SettingDef::Kind::Enum &&
                        std::find(s->values.begin(), s->values.end(), value.get<std::string>()) == s->values.end()) {
-                error(path, label(n) + ": unknown " + name + " \"" + value.get<std::string>() + "\"" +
-                                suggestion(value.get<std::string>(), s->values) + " (expected one of: " + joined(s->values) + ")",
+                error(path(), label(n) + ": unknown " + name + " \"" + value.get<std::string>() + "\"" +
+                                  suggestion(value.get<std::string>(), s->values) + " (expected one of: " + joined(s->values) + ")",
                       n.id, name);
             }
         }
@@ -192,7 +223,7 @@ private:
     void checkOutputs() {
         std::vector<size_t> outputs;
         for (size_t i = 0; i < m_graph.nodes.size(); ++i)
-            if (m_defs[i] && m_defs[i]->isOutput) outputs.push_back(i);
+            if (def(i) && def(i)->isOutput) outputs.push_back(i);
         if (outputs.empty()) error("/nodes", "the graph has no output node; add one node of type \"output\"", "", "nodes");
         for (size_t k = 1; k < outputs.size(); ++k) {
             const Node& n = m_graph.nodes[outputs[k]];
@@ -201,27 +232,37 @@ private:
         }
     }
 
+    // Calls f(source, node) for every resolved link between nodes that take part in typing.
+    template <typename F>
+    void forEachLink(F f) const {
+        for (size_t i = 0; i < m_graph.nodes.size(); ++i) {
+            if (!def(i) || m_duplicate[i]) continue;
+            for (size_t k = 0; k < def(i)->inputs.size(); ++k)
+                if (const LinkTarget& t = m_typing.link(i, k); t.resolved()) f(static_cast<size_t>(t.node), i);
+        }
+    }
+
     // Kahn's algorithm over resolvable links; every node left over lies on or behind a cycle.
     std::vector<size_t> topologicalOrder() {
         const size_t count = m_graph.nodes.size();
-        std::vector<std::vector<size_t>> dependents(count);
-        std::vector<size_t> pending(count, 0);
-        for (size_t i = 0; i < count; ++i) {
-            if (!m_defs[i] || m_index.at(m_graph.nodes[i].id) != i) continue;
-            for (const auto& [name, value] : m_graph.nodes[i].inputs) {
-                const Link* link = asLink(value);
-                size_t src = 0;
-                if (!link || !m_defs[i]->findInput(name) || !linkTarget(*link, src)) continue;
-                dependents[src].push_back(i);
-                ++pending[i];
-            }
-        }
+        // The dependents of node s are dependents[first[s]] .. dependents[first[s + 1] - 1], in node order.
+        std::vector<size_t> pending(count, 0), first(count + 1, 0);
+        forEachLink([&](size_t src, size_t node) {
+            ++first[src + 1];
+            ++pending[node];
+        });
+        for (size_t s = 0; s < count; ++s) first[s + 1] += first[s];
+        std::vector<size_t> dependents(first[count]);
+        std::vector<size_t> fill(first.begin(), first.end() - 1);
+        forEachLink([&](size_t src, size_t node) { dependents[fill[src]++] = node; });
+
         std::vector<size_t> order;
+        order.reserve(count);
         for (size_t i = 0; i < count; ++i)
             if (pending[i] == 0) order.push_back(i);
         for (size_t k = 0; k < order.size(); ++k)
-            for (size_t d : dependents[order[k]])
-                if (--pending[d] == 0) order.push_back(d);
+            for (size_t d = first[order[k]]; d < first[order[k] + 1]; ++d)
+                if (--pending[dependents[d]] == 0) order.push_back(dependents[d]);
         if (order.size() < count) reportCycles(pending);
         return order;
     }
@@ -246,10 +287,11 @@ private:
                 walk.push_back(current);
                 size_t next = current;
                 for (const auto& [name, value] : m_graph.nodes[current].inputs) {
-                    size_t src = 0;
                     const Link* link = asLink(value);
-                    if (link && m_defs[current]->findInput(name) && linkTarget(*link, src) && pending[src] > 0) {
-                        next = src;
+                    if (!link || !def(current)->findInput(name)) continue;
+                    const LinkTarget t = target(*link);
+                    if (t.resolved() && pending[static_cast<size_t>(t.node)] > 0) {
+                        next = static_cast<size_t>(t.node);
                         break;
                     }
                 }
@@ -271,30 +313,27 @@ private:
         }
     }
 
-    void typeNodes(const std::vector<size_t>& order, GraphTyping* typing) {
-        GraphTyping local;
-        GraphTyping& types = typing ? *typing : local;
+    // The type that reaches input k of node i: the linked output's, the constant's shape, or the default's.
+    std::optional<ValueType> sourceType(size_t i, size_t k) const {
+        const InputDef& in = def(i)->inputs[k];
+        const InputValue* v = m_graph.nodes[i].input(in.name);
+        if (!v) return in.contextDefault.empty() ? *typeWithComponents(in.defaultValue.size) : findContextValue(in.contextDefault)->type;
+        if (!asLink(*v)) return typeWithComponents(asConstant(*v)->size);
+        const LinkTarget& t = m_typing.link(i, k);
+        if (!t.resolved()) return std::nullopt;
+        const NodeTyping* src = m_typing.at(static_cast<size_t>(t.node));
+        if (!src) return std::nullopt;
+        return src->outputs[static_cast<size_t>(t.output)];
+    }
+
+    void typeNodes(const std::vector<size_t>& order) {
+        std::vector<std::optional<ValueType>> sources;  // reused: no allocation per node
         for (size_t i : order) {
             const Node& n = m_graph.nodes[i];
-            const NodeDefinition* def = m_defs[i];
-            if (!def || m_index.at(n.id) != i) continue;
-            // The source type of every input: linked output, constant shape, or default.
-            std::vector<std::optional<ValueType>> sources(def->inputs.size());
-            for (size_t k = 0; k < def->inputs.size(); ++k) {
-                const InputDef& in = def->inputs[k];
-                const InputValue* v = n.input(in.name);
-                if (!v) {
-                    sources[k] = in.contextDefault.empty() ? *typeWithComponents(in.defaultValue.size)
-                                                           : findContextValue(in.contextDefault)->type;
-                } else if (const Link* link = asLink(*v)) {
-                    size_t src = 0;
-                    if (linkTarget(*link, src))
-                        if (const NodeTyping* t = types.find(link->node))
-                            sources[k] = t->outputs[m_defs[src]->outputIndex(link->output)];
-                } else {
-                    sources[k] = typeWithComponents(asConstant(*v)->size);
-                }
-            }
+            const NodeDefinition* def = this->def(i);
+            if (!def || m_duplicate[i]) continue;
+            sources.clear();
+            for (size_t k = 0; k < def->inputs.size(); ++k) sources.push_back(sourceType(i, k));
             int generic = 1;
             for (size_t k = 0; k < def->inputs.size(); ++k)
                 if (def->inputs[k].type.kind == PortType::Kind::Generic && sources[k])
@@ -303,20 +342,23 @@ private:
                 return t.kind == PortType::Kind::Generic ? *typeWithComponents(generic) : resolveSettingType(n, *def, t);
             };
             NodeTyping nt;
+            nt.inputs.reserve(def->inputs.size());
+            nt.outputs.reserve(def->outputs.size());
             for (size_t k = 0; k < def->inputs.size(); ++k) {
                 const InputDef& in = def->inputs[k];
                 nt.inputs.push_back(resolve(in.type));
                 const InputValue* v = n.input(in.name);
                 const Link* link = v ? asLink(*v) : nullptr;
-                if (link && sources[k] && !canCoerce(*sources[k], nt.inputs.back()))
+                if (link && sources[k] && !canCoerce(*sources[k], nt.inputs.back())) {
                     error(nodePath(i) + "/inputs/" + in.name + "/link",
                           label(n) + ": input \"" + in.name + "\" expects " + std::string(typeName(nt.inputs.back())) +
                               ", got " + std::string(typeName(*sources[k])) + " from \"" + link->node + "." + link->output +
                               "\" (a vector does not become a float implicitly: pick a component with a split node)",
                           n.id, in.name);
+                }
             }
             for (const auto& out : def->outputs) nt.outputs.push_back(resolve(out.type));
-            types.nodes[n.id] = std::move(nt);
+            m_typing.nodes[i] = std::move(nt);
         }
     }
 
@@ -338,8 +380,8 @@ private:
     const Graph& m_graph;
     const NodeRegistry& m_registry;
     bool m_checkFiles;
-    std::unordered_map<std::string, size_t> m_index;
-    std::vector<const NodeDefinition*> m_defs;
+    GraphTyping& m_typing;
+    std::vector<bool> m_duplicate;  // per node: a later node with an id taken before
     std::vector<Diagnostic> m_diagnostics;
 };
 
@@ -352,7 +394,8 @@ std::filesystem::path resolvePath(const Graph& graph, const std::string& file) {
 
 std::vector<Diagnostic> validateGraph(const Graph& graph, const NodeRegistry& registry, GraphTyping* typing,
                                       bool checkFiles) {
-    return Validator(graph, registry, checkFiles).run(typing);
+    GraphTyping local;
+    return Validator(graph, registry, checkFiles, typing ? *typing : local).run();
 }
 
 }  // namespace graph

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -18,14 +19,35 @@ struct NodeTyping {
     std::vector<ValueType> outputs;
 };
 
+// A link resolved to indices; -1 where its node id or output name does not resolve.
+struct LinkTarget {
+    int node = -1;    // in graph.nodes: the first node with the link's id
+    int output = -1;  // in that node's definition's outputs
+    bool resolved() const { return node >= 0 && output >= 0; }
+};
+
+// What validation resolves about the nodes, indexed like graph.nodes, so that the code generator
+// and the editor never look a node, a definition or a link up by name again.
 struct GraphTyping {
-    std::unordered_map<std::string, NodeTyping> nodes;
+    std::unordered_map<std::string, size_t> index;   // node id -> the first node with that id
+    std::vector<const NodeDefinition*> definitions;  // NodeRegistry::resolve() of each node; nullptr if unknown
+    // Port types per node; empty for a node that cannot be typed (unknown type, a duplicate id,
+    // on or downstream of a cycle).
+    std::vector<std::optional<NodeTyping>> nodes;
+    std::vector<size_t> firstInput;  // per node: where its inputs start in `links`
+    std::vector<LinkTarget> links;   // per input of every node's definition; unresolved if not linked
+
+    const NodeTyping* at(size_t node) const { return nodes[node] ? &*nodes[node] : nullptr; }
     const NodeTyping* find(const std::string& id) const;
+    int indexOf(const std::string& id) const;  // -1 if no node has that id
+    // The output that input `input` (indexed like the definition's inputs) of `node` links to.
+    const LinkTarget& link(size_t node, size_t input) const { return links[firstInput[node] + input]; }
+    size_t typedCount() const;
 };
 
 // Every problem in the graph: duplicate ids, unknown types, inputs, outputs and settings, dangling
 // links, wrong value shapes, cycles, type mismatches, not exactly one output node. Never throws.
-// If `typing` is given it receives the port types of every node that could be typed.
+// If `typing` is given it is overwritten with what validation resolved (see GraphTyping).
 // With `checkFiles`, file settings (textures) must name files that exist, relative to graph.baseDir.
 std::vector<Diagnostic> validateGraph(const Graph& graph, const NodeRegistry& registry,
                                       GraphTyping* typing = nullptr, bool checkFiles = true);

@@ -59,7 +59,7 @@ Outcome runPipeline(std::string_view bytes, Glslang glslang) {
     graph::GraphTyping typing;
     std::vector<graph::Diagnostic> problems = graph::validateGraph(g, registry, &typing, /*checkFiles=*/false);
     const bool valid = !graph::hasErrors(problems);
-    if (valid && typing.nodes.size() != g.nodes.size()) violation("a valid graph with untyped nodes");
+    if (valid && typing.typedCount() != g.nodes.size()) violation("a valid graph with untyped nodes");
     (void)graph::validateGraph(g, registry, nullptr, /*checkFiles=*/true);
 
     codegen::Result generated = codegen::generate(g, registry);

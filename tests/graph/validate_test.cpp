@@ -122,7 +122,7 @@ TEST(Validate, LongChainIsHandledWithoutDeepRecursion) {
     g.nodes.push_back(out);
     GraphTyping typing;
     EXPECT_TRUE(validateGraph(g, NodeRegistry::builtin(), &typing).empty());
-    EXPECT_EQ(typing.nodes.size(), static_cast<size_t>(count + 1));
+    EXPECT_EQ(typing.typedCount(), static_cast<size_t>(count + 1));
 }
 
 }  // namespace
