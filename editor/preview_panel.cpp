@@ -150,15 +150,28 @@ void PreviewPanel::receive(const RenderResult& result) {
 void PreviewPanel::render(const Document& document, int size) {
     // Keyed on the revision m_live was made from: an edit made later in this frame (the canvas
     // draws before the preview) is posted next frame, with its program.
-    if (!m_live.ok() || (m_programRevision == m_postedRevision && size == m_postedSize)) return;
+    if (!m_live.ok()) return;
+    const double now = ImGui::GetTime();
+    const bool changed = m_programRevision != m_postedRevision || size != m_postedSize;
+    bool draft = false;
+    if (changed) {
+        // A change soon after the previous one is a drag (a slider, the orbit): a draft keeps up.
+        draft = !m_programChanged && now - m_lastChangeTime < kDraftWindow;
+        m_lastChangeTime = now;
+    } else if (!(m_postedDraft && now - m_lastChangeTime >= kDraftWindow)) {
+        return;  // nothing new, or a draft whose drag may still go on
+    }
     m_postedRevision = m_programRevision;
     m_postedSize = size;
+    m_postedDraft = draft;
     const graph::Graph& graph = document.graph();
     RenderJob job;
     job.kind = RenderKind::Preview;
     job.program = m_live.program();
     job.preview = graph.preview;
-    job.settings = settingsFor(graph, size, 4);
+    // Half the size in each direction: a quarter of the fragments. The multisampling stays, since
+    // llvmpipe JIT-compiles a shader again for another sample count.
+    job.settings = settingsFor(graph, draft ? std::max(64, size / 2) : size, 4);
     m_postedTicket = m_worker.post(std::move(job));
     if (m_programChanged) m_shaderTicket = m_postedTicket;
     m_programChanged = false;

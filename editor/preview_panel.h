@@ -44,8 +44,10 @@ public:
     LiveProgram::Change lastChange() const { return m_lastChange; }
     // How many distinct programs the preview compiled so far: a parameter edit must not add one.
     size_t compiledPrograms() const { return m_worker.previewPrograms(); }
-    // Whether the image shown is older than the graph and scene: a render is on its way.
-    bool rendering() const { return m_postedTicket > m_shownTicket; }
+    // Whether the image shown is older than the graph and scene, or a draft: a render is on its way.
+    bool rendering() const { return m_postedTicket > m_shownTicket || m_postedDraft; }
+    // Whether the last render asked for is a draft (half size, during a drag).
+    bool draft() const { return m_postedDraft; }
     // Worker seconds of the render shown (a new program's include its compile and JIT).
     double lastRenderSeconds() const { return m_shownSeconds; }
 
@@ -73,6 +75,11 @@ private:
     unsigned long long m_programRevision = ~0ull;
     unsigned long long m_postedRevision = ~0ull;
     int m_postedSize = 0;
+    // While the graph or scene keeps changing (a drag), the preview renders drafts at half size
+    // and the full picture once nothing changed for kDraftWindow seconds.
+    static constexpr double kDraftWindow = 0.25;
+    bool m_postedDraft = false;
+    double m_lastChangeTime = -1.0;
     unsigned long long m_postedTicket = 0;  // the newest render asked for
     unsigned long long m_shownTicket = 0;   // the render on screen (results older than it are dropped)
     unsigned long long m_shaderTicket = 0;  // the newest render asked for with a new program

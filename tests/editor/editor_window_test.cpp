@@ -174,7 +174,9 @@ TEST_F(EditorWindow, BuildEditUndoSaveReopen) {
     ui.drag(slider, ImVec2(slider.x + 60, slider.y), 10);
     const double dragged = constantOf(g, "shade", "shininess");
     EXPECT_GT(dragged, 40.0);
+    EXPECT_TRUE(app.preview().draft()) << "during a drag the preview should render drafts";
     ASSERT_TRUE(ui.settle());
+    EXPECT_FALSE(app.preview().draft()) << "once the drag is over the full picture should follow";
     EXPECT_EQ(app.preview().lastChange(), editor::LiveProgram::Change::Uniforms);
     EXPECT_EQ(app.preview().compiledPrograms(), programsBefore) << "a parameter edit must not recompile";
     ui.key(GLFW_KEY_Z, {GLFW_KEY_LEFT_CONTROL});
