@@ -5,6 +5,7 @@
 #include <cassert>
 #include <charconv>
 #include <cmath>
+#include <memory_resource>
 #include <unordered_map>
 #include <unordered_set>
 
@@ -21,15 +22,27 @@ using graph::OutputDef;
 using graph::PortType;
 using graph::ValueType;
 
-std::string glslFloat(double x) {
+// glslFloat() appended to `out`: the packed uniform array alone holds thousands of them.
+static void appendGlslFloat(std::string& out, double x) {
     char buf[64];
     auto [end, ec] = std::to_chars(buf, buf + sizeof buf, static_cast<float>(x));
-    std::string s(buf, ec == std::errc() ? end : buf);
-    if (s.find_first_of(".e") == std::string::npos) s += ".0";
+    const std::string_view s(buf, ec == std::errc() ? static_cast<size_t>(end - buf) : 0);
+    out += s;
+    if (s.find_first_of(".e") == std::string_view::npos) out += ".0";
+}
+
+std::string glslFloat(double x) {
+    std::string s;
+    appendGlslFloat(s, x);
     return s;
 }
 
 namespace {
+
+void appendInt(std::string& out, size_t n) {
+    char buf[24];
+    out.append(buf, static_cast<size_t>(std::to_chars(buf, buf + sizeof buf, n).ptr - buf));
+}
 
 // The embedded text of a shared module, stage-specific if there is such a version.
 std::optional<std::string_view> libText(const std::string& name, Stage stage) {
@@ -40,59 +53,93 @@ std::optional<std::string_view> libText(const std::string& name, Stage stage) {
 
 // A node id as a GLSL identifier fragment: letters and digits kept, anything else one '_'.
 // GLSL reserves "gl_" prefixes and "__" anywhere; callers add a prefix and uniqueness.
-std::string identifierPart(const std::string& id) {
-    std::string out;
+void appendIdentifierPart(std::string& out, const std::string& id) {
+    constexpr size_t kMax = 48;  // a readable prefix: glslang refuses names past 1024 characters
+    char part[kMax];
+    size_t n = 0;
     for (unsigned char c : id) {
-        if (std::isalnum(c) && c < 128) out += static_cast<char>(c);
-        else if (!out.empty() && out.back() != '_') out += '_';
-        if (out.size() == 48) break;  // a readable prefix: glslang refuses names past 1024 characters
+        if (std::isalnum(c) && c < 128) part[n++] = static_cast<char>(c);
+        else if (n > 0 && part[n - 1] != '_') part[n++] = '_';
+        if (n == kMax) break;
     }
-    while (!out.empty() && out.back() == '_') out.pop_back();
-    return out.empty() ? "x" : out;
+    while (n > 0 && part[n - 1] == '_') --n;
+    if (n == 0) part[n++] = 'x';
+    out.append(part, n);
 }
 
-// A comment-safe, ASCII, one-line rendering of user text.
-std::string quoted(const std::string& s) {
+// A comment-safe, ASCII, one-line rendering of user text, appended to `out`.
+void appendQuoted(std::string& out, const std::string& s) {
     const bool plain = std::all_of(s.begin(), s.end(), [](char c) { return c >= 0x20 && c < 0x7f && c != '"' && c != '\\'; });
-    if (plain) return "\"" + s + "\"";
-    return graph::Json(s).dump(-1, ' ', true, graph::Json::error_handler_t::replace);
+    if (!plain) {
+        out += graph::Json(s).dump(-1, ' ', true, graph::Json::error_handler_t::replace);
+        return;
+    }
+    out += '"';
+    out += s;
+    out += '"';
 }
 
+std::string quoted(const std::string& s) {
+    std::string out;
+    appendQuoted(out, s);
+    return out;
+}
+
+// Unique GLSL names: a taken name gets "_2", "_3", ... The set's nodes come from an arena that is
+// freed at once: a 10,000-node graph claims some 17,000 names.
 class NameTable {
 public:
+    void reserve(size_t names) { m_used.reserve(names); }
     std::string claim(const std::string& base) {
         std::string name = base;
-        for (int k = 2; !m_used.insert(name).second; ++k) name = base + "_" + std::to_string(k);
+        for (int k = 2; !m_used.emplace(name).second; ++k) name = base + "_" + std::to_string(k);
         return name;
     }
 
 private:
-    std::unordered_set<std::string> m_used;
+    std::pmr::monotonic_buffer_resource m_arena;
+    std::pmr::unordered_set<std::pmr::string> m_used{&m_arena};
 };
 
-// Generated source as lines, each remembering the node it came from.
+constexpr int kNoNode = SourceMap::kNoNode;
+
+// Generated source in one buffer, and for each line the node it came from, as its entry in the
+// program's SourceMap. Text is written in place, `e << a << b; e.endLine(node);`, no string per line.
 class Emitter {
 public:
-    void line(std::string_view text, const std::string& node = "") {
-        m_text.append(text.data(), text.size());
-        m_text += '\n';
-        const size_t lines = 1 + static_cast<size_t>(std::count(text.begin(), text.end(), '\n'));
-        m_nodes.insert(m_nodes.end(), lines, node);
+    Emitter& operator<<(std::string_view text) {
+        m_text += text;
+        return *this;
     }
-    void block(std::string_view text, const std::string& node = "") {
+    // The buffer, for code that appends to the current line itself (numbers, quoted text).
+    std::string& text() { return m_text; }
+    // Ends the current line; it, and every line of a multi-line text in it, came from `node`.
+    void endLine(int node = kNoNode) {
+        const std::string_view line = std::string_view(m_text).substr(m_lineStart);
+        for (size_t at = line.find('\n'); at != std::string_view::npos; at = line.find('\n', at + 1)) m_nodes.push_back(node);
+        m_nodes.push_back(node);
+        m_text += '\n';
+        m_lineStart = m_text.size();
+    }
+    void line(std::string_view text, int node = kNoNode) {
+        *this << text;
+        endLine(node);
+    }
+    void block(std::string_view text, int node = kNoNode) {
         while (!text.empty() && text.back() == '\n') text.remove_suffix(1);
         line(text, node);
     }
     void append(const Emitter& other) {
         m_text += other.m_text;
+        m_lineStart = m_text.size();
         m_nodes.insert(m_nodes.end(), other.m_nodes.begin(), other.m_nodes.end());
     }
-    const std::string& source() const { return m_text; }
-    const std::vector<std::string>& nodes() const { return m_nodes; }
+    std::vector<int>& nodes() { return m_nodes; }
 
 private:
     std::string m_text;
-    std::vector<std::string> m_nodes;  // per line
+    size_t m_lineStart = 0;    // where the current line begins in m_text
+    std::vector<int> m_nodes;  // per line: an index into SourceMap::nodes, or kNoNode
 };
 
 // Where node code is being emitted: main() or a function input's function of (s, t).
@@ -117,7 +164,9 @@ public:
     Result run() {
         Result result;
         m_diagnostics = graph::validateGraph(m_graph, m_registry, &m_typing, /*checkFiles=*/false);
-        m_usedOutputs.resize(m_graph.nodes.size());
+        m_used.assign(m_typing.outputTypes.size(), false);
+        m_uniformFor.assign(m_typing.links.size(), -1);
+        m_mapEntries.assign(m_graph.nodes.size(), kNoNode);
         if (!findRoot()) {
             result.diagnostics = std::move(m_diagnostics);
             return result;
@@ -134,23 +183,19 @@ public:
         p.glslVersion = version();
         Emitter graphStage = emitGraphStage(p.graphStage, p.glslVersion);
         Emitter fixedStage = emitFixedStage(p.graphStage);
-        p.uniforms = m_uniforms;
-        p.samplers = m_samplers;
         if (m_packedSlots > 0) {
             p.packedArray = kPackedArray;
             p.packedSlots = m_packedSlots;
         }
-        if (p.graphStage == Stage::Fragment) {
-            p.fragmentSource = graphStage.source();
-            p.sourceMap.fragmentLines = graphStage.nodes();
-            p.vertexSource = fixedStage.source();
-            p.sourceMap.vertexLines = fixedStage.nodes();
-        } else {
-            p.vertexSource = graphStage.source();
-            p.sourceMap.vertexLines = graphStage.nodes();
-            p.fragmentSource = fixedStage.source();
-            p.sourceMap.fragmentLines = fixedStage.nodes();
-        }
+        Emitter& fragmentStage = p.graphStage == Stage::Fragment ? graphStage : fixedStage;
+        Emitter& vertexStage = p.graphStage == Stage::Fragment ? fixedStage : graphStage;
+        p.fragmentSource = std::move(fragmentStage.text());
+        p.vertexSource = std::move(vertexStage.text());
+        p.sourceMap.fragmentLines = std::move(fragmentStage.nodes());
+        p.sourceMap.vertexLines = std::move(vertexStage.nodes());
+        p.sourceMap.nodes = std::move(m_mapIds);
+        p.uniforms = std::move(m_uniforms);
+        p.samplers = std::move(m_samplers);
         result.diagnostics = std::move(m_diagnostics);
         return result;
     }
@@ -165,7 +210,23 @@ private:
     }
 
     const NodeDefinition* def(size_t i) const { return m_typing.definitions[i]; }
-    const graph::NodeTyping& typesOf(size_t i) const { return *m_typing.at(i); }  // emitted nodes are typed
+    // Emitted nodes are typed: validation reported any node that is not, and codegen stops there.
+    ValueType inputType(size_t i, size_t k) const { return m_typing.inputType(i, k); }
+    ValueType outputType(size_t i, size_t k) const { return m_typing.outputType(i, k); }
+    ValueType outputType(const graph::LinkTarget& t) const {
+        return outputType(static_cast<size_t>(t.node), static_cast<size_t>(t.output));
+    }
+
+    // Node i's entry in the program's source map, which the lines it produces carry; its id goes
+    // into the map's table on first use.
+    int mapEntry(size_t i) {
+        int& entry = m_mapEntries[i];
+        if (entry == kNoNode) {
+            entry = static_cast<int>(m_mapIds.size());
+            m_mapIds.push_back(m_graph.nodes[i].id);
+        }
+        return entry;
+    }
 
     bool findRoot() {
         if (m_options.root) {
@@ -254,23 +315,20 @@ private:
 
     // Output k (indexed like the definition's outputs; -1: none) of `node` is read by some node.
     void markUsed(size_t node, int k) {
-        const NodeDefinition* d = def(node);
-        if (!d || k < 0) return;
-        auto& used = m_usedOutputs[node];
-        if (used.size() < d->outputs.size()) used.resize(d->outputs.size(), false);
-        used[k] = true;
+        if (def(node) && k >= 0) m_used[m_typing.firstOutput[node] + static_cast<size_t>(k)] = true;
     }
 
-    bool outputUsed(const Node& n, const OutputDef& out) const {
-        const size_t node = static_cast<size_t>(&n - m_graph.nodes.data());
-        const NodeDefinition* d = def(node);
-        const auto& used = m_usedOutputs[node];
-        const size_t k = static_cast<size_t>(&out - d->outputs.data());
-        return k < used.size() && used[k];
-    }
+    bool outputUsed(size_t node, size_t k) const { return m_used[m_typing.firstOutput[node] + k]; }
 
     void nameEverything() {
-        for (size_t i : m_allNodes) m_idents[i] = m_names.claim("n_" + identifierPart(m_graph.nodes[i].id));
+        m_names.reserve(2 * m_allNodes.size());  // nodes and, typically, about as many uniforms
+        m_idents.resize(m_graph.nodes.size());
+        std::string base;
+        for (size_t i : m_allNodes) {
+            base = "n_";
+            appendIdentifierPart(base, m_graph.nodes[i].id);
+            m_idents[i] = m_names.claim(base);
+        }
         for (auto& f : m_functions)
             f.name = m_names.claim(m_idents[f.node] + "_" + def(f.node)->inputs[f.input].name + "_fn");
     }
@@ -280,36 +338,51 @@ private:
         for (size_t i : m_allNodes) {
             const NodeDefinition* d = def(i);
             v = std::max(v, d->glslVersion);
-            for (const auto& out : d->outputs)
-                if (outputUsed(m_graph.nodes[i], out)) v = std::max(v, out.glslVersion);
+            for (size_t k = 0; k < d->outputs.size(); ++k)
+                if (outputUsed(i, k)) v = std::max(v, d->outputs[k].glslVersion);
         }
         return v;
     }
 
-    std::string outputVar(size_t node, const std::string& output) const { return m_idents.at(node) + "_" + output; }
+    void appendOutputVar(std::string& out, size_t node, const std::string& output) const {
+        out += m_idents[node];
+        out += '_';
+        out += output;
+    }
 
-    // The GLSL for input k of node i, coerced to the input's resolved type; declares uniforms as needed.
-    std::string argument(size_t i, size_t k, const graph::NodeTyping& types, const Scope& scope) {
+    // Appends the GLSL for input k of node i, coerced to the input's resolved type; declares
+    // uniforms as needed.
+    void appendArgument(std::string& out, size_t i, size_t k, const Scope& scope) {
         const Node& n = m_graph.nodes[i];
-        const NodeDefinition* d = def(i);
-        const InputDef& in = d->inputs[k];
-        const ValueType want = types.inputs[k];
+        const InputDef& in = def(i)->inputs[k];
+        const ValueType want = inputType(i, k);
         const graph::InputValue* v = n.input(in.name);
         if (v) {
             if (const graph::Link* link = graph::asLink(*v)) {
                 const graph::LinkTarget& t = m_typing.link(i, k);
-                const ValueType have = typesOf(static_cast<size_t>(t.node)).outputs[static_cast<size_t>(t.output)];
-                return graph::coerceExpression(outputVar(static_cast<size_t>(t.node), link->output), have, want);
+                const graph::Coercion c = graph::coercion(outputType(t), want);
+                out += c.prefix;
+                appendOutputVar(out, static_cast<size_t>(t.node), link->output);
+                out += c.suffix;
+                return;
             }
         } else if (!in.contextDefault.empty()) {
             const graph::ContextValue* ctx = graph::findContextValue(in.contextDefault);
-            return graph::coerceExpression(contextExpression(*ctx, scope), ctx->type, want);
+            const graph::Coercion c = graph::coercion(ctx->type, want);
+            out.append(c.prefix).append(contextExpression(*ctx, scope)).append(c.suffix);
+            return;
         }
-        const uint64_t key = (static_cast<uint64_t>(i) << 16) | k;
-        if (auto it = m_uniformFor.find(key); it != m_uniformFor.end()) {
-            const UniformInfo& u = m_uniforms[it->second];
-            return graph::coerceExpression(u.name, u.type, want);
-        }
+        const UniformInfo& u = uniformFor(i, k, v, want);
+        const graph::Coercion c = graph::coercion(u.type, want);
+        out.append(c.prefix).append(u.name).append(c.suffix);
+    }
+
+    // The uniform holding the value of unconnected input k of node i, declared on first use.
+    const UniformInfo& uniformFor(size_t i, size_t k, const graph::InputValue* v, ValueType want) {
+        int& slot = m_uniformFor[m_typing.firstInput[i] + k];
+        if (slot >= 0) return m_uniforms[static_cast<size_t>(slot)];
+        const Node& n = m_graph.nodes[i];
+        const InputDef& in = def(i)->inputs[k];
         graph::Value value = v ? *graph::asConstant(*v) : in.defaultValue;
         ValueType shape = *graph::typeWithComponents(value.size);
         if (!v && in.type.kind != PortType::Kind::Generic && shape != want) {  // broadcast a scalar default
@@ -318,17 +391,27 @@ private:
             shape = want;
         }
         UniformInfo u;
-        u.name = m_names.claim("u_" + identifierPart(n.id) + "_" + in.name);
+        u.name = m_names.claim(prefixedName(n, in.name));
         u.type = shape;
         for (int c = 0; c < value.size; ++c) u.value[c] = static_cast<float>(value.v[c]);
         u.node = n.id;
         u.input = in.name;
-        m_uniformFor[key] = m_uniforms.size();
-        m_uniforms.push_back(u);
-        return graph::coerceExpression(u.name, shape, want);
+        slot = static_cast<int>(m_uniforms.size());
+        m_uniforms.push_back(std::move(u));
+        m_uniformEntries.push_back(mapEntry(i));
+        return m_uniforms.back();
     }
 
-    std::string contextExpression(const graph::ContextValue& ctx, const Scope& scope) const {
+    // "u_<node>_<name>", the base of a uniform's or sampler's GLSL name.
+    static std::string prefixedName(const Node& n, const std::string& name) {
+        std::string base = "u_";
+        appendIdentifierPart(base, n.id);
+        base += '_';
+        base += name;
+        return base;
+    }
+
+    const std::string& contextExpression(const graph::ContextValue& ctx, const Scope& scope) const {
         return ctx.name == "texcoord" ? scope.texcoord : ctx.glsl;
     }
 
@@ -339,7 +422,7 @@ private:
         const Node& n = m_graph.nodes[i];
         const NodeDefinition* d = def(i);
         SamplerInfo s;
-        s.name = m_names.claim("u_" + identifierPart(n.id) + "_" + sampler);
+        s.name = m_names.claim(prefixedName(n, sampler));
         s.node = n.id;
         auto setting = [&](const char* name, std::string& into) {
             if (const graph::SettingDef* sd = d->findSetting(name)) into = graph::settingValue(n, *sd);
@@ -352,29 +435,30 @@ private:
         setting("colorspace", s.colorspace);
         s.resolvedFile = s.file.empty() ? "" : graph::resolvePath(m_graph, s.file).string();
         s.unit = static_cast<int>(m_samplers.size());
-        m_samplers.push_back(s);
         m_samplerNames[key] = s.name;
-        return s.name;
+        m_samplers.push_back(std::move(s));
+        m_samplerEntries.push_back(mapEntry(i));
+        return m_samplers.back().name;
     }
 
-    // Expands {{input}}, {{sampler}} and {{@context}} in a definition's expression.
-    std::string expand(const std::string& templ, size_t i, const std::vector<std::string>& args, const Scope& scope) {
+    // Appends `templ` with {{input}}, {{sampler}} and {{@context}} expanded.
+    void appendExpanded(std::string& out, std::string_view templ, size_t i, const std::vector<std::string>& args,
+                        const Scope& scope) {
         const NodeDefinition* d = def(i);
-        std::string out;
         size_t pos = 0;
         while (true) {
             const size_t open = templ.find("{{", pos);
-            if (open == std::string::npos) break;
+            if (open == std::string_view::npos) break;
             const size_t close = templ.find("}}", open);
-            if (close == std::string::npos) break;
+            if (close == std::string_view::npos) break;
             out += templ.substr(pos, open - pos);
-            const std::string name = templ.substr(open + 2, close - open - 2);
+            const std::string name(templ.substr(open + 2, close - open - 2));
             if (!name.empty() && name[0] == '@') {
                 const graph::ContextValue* ctx = graph::findContextValue(name.substr(1));
                 if (ctx) out += contextExpression(*ctx, scope);
                 else fail("node definition \"" + d->type + "\": unknown context {{" + name + "}}", m_graph.nodes[i].id);
             } else if (int k = d->inputIndex(name); k >= 0) {
-                out += args[k];
+                out += args[static_cast<size_t>(k)];
             } else if (std::find(d->samplers.begin(), d->samplers.end(), name) != d->samplers.end()) {
                 out += samplerName(i, name);
             } else {
@@ -382,91 +466,143 @@ private:
             }
             pos = close + 2;
         }
-        return out + templ.substr(pos);
+        out += templ.substr(pos);
     }
 
-    // A function input's arguments: its subgraph's function (or its constant) at each sample.
-    std::vector<std::string> functionArguments(size_t i, size_t k, const std::vector<std::string>& args, const Scope& scope) {
+    // A function input's arguments, each after `separator`: its subgraph's function (or its
+    // constant) at each sample.
+    void appendFunctionArguments(std::string& out, const char*& separator, size_t i, size_t k,
+                                 const std::vector<std::string>& args, const Scope& scope) {
         const InputDef& in = def(i)->inputs[k];
         std::string function;
         for (const auto& f : m_functions)
             if (f.node == i && f.input == k) function = f.name;
-        std::vector<std::string> out;
-        for (const auto& sample : in.samples)
-            out.push_back(function.empty() ? args[k] : function + "(" + expand(sample, i, args, scope) + ")");
-        return out;
+        for (const auto& sample : in.samples) {
+            out += separator;
+            separator = ", ";
+            if (function.empty()) {
+                out += args[k];
+                continue;
+            }
+            out += function;
+            out += '(';
+            appendExpanded(out, sample, i, args, scope);
+            out += ')';
+        }
     }
 
     void emitNode(Emitter& body, size_t i, const Scope& scope) {
         const Node& n = m_graph.nodes[i];
         const NodeDefinition* d = def(i);
-        const graph::NodeTyping& types = typesOf(i);
-        body.line("    // node " + quoted(n.id) + " (" + d->type + ")", n.id);
-        std::vector<std::string> args;
+        const int node = mapEntry(i);
+        body << "    // node ";
+        appendQuoted(body.text(), n.id);
+        body << " (" << d->type << ")";
+        body.endLine(node);
+        // The arguments first: they declare the node's uniforms. m_args keeps its strings'
+        // capacity from node to node (no allocation per argument).
+        std::vector<std::string>& args = m_args;
+        args.resize(d->inputs.size());
         for (size_t k = 0; k < d->inputs.size(); ++k) {
+            args[k].clear();
             const bool linkedFunction = d->inputs[k].isFunction() && n.input(d->inputs[k].name) &&
                                         graph::asLink(*n.input(d->inputs[k].name));
-            args.push_back(linkedFunction ? "" : argument(i, k, types, scope));
+            if (!linkedFunction) appendArgument(args[k], i, k, scope);
         }
-        if (!d->function.empty()) {
-            std::string call = d->function + "(";
-            for (const auto& s : d->samplers) call += samplerName(i, s) + ", ";
-            for (size_t k = 0; k < args.size(); ++k) {
-                if (!d->inputs[k].isFunction()) {
-                    call += args[k] + ", ";
-                    continue;
-                }
-                for (const auto& a : functionArguments(i, k, args, scope)) call += a + ", ";
-            }
-            for (size_t k = 0; k < d->outputs.size(); ++k) {
-                if (!d->outputs[k].expr.empty()) continue;
-                const std::string var = outputVar(i, d->outputs[k].name);
-                body.line("    " + std::string(graph::typeName(types.outputs[k])) + " " + var + ";", n.id);
-                call += var + ", ";
-            }
-            if (call.back() == ' ') call.resize(call.size() - 2);
-            body.line("    " + call + ");", n.id);
-        }
+        if (!d->function.empty()) emitCall(body, i, scope);
         for (size_t k = 0; k < d->outputs.size(); ++k) {
             const OutputDef& out = d->outputs[k];
-            if (out.expr.empty() || !outputUsed(n, out)) continue;
-            std::string value = expand(out.expr, i, args, scope);
-            if (out.exprType) value = graph::coerceExpression(value, *out.exprType, types.outputs[k]);
-            body.line("    " + std::string(graph::typeName(types.outputs[k])) + " " + outputVar(i, out.name) + " = " +
-                          value + ";", n.id);
+            if (out.expr.empty() || !outputUsed(i, k)) continue;
+            body << "    " << graph::typeName(outputType(i, k)) << " ";
+            appendOutputVar(body.text(), i, out.name);
+            body << " = ";
+            const graph::Coercion c = out.exprType ? graph::coercion(*out.exprType, outputType(i, k)) : graph::Coercion{};
+            body << c.prefix;
+            appendExpanded(body.text(), out.expr, i, args, scope);
+            body << c.suffix << ";";
+            body.endLine(node);
         }
+    }
+
+    // `function(samplers, inputs, outputs)`, after a declaration of each output it writes.
+    void emitCall(Emitter& body, size_t i, const Scope& scope) {
+        const NodeDefinition* d = def(i);
+        const int node = mapEntry(i);
+        for (size_t k = 0; k < d->outputs.size(); ++k) {
+            if (!d->outputs[k].expr.empty()) continue;
+            body << "    " << graph::typeName(outputType(i, k)) << " ";
+            appendOutputVar(body.text(), i, d->outputs[k].name);
+            body << ";";
+            body.endLine(node);
+        }
+        body << "    " << d->function << "(";
+        const char* separator = "";
+        auto separate = [&] {
+            body << separator;
+            separator = ", ";
+        };
+        for (const auto& s : d->samplers) {
+            const std::string name = samplerName(i, s);
+            separate();
+            body << name;
+        }
+        for (size_t k = 0; k < d->inputs.size(); ++k) {
+            if (d->inputs[k].isFunction()) {
+                appendFunctionArguments(body.text(), separator, i, k, m_args, scope);
+                continue;
+            }
+            separate();
+            body << m_args[k];
+        }
+        for (size_t k = 0; k < d->outputs.size(); ++k) {
+            if (!d->outputs[k].expr.empty()) continue;
+            separate();
+            appendOutputVar(body.text(), i, d->outputs[k].name);
+        }
+        body << ");";
+        body.endLine(node);
     }
 
     Emitter emitGraphStage(Stage stage, int glslVersion) {
         // Body first: it decides which uniforms and samplers exist.
         Emitter body;
-        for (size_t i : m_order) emitNode(body, i, Scope{"sg_texcoord"});
+        const Scope mainScope{"sg_texcoord"};
+        for (size_t i : m_order) emitNode(body, i, mainScope);
         // Each function input's subgraph, with the texture coordinate as its parameter.
         Emitter functions;
-        for (const auto& f : m_functions)  // prototypes: a function's subgraph may call another's
-            functions.line(std::string(graph::typeName(def(f.node)->inputs[f.input].type.fixed)) + " " + f.name + "(vec2 st);",
-                           m_graph.nodes[f.node].id);
+        for (const auto& f : m_functions) {  // prototypes: a function's subgraph may call another's
+            functions << graph::typeName(def(f.node)->inputs[f.input].type.fixed) << " " << f.name << "(vec2 st);";
+            functions.endLine(mapEntry(f.node));
+        }
+        const Scope functionScope{"st"};
         for (const auto& f : m_functions) {
             const InputDef& in = def(f.node)->inputs[f.input];
-            const std::string type(graph::typeName(in.type.fixed));
-            const std::string& owner = m_graph.nodes[f.node].id;
-            functions.line(type + " " + f.name + "(vec2 st) {  // input " + quoted(in.name) + " of node " + quoted(owner) +
-                               " as a function of (s, t)", owner);
-            for (size_t i : f.order) emitNode(functions, i, Scope{"st"});
+            const int owner = mapEntry(f.node);
+            functions << graph::typeName(in.type.fixed) << " " << f.name << "(vec2 st) {  // input ";
+            appendQuoted(functions.text(), in.name);
+            functions << " of node ";
+            appendQuoted(functions.text(), m_graph.nodes[f.node].id);
+            functions << " as a function of (s, t)";
+            functions.endLine(owner);
+            for (size_t i : f.order) emitNode(functions, i, functionScope);
             const graph::LinkTarget& t = m_typing.link(f.node, f.input);
             const size_t src = static_cast<size_t>(t.node);
-            const ValueType have = typesOf(src).outputs[static_cast<size_t>(t.output)];
-            const std::string& output = def(src)->outputs[static_cast<size_t>(t.output)].name;
-            functions.line("    return " + graph::coerceExpression(outputVar(src, output), have, in.type.fixed) + ";", owner);
+            const graph::Coercion c = graph::coercion(outputType(t), in.type.fixed);
+            functions << "    return " << c.prefix;
+            appendOutputVar(functions.text(), src, def(src)->outputs[static_cast<size_t>(t.output)].name);
+            functions << c.suffix << ";";
+            functions.endLine(owner);
             functions.line("}", owner);
         }
         if (m_options.root) {
-            const size_t i = m_root;
-            const NodeDefinition* d = def(i);
-            const ValueType t = typesOf(i).outputs[static_cast<size_t>(d->outputIndex(m_options.root->output))];
-            const std::string color = graph::coerceExpression(outputVar(i, m_options.root->output), t, ValueType::Vec3);
-            body.line("    sg_emit(vec4(" + color + ", 1.0));  // preview of " + quoted(m_options.root->node + "." + m_options.root->output),
-                      m_options.root->node);
+            const NodeDefinition* d = def(m_root);
+            const ValueType t = outputType(m_root, static_cast<size_t>(d->outputIndex(m_options.root->output)));
+            const graph::Coercion c = graph::coercion(t, ValueType::Vec3);
+            body << "    sg_emit(vec4(" << c.prefix;
+            appendOutputVar(body.text(), m_root, m_options.root->output);
+            body << c.suffix << ", 1.0));  // preview of ";
+            appendQuoted(body.text(), m_options.root->node + "." + m_options.root->output);
+            body.endLine(mapEntry(m_root));
         }
 
         Emitter e;
@@ -482,9 +618,9 @@ private:
             const NodeDefinition* d = def(i);
             for (const auto& lib : d->uses)
                 if (std::find(libs.begin(), libs.end(), lib) == libs.end()) libs.push_back(lib);
-            for (const auto& out : d->outputs)
-                if (outputUsed(m_graph.nodes[i], out))
-                    for (const auto& lib : out.uses)
+            for (size_t k = 0; k < d->outputs.size(); ++k)
+                if (outputUsed(i, k))
+                    for (const auto& lib : d->outputs[k].uses)
                         if (std::find(libs.begin(), libs.end(), lib) == libs.end()) libs.push_back(lib);
             if (std::find(defs.begin(), defs.end(), d) == defs.end()) {
                 defs.push_back(d);
@@ -496,11 +632,14 @@ private:
             else fail("node definitions use missing shader module \"" + lib + "\" (shaders/lib/" + lib + ".glsl)");
         }
         for (size_t k = 0; k < defs.size(); ++k)
-            if (!defs[k]->glsl.empty()) e.block(defs[k]->glsl, m_graph.nodes[firstUse[k]].id);
+            if (!defs[k]->glsl.empty()) e.block(defs[k]->glsl, mapEntry(firstUse[k]));
 
         if (m_uniforms.size() > kPlainUniformLimit) declarePackedUniforms(e);
         else declarePlainUniforms(e);
-        for (const auto& s : m_samplers) e.line("uniform sampler2D " + s.name + ";", s.node);
+        for (size_t k = 0; k < m_samplers.size(); ++k) {
+            e << "uniform sampler2D " << m_samplers[k].name << ";";
+            e.endLine(m_samplerEntries[k]);
+        }
         e.append(functions);
 
         e.line("void main() {");
@@ -510,17 +649,27 @@ private:
         return e;
     }
 
-    static std::string literal(const UniformInfo& u) {
-        if (u.type == ValueType::Float) return glslFloat(u.value[0]);
-        std::string init = std::string(graph::typeName(u.type)) + "(";
-        for (int c = 0; c < graph::componentCount(u.type); ++c) init += (c ? ", " : "") + glslFloat(u.value[c]);
-        return init + ")";
+    static void appendLiteral(std::string& out, const UniformInfo& u) {
+        if (u.type == ValueType::Float) return appendGlslFloat(out, u.value[0]);
+        out += graph::typeName(u.type);
+        out += '(';
+        for (int c = 0; c < graph::componentCount(u.type); ++c) {
+            if (c) out += ", ";
+            appendGlslFloat(out, u.value[c]);
+        }
+        out += ')';
     }
 
     void declarePlainUniforms(Emitter& e) const {
-        for (const auto& u : m_uniforms) {
-            const std::string head = "uniform " + std::string(graph::typeName(u.type)) + " " + u.name;
-            e.line(m_options.initializeUniforms ? head + " = " + literal(u) + ";" : head + ";", u.node);
+        for (size_t k = 0; k < m_uniforms.size(); ++k) {
+            const UniformInfo& u = m_uniforms[k];
+            e << "uniform " << graph::typeName(u.type) << " " << u.name;
+            if (m_options.initializeUniforms) {
+                e << " = ";
+                appendLiteral(e.text(), u);
+            }
+            e << ";";
+            e.endLine(m_uniformEntries[k]);
         }
     }
 
@@ -535,27 +684,40 @@ private:
             u.packedOffset = offset;
             offset += n;
         }
-        const int slots = (offset + 3) / 4;
-        m_packedSlots = slots;
-        std::string head = "uniform vec4 " + std::string(kPackedArray) + "[" + std::to_string(slots) + "]";
+        const size_t slots = static_cast<size_t>(offset + 3) / 4;
+        m_packedSlots = static_cast<int>(slots);
+        std::string& out = e.text();
+        out += "uniform vec4 ";
+        out += kPackedArray;
+        out += '[';
+        appendInt(out, slots);
+        out += ']';
         if (m_options.initializeUniforms) {
-            std::vector<float> values(static_cast<size_t>(slots) * 4, 0.0f);
+            std::vector<float> values(slots * 4, 0.0f);
             for (const auto& u : m_uniforms)
-                for (int c = 0; c < graph::componentCount(u.type); ++c) values[u.packedOffset + c] = u.value[c];
-            head += " = vec4[" + std::to_string(slots) + "](";
-            for (int k = 0; k < slots; ++k) {
-                head += k ? ", vec4(" : "vec4(";
-                for (int c = 0; c < 4; ++c) head += (c ? ", " : "") + glslFloat(values[k * 4 + c]);
-                head += ")";
+                for (int c = 0; c < graph::componentCount(u.type); ++c) values[static_cast<size_t>(u.packedOffset + c)] = u.value[c];
+            out += " = vec4[";
+            appendInt(out, slots);
+            out += "](";
+            for (size_t k = 0; k < slots; ++k) {
+                out += k ? ", vec4(" : "vec4(";
+                for (size_t c = 0; c < 4; ++c) {
+                    if (c) out += ", ";
+                    appendGlslFloat(out, values[k * 4 + c]);
+                }
+                out += ')';
             }
-            head += ")";
+            out += ')';
         }
-        e.line(head + ";");
-        for (const auto& u : m_uniforms) {
-            const int n = graph::componentCount(u.type);
-            e.line("#define " + u.name + " " + kPackedArray + "[" + std::to_string(u.packedOffset / 4) + "]." +
-                       std::string("xyzw").substr(u.packedOffset % 4, n),
-                   u.node);
+        e << ";";
+        e.endLine();
+        for (size_t k = 0; k < m_uniforms.size(); ++k) {
+            const UniformInfo& u = m_uniforms[k];
+            const size_t packed = static_cast<size_t>(u.packedOffset);
+            e << "#define " << u.name << " " << kPackedArray << "[";
+            appendInt(e.text(), packed / 4);
+            e << "]." << std::string_view("xyzw").substr(packed % 4, static_cast<size_t>(graph::componentCount(u.type)));
+            e.endLine(m_uniformEntries[k]);
         }
     }
 
@@ -575,18 +737,23 @@ private:
     const graph::NodeRegistry& m_registry;
     const Options& m_options;
     std::vector<Diagnostic> m_diagnostics;
-    graph::GraphTyping m_typing;
+    graph::GraphTyping m_typing;  // also the id index, definitions and resolved links
     size_t m_root = 0;
     std::vector<size_t> m_order;     // main()'s nodes, dependencies first
     std::vector<size_t> m_allNodes;  // main's and every function subgraph's
     std::vector<FunctionInput> m_functions;
-    std::unordered_map<uint64_t, size_t> m_uniformFor;  // (node << 16 | input) -> index in m_uniforms
-    std::vector<std::vector<bool>> m_usedOutputs;  // per node, per output of its definition
-    std::unordered_map<size_t, std::string> m_idents;
+    std::vector<bool> m_used;           // per output of every node (laid out like m_typing's): read by some node
+    std::vector<int> m_uniformFor;      // per input (laid out like m_typing.links): index in m_uniforms, or -1
+    std::vector<std::string> m_idents;  // per node: its GLSL name, "n_<id>"
+    std::vector<std::string> m_args;    // the current node's argument expressions
     NameTable m_names;
     std::vector<UniformInfo> m_uniforms;
+    std::vector<int> m_uniformEntries;  // per uniform: its node's source-map entry
     int m_packedSlots = 0;
     std::vector<SamplerInfo> m_samplers;
+    std::vector<int> m_samplerEntries;  // per sampler: its node's source-map entry
+    std::vector<int> m_mapEntries;       // per node: its source-map entry, or kNoNode before its first line
+    std::vector<std::string> m_mapIds;   // the source map's table of node ids
     std::unordered_map<std::string, std::string> m_samplerNames;
 };
 

@@ -33,17 +33,9 @@ std::unique_ptr<glslang::TShader> parse(const std::string& source, Stage stage, 
     return shader;
 }
 
-// First line (1-based) the source map gives to `node`: where its definition's code starts.
-int firstLineOf(const std::vector<std::string>& lines, const std::string& node) {
-    for (size_t i = 0; i < lines.size(); ++i)
-        if (lines[i] == node) return static_cast<int>(i) + 1;
-    return 0;
-}
-
 void report(const std::string& log, Stage stage, const Program& program, const graph::Graph& graph,
             std::vector<graph::Diagnostic>& out) {
     static const std::regex located(R"(^(ERROR|WARNING): 0:(\d+): (.*)$)");
-    const auto& lines = stage == Stage::Vertex ? program.sourceMap.vertexLines : program.sourceMap.fragmentLines;
     std::istringstream in(log);
     std::string text;
     while (std::getline(in, text)) {
@@ -57,7 +49,7 @@ void report(const std::string& log, Stage stage, const Program& program, const g
             const graph::Node* node = d.node.empty() ? nullptr : graph.find(d.node);
             if (node && node->setting("code")) {
                 d.field = "code";
-                d.line = line - firstLineOf(lines, d.node) + 1;
+                d.line = line - program.sourceMap.firstLineOf(stage, d.node) + 1;
                 d.message = "node \"" + d.node + "\" (" + node->type + "): code line " + std::to_string(d.line) + ": " + d.message;
             } else if (node) {
                 d.message = "node \"" + d.node + "\" (" + node->type + "): " + d.message;

@@ -38,11 +38,20 @@ struct SamplerInfo {
     int unit = 0;            // texture unit, in order of appearance
 };
 
-// Which node produced each line of a generated stage (1-based lines; "" where no node did).
+// Which node produced each line of a generated stage. A line holds an index into `nodes` (or
+// kNoNode), not a copy of the id: a 10,000-node graph has some 30,000 lines.
 struct SourceMap {
-    std::vector<std::string> vertexLines;
-    std::vector<std::string> fragmentLines;
+    static constexpr int kNoNode = -1;
+    std::vector<std::string> nodes;  // the node ids that lines point at, each once
+    std::vector<int> vertexLines;    // per line of the vertex source, from line 1
+    std::vector<int> fragmentLines;
+
+    // The id of the node that produced 1-based `line`; "" where no node did.
     const std::string& nodeAt(Stage stage, int line) const;
+    // The first 1-based line that `node` produced (where its definition's code starts); 0 if none.
+    int firstLineOf(Stage stage, const std::string& node) const;
+    // Says that `node` produced `line` (for maps made by hand, e.g. in tests); lines between stay kNoNode.
+    void setLine(Stage stage, int line, const std::string& node);
 };
 
 struct Program {

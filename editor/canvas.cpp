@@ -121,7 +121,7 @@ std::optional<Canvas::LinkRef> Canvas::hitLink(const CanvasContext& context, con
 }
 
 std::optional<graph::ValueType> Canvas::outputType(const CanvasContext& context, const std::string& node, int index) const {
-    if (const graph::NodeTyping* typing = context.typing.find(node); typing && index < static_cast<int>(typing->outputs.size()))
+    if (const std::optional<graph::NodeTyping> typing = context.typing.find(node); typing && index < static_cast<int>(typing->outputs.size()))
         return typing->outputs[static_cast<size_t>(index)];
     return std::nullopt;
 }
@@ -433,7 +433,7 @@ void Canvas::drawNode(const CanvasContext& context, const Layouts& layouts, size
     const graph::Node& node = context.graph.nodes[index];
     const NodeLayout& layout = layouts.nodes[index];
     const graph::NodeDefinition* def = layouts.defs[index];
-    const graph::NodeTyping* typing = context.typing.find(node.id);
+    const std::optional<graph::NodeTyping> typing = context.typing.find(node.id);
     const float z = m_view.zoom;
     const ImVec2 min = m_view.gridToScreen(layout.min), max = m_view.gridToScreen(layout.max);
     const float rounding = 5.0f * z;

@@ -8,9 +8,16 @@
 
 namespace graph {
 
-const NodeTyping* GraphTyping::find(const std::string& id) const {
+std::optional<NodeTyping> GraphTyping::at(size_t node) const {
+    if (!typed[node]) return std::nullopt;
+    const NodeDefinition* def = definitions[node];
+    return NodeTyping{PortTypes(inputTypes.data() + firstInput[node], def->inputs.size()),
+                      PortTypes(outputTypes.data() + firstOutput[node], def->outputs.size())};
+}
+
+std::optional<NodeTyping> GraphTyping::find(const std::string& id) const {
     const int i = indexOf(id);
-    return i < 0 ? nullptr : at(static_cast<size_t>(i));
+    return i < 0 ? std::nullopt : at(static_cast<size_t>(i));
 }
 
 int GraphTyping::indexOf(const std::string& id) const {
@@ -19,7 +26,7 @@ int GraphTyping::indexOf(const std::string& id) const {
 }
 
 size_t GraphTyping::typedCount() const {
-    return static_cast<size_t>(std::count_if(nodes.begin(), nodes.end(), [](const auto& t) { return t.has_value(); }));
+    return static_cast<size_t>(std::count(typed.begin(), typed.end(), true));
 }
 
 std::string settingValue(const Node& node, const SettingDef& def) {
@@ -111,16 +118,17 @@ private:
         m_diagnostics.push_back(std::move(d));
     }
 
-    // Ids, definitions, and a slot per definition input for the links checkNode() resolves.
+    // Ids, definitions, and the per-port arrays: a slot per definition input and output.
     void indexNodes() {
         const size_t count = m_graph.nodes.size();
         m_typing = {};
         m_typing.index.reserve(count);
         m_typing.definitions.assign(count, nullptr);
-        m_typing.nodes.resize(count);
+        m_typing.typed.assign(count, false);
         m_typing.firstInput.resize(count);
+        m_typing.firstOutput.resize(count);
         m_duplicate.assign(count, false);
-        size_t inputs = 0;
+        size_t inputs = 0, outputs = 0;
         for (size_t i = 0; i < count; ++i) {
             const Node& n = m_graph.nodes[i];
             auto [it, fresh] = m_typing.index.emplace(n.id, i);
@@ -140,9 +148,15 @@ private:
                                                  suggestion(n.type, m_registry.typeNames()) +
                                                  "; `shadegraph nodes` lists the types", n.id, "type");
             m_typing.firstInput[i] = inputs;
-            if (def) inputs += def->inputs.size();
+            m_typing.firstOutput[i] = outputs;
+            if (def) {
+                inputs += def->inputs.size();
+                outputs += def->outputs.size();
+            }
         }
         m_typing.links.resize(inputs);
+        m_typing.inputTypes.resize(inputs, ValueType::Float);
+        m_typing.outputTypes.resize(outputs, ValueType::Float);
     }
 
     const NodeDefinition* def(size_t i) const { return m_typing.definitions[i]; }
@@ -320,10 +334,8 @@ private:
         if (!v) return in.contextDefault.empty() ? *typeWithComponents(in.defaultValue.size) : findContextValue(in.contextDefault)->type;
         if (!asLink(*v)) return typeWithComponents(asConstant(*v)->size);
         const LinkTarget& t = m_typing.link(i, k);
-        if (!t.resolved()) return std::nullopt;
-        const NodeTyping* src = m_typing.at(static_cast<size_t>(t.node));
-        if (!src) return std::nullopt;
-        return src->outputs[static_cast<size_t>(t.output)];
+        if (!t.resolved() || !m_typing.typed[static_cast<size_t>(t.node)]) return std::nullopt;
+        return m_typing.outputType(static_cast<size_t>(t.node), static_cast<size_t>(t.output));
     }
 
     void typeNodes(const std::vector<size_t>& order) {
@@ -341,24 +353,23 @@ private:
             auto resolve = [&](const PortType& t) {
                 return t.kind == PortType::Kind::Generic ? *typeWithComponents(generic) : resolveSettingType(n, *def, t);
             };
-            NodeTyping nt;
-            nt.inputs.reserve(def->inputs.size());
-            nt.outputs.reserve(def->outputs.size());
+            ValueType* inputs = m_typing.inputTypes.data() + m_typing.firstInput[i];
             for (size_t k = 0; k < def->inputs.size(); ++k) {
                 const InputDef& in = def->inputs[k];
-                nt.inputs.push_back(resolve(in.type));
+                inputs[k] = resolve(in.type);
                 const InputValue* v = n.input(in.name);
                 const Link* link = v ? asLink(*v) : nullptr;
-                if (link && sources[k] && !canCoerce(*sources[k], nt.inputs.back())) {
+                if (link && sources[k] && !canCoerce(*sources[k], inputs[k])) {
                     error(nodePath(i) + "/inputs/" + in.name + "/link",
-                          label(n) + ": input \"" + in.name + "\" expects " + std::string(typeName(nt.inputs.back())) +
+                          label(n) + ": input \"" + in.name + "\" expects " + std::string(typeName(inputs[k])) +
                               ", got " + std::string(typeName(*sources[k])) + " from \"" + link->node + "." + link->output +
                               "\" (a vector does not become a float implicitly: pick a component with a split node)",
                           n.id, in.name);
                 }
             }
-            for (const auto& out : def->outputs) nt.outputs.push_back(resolve(out.type));
-            m_typing.nodes[i] = std::move(nt);
+            ValueType* outputs = m_typing.outputTypes.data() + m_typing.firstOutput[i];
+            for (size_t k = 0; k < def->outputs.size(); ++k) outputs[k] = resolve(def->outputs[k].type);
+            m_typing.typed[i] = true;
         }
     }
 

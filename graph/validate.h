@@ -13,10 +13,26 @@
 
 namespace graph {
 
-// The resolved types of one node's ports, indexed like its definition's inputs and outputs.
+// A run of port types inside a GraphTyping: a node's inputs or outputs.
+class PortTypes {
+public:
+    PortTypes() = default;
+    PortTypes(const ValueType* first, size_t count) : m_first(first), m_count(count) {}
+    size_t size() const { return m_count; }
+    ValueType operator[](size_t k) const { return m_first[k]; }
+    const ValueType* begin() const { return m_first; }
+    const ValueType* end() const { return m_first + m_count; }
+
+private:
+    const ValueType* m_first = nullptr;
+    size_t m_count = 0;
+};
+
+// The resolved types of one node's ports, indexed like its definition's inputs and outputs: a view
+// into the GraphTyping it came from, valid while that lives unchanged.
 struct NodeTyping {
-    std::vector<ValueType> inputs;
-    std::vector<ValueType> outputs;
+    PortTypes inputs;
+    PortTypes outputs;
 };
 
 // A link resolved to indices; -1 where its node id or output name does not resolve.
@@ -27,21 +43,27 @@ struct LinkTarget {
 };
 
 // What validation resolves about the nodes, indexed like graph.nodes, so that the code generator
-// and the editor never look a node, a definition or a link up by name again.
+// and the editor never look a node, a definition or a link up by name again. Per-port facts of all
+// nodes share flat arrays (a 10,000-node graph would otherwise make some 20,000 small vectors).
 struct GraphTyping {
     std::unordered_map<std::string, size_t> index;   // node id -> the first node with that id
     std::vector<const NodeDefinition*> definitions;  // NodeRegistry::resolve() of each node; nullptr if unknown
-    // Port types per node; empty for a node that cannot be typed (unknown type, a duplicate id,
-    // on or downstream of a cycle).
-    std::vector<std::optional<NodeTyping>> nodes;
-    std::vector<size_t> firstInput;  // per node: where its inputs start in `links`
-    std::vector<LinkTarget> links;   // per input of every node's definition; unresolved if not linked
+    // Per node: its port types are known. Not for an unknown type, a duplicate id, or a node on or
+    // downstream of a cycle.
+    std::vector<bool> typed;
+    std::vector<size_t> firstInput;      // per node: where its inputs start in `links` and `inputTypes`
+    std::vector<size_t> firstOutput;     // per node: where its outputs start in `outputTypes`
+    std::vector<LinkTarget> links;       // per input of every node's definition; unresolved if not linked
+    std::vector<ValueType> inputTypes;   // per input of every node's definition, for typed nodes
+    std::vector<ValueType> outputTypes;  // per output of every node's definition, for typed nodes
 
-    const NodeTyping* at(size_t node) const { return nodes[node] ? &*nodes[node] : nullptr; }
-    const NodeTyping* find(const std::string& id) const;
+    std::optional<NodeTyping> at(size_t node) const;  // nothing if the node is not typed
+    std::optional<NodeTyping> find(const std::string& id) const;
     int indexOf(const std::string& id) const;  // -1 if no node has that id
     // The output that input `input` (indexed like the definition's inputs) of `node` links to.
     const LinkTarget& link(size_t node, size_t input) const { return links[firstInput[node] + input]; }
+    ValueType inputType(size_t node, size_t input) const { return inputTypes[firstInput[node] + input]; }
+    ValueType outputType(size_t node, size_t output) const { return outputTypes[firstOutput[node] + output]; }
     size_t typedCount() const;
 };
 

@@ -30,16 +30,27 @@ bool canCoerce(ValueType from, ValueType to) {
     return from == to || from == ValueType::Float || to != ValueType::Float;
 }
 
-std::string coerceExpression(const std::string& expr, ValueType from, ValueType to) {
+Coercion coercion(ValueType from, ValueType to) {
     assert(canCoerce(from, to) && "check canCoerce() before asking for a coercion");
-    if (from == to) return expr;
-    const std::string target(typeName(to));
-    if (from == ValueType::Float) return target + "(" + expr + ")";
-    const int n = componentCount(from), m = componentCount(to);
-    if (m < n) return "(" + expr + ")." + std::string("xyzw").substr(0, m);
-    if (from == ValueType::Vec2 && to == ValueType::Vec3) return "vec3(" + expr + ", 0.0)";
-    if (from == ValueType::Vec2 && to == ValueType::Vec4) return "vec4(" + expr + ", 0.0, 1.0)";
-    return "vec4(" + expr + ", 1.0)";  // vec3 -> vec4
+    if (from == to) return {"", ""};
+    if (from == ValueType::Float) {
+        static constexpr std::string_view broadcast[] = {"", "", "vec2(", "vec3(", "vec4("};
+        return {broadcast[componentCount(to)], ")"};
+    }
+    if (componentCount(to) < componentCount(from)) {
+        static constexpr std::string_view truncate[] = {"", ").x", ").xy", ").xyz"};
+        return {"(", truncate[componentCount(to)]};
+    }
+    if (from == ValueType::Vec2 && to == ValueType::Vec3) return {"vec3(", ", 0.0)"};
+    if (from == ValueType::Vec2 && to == ValueType::Vec4) return {"vec4(", ", 0.0, 1.0)"};
+    return {"vec4(", ", 1.0)"};  // vec3 -> vec4
+}
+
+std::string coerceExpression(const std::string& expr, ValueType from, ValueType to) {
+    const Coercion c = coercion(from, to);
+    std::string out;
+    out.reserve(c.prefix.size() + expr.size() + c.suffix.size());
+    return out.append(c.prefix).append(expr).append(c.suffix);
 }
 
 }  // namespace graph

@@ -27,4 +27,11 @@ bool canCoerce(ValueType from, ValueType to);
 // The GLSL expression converting `expr` of type `from` to `to`; requires canCoerce(from, to).
 std::string coerceExpression(const std::string& expr, ValueType from, ValueType to);
 
+// The same conversion as the text around the expression: prefix + expr + suffix. For code that
+// writes into one buffer (the code generator) without building a string per expression.
+struct Coercion {
+    std::string_view prefix, suffix;
+};
+Coercion coercion(ValueType from, ValueType to);
+
 }  // namespace graph

@@ -21,6 +21,7 @@ TEST(LiveProgram, LiveSourcesDeclareUniformsWithoutValuesAndTheGeneratedOnesWith
         << live.generated().fragmentSource;
     // Line for line the same shader otherwise, so that errors map to the same nodes in both.
     EXPECT_EQ(live.program().sourceMap.fragmentLines, live.generated().sourceMap.fragmentLines);
+    EXPECT_EQ(live.program().sourceMap.nodes, live.generated().sourceMap.nodes);
 
     // The standalone text follows value edits; the live one does not change.
     const std::string before = live.generated().fragmentSource;

@@ -17,7 +17,8 @@ int lineOf(const std::string& source, const std::string& needle) {
 
 TEST(RenderProgramCache, ParsesMesaAndNvidiaLogLines) {
     codegen::SourceMap map;
-    map.fragmentLines = {"", "", "noise1", "shade"};
+    map.setLine(Stage::Fragment, 3, "noise1");
+    map.setLine(Stage::Fragment, 4, "shade");
     const std::string log =
         "0:4(12): error: `kd' undeclared\n"
         "0:3(1): warning: unused variable\n"
@@ -47,8 +48,7 @@ TEST_F(RenderProgramCacheGl, CompileErrorNamesTheNodeOfTheLine) {
         "}\n");
     const int badLine = lineOf(program.fragmentSource, "undeclared_kd");
     ASSERT_GT(badLine, 0);
-    program.sourceMap.fragmentLines.assign(static_cast<std::size_t>(badLine + 1), "");
-    program.sourceMap.fragmentLines[static_cast<std::size_t>(badLine - 1)] = "shade";
+    program.sourceMap.setLine(Stage::Fragment, badLine, "shade");
 
     render::ProgramCache cache;
     render::ProgramError error;

@@ -223,7 +223,7 @@ TEST_F(RenderRenderer, UnknownMeshAndBadSizeAreErrors) {
 TEST_F(RenderRenderer, CompileErrorsReachTheCaller) {
     render::Renderer renderer;
     codegen::Program program = makeProgram("void main() { frag_color = vec4(oops); }\n");
-    program.sourceMap.fragmentLines.assign(200, "broken");
+    for (int line = 1; line <= 200; ++line) program.sourceMap.setLine(codegen::Stage::Fragment, line, "broken");
     std::string error;
     EXPECT_FALSE(renderer.render(program, graph::Preview{}, small(), &error));
     EXPECT_NE(error.find("node \"broken\": "), std::string::npos) << error;
