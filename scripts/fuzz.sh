@@ -5,6 +5,8 @@
 # tests/data/bad/ and tests/data/fuzz_regressions/. Extra args go to libFuzzer. docs/robustness.md.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+# ccache without the clone's own path in its hash: a fresh clone elsewhere (CI) reuses earlier builds.
+export CCACHE_BASEDIR="$PWD" CCACHE_NOHASHDIR=1
 seconds=${1:-60}
 shift || true
 workers=${SHADEGRAPH_FUZZ_WORKERS:-1}
