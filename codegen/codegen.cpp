@@ -5,7 +5,6 @@
 #include <cassert>
 #include <charconv>
 #include <cmath>
-#include <memory_resource>
 #include <unordered_map>
 #include <unordered_set>
 
@@ -58,7 +57,8 @@ void appendIdentifierPart(std::string& out, const std::string& id) {
     char part[kMax];
     size_t n = 0;
     for (unsigned char c : id) {
-        if (std::isalnum(c) && c < 128) part[n++] = static_cast<char>(c);
+        const bool alnum = (c >= '0' && c <= '9') || (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z');
+        if (alnum) part[n++] = static_cast<char>(c);
         else if (n > 0 && part[n - 1] != '_') part[n++] = '_';
         if (n == kMax) break;
     }
@@ -85,20 +85,54 @@ std::string quoted(const std::string& s) {
     return out;
 }
 
-// Unique GLSL names: a taken name gets "_2", "_3", ... The set's nodes come from an arena that is
-// freed at once: a 10,000-node graph claims some 17,000 names.
+// Unique GLSL names: a taken name gets "_2", "_3", ... A hash set with open addressing over one
+// array of slots: a 10,000-node graph claims some 17,000 names, and a node-based set spent most of
+// its time allocating and freeing a node per name.
 class NameTable {
 public:
-    void reserve(size_t names) { m_used.reserve(names); }
+    // Room for `names` claims without growing.
+    void reserve(size_t names) {
+        m_names.reserve(names);
+        m_hashes.reserve(names);
+        if (2 * names > m_slots.size()) rehash(2 * names);
+    }
+
     std::string claim(const std::string& base) {
-        std::string name = base;
-        for (int k = 2; !m_used.emplace(name).second; ++k) name = base + "_" + std::to_string(k);
-        return name;
+        if (insert(base)) return base;
+        for (int k = 2;; ++k)
+            if (std::string name = base + "_" + std::to_string(k); insert(name)) return name;
     }
 
 private:
-    std::pmr::monotonic_buffer_resource m_arena;
-    std::pmr::unordered_set<std::pmr::string> m_used{&m_arena};
+    // Adds `name`; false if it is there already.
+    bool insert(const std::string& name) {
+        if (2 * (m_names.size() + 1) > m_slots.size()) rehash(4 * (m_names.size() + 1));  // at most half full
+        const size_t hash = std::hash<std::string>{}(name);
+        size_t slot = hash & (m_slots.size() - 1);
+        for (; m_slots[slot] != 0; slot = (slot + 1) & (m_slots.size() - 1)) {  // linear probing
+            const size_t k = m_slots[slot] - 1;
+            if (m_hashes[k] == hash && m_names[k] == name) return false;
+        }
+        m_slots[slot] = static_cast<uint32_t>(m_names.size() + 1);
+        m_names.push_back(name);
+        m_hashes.push_back(hash);
+        return true;
+    }
+
+    void rehash(size_t atLeast) {
+        size_t size = 64;
+        while (size < atLeast) size *= 2;
+        m_slots.assign(size, 0);
+        for (size_t k = 0; k < m_names.size(); ++k) {
+            size_t slot = m_hashes[k] & (size - 1);
+            while (m_slots[slot] != 0) slot = (slot + 1) & (size - 1);
+            m_slots[slot] = static_cast<uint32_t>(k + 1);
+        }
+    }
+
+    std::vector<std::string> m_names;  // in the order claimed
+    std::vector<size_t> m_hashes;      // of m_names
+    std::vector<uint32_t> m_slots;     // 0: free, else 1 + an index into m_names; a power of two long
 };
 
 constexpr int kNoNode = SourceMap::kNoNode;
@@ -134,6 +168,12 @@ public:
         m_lineStart = m_text.size();
         m_nodes.insert(m_nodes.end(), other.m_nodes.begin(), other.m_nodes.end());
     }
+    void reserve(size_t bytes, size_t lines) {
+        m_text.reserve(bytes);
+        m_nodes.reserve(lines);
+    }
+    size_t size() const { return m_text.size(); }
+    size_t lines() const { return m_nodes.size(); }
     std::vector<int>& nodes() { return m_nodes; }
 
 private:
@@ -141,6 +181,48 @@ private:
     size_t m_lineStart = 0;    // where the current line begins in m_text
     std::vector<int> m_nodes;  // per line: an index into SourceMap::nodes, or kNoNode
 };
+
+// A piece of a definition's GLSL template: text, or a {{input}}, {{sampler}} or {{@context}}.
+struct TemplatePiece {
+    enum class Kind { Text, Input, Sampler, Context, UnknownContext, Unknown };
+    Kind kind = Kind::Text;
+    std::string_view text;  // Text: the text; otherwise the placeholder's name
+    size_t input = 0;       // Input: its index in the definition
+    const graph::ContextValue* context = nullptr;  // Context
+};
+using Template = std::vector<TemplatePiece>;
+
+// `templ` (text of `d`, which outlives the result) split at its placeholders.
+Template parseTemplate(std::string_view templ, const NodeDefinition& d) {
+    using Kind = TemplatePiece::Kind;
+    Template pieces;
+    size_t pos = 0;
+    while (true) {
+        const size_t open = templ.find("{{", pos);
+        if (open == std::string_view::npos) break;
+        const size_t close = templ.find("}}", open);
+        if (close == std::string_view::npos) break;
+        if (open > pos) pieces.push_back({Kind::Text, templ.substr(pos, open - pos)});
+        TemplatePiece p;
+        p.text = templ.substr(open + 2, close - open - 2);
+        const std::string name(p.text);
+        if (!name.empty() && name[0] == '@') {
+            p.context = graph::findContextValue(name.substr(1));
+            p.kind = p.context ? Kind::Context : Kind::UnknownContext;
+        } else if (int k = d.inputIndex(name); k >= 0) {
+            p.kind = Kind::Input;
+            p.input = static_cast<size_t>(k);
+        } else if (std::find(d.samplers.begin(), d.samplers.end(), name) != d.samplers.end()) {
+            p.kind = Kind::Sampler;
+        } else {
+            p.kind = Kind::Unknown;
+        }
+        pieces.push_back(p);
+        pos = close + 2;
+    }
+    if (pos < templ.size()) pieces.push_back({Kind::Text, templ.substr(pos)});
+    return pieces;
+}
 
 // Where node code is being emitted: main() or a function input's function of (s, t).
 struct Scope {
@@ -179,6 +261,7 @@ public:
         }
         Program& p = result.program;
         p.graphStage = m_graph.shading == graph::Shading::Vertex ? Stage::Vertex : Stage::Fragment;
+        reserve();
         nameEverything();
         p.glslVersion = version();
         Emitter graphStage = emitGraphStage(p.graphStage, p.glslVersion);
@@ -320,8 +403,21 @@ private:
 
     bool outputUsed(size_t node, size_t k) const { return m_used[m_typing.firstOutput[node] + k]; }
 
+    // Room for the most names, uniforms and map entries the emitted nodes can make: no growth by
+    // doubling, whose abandoned buffers a 10,000-node graph would spread over megabytes.
+    void reserve() {
+        size_t unlinked = 0, samplers = 0;
+        for (size_t i : m_allNodes) {
+            samplers += def(i)->samplers.size();
+            for (size_t k = 0; k < def(i)->inputs.size(); ++k) unlinked += m_typing.link(i, k).node < 0;
+        }
+        m_uniforms.reserve(unlinked);  // a uniform per unlinked input at most
+        m_uniformEntries.reserve(unlinked);
+        m_names.reserve(m_allNodes.size() + m_functions.size() + unlinked + samplers);
+        m_mapIds.reserve(m_allNodes.size());
+    }
+
     void nameEverything() {
-        m_names.reserve(2 * m_allNodes.size());  // nodes and, typically, about as many uniforms
         m_idents.resize(m_graph.nodes.size());
         std::string base;
         for (size_t i : m_allNodes) {
@@ -441,32 +537,34 @@ private:
         return m_samplers.back().name;
     }
 
-    // Appends `templ` with {{input}}, {{sampler}} and {{@context}} expanded.
-    void appendExpanded(std::string& out, std::string_view templ, size_t i, const std::vector<std::string>& args,
+    // A template of node i's definition, split once per generate(): every node of a type expands it.
+    const Template& templateOf(const std::string& templ, size_t i) {
+        auto it = m_templates.find(&templ);
+        if (it == m_templates.end()) it = m_templates.emplace(&templ, parseTemplate(templ, *def(i))).first;
+        return it->second;
+    }
+
+    // Appends `templ` (an expression or sample of node i's definition) with {{input}}, {{sampler}}
+    // and {{@context}} expanded.
+    void appendExpanded(std::string& out, const std::string& templ, size_t i, const std::vector<std::string>& args,
                         const Scope& scope) {
+        using Kind = TemplatePiece::Kind;
         const NodeDefinition* d = def(i);
-        size_t pos = 0;
-        while (true) {
-            const size_t open = templ.find("{{", pos);
-            if (open == std::string_view::npos) break;
-            const size_t close = templ.find("}}", open);
-            if (close == std::string_view::npos) break;
-            out += templ.substr(pos, open - pos);
-            const std::string name(templ.substr(open + 2, close - open - 2));
-            if (!name.empty() && name[0] == '@') {
-                const graph::ContextValue* ctx = graph::findContextValue(name.substr(1));
-                if (ctx) out += contextExpression(*ctx, scope);
-                else fail("node definition \"" + d->type + "\": unknown context {{" + name + "}}", m_graph.nodes[i].id);
-            } else if (int k = d->inputIndex(name); k >= 0) {
-                out += args[static_cast<size_t>(k)];
-            } else if (std::find(d->samplers.begin(), d->samplers.end(), name) != d->samplers.end()) {
-                out += samplerName(i, name);
-            } else {
-                fail("node definition \"" + d->type + "\": unknown placeholder {{" + name + "}}", m_graph.nodes[i].id);
+        for (const TemplatePiece& piece : templateOf(templ, i)) {
+            switch (piece.kind) {
+                case Kind::Text: out += piece.text; break;
+                case Kind::Input: out += args[piece.input]; break;
+                case Kind::Sampler: out += samplerName(i, std::string(piece.text)); break;
+                case Kind::Context: out += contextExpression(*piece.context, scope); break;
+                case Kind::UnknownContext:
+                    fail("node definition \"" + d->type + "\": unknown context {{" + std::string(piece.text) + "}}", m_graph.nodes[i].id);
+                    break;
+                case Kind::Unknown:
+                    fail("node definition \"" + d->type + "\": unknown placeholder {{" + std::string(piece.text) + "}}",
+                         m_graph.nodes[i].id);
+                    break;
             }
-            pos = close + 2;
         }
-        out += templ.substr(pos);
     }
 
     // A function input's arguments, each after `separator`: its subgraph's function (or its
@@ -605,7 +703,7 @@ private:
             body.endLine(mapEntry(m_root));
         }
 
-        Emitter e;
+        Emitter e;  // the header
         e.line("#version " + std::to_string(glslVersion) + " core");
         e.line("// generated by shadegraph from " + quoted(m_graph.name) + " - do not edit");
         e.block(*shaders::findEmbedded("lib/scene.glsl"));
@@ -640,13 +738,17 @@ private:
             e << "uniform sampler2D " << m_samplers[k].name << ";";
             e.endLine(m_samplerEntries[k]);
         }
-        e.append(functions);
 
-        e.line("void main() {");
-        e.line("    sg_init_context();");
-        e.append(body);
-        e.line("}");
-        return e;
+        // The whole stage in one allocation of its final size: header, functions, main() around the body.
+        Emitter whole;
+        whole.reserve(e.size() + functions.size() + body.size() + 64, e.lines() + functions.lines() + body.lines() + 3);
+        whole.append(e);
+        whole.append(functions);
+        whole.line("void main() {");
+        whole.line("    sg_init_context();");
+        whole.append(body);
+        whole.line("}");
+        return whole;
     }
 
     static void appendLiteral(std::string& out, const UniformInfo& u) {
@@ -755,6 +857,7 @@ private:
     std::vector<int> m_mapEntries;       // per node: its source-map entry, or kNoNode before its first line
     std::vector<std::string> m_mapIds;   // the source map's table of node ids
     std::unordered_map<std::string, std::string> m_samplerNames;
+    std::unordered_map<const std::string*, Template> m_templates;  // by the template text's address
 };
 
 }  // namespace

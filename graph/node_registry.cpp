@@ -73,7 +73,8 @@ NodeRegistry& NodeRegistry::operator=(NodeRegistry&& other) noexcept {
 }
 
 const NodeDefinition* NodeRegistry::resolve(const Node& node, std::string* error) const {
-    const NodeDefinition* base = find(node.type);
+    auto byType = m_byType.find(node.type);  // not find(): its string_view would be copied into a key
+    const NodeDefinition* base = byType == m_byType.end() ? nullptr : &m_definitions[byType->second];
     if (!base || !base->portsFromCode) return base;
     const Json* code = node.setting("code");
     const SettingDef* codeSetting = base->findSetting("code");

@@ -155,11 +155,14 @@ private:
             }
         }
         m_typing.links.resize(inputs);
+        m_values.assign(inputs, nullptr);
         m_typing.inputTypes.resize(inputs, ValueType::Float);
         m_typing.outputTypes.resize(outputs, ValueType::Float);
     }
 
     const NodeDefinition* def(size_t i) const { return m_typing.definitions[i]; }
+    // Node i's value of its definition's input k (as Node::input() finds it), or nullptr.
+    const InputValue* value(size_t i, size_t k) const { return m_values[m_typing.firstInput[i] + k]; }
 
     // The link's target by name; the slow way, for the error paths that walk links in file order.
     LinkTarget target(const Link& link) const {
@@ -185,10 +188,13 @@ private:
                 continue;
             }
             const InputDef& in = def->inputs[static_cast<size_t>(k)];
+            // The first input of a name counts, as in Node::input().
+            const size_t slot = m_typing.firstInput[i] + static_cast<size_t>(k);
+            const bool first = !m_values[slot];
+            if (first) m_values[slot] = &value;
             if (const Link* link = asLink(value)) {
                 const LinkTarget t = target(*link);
-                // The slot follows Node::input(name), which finds the first input of that name.
-                if (&value == n.input(name)) m_typing.links[m_typing.firstInput[i] + static_cast<size_t>(k)] = t;
+                if (first) m_typing.links[slot] = t;
                 if (t.node < 0) {
                     error(path() + "/link", label(n) + ": input \"" + name + "\" links to missing node \"" + link->node + "\"",
                           n.id, name);
@@ -330,7 +336,7 @@ private:
     // The type that reaches input k of node i: the linked output's, the constant's shape, or the default's.
     std::optional<ValueType> sourceType(size_t i, size_t k) const {
         const InputDef& in = def(i)->inputs[k];
-        const InputValue* v = m_graph.nodes[i].input(in.name);
+        const InputValue* v = value(i, k);
         if (!v) return in.contextDefault.empty() ? *typeWithComponents(in.defaultValue.size) : findContextValue(in.contextDefault)->type;
         if (!asLink(*v)) return typeWithComponents(asConstant(*v)->size);
         const LinkTarget& t = m_typing.link(i, k);
@@ -357,7 +363,7 @@ private:
             for (size_t k = 0; k < def->inputs.size(); ++k) {
                 const InputDef& in = def->inputs[k];
                 inputs[k] = resolve(in.type);
-                const InputValue* v = n.input(in.name);
+                const InputValue* v = value(i, k);
                 const Link* link = v ? asLink(*v) : nullptr;
                 if (link && sources[k] && !canCoerce(*sources[k], inputs[k])) {
                     error(nodePath(i) + "/inputs/" + in.name + "/link",
@@ -393,6 +399,7 @@ private:
     bool m_checkFiles;
     GraphTyping& m_typing;
     std::vector<bool> m_duplicate;  // per node: a later node with an id taken before
+    std::vector<const InputValue*> m_values;  // per definition input, laid out like m_typing.links
     std::vector<Diagnostic> m_diagnostics;
 };
 

@@ -137,6 +137,26 @@ TEST(Codegen, SourceMapPointsAtNodes) {
     EXPECT_EQ(r.program.sourceMap.fragmentLines.size(), static_cast<size_t>(line - 1));
 }
 
+TEST(Codegen, SourceMapKeepsEachIdOnceAndFindsANodesFirstLine) {
+    auto r = compile(kChain);
+    const codegen::SourceMap& map = r.program.sourceMap;
+    EXPECT_EQ(std::set<std::string>(map.nodes.begin(), map.nodes.end()).size(), map.nodes.size());
+    const int first = map.firstLineOf(codegen::Stage::Fragment, "shade");
+    ASSERT_GT(first, 0);
+    EXPECT_EQ(map.nodeAt(codegen::Stage::Fragment, first), "shade");
+    EXPECT_NE(map.nodeAt(codegen::Stage::Fragment, first - 1), "shade");
+    EXPECT_EQ(map.firstLineOf(codegen::Stage::Fragment, "unused"), 0) << "pruned nodes produce no lines";
+
+    codegen::SourceMap byHand;
+    byHand.setLine(codegen::Stage::Vertex, 3, "a");
+    byHand.setLine(codegen::Stage::Vertex, 5, "a");
+    EXPECT_EQ(byHand.nodes, std::vector<std::string>{"a"});
+    EXPECT_EQ(byHand.vertexLines, (std::vector<int>{-1, -1, 0, -1, 0}));
+    EXPECT_EQ(byHand.firstLineOf(codegen::Stage::Vertex, "a"), 3);
+    EXPECT_EQ(byHand.nodeAt(codegen::Stage::Vertex, 4), "");
+    EXPECT_EQ(byHand.nodeAt(codegen::Stage::Fragment, 3), "");
+}
+
 TEST(Codegen, Deterministic) {
     auto a = compile(kChain), b = compile(kChain);
     EXPECT_EQ(a.program.fragmentSource, b.program.fragmentSource);
