@@ -231,9 +231,9 @@ void App::drawSidePanel() {
 
 void App::drawHelp() {
     if (!m_helpOpen) return;
-    ImGui::SetNextWindowSize(ImVec2(620, 0), ImGuiCond_Appearing);
     ImGui::SetNextWindowPos(ImGui::GetMainViewport()->GetCenter(), ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
-    if (ImGui::Begin("Shortcuts (F1)", &m_helpOpen, ImGuiWindowFlags_NoSavedSettings)) {
+    // Sized to its longest line: a fixed width cut the text off.
+    if (ImGui::Begin("Shortcuts (F1)", &m_helpOpen, ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_AlwaysAutoResize)) {
         if (ImGui::BeginTable("shortcuts", 2, ImGuiTableFlags_RowBg)) {
             for (const auto& row : kShortcuts) {
                 ImGui::TableNextRow();
@@ -340,6 +340,7 @@ void App::newDocument() {
     m_document = Document(starterGraph());
     m_canvas.frameAll();
     m_recovery.discard();
+    m_status = "new graph";
 }
 
 void App::openFile(const std::string& path) {

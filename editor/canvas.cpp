@@ -442,7 +442,7 @@ void Canvas::drawNode(const CanvasContext& context, const Layouts& layouts, size
     const bool selected = m_selection.count(node.id) > 0;
 
     draw->AddRectFilled(add(min, ImVec2(3, 4)), add(max, ImVec2(3, 4)), IM_COL32(0, 0, 0, 70), rounding);
-    draw->AddRectFilled(min, max, IM_COL32(48, 48, 52, 240), rounding);
+    draw->AddRectFilled(min, max, IM_COL32(48, 48, 52, 255), rounding);  // opaque: links behind stay hidden
     const ImVec2 headerMax = m_view.gridToScreen(ImVec2(layout.max.x, layout.min.y + kHeaderHeight));
     draw->AddRectFilled(min, headerMax, def ? categoryColor(def->category) : IM_COL32(160, 30, 30, 255), rounding,
                         ImDrawFlags_RoundCornersTop);

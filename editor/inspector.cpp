@@ -7,6 +7,7 @@
 #include <imgui.h>
 #include <imgui_stdlib.h>
 
+#include "editor/imgui_values.h"
 #include "editor/probe.h"
 #include "graph/commands.h"
 #include "graph/validate.h"
@@ -105,7 +106,7 @@ void Inspector::drawInput(Document& document, const graph::Node& node, const gra
     if (ImGui::IsItemHovered() && !input.doc.empty()) ImGui::SetTooltip("%s", input.doc.c_str());
     bool merge = false;
     if (m_edits.changed(changed, &merge)) {
-        for (int i = 0; i < shown.size; ++i) shown.v[static_cast<size_t>(i)] = f[i];
+        for (int i = 0; i < shown.size; ++i) shown.v[static_cast<size_t>(i)] = fromWidget(f[i]);
         document.execute(graph::setInput(node.id, input.name, graph::InputValue(shown)), merge);
     }
     ImGui::PopID();

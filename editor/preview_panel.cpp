@@ -8,6 +8,7 @@
 #include <imgui.h>
 
 #include "codegen/glsl_check.h"
+#include "editor/imgui_values.h"
 #include "editor/probe.h"
 #include "graph/commands.h"
 
@@ -24,6 +25,9 @@ render::RenderSettings settingsFor(const graph::Graph& graph, int size, int samp
 }
 
 const char* kLightTypes[] = {"point", "directional", "spot"};
+
+// `x` rounded to 1/steps: an orbit or zoom saves 2.7, not 2.7000000000000002.
+double tidy(double x, double steps) { return std::round(x * steps) / steps; }
 
 // The ids of the nodes the output node depends on (through links, function inputs included).
 std::unordered_set<std::string> nodesFeedingOutput(const graph::Graph& graph, const graph::NodeRegistry& registry) {
@@ -217,12 +221,12 @@ void PreviewPanel::drawImage(Document& document, float size) {
     bool changed = false;
     if (ImGui::IsItemActive() && ImGui::IsMouseDragging(ImGuiMouseButton_Left, 0.0f)) {
         const ImVec2 delta = ImGui::GetIO().MouseDelta;
-        preview.camera.yaw = std::fmod(preview.camera.yaw - delta.x * 0.5, 360.0);
-        preview.camera.pitch = std::clamp(preview.camera.pitch + delta.y * 0.5, -89.0, 89.0);
+        preview.camera.yaw = tidy(std::fmod(preview.camera.yaw - delta.x * 0.5, 360.0), 100.0);
+        preview.camera.pitch = tidy(std::clamp(preview.camera.pitch + delta.y * 0.5, -89.0, 89.0), 100.0);
         changed = delta.x != 0.0f || delta.y != 0.0f;
     }
     if (ImGui::IsItemHovered() && ImGui::GetIO().MouseWheel != 0.0f) {
-        preview.camera.distance = std::clamp(preview.camera.distance * std::pow(0.9, ImGui::GetIO().MouseWheel), 1.2, 50.0);
+        preview.camera.distance = tidy(std::clamp(preview.camera.distance * std::pow(0.9, ImGui::GetIO().MouseWheel), 1.2, 50.0), 1e4);
         changed = true;
     }
     bool merge = false;
@@ -267,7 +271,7 @@ void PreviewPanel::drawControls(Document& document) {
     float background[3] = {float(preview.background[0]), float(preview.background[1]), float(preview.background[2])};
     ImGui::SameLine();
     edited(ImGui::ColorEdit3("background", background, ImGuiColorEditFlags_NoInputs));
-    for (int i = 0; i < 3; ++i) preview.background[i] = background[i];
+    for (int i = 0; i < 3; ++i) preview.background[i] = fromWidget(background[i]);
 
     for (size_t i = 0; i < preview.lights.size(); ++i) {
         graph::Light& light = preview.lights[i];
@@ -281,18 +285,18 @@ void PreviewPanel::drawControls(Document& document) {
         float colour[3] = {float(light.color[0]), float(light.color[1]), float(light.color[2])};
         ImGui::SameLine();
         edited(ImGui::ColorEdit3("##colour", colour, ImGuiColorEditFlags_NoInputs));
-        for (int c = 0; c < 3; ++c) light.color[c] = colour[c];
+        for (int c = 0; c < 3; ++c) light.color[c] = fromWidget(colour[c]);
         float intensity = float(light.intensity);
         ImGui::SameLine();
         ImGui::SetNextItemWidth(60);
         edited(ImGui::DragFloat("##intensity", &intensity, 0.01f, 0.0f, 10.0f, "%.2f"));
-        light.intensity = intensity;
+        light.intensity = fromWidget(intensity);
         ImGui::SameLine();
         const bool remove = ImGui::SmallButton("x");
         graph::Vec3d& vector = light.type == graph::LightType::Directional ? light.direction : light.position;
         float v[3] = {float(vector[0]), float(vector[1]), float(vector[2])};
         edited(ImGui::DragFloat3(light.type == graph::LightType::Directional ? "direction" : "position", v, 0.05f));
-        for (int c = 0; c < 3; ++c) vector[c] = v[c];
+        for (int c = 0; c < 3; ++c) vector[c] = fromWidget(v[c]);
         ImGui::PopID();
         if (remove) {
             preview.lights.erase(preview.lights.begin() + static_cast<long>(i));

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "editor/canvas.h"
+#include "editor/imgui_values.h"
 #include "editor/starter_graph.h"
 #include "graph/validate.h"
 #include "headless_imgui.h"
@@ -183,3 +184,13 @@ TEST(NodeSearch, PendingLinkFiltersToNodesThatAcceptIt) {
 }
 
 }  // namespace
+
+// A value typed or dragged in a widget (a float) is saved as the decimal the user saw.
+TEST(WidgetValues, AFloatFromAWidgetBecomesItsShortestDecimal) {
+    EXPECT_EQ(editor::fromWidget(0.45f), 0.45);
+    EXPECT_EQ(editor::fromWidget(0.02f), 0.02);
+    EXPECT_EQ(editor::fromWidget(40.0f), 40.0);
+    EXPECT_EQ(editor::fromWidget(-1.5e-7f), -1.5e-7);
+    EXPECT_EQ(graph::Json(editor::fromWidget(0.45f)).dump(), "0.45");
+    EXPECT_EQ(static_cast<float>(editor::fromWidget(0.1f + 0.2f)), 0.1f + 0.2f) << "still the same float";
+}
