@@ -566,21 +566,9 @@ TEST_F(EditorWindow, ArrangeNodesUnpilesTheGraphInOneUndoStep) {
 
 // The lecture's bumpy orange, opened from a file: the screenshot in the README comes from here.
 TEST_F(EditorWindow, BumpyOrangeShowsInPreviewAndThumbnails) {
-    const char* bumpy = R"({
-  "format": "shadegraph", "version": 1, "name": "Bumpy orange", "shading": "fragment",
-  "preview": {"mesh": "sphere", "camera": {"yaw": 30, "pitch": 15, "distance": 3.0, "fov": 45},
-              "lights": [{"type": "point", "position": [2, 3, 4], "color": [1, 1, 1], "intensity": 1.0}],
-              "background": [0.1, 0.1, 0.12]},
-  "nodes": [
-    {"id": "uv", "type": "texcoord", "pos": [0, 0]},
-    {"id": "n", "type": "noise", "pos": [220, 0], "inputs": {"uv": {"link": "uv.uv"}, "scale": 40.0}},
-    {"id": "bump", "type": "bump", "pos": [440, 0], "inputs": {"height": {"link": "n.value"}, "strength": 0.02}},
-    {"id": "shade", "type": "blinn_phong", "pos": [660, 0],
-     "inputs": {"kd": [1.0, 0.5, 0.0], "ks": [0.3, 0.3, 0.3], "shininess": 40.0, "normal": {"link": "bump.normal"}}},
-    {"id": "out", "type": "output", "pos": [880, 0], "inputs": {"color": {"link": "shade.color"}}}
-  ]
-})";
-    std::ofstream(m_file) << bumpy;
+    // The example itself, so the README's screenshot shows the graph its recipe builds.
+    std::filesystem::copy_file(std::filesystem::path(SHADEGRAPH_SOURCE_DIR) / "examples" / "bumpy_orange.json", m_file,
+                               std::filesystem::copy_options::overwrite_existing);
     editor::App app(*m_window, options());
     WindowDriver ui(app);
     ASSERT_TRUE(ui.settle());
