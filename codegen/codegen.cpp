@@ -8,6 +8,8 @@
 #include <unordered_map>
 #include <unordered_set>
 
+#include "codegen/text.h"
+#include "graph/string_table.h"
 #include "graph/validate.h"
 #include "shaders/embedded.h"
 
@@ -21,8 +23,10 @@ using graph::OutputDef;
 using graph::PortType;
 using graph::ValueType;
 
+namespace {
+
 // glslFloat() appended to `out`: the packed uniform array alone holds thousands of them.
-static void appendGlslFloat(std::string& out, double x) {
+void appendGlslFloat(Text& out, double x) {
     char buf[64];
     auto [end, ec] = std::to_chars(buf, buf + sizeof buf, static_cast<float>(x));
     const std::string_view s(buf, ec == std::errc() ? static_cast<size_t>(end - buf) : 0);
@@ -30,17 +34,19 @@ static void appendGlslFloat(std::string& out, double x) {
     if (s.find_first_of(".e") == std::string_view::npos) out += ".0";
 }
 
+}  // namespace
+
 std::string glslFloat(double x) {
-    std::string s;
+    Text s;
     appendGlslFloat(s, x);
-    return s;
+    return s.str();
 }
 
 namespace {
 
-void appendInt(std::string& out, size_t n) {
+void appendInt(Text& out, size_t n) {
     char buf[24];
-    out.append(buf, static_cast<size_t>(std::to_chars(buf, buf + sizeof buf, n).ptr - buf));
+    out += std::string_view(buf, static_cast<size_t>(std::to_chars(buf, buf + sizeof buf, n).ptr - buf));
 }
 
 // The embedded text of a shared module, stage-specific if there is such a version.
@@ -52,7 +58,7 @@ std::optional<std::string_view> libText(const std::string& name, Stage stage) {
 
 // A node id as a GLSL identifier fragment: letters and digits kept, anything else one '_'.
 // GLSL reserves "gl_" prefixes and "__" anywhere; callers add a prefix and uniqueness.
-void appendIdentifierPart(std::string& out, const std::string& id) {
+void appendIdentifierPart(Text& out, const std::string& id) {
     constexpr size_t kMax = 48;  // a readable prefix: glslang refuses names past 1024 characters
     char part[kMax];
     size_t n = 0;
@@ -64,11 +70,11 @@ void appendIdentifierPart(std::string& out, const std::string& id) {
     }
     while (n > 0 && part[n - 1] == '_') --n;
     if (n == 0) part[n++] = 'x';
-    out.append(part, n);
+    out += std::string_view(part, n);
 }
 
 // A comment-safe, ASCII, one-line rendering of user text, appended to `out`.
-void appendQuoted(std::string& out, const std::string& s) {
+void appendQuoted(Text& out, const std::string& s) {
     const bool plain = std::all_of(s.begin(), s.end(), [](char c) { return c >= 0x20 && c < 0x7f && c != '"' && c != '\\'; });
     if (!plain) {
         out += graph::Json(s).dump(-1, ' ', true, graph::Json::error_handler_t::replace);
@@ -80,59 +86,26 @@ void appendQuoted(std::string& out, const std::string& s) {
 }
 
 std::string quoted(const std::string& s) {
-    std::string out;
+    Text out;
     appendQuoted(out, s);
-    return out;
+    return out.str();
 }
 
-// Unique GLSL names: a taken name gets "_2", "_3", ... A hash set with open addressing over one
-// array of slots: a 10,000-node graph claims some 17,000 names, and a node-based set spent most of
-// its time allocating and freeing a node per name.
+// Unique GLSL names: a taken name gets "_2", "_3", ... (a 10,000-node graph claims some 17,000).
 class NameTable {
 public:
-    // Room for `names` claims without growing.
-    void reserve(size_t names) {
-        m_names.reserve(names);
-        m_hashes.reserve(names);
-        if (2 * names > m_slots.size()) rehash(2 * names);
+    void reserve(size_t names) { m_taken.reserve(names, 16 * names); }
+    // `base`, or if that is taken `base_2`, `base_3`, ...: the number of the name claimed.
+    size_t claim(std::string_view base) {
+        bool added = false;
+        size_t number = m_taken.insert(base, &added);
+        for (int k = 2; !added; ++k) number = m_taken.insert(std::string(base) + "_" + std::to_string(k), &added);
+        return number;
     }
-
-    std::string claim(const std::string& base) {
-        if (insert(base)) return base;
-        for (int k = 2;; ++k)
-            if (std::string name = base + "_" + std::to_string(k); insert(name)) return name;
-    }
+    std::string_view operator[](size_t number) const { return m_taken[number]; }
 
 private:
-    // Adds `name`; false if it is there already.
-    bool insert(const std::string& name) {
-        if (2 * (m_names.size() + 1) > m_slots.size()) rehash(4 * (m_names.size() + 1));  // at most half full
-        const size_t hash = std::hash<std::string>{}(name);
-        size_t slot = hash & (m_slots.size() - 1);
-        for (; m_slots[slot] != 0; slot = (slot + 1) & (m_slots.size() - 1)) {  // linear probing
-            const size_t k = m_slots[slot] - 1;
-            if (m_hashes[k] == hash && m_names[k] == name) return false;
-        }
-        m_slots[slot] = static_cast<uint32_t>(m_names.size() + 1);
-        m_names.push_back(name);
-        m_hashes.push_back(hash);
-        return true;
-    }
-
-    void rehash(size_t atLeast) {
-        size_t size = 64;
-        while (size < atLeast) size *= 2;
-        m_slots.assign(size, 0);
-        for (size_t k = 0; k < m_names.size(); ++k) {
-            size_t slot = m_hashes[k] & (size - 1);
-            while (m_slots[slot] != 0) slot = (slot + 1) & (size - 1);
-            m_slots[slot] = static_cast<uint32_t>(k + 1);
-        }
-    }
-
-    std::vector<std::string> m_names;  // in the order claimed
-    std::vector<size_t> m_hashes;      // of m_names
-    std::vector<uint32_t> m_slots;     // 0: free, else 1 + an index into m_names; a power of two long
+    graph::StringTable m_taken;
 };
 
 constexpr int kNoNode = SourceMap::kNoNode;
@@ -146,10 +119,10 @@ public:
         return *this;
     }
     // The buffer, for code that appends to the current line itself (numbers, quoted text).
-    std::string& text() { return m_text; }
+    Text& text() { return m_text; }
     // Ends the current line; it, and every line of a multi-line text in it, came from `node`.
     void endLine(int node = kNoNode) {
-        const std::string_view line = std::string_view(m_text).substr(m_lineStart);
+        const std::string_view line = m_text.view().substr(m_lineStart);
         for (size_t at = line.find('\n'); at != std::string_view::npos; at = line.find('\n', at + 1)) m_nodes.push_back(node);
         m_nodes.push_back(node);
         m_text += '\n';
@@ -163,24 +136,41 @@ public:
         while (!text.empty() && text.back() == '\n') text.remove_suffix(1);
         line(text, node);
     }
-    void append(const Emitter& other) {
-        m_text += other.m_text;
-        m_lineStart = m_text.size();
-        m_nodes.insert(m_nodes.end(), other.m_nodes.begin(), other.m_nodes.end());
-    }
     void reserve(size_t bytes, size_t lines) {
         m_text.reserve(bytes);
         m_nodes.reserve(lines);
     }
-    size_t size() const { return m_text.size(); }
-    size_t lines() const { return m_nodes.size(); }
-    std::vector<int>& nodes() { return m_nodes; }
+    std::string_view source() const { return m_text.view(); }
+    const std::vector<int>& nodes() const { return m_nodes; }
 
 private:
-    std::string m_text;
+    Text m_text;
     size_t m_lineStart = 0;    // where the current line begins in m_text
     std::vector<int> m_nodes;  // per line: an index into SourceMap::nodes, or kNoNode
 };
+
+// A stage's source and, per line, its source-map entry.
+struct StageCode {
+    std::string source;
+    std::vector<int> lines;
+};
+
+// The emitters' text one after the other, in one allocation of its final size.
+StageCode join(std::initializer_list<const Emitter*> parts) {
+    StageCode code;
+    size_t bytes = 0, lines = 0;
+    for (const Emitter* e : parts) {
+        bytes += e->source().size();
+        lines += e->nodes().size();
+    }
+    code.source.reserve(bytes);
+    code.lines.reserve(lines);
+    for (const Emitter* e : parts) {
+        code.source += e->source();
+        code.lines.insert(code.lines.end(), e->nodes().begin(), e->nodes().end());
+    }
+    return code;
+}
 
 // A piece of a definition's GLSL template: text, or a {{input}}, {{sampler}} or {{@context}}.
 struct TemplatePiece {
@@ -264,18 +254,18 @@ public:
         reserve();
         nameEverything();
         p.glslVersion = version();
-        Emitter graphStage = emitGraphStage(p.graphStage, p.glslVersion);
-        Emitter fixedStage = emitFixedStage(p.graphStage);
+        StageCode graphStage = emitGraphStage(p.graphStage, p.glslVersion);
+        StageCode fixedStage = emitFixedStage(p.graphStage);
         if (m_packedSlots > 0) {
             p.packedArray = kPackedArray;
             p.packedSlots = m_packedSlots;
         }
-        Emitter& fragmentStage = p.graphStage == Stage::Fragment ? graphStage : fixedStage;
-        Emitter& vertexStage = p.graphStage == Stage::Fragment ? fixedStage : graphStage;
-        p.fragmentSource = std::move(fragmentStage.text());
-        p.vertexSource = std::move(vertexStage.text());
-        p.sourceMap.fragmentLines = std::move(fragmentStage.nodes());
-        p.sourceMap.vertexLines = std::move(vertexStage.nodes());
+        StageCode& fragmentStage = p.graphStage == Stage::Fragment ? graphStage : fixedStage;
+        StageCode& vertexStage = p.graphStage == Stage::Fragment ? fixedStage : graphStage;
+        p.fragmentSource = std::move(fragmentStage.source);
+        p.vertexSource = std::move(vertexStage.source);
+        p.sourceMap.fragmentLines = std::move(fragmentStage.lines);
+        p.sourceMap.vertexLines = std::move(vertexStage.lines);
         p.sourceMap.nodes = std::move(m_mapIds);
         p.uniforms = std::move(m_uniforms);
         p.samplers = std::move(m_samplers);
@@ -419,15 +409,24 @@ private:
 
     void nameEverything() {
         m_idents.resize(m_graph.nodes.size());
-        std::string base;
         for (size_t i : m_allNodes) {
-            base = "n_";
-            appendIdentifierPart(base, m_graph.nodes[i].id);
-            m_idents[i] = m_names.claim(base);
+            m_base.clear();
+            m_base += "n_";
+            appendIdentifierPart(m_base, m_graph.nodes[i].id);
+            m_idents[i] = m_names.claim(m_base.view());
         }
-        for (auto& f : m_functions)
-            f.name = m_names.claim(m_idents[f.node] + "_" + def(f.node)->inputs[f.input].name + "_fn");
+        for (auto& f : m_functions) {
+            m_base.clear();
+            m_base += m_names[m_idents[f.node]];
+            m_base += '_';
+            m_base += def(f.node)->inputs[f.input].name;
+            m_base += "_fn";
+            f.name = claimName(m_base.view());
+        }
     }
+
+    // A unique name for a uniform, sampler or function (names that leave the generator as strings).
+    std::string claimName(std::string_view base) { return std::string(m_names[m_names.claim(base)]); }
 
     int version() const {
         int v = 330;
@@ -440,15 +439,15 @@ private:
         return v;
     }
 
-    void appendOutputVar(std::string& out, size_t node, const std::string& output) const {
-        out += m_idents[node];
+    void appendOutputVar(Text& out, size_t node, const std::string& output) const {
+        out += m_names[m_idents[node]];
         out += '_';
         out += output;
     }
 
     // Appends the GLSL for input k of node i, coerced to the input's resolved type; declares
     // uniforms as needed.
-    void appendArgument(std::string& out, size_t i, size_t k, const Scope& scope) {
+    void appendArgument(Text& out, size_t i, size_t k, const Scope& scope) {
         const Node& n = m_graph.nodes[i];
         const InputDef& in = def(i)->inputs[k];
         const ValueType want = inputType(i, k);
@@ -465,12 +464,16 @@ private:
         } else if (!in.contextDefault.empty()) {
             const graph::ContextValue* ctx = graph::findContextValue(in.contextDefault);
             const graph::Coercion c = graph::coercion(ctx->type, want);
-            out.append(c.prefix).append(contextExpression(*ctx, scope)).append(c.suffix);
+            out += c.prefix;
+            out += contextExpression(*ctx, scope);
+            out += c.suffix;
             return;
         }
         const UniformInfo& u = uniformFor(i, k, v, want);
         const graph::Coercion c = graph::coercion(u.type, want);
-        out.append(c.prefix).append(u.name).append(c.suffix);
+        out += c.prefix;
+        out += u.name;
+        out += c.suffix;
     }
 
     // The uniform holding the value of unconnected input k of node i, declared on first use.
@@ -487,7 +490,7 @@ private:
             shape = want;
         }
         UniformInfo u;
-        u.name = m_names.claim(prefixedName(n, in.name));
+        u.name = claimName(prefixedName(n, in.name));
         u.type = shape;
         for (int c = 0; c < value.size; ++c) u.value[c] = static_cast<float>(value.v[c]);
         u.node = n.id;
@@ -498,13 +501,14 @@ private:
         return m_uniforms.back();
     }
 
-    // "u_<node>_<name>", the base of a uniform's or sampler's GLSL name.
-    static std::string prefixedName(const Node& n, const std::string& name) {
-        std::string base = "u_";
-        appendIdentifierPart(base, n.id);
-        base += '_';
-        base += name;
-        return base;
+    // "u_<node>_<name>", the base of a uniform's or sampler's GLSL name (in m_base).
+    std::string_view prefixedName(const Node& n, const std::string& name) {
+        m_base.clear();
+        m_base += "u_";
+        appendIdentifierPart(m_base, n.id);
+        m_base += '_';
+        m_base += name;
+        return m_base.view();
     }
 
     const std::string& contextExpression(const graph::ContextValue& ctx, const Scope& scope) const {
@@ -518,7 +522,7 @@ private:
         const Node& n = m_graph.nodes[i];
         const NodeDefinition* d = def(i);
         SamplerInfo s;
-        s.name = m_names.claim(prefixedName(n, sampler));
+        s.name = claimName(prefixedName(n, sampler));
         s.node = n.id;
         auto setting = [&](const char* name, std::string& into) {
             if (const graph::SettingDef* sd = d->findSetting(name)) into = graph::settingValue(n, *sd);
@@ -546,14 +550,14 @@ private:
 
     // Appends `templ` (an expression or sample of node i's definition) with {{input}}, {{sampler}}
     // and {{@context}} expanded.
-    void appendExpanded(std::string& out, const std::string& templ, size_t i, const std::vector<std::string>& args,
+    void appendExpanded(Text& out, const std::string& templ, size_t i, const std::vector<Text>& args,
                         const Scope& scope) {
         using Kind = TemplatePiece::Kind;
         const NodeDefinition* d = def(i);
         for (const TemplatePiece& piece : templateOf(templ, i)) {
             switch (piece.kind) {
                 case Kind::Text: out += piece.text; break;
-                case Kind::Input: out += args[piece.input]; break;
+                case Kind::Input: out += args[piece.input].view(); break;
                 case Kind::Sampler: out += samplerName(i, std::string(piece.text)); break;
                 case Kind::Context: out += contextExpression(*piece.context, scope); break;
                 case Kind::UnknownContext:
@@ -569,8 +573,8 @@ private:
 
     // A function input's arguments, each after `separator`: its subgraph's function (or its
     // constant) at each sample.
-    void appendFunctionArguments(std::string& out, const char*& separator, size_t i, size_t k,
-                                 const std::vector<std::string>& args, const Scope& scope) {
+    void appendFunctionArguments(Text& out, const char*& separator, size_t i, size_t k, const std::vector<Text>& args,
+                                 const Scope& scope) {
         const InputDef& in = def(i)->inputs[k];
         std::string function;
         for (const auto& f : m_functions)
@@ -579,7 +583,7 @@ private:
             out += separator;
             separator = ", ";
             if (function.empty()) {
-                out += args[k];
+                out += args[k].view();
                 continue;
             }
             out += function;
@@ -599,7 +603,7 @@ private:
         body.endLine(node);
         // The arguments first: they declare the node's uniforms. m_args keeps its strings'
         // capacity from node to node (no allocation per argument).
-        std::vector<std::string>& args = m_args;
+        std::vector<Text>& args = m_args;
         args.resize(d->inputs.size());
         for (size_t k = 0; k < d->inputs.size(); ++k) {
             args[k].clear();
@@ -650,7 +654,7 @@ private:
                 continue;
             }
             separate();
-            body << m_args[k];
+            body << m_args[k].view();
         }
         for (size_t k = 0; k < d->outputs.size(); ++k) {
             if (!d->outputs[k].expr.empty()) continue;
@@ -661,9 +665,12 @@ private:
         body.endLine(node);
     }
 
-    Emitter emitGraphStage(Stage stage, int glslVersion) {
+    StageCode emitGraphStage(Stage stage, int glslVersion) {
         // Body first: it decides which uniforms and samplers exist.
         Emitter body;
+        // About what a math node takes (two lines, 100 bytes): an estimate against growth by
+        // doubling, whose abandoned copies a 10,000-node body would spread over megabytes.
+        body.reserve(128 * m_order.size(), 2 * m_order.size());
         const Scope mainScope{"sg_texcoord"};
         for (size_t i : m_order) emitNode(body, i, mainScope);
         // Each function input's subgraph, with the texture coordinate as its parameter.
@@ -739,19 +746,14 @@ private:
             e.endLine(m_samplerEntries[k]);
         }
 
-        // The whole stage in one allocation of its final size: header, functions, main() around the body.
-        Emitter whole;
-        whole.reserve(e.size() + functions.size() + body.size() + 64, e.lines() + functions.lines() + body.lines() + 3);
-        whole.append(e);
-        whole.append(functions);
-        whole.line("void main() {");
-        whole.line("    sg_init_context();");
-        whole.append(body);
-        whole.line("}");
-        return whole;
+        Emitter mainBegin, mainEnd;
+        mainBegin.line("void main() {");
+        mainBegin.line("    sg_init_context();");
+        mainEnd.line("}");
+        return join({&e, &functions, &mainBegin, &body, &mainEnd});
     }
 
-    static void appendLiteral(std::string& out, const UniformInfo& u) {
+    static void appendLiteral(Text& out, const UniformInfo& u) {
         if (u.type == ValueType::Float) return appendGlslFloat(out, u.value[0]);
         out += graph::typeName(u.type);
         out += '(';
@@ -788,7 +790,7 @@ private:
         }
         const size_t slots = static_cast<size_t>(offset + 3) / 4;
         m_packedSlots = static_cast<int>(slots);
-        std::string& out = e.text();
+        Text& out = e.text();
         out += "uniform vec4 ";
         out += kPackedArray;
         out += '[';
@@ -823,7 +825,7 @@ private:
         }
     }
 
-    Emitter emitFixedStage(Stage graphStage) const {
+    StageCode emitFixedStage(Stage graphStage) const {
         Emitter e;
         e.line("#version 330 core");
         if (graphStage == Stage::Fragment) {
@@ -832,7 +834,7 @@ private:
         } else {
             e.block(*shaders::findEmbedded("stages/gouraud.frag"));
         }
-        return e;
+        return join({&e});
     }
 
     const graph::Graph& m_graph;
@@ -846,8 +848,9 @@ private:
     std::vector<FunctionInput> m_functions;
     std::vector<bool> m_used;           // per output of every node (laid out like m_typing's): read by some node
     std::vector<int> m_uniformFor;      // per input (laid out like m_typing.links): index in m_uniforms, or -1
-    std::vector<std::string> m_idents;  // per node: its GLSL name, "n_<id>"
-    std::vector<std::string> m_args;    // the current node's argument expressions
+    std::vector<size_t> m_idents;       // per node: its GLSL name ("n_<id>"), a number in m_names
+    std::vector<Text> m_args;           // the current node's argument expressions
+    Text m_base;                        // the name being built for a claim
     NameTable m_names;
     std::vector<UniformInfo> m_uniforms;
     std::vector<int> m_uniformEntries;  // per uniform: its node's source-map entry

@@ -6,6 +6,7 @@ add_library(shadegraph_graph STATIC
   json_locate.cpp
   node_definition.cpp
   node_registry.cpp
+  string_table.cpp
   validate.cpp
   value_type.cpp
 )

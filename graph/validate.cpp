@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <unordered_map>
 #include <unordered_set>
 
 namespace graph {
@@ -21,8 +22,8 @@ std::optional<NodeTyping> GraphTyping::find(const std::string& id) const {
 }
 
 int GraphTyping::indexOf(const std::string& id) const {
-    auto it = index.find(id);
-    return it == index.end() ? -1 : static_cast<int>(it->second);
+    const size_t k = ids.find(id);
+    return k == StringTable::npos ? -1 : static_cast<int>(firstWithId[k]);
 }
 
 size_t GraphTyping::typedCount() const {
@@ -122,7 +123,7 @@ private:
     void indexNodes() {
         const size_t count = m_graph.nodes.size();
         m_typing = {};
-        m_typing.index.reserve(count);
+        m_typing.ids.reserve(count, count * 8);  // an estimate of the characters: it grows if short
         m_typing.definitions.assign(count, nullptr);
         m_typing.typed.assign(count, false);
         m_typing.firstInput.resize(count);
@@ -131,11 +132,13 @@ private:
         size_t inputs = 0, outputs = 0;
         for (size_t i = 0; i < count; ++i) {
             const Node& n = m_graph.nodes[i];
-            auto [it, fresh] = m_typing.index.emplace(n.id, i);
+            bool fresh = false;
+            const size_t id = m_typing.ids.insert(n.id, &fresh);
+            if (fresh) m_typing.firstWithId.push_back(i);
             if (!fresh) {
                 m_duplicate[i] = true;
-                error(nodePath(i) + "/id", "node \"" + n.id + "\": duplicate id (also node " + std::to_string(it->second) +
-                                               "); ids must be unique", n.id, "id");
+                error(nodePath(i) + "/id", "node \"" + n.id + "\": duplicate id (also node " +
+                                               std::to_string(m_typing.firstWithId[id]) + "); ids must be unique", n.id, "id");
             }
             std::string codeError;
             const NodeDefinition* def = m_registry.resolve(n, &codeError);
@@ -167,10 +170,9 @@ private:
     // The link's target by name; the slow way, for the error paths that walk links in file order.
     LinkTarget target(const Link& link) const {
         LinkTarget t;
-        auto it = m_typing.index.find(link.node);
-        if (it == m_typing.index.end()) return t;
-        t.node = static_cast<int>(it->second);
-        if (const NodeDefinition* d = def(it->second)) t.output = d->outputIndex(link.output);
+        t.node = m_typing.indexOf(link.node);
+        if (t.node < 0) return t;
+        if (const NodeDefinition* d = def(static_cast<size_t>(t.node))) t.output = d->outputIndex(link.output);
         return t;
     }
 

@@ -4,12 +4,12 @@
 #include <filesystem>
 #include <optional>
 #include <string>
-#include <unordered_map>
 #include <vector>
 
 #include "graph/diagnostic.h"
 #include "graph/graph.h"
 #include "graph/node_registry.h"
+#include "graph/string_table.h"
 
 namespace graph {
 
@@ -46,7 +46,8 @@ struct LinkTarget {
 // and the editor never look a node, a definition or a link up by name again. Per-port facts of all
 // nodes share flat arrays (a 10,000-node graph would otherwise make some 20,000 small vectors).
 struct GraphTyping {
-    std::unordered_map<std::string, size_t> index;   // node id -> the first node with that id
+    StringTable ids;                                 // the distinct node ids, numbered in file order
+    std::vector<size_t> firstWithId;                 // per id (by number): the first node with it
     std::vector<const NodeDefinition*> definitions;  // NodeRegistry::resolve() of each node; nullptr if unknown
     // Per node: its port types are known. Not for an unknown type, a duplicate id, or a node on or
     // downstream of a cycle.

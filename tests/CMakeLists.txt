@@ -18,7 +18,8 @@ shadegraph_test(graph_tests graph
   graph/validate_test.cpp
   graph/commands_test.cpp
   graph/value_type_test.cpp
-  graph/registry_test.cpp)
+  graph/registry_test.cpp
+  graph/string_table_test.cpp)
 
 shadegraph_test(codegen_tests codegen
   codegen/codegen_test.cpp
