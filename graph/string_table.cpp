@@ -2,9 +2,16 @@
 #include "graph/string_table.h"
 
 #include <cassert>
-#include <functional>
 
 namespace graph {
+
+// FNV-1a: the strings are short (ids, GLSL names), and it inlines where std::hash is a call. The
+// slots take the low bits; folding the high half in lets every bit of the product count there.
+static size_t hashOf(std::string_view s) {
+    uint64_t h = 14695981039346656037ull;
+    for (unsigned char c : s) h = (h ^ c) * 1099511628211ull;
+    return static_cast<size_t>(h ^ (h >> 32));
+}
 
 // The slot array is kept at most three quarters full.
 static bool crowded(size_t strings, size_t slots) { return 4 * strings > 3 * slots; }
@@ -18,7 +25,7 @@ void StringTable::reserve(size_t strings, size_t characters) {
 
 size_t StringTable::insert(std::string_view s, bool* added) {
     if (crowded(size() + 1, m_slots.size())) rehash(2 * m_slots.size());
-    const size_t hash = std::hash<std::string_view>{}(s);
+    const size_t hash = hashOf(s);
     uint32_t& slot = m_slots[slotOf(s, hash)];
     if (added) *added = slot == 0;
     if (slot != 0) return slot - 1;
@@ -32,7 +39,7 @@ size_t StringTable::insert(std::string_view s, bool* added) {
 
 size_t StringTable::find(std::string_view s) const {
     if (m_slots.empty()) return npos;
-    const uint32_t slot = m_slots[slotOf(s, std::hash<std::string_view>{}(s))];
+    const uint32_t slot = m_slots[slotOf(s, hashOf(s))];
     return slot == 0 ? npos : slot - 1;
 }
 

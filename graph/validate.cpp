@@ -124,6 +124,7 @@ private:
         const size_t count = m_graph.nodes.size();
         m_typing = {};
         m_typing.ids.reserve(count, count * 8);  // an estimate of the characters: it grows if short
+        m_typing.firstWithId.reserve(count);
         m_typing.definitions.assign(count, nullptr);
         m_typing.typed.assign(count, false);
         m_typing.firstInput.resize(count);
