@@ -138,8 +138,9 @@ private:
             if (fresh) m_typing.firstWithId.push_back(i);
             if (!fresh) {
                 m_duplicate[i] = true;
-                error(nodePath(i) + "/id", "node \"" + n.id + "\": duplicate id (also node " +
-                                               std::to_string(m_typing.firstWithId[id]) + "); ids must be unique", n.id, "id");
+                const std::string first = std::to_string(m_typing.firstWithId[id]);
+                error(nodePath(i) + "/id",
+                      "node \"" + n.id + "\": duplicate id (also node " + first + "); ids must be unique", n.id, "id");
             }
             std::string codeError;
             const NodeDefinition* def = m_registry.resolve(n, &codeError);
@@ -340,7 +341,9 @@ private:
     std::optional<ValueType> sourceType(size_t i, size_t k) const {
         const InputDef& in = def(i)->inputs[k];
         const InputValue* v = value(i, k);
-        if (!v) return in.contextDefault.empty() ? *typeWithComponents(in.defaultValue.size) : findContextValue(in.contextDefault)->type;
+        if (!v)
+            return in.contextDefault.empty() ? *typeWithComponents(in.defaultValue.size)
+                                             : findContextValue(in.contextDefault)->type;
         if (!asLink(*v)) return typeWithComponents(asConstant(*v)->size);
         const LinkTarget& t = m_typing.link(i, k);
         if (!t.resolved() || !m_typing.typed[static_cast<size_t>(t.node)]) return std::nullopt;
