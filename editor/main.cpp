@@ -4,6 +4,7 @@
 #include <string>
 
 #include "editor/app.h"
+#include "editor/heap_policy.h"
 #include "editor/window.h"
 
 int main(int argc, char** argv) {
@@ -21,6 +22,7 @@ int main(int argc, char** argv) {
         options.file = argv[i];
     }
 
+    editor::retainFreedMemory();
     std::string error;
     std::unique_ptr<editor::Window> window = editor::Window::create(1600, 1000, &error);
     if (!window) {

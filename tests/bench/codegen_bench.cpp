@@ -3,6 +3,7 @@
 #include <benchmark/benchmark.h>
 
 #include "codegen/codegen.h"
+#include "editor/heap_policy.h"
 #include "graph/json_io.h"
 #include "graph/node_registry.h"
 #include "tests/bench/graph_factory.h"
@@ -56,6 +57,20 @@ BENCHMARK(BM_CodegenChain)->RangeMultiplier(10)->Range(10, 10000)->Unit(benchmar
 BENCHMARK(BM_CodegenWide)->RangeMultiplier(10)->Range(10, 10000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SaveChain)->RangeMultiplier(10)->Range(10, 10000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_LoadChain)->RangeMultiplier(10)->Range(10, 10000)->Unit(benchmark::kMillisecond);
+
+// The same codegen with the editor's heap policy (editor/heap_policy.h: freed memory stays in the
+// process, so a regeneration does not page-fault its buffers in again). Last: it changes malloc
+// for the rest of the process.
+void BM_CodegenChainRetainedHeap(benchmark::State& state) {
+    editor::retainFreedMemory();
+    codegenOf(state, bench::chainGraph(static_cast<int>(state.range(0))));
+}
+void BM_CodegenWideRetainedHeap(benchmark::State& state) {
+    editor::retainFreedMemory();
+    codegenOf(state, bench::wideGraph(static_cast<int>(state.range(0))));
+}
+BENCHMARK(BM_CodegenChainRetainedHeap)->RangeMultiplier(10)->Range(1000, 10000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_CodegenWideRetainedHeap)->RangeMultiplier(10)->Range(1000, 10000)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
