@@ -65,12 +65,12 @@ std::vector<std::pair<std::string, std::array<double, 2>>> arrangeNodes(const gr
     // Column by column from the right: each node sorted by the mean centre of the nodes it feeds
     // (already placed), stacked, and the stack centred on what it feeds.
     auto centre = [&](size_t i) { return placed[i].y + placed[i].height * 0.5; };
+    std::vector<std::vector<size_t>> columns(static_cast<size_t>(layers));
+    for (size_t i = 0; i < count; ++i) columns[static_cast<size_t>(layer[i])].push_back(i);
+    std::vector<double> key(count, 0.0);
     for (int L = 0; L < layers; ++L) {
-        std::vector<size_t> column;
-        std::vector<double> key(count, 0.0);
-        for (size_t i = 0; i < count; ++i) {
-            if (layer[i] != L) continue;
-            column.push_back(i);
+        std::vector<size_t>& column = columns[static_cast<size_t>(L)];
+        for (size_t i : column) {
             double sum = 0;
             size_t fed = 0;
             for (size_t d : dependents[i])

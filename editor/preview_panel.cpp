@@ -3,7 +3,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <unordered_set>
 
 #include <imgui.h>
 
@@ -28,24 +27,6 @@ const char* kLightTypes[] = {"point", "directional", "spot"};
 
 // `x` rounded to 1/steps: an orbit or zoom saves 2.7, not 2.7000000000000002.
 double tidy(double x, double steps) { return std::round(x * steps) / steps; }
-
-// The ids of the nodes the output node depends on (through links, function inputs included).
-std::unordered_set<std::string> nodesFeedingOutput(const graph::Graph& graph, const graph::NodeRegistry& registry) {
-    std::vector<const graph::Node*> pending;
-    for (const graph::Node& n : graph.nodes)
-        if (const graph::NodeDefinition* d = registry.resolve(n); d && d->isOutput) pending.push_back(&n);
-    std::unordered_set<std::string> seen;
-    for (const graph::Node* n : pending) seen.insert(n->id);
-    while (!pending.empty()) {
-        const graph::Node* n = pending.back();
-        pending.pop_back();
-        for (const auto& input : n->inputs)
-            if (const graph::Link* link = graph::asLink(input.second))
-                if (const graph::Node* source = graph.find(link->node); source && seen.insert(source->id).second)
-                    pending.push_back(source);
-    }
-    return seen;
-}
 
 // glslang's trailer after the first error ("'' : compilation terminated") says nothing more.
 void dropTrailers(std::vector<graph::Diagnostic>& diagnostics) {
@@ -92,10 +73,11 @@ std::vector<graph::Diagnostic> PreviewPanel::checkDetachedCustomCode(const graph
                                                                      const graph::NodeRegistry& registry) {
     std::vector<graph::Diagnostic> out;
     std::map<std::string, std::vector<graph::Diagnostic>> verdicts;
-    const std::unordered_set<std::string> used = nodesFeedingOutput(graph, registry);
+    const std::vector<std::string>& inProgram = m_live.program().sourceMap.nodes;  // every node it contains
     for (const graph::Node& n : graph.nodes) {
         const graph::NodeDefinition* d = registry.resolve(n);
-        if (!d || !d->portsFromCode || d->outputs.empty() || used.count(n.id)) continue;
+        if (!d || !d->portsFromCode || d->outputs.empty()) continue;
+        if (std::find(inProgram.begin(), inProgram.end(), n.id) != inProgram.end()) continue;
         codegen::Options options;
         options.root = graph::Link{n.id, d->outputs.front().name};
         options.initializeUniforms = false;

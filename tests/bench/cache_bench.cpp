@@ -16,8 +16,8 @@
 
 #include "codegen/codegen.h"
 #include "graph/json_io.h"
-#include "render/egl_context.h"
 #include "render/renderer.h"
+#include "tests/bench/bench_gl.h"
 
 namespace {
 
@@ -26,15 +26,6 @@ using Clock = std::chrono::steady_clock;
 
 double msSince(Clock::time_point start) { return std::chrono::duration<double, std::milli>(Clock::now() - start).count(); }
 
-render::EglContext* context() {
-    static std::unique_ptr<render::EglContext> c = [] {
-        std::string error;
-        auto made = render::EglContext::create(&error);
-        if (!made) std::fprintf(stderr, "no EGL context: %s\n", error.c_str());
-        return made;
-    }();
-    return c.get();
-}
 
 // Compile, link and first draw of `program` in `renderer`, in ms.
 double firstDrawMs(render::Renderer& renderer, const codegen::Program& program, const graph::Preview& preview) {
@@ -47,7 +38,7 @@ double firstDrawMs(render::Renderer& renderer, const codegen::Program& program, 
 }
 
 void BM_ProgramCaches(benchmark::State& state, const std::string& example) {
-    if (!context()) return state.SkipWithError("no EGL");
+    if (!bench::glContext()) return state.SkipWithError("no EGL");
     const graph::Graph g = graph::loadGraphFile(fs::path(SHADEGRAPH_SOURCE_DIR) / "examples" / example).graph;
     const codegen::Program program = codegen::generate(g, graph::NodeRegistry::builtin()).program;
     double missMs = 0, diskHitMs = 0, lookupUs = 0, steadyMs = 0;

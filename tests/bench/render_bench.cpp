@@ -10,24 +10,15 @@
 
 #include "codegen/codegen.h"
 #include "graph/json_io.h"
-#include "render/egl_context.h"
 #include "render/image_output.h"
 #include "render/renderer.h"
+#include "tests/bench/bench_gl.h"
 
 namespace {
 
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
-render::EglContext* context() {
-    static std::unique_ptr<render::EglContext> c = [] {
-        std::string error;
-        auto made = render::EglContext::create(&error);
-        if (!made) std::fprintf(stderr, "no EGL context: %s\n", error.c_str());
-        return made;
-    }();
-    return c.get();
-}
 
 double msSince(Clock::time_point start) { return std::chrono::duration<double, std::milli>(Clock::now() - start).count(); }
 
@@ -36,7 +27,7 @@ graph::Graph load(const std::string& name) {
 }
 
 void BM_SteadyFrame(benchmark::State& state, const std::string& mesh) {
-    if (!context()) return state.SkipWithError("no EGL");
+    if (!bench::glContext()) return state.SkipWithError("no EGL");
     graph::Graph g = load("blinn_phong_sphere.json");
     g.preview.mesh = mesh;
     const codegen::Result generated = codegen::generate(g, graph::NodeRegistry::builtin());
@@ -53,7 +44,7 @@ void BM_SteadyFrame(benchmark::State& state, const std::string& mesh) {
 
 // One example rendered as `shadegraph render` does, each phase timed once on a fresh cache.
 void BM_BatchPhases(benchmark::State& state, const std::string& example) {
-    if (!context()) return state.SkipWithError("no EGL");
+    if (!bench::glContext()) return state.SkipWithError("no EGL");
     const graph::Graph g = load(example);
     double codegenMs = 0, compileMs = 0, firstMs = 0, steadyMs = 0, readbackMs = 0, encodeMs = 0;
     for (auto _ : state) {

@@ -441,6 +441,15 @@ TEST_F(EditorWindow, TopologyEditRecompilesWithoutFreezingTheCanvas) {
     EXPECT_GT(after[2], after[1] + 40);
 }
 
+graph::Node customNode(const std::string& id, std::array<double, 2> pos, const std::string& code) {
+    graph::Node node;
+    node.id = id;
+    node.type = "custom";
+    node.pos = pos;
+    node.setSetting("code", graph::Json(code));
+    return node;
+}
+
 // A custom node whose code does not compile: glslang's error is on the node (a red badge, the
 // message on hover) and in the Problems tab with the line in the node's code from the frame after
 // the edit, before the driver's compile on the worker has said anything; then the driver agrees.
@@ -448,11 +457,7 @@ TEST_F(EditorWindow, BrokenCustomCodeGetsABadgeAndAProblemBeforeTheDriverCompile
     editor::App app(*m_window, options());
     WindowDriver ui(app);
     ASSERT_TRUE(ui.settle());
-    graph::Node custom;
-    custom.id = "tint";
-    custom.type = "custom";
-    custom.pos = {0, 220};
-    custom.setSetting("code", graph::Json("void tint(vec3 a, out vec3 c) {\n    c = a;\n    c += undefined_thing;\n}\n"));
+    graph::Node custom = customNode("tint", {0, 220}, "void tint(vec3 a, out vec3 c) {\n    c = a;\n    c += undefined_thing;\n}\n");
     custom.setInput("a", graph::Link{"base", "color"});
     std::vector<graph::CommandPtr> steps;
     steps.push_back(graph::addNode(custom));
@@ -512,11 +517,7 @@ TEST_F(EditorWindow, BrokenCustomCodeThatFeedsNothingStillGetsItsBadge) {
     editor::App app(*m_window, options());
     WindowDriver ui(app);
     ASSERT_TRUE(ui.settle());
-    graph::Node custom;
-    custom.id = "loose";
-    custom.type = "custom";
-    custom.pos = {0, 260};
-    custom.setSetting("code", graph::Json("void loose(float a, out float b) {\n    b = a * missing_value;\n}\n"));
+    const graph::Node custom = customNode("loose", {0, 260}, "void loose(float a, out float b) {\n    b = a * missing_value;\n}\n");
     app.document().execute(graph::addNode(custom));
     ui.frames(1);
     const std::map<std::string, std::string>& errors = app.preview().nodeErrors();
