@@ -120,6 +120,12 @@ int runFormat(const std::vector<std::string>& graphs, bool check) {
             status = kInvalid;
             continue;
         }
+        // A read-only graph is the user's choice: say so and go on with the others.
+        if (graph::isReadOnlyFile(file)) {
+            std::fprintf(stderr, "%s: error: the file is read-only, not reformatted (chmod u+w it first)\n", file.c_str());
+            status = kInvalid;
+            continue;
+        }
         std::string error;
         if (!graph::writeFileAtomically(file, text, &error)) {
             std::fprintf(stderr, "error: %s\n", error.c_str());

@@ -3,6 +3,7 @@
 #include "cli/render_command.h"
 
 #include <cstdio>
+#include <exception>
 #include <filesystem>
 #include <unistd.h>
 
@@ -103,7 +104,13 @@ int runRender(const RenderArgs& args) {
         const fs::path target = toFile ? fs::path(args.output)
                                        : fs::path(args.output) / (fs::path(file).stem().string() + "." + args.format);
         if (progress) std::fprintf(stderr, "\r\033[K[%zu/%zu] %s", i + 1, args.graphs.size(), file.c_str());
-        const int code = renderOne(file, target, args, renderer);
+        int code = kSystem;
+        // One graph's failure of the system kind (memory) fails that graph, not the batch.
+        try {
+            code = renderOne(file, target, args, renderer);
+        } catch (const std::exception& e) {
+            std::fprintf(stderr, "%s%s: error: %s\n", progress ? "\r\033[K" : "", file.c_str(), e.what());
+        }
         if (progress) std::fprintf(stderr, "\r\033[K");
         if (code != kOk) {
             ++failed;

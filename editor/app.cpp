@@ -11,6 +11,7 @@
 
 #include "editor/arrange.h"
 #include "editor/canvas_style.h"
+#include "editor/probe.h"
 #include "editor/problems_panel.h"
 #include "editor/splitter.h"
 #include "editor/starter_graph.h"
@@ -84,7 +85,7 @@ App::App(Window& window, AppOptions options)
 
 App::~App() {
     // A clean exit: nothing to recover next time (unsaved changes were confirmed away).
-    m_recovery.discard();
+    discardRecovery();
 }
 
 bool App::rendering() const { return m_preview->rendering() || (m_thumbnailsOn && m_thumbnails.rendering()); }
@@ -306,6 +307,12 @@ void App::drawMenuBar() {
         ImGui::EndMenu();
     }
     ImGui::TextDisabled("%s", m_document.title().c_str());
+    if (!m_recovery.error().empty()) {
+        // Until an autosave works again, unsaved work would not survive a crash: say so, always.
+        ImGui::SameLine();
+        ImGui::TextColored(ImVec4(1.0f, 0.35f, 0.3f, 1.0f), "  autosave failed: unsaved changes are not protected");
+        if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s\nFree some disk space, or save the graph elsewhere.", m_recovery.error().c_str());
+    }
     if (!m_status.empty()) {
         ImGui::SameLine();
         ImGui::TextDisabled("  %s", m_status.c_str());
@@ -327,6 +334,13 @@ void App::handleShortcuts() {
 
 // [SECTION] Files
 
+void App::discardRecovery() {
+    // The previous session's recovery file is the user's until they answer the prompt: opening
+    // the file given on the command line, or quitting, must not delete it.
+    if (m_recoverable) return;
+    m_recovery.discard();
+}
+
 void App::confirmThen(std::function<void()> action) {
     if (!m_document.dirty()) {
         action();
@@ -339,7 +353,7 @@ void App::confirmThen(std::function<void()> action) {
 void App::newDocument() {
     m_document = Document(starterGraph());
     m_canvas.frameAll();
-    m_recovery.discard();
+    discardRecovery();
     m_status = "new graph";
 }
 
@@ -357,42 +371,41 @@ void App::openFile(const std::string& path) {
             return;
         }
         m_recent.add(m_document.path());
-        m_recovery.discard();
+        discardRecovery();
         m_canvas.frameAll();
         m_status = "opened " + m_document.path().filename().string();
     });
 }
 
-void App::save() {
+void App::save(std::function<void()> after) {
     if (!m_document.hasPath()) {
-        saveAs();
+        saveAs(std::move(after));
         return;
     }
-    std::string error;
-    if (!m_document.save(&error)) {
-        m_error = error;
-        return;
-    }
-    m_recovery.discard();
-    m_recent.add(m_document.path());
-    m_status = "saved " + m_document.path().filename().string();
+    saveTo(m_document.path(), std::move(after));
 }
 
 void App::saveAs(std::function<void()> after) {
     const std::filesystem::path folder = m_document.hasPath() ? m_document.path().parent_path() : std::filesystem::current_path();
     const std::string name = m_document.hasPath() ? m_document.path().filename().string() : "untitled.json";
     m_dialog.open("Save graph as", folder, {".json"}, true, name);
-    m_dialogDone = [this, after](const std::string& path) {
-        std::string error;
-        if (!m_document.saveAs(withExtension(path, ".json"), &error)) {
-            m_error = error;
-            return;
-        }
-        m_recovery.discard();
-        m_recent.add(m_document.path());
-        m_status = "saved " + m_document.path().filename().string();
-        if (after) after();
-    };
+    m_dialogDone = [this, after](const std::string& path) { saveTo(withExtension(path, ".json"), after); };
+}
+
+void App::saveTo(const std::filesystem::path& path, std::function<void()> after, bool replaceReadOnly) {
+    if (!replaceReadOnly && graph::isReadOnlyFile(path)) {
+        m_readOnly = ReadOnlyQuestion{path, std::move(after)};
+        return;  // asked in drawModals
+    }
+    std::string error;
+    if (!m_document.saveAs(path, &error, graph::AtomicWriteOptions{replaceReadOnly})) {
+        m_error = error;
+        return;
+    }
+    discardRecovery();
+    m_recent.add(m_document.path());
+    m_status = "saved " + m_document.path().filename().string();
+    if (after) after();
 }
 
 void App::exportGlsl(const std::string& path) {
@@ -464,14 +477,10 @@ void App::drawModals() {
             if (action) action();
         };
         if (ImGui::Button("Save")) {
-            if (m_document.hasPath()) {
-                save();
-                if (!m_document.dirty()) run();
-            } else {
-                std::function<void()> action = std::move(m_confirmed);
-                ImGui::CloseCurrentPopup();
-                saveAs(action);
-            }
+            std::function<void()> action = std::move(m_confirmed);
+            m_confirmed = nullptr;
+            ImGui::CloseCurrentPopup();
+            save(std::move(action));
         }
         ImGui::SameLine();
         if (ImGui::Button("Discard changes")) run();
@@ -487,16 +496,52 @@ void App::drawModals() {
     if (ImGui::BeginPopupModal("Recover unsaved work?", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
         const std::string from = m_recoverable && !m_recoverable->originalPath.empty() ? m_recoverable->originalPath.string() : "an untitled graph";
         ImGui::Text("The last session ended with unsaved changes to %s.", from.c_str());
-        if (ImGui::Button("Recover")) {
+        const bool recover = ImGui::Button("Recover");
+        probe::recordItem("recovery/recover");
+        if (recover) {
             m_document.adoptUnsaved(std::move(m_recoverable->graph), m_recoverable->originalPath);
             m_recoverable.reset();
             m_canvas.frameAll();
             ImGui::CloseCurrentPopup();
         }
         ImGui::SameLine();
-        if (ImGui::Button("Discard")) {
+        const bool discard = ImGui::Button("Discard");
+        probe::recordItem("recovery/discard");
+        if (discard) {
             m_recoverable.reset();
             m_recovery.discard();
+            ImGui::CloseCurrentPopup();
+        }
+        ImGui::EndPopup();
+    }
+
+    if (m_readOnly && !m_readOnly->asked) {
+        ImGui::OpenPopup("Replace a read-only file?");
+        m_readOnly->asked = true;
+    }
+    if (ImGui::BeginPopupModal("Replace a read-only file?", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+        ImGui::Text("%s is read-only.", m_readOnly ? m_readOnly->path.string().c_str() : "The file");
+        ImGui::TextUnformatted("Replacing it keeps it read-only. Save As writes a copy elsewhere.");
+        const bool replace = ImGui::Button("Replace");
+        probe::recordItem("readonly/replace");
+        if (replace) {
+            ReadOnlyQuestion question = std::move(*m_readOnly);
+            m_readOnly.reset();
+            ImGui::CloseCurrentPopup();
+            saveTo(question.path, std::move(question.after), true);
+        }
+        ImGui::SameLine();
+        if (ImGui::Button("Save As...")) {
+            std::function<void()> after = std::move(m_readOnly->after);
+            m_readOnly.reset();
+            ImGui::CloseCurrentPopup();
+            saveAs(std::move(after));
+        }
+        ImGui::SameLine();
+        const bool cancel = ImGui::Button("Cancel");
+        probe::recordItem("readonly/cancel");
+        if (cancel) {
+            m_readOnly.reset();
             ImGui::CloseCurrentPopup();
         }
         ImGui::EndPopup();

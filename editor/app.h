@@ -72,8 +72,11 @@ private:
     void confirmThen(std::function<void()> action);
     void newDocument();
     void openFile(const std::string& path);
-    void save();
+    // Save runs `after` once the document is on disk (not when it failed or was cancelled).
+    void save(std::function<void()> after = nullptr);
     void saveAs(std::function<void()> after = nullptr);
+    void saveTo(const std::filesystem::path& path, std::function<void()> after, bool replaceReadOnly = false);
+    void discardRecovery();
     void addTextureNode(const std::string& path);
     void addNodeAtCentre(const graph::NodeDefinition& def);
     void exportGlsl(const std::string& path);
@@ -116,6 +119,12 @@ private:
     std::function<void()> m_confirmed;       // runs once unsaved changes may be dropped
     bool m_confirmRequested = false;
     std::optional<RecoveredGraph> m_recoverable;
+    struct ReadOnlyQuestion {
+        std::filesystem::path path;
+        std::function<void()> after;
+        bool asked = false;
+    };
+    std::optional<ReadOnlyQuestion> m_readOnly;  // a save that waits for "replace it anyway?"
     bool m_diskChanged = false;
     FileDialog m_dialog;
     std::function<void(const std::string&)> m_dialogDone;

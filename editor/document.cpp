@@ -65,20 +65,20 @@ void Document::adoptUnsaved(graph::Graph graph, const std::filesystem::path& pat
     m_history.markDirty();
 }
 
-bool Document::save(std::string* error) {
+bool Document::save(std::string* error, const graph::AtomicWriteOptions& options) {
     if (m_path.empty()) {
         if (error) *error = "the document has no file name yet (use Save As)";
         return false;
     }
-    return saveAs(m_path, error);
+    return saveAs(m_path, error, options);
 }
 
-bool Document::saveAs(const std::filesystem::path& path, std::string* error) {
+bool Document::saveAs(const std::filesystem::path& path, std::string* error, const graph::AtomicWriteOptions& options) {
     const std::filesystem::path absolute = std::filesystem::absolute(path);
     // File settings (textures) are relative to the graph's folder; saving elsewhere rebases them.
     graph::Graph copy = m_graph;
     rebaseFiles(copy, absolute.parent_path());
-    if (!graph::saveGraphFile(copy, absolute, error)) return false;
+    if (!graph::saveGraphFile(copy, absolute, error, options)) return false;
     m_graph = std::move(copy);
     m_path = absolute;
     m_history.markClean();

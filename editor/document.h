@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <string>
 
+#include "graph/atomic_file.h"
 #include "graph/commands.h"
 #include "graph/graph.h"
 
@@ -19,8 +20,9 @@ public:
     // Replaces the document with an untitled `graph` that is dirty (recovered work is unsaved).
     void adoptUnsaved(graph::Graph graph, const std::filesystem::path& path);
     // Writes the graph atomically to its path (save) or to `path` (save as, which also renames it).
-    bool save(std::string* error);
-    bool saveAs(const std::filesystem::path& path, std::string* error);
+    // A read-only file is refused unless `options` say to replace it (graph::writeFileAtomically).
+    bool save(std::string* error, const graph::AtomicWriteOptions& options = {});
+    bool saveAs(const std::filesystem::path& path, std::string* error, const graph::AtomicWriteOptions& options = {});
 
     // Every edit goes through here so that it can be undone.
     void execute(graph::CommandPtr command, bool merge = false);

@@ -72,6 +72,7 @@ void NodeSearch::open(ImVec2 gridPos, std::optional<PendingLink> pending) {
     m_pending = std::move(pending);
     m_filter.clear();
     m_highlight = 0;
+    ++m_generation;
 }
 
 graph::CommandPtr NodeSearch::draw(const graph::Graph& graph, const graph::NodeRegistry& registry, std::string* newId) {
@@ -84,7 +85,12 @@ graph::CommandPtr NodeSearch::draw(const graph::Graph& graph, const graph::NodeR
 
     if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
     ImGui::SetNextItemWidth(220);
+    // ImGui 1.86 keeps a field's undo stack when the same id is focused again, even though the
+    // text was cleared meanwhile: Ctrl+Z then replays edits of the old text and writes out of
+    // bounds. A fresh id per opening gives a fresh edit state.
+    ImGui::PushID(m_generation);
     ImGui::InputTextWithHint("##filter", m_pending ? "nodes taking this link" : "search nodes", &m_filter);
+    ImGui::PopID();
     probe::recordItem("search/filter");
     const std::vector<const graph::NodeDefinition*> matches = searchNodes(registry, m_filter, m_pending);
     const int before = m_highlight;

@@ -48,6 +48,9 @@ private:
     std::optional<PendingLink> m_pending;
     std::string m_filter;
     int m_highlight = 0;
+    // Counts openings: each gives the filter field a new ImGui id, so ImGui's edit state for the
+    // field (its text copy and undo stack) never outlives the text it was made for.
+    int m_generation = 0;
 };
 
 }  // namespace editor

@@ -9,12 +9,23 @@
 #include <imgui.h>
 #include <imgui_impl_glfw.h>
 #include <imgui_impl_opengl3.h>
+#include <imgui_internal.h>
 
 namespace editor {
 
 namespace {
 
 void onGlfwError(int code, const char* message) { fprintf(stderr, "shadegraph-editor: GLFW error %d: %s\n", code, message); }
+
+// ImGui 1.86 keeps the last text field's edit state (a copy of its text and its undo stack) after
+// the field loses focus, and reuses it when the same field is focused again, even when the
+// application changed the text meanwhile (an undo, a cleared search): Ctrl+Z then replays edits
+// of the old text and writes out of bounds. Forgetting the state of a field that is not being
+// edited makes every focus start fresh; only the cursor position is lost.
+void forgetInactiveTextEditState() {
+    ImGuiContext& g = *ImGui::GetCurrentContext();
+    if (g.InputTextState.ID != 0 && g.InputTextState.ID != g.ActiveId) g.InputTextState.ID = 0;
+}
 
 void requestCoreContext() {
     glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
@@ -115,6 +126,7 @@ void Window::beginFrame(SyntheticInput* input) {
     ImGui_ImplGlfw_NewFrame();
     if (input) input->apply(ImGui::GetIO());
     ImGui::NewFrame();
+    forgetInactiveTextEditState();
 }
 
 void Window::render() {

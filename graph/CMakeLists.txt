@@ -1,4 +1,5 @@
 add_library(shadegraph_graph STATIC
+  atomic_file.cpp
   commands.cpp
   diagnostic.cpp
   graph.cpp

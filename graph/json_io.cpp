@@ -5,11 +5,9 @@
 
 #include <cmath>
 #include <cstdio>
-#include <fcntl.h>
 #include <fstream>
 #include <optional>
 #include <sstream>
-#include <unistd.h>
 
 namespace graph {
 
@@ -486,34 +484,9 @@ std::string serializeGraph(const Graph& g) {
     return out;
 }
 
-bool writeFileAtomically(const std::filesystem::path& path, std::string_view text, std::string* error) {
-    const std::filesystem::path tmp = path.string() + ".tmp-" + std::to_string(::getpid());
-    auto fail = [&](const std::string& what) {
-        if (error) *error = what + ": " + path.string();
-        std::error_code ec;
-        std::filesystem::remove(tmp, ec);
-        return false;
-    };
-    const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-    if (fd < 0) return fail("cannot create a file beside");
-    size_t written = 0;
-    while (written < text.size()) {
-        const ssize_t n = ::write(fd, text.data() + written, text.size() - written);
-        if (n <= 0) {
-            ::close(fd);
-            return fail("cannot write");
-        }
-        written += static_cast<size_t>(n);
-    }
-    if (::fsync(fd) != 0 || ::close(fd) != 0) return fail("cannot flush");
-    std::error_code ec;
-    std::filesystem::rename(tmp, path, ec);
-    if (ec) return fail("cannot replace");
-    return true;
-}
-
-bool saveGraphFile(const Graph& graph, const std::filesystem::path& path, std::string* error) {
-    return writeFileAtomically(path, serializeGraph(graph), error);
+bool saveGraphFile(const Graph& graph, const std::filesystem::path& path, std::string* error,
+                   const AtomicWriteOptions& options) {
+    return writeFileAtomically(path, serializeGraph(graph), error, options);
 }
 
 }  // namespace graph

@@ -7,6 +7,7 @@
 #include <string_view>
 #include <vector>
 
+#include "graph/atomic_file.h"
 #include "graph/diagnostic.h"
 #include "graph/graph.h"
 
@@ -28,10 +29,9 @@ LoadResult loadGraphFile(const std::filesystem::path& path);
 // The canonical text of a graph, ending in a newline.
 std::string serializeGraph(const Graph& graph);
 
-// Writes `text` to `path` atomically: a temporary file beside it, flushed, then renamed over it,
-// so a failure never leaves a truncated or lost file. Returns false and sets `error` on failure.
-bool writeFileAtomically(const std::filesystem::path& path, std::string_view text, std::string* error);
-bool saveGraphFile(const Graph& graph, const std::filesystem::path& path, std::string* error);
+// Saves the canonical text atomically (writeFileAtomically: through links, mode kept).
+bool saveGraphFile(const Graph& graph, const std::filesystem::path& path, std::string* error,
+                   const AtomicWriteOptions& options = {});
 
 // 1-based line and column of a byte offset in `text`.
 std::pair<int, int> lineAndColumn(std::string_view text, size_t offset);

@@ -67,7 +67,9 @@ MipChain::Level fromImageBuf(const OIIO::ImageBuf& buf) {
 
 }  // namespace
 
-std::optional<MipChain> loadMipChain(const std::string& path, const std::string& colorspace, std::string* error) {
+namespace {
+
+std::optional<MipChain> loadMipChainOrThrow(const std::string& path, const std::string& colorspace, std::string* error) {
     if (colorspace != "srgb" && colorspace != "linear") {
         setError(error, "texture \"" + path + "\": unknown colorspace \"" + colorspace +
                             "\" (expected one of: srgb, linear)");
@@ -84,19 +86,18 @@ std::optional<MipChain> loadMipChain(const std::string& path, const std::string&
         return std::nullopt;
     }
     const OIIO::ImageSpec spec = input->spec();
-    const int channels = spec.nchannels;
-    if (spec.width <= 0 || spec.height <= 0 || channels <= 0) {
+    if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0) {
         setError(error, "cannot read texture \"" + path + "\": empty image");
         return std::nullopt;
     }
-    const auto pixelCount = static_cast<std::size_t>(spec.width) * static_cast<std::size_t>(spec.height);
-    std::vector<float> file(pixelCount * static_cast<std::size_t>(channels));
-    if (!input->read_image(0, 0, 0, channels, OIIO::TypeDesc::FLOAT, file.data())) {
-        setError(error, "cannot read texture \"" + path + "\": " + input->geterror());
+    // The header's claim is checked before anything is allocated: a small file may claim any size.
+    if (std::string tooLarge = checkTextureSize(path, spec.width, spec.height); !tooLarge.empty()) {
+        setError(error, tooLarge);
         return std::nullopt;
     }
-    input->close();
-
+    // Channels past the fourth are never used (and a header may claim thousands): not read.
+    const int channels = std::min(spec.nchannels, 4);
+    const auto pixelCount = static_cast<std::size_t>(spec.width) * static_cast<std::size_t>(spec.height);
     MipChain chain;
     chain.srgb = colorspace == "srgb";
     const OIIO::TypeDesc::BASETYPE base = static_cast<OIIO::TypeDesc::BASETYPE>(spec.format.basetype);
@@ -104,29 +105,44 @@ std::optional<MipChain> loadMipChain(const std::string& path, const std::string&
     const bool hasAlpha = channels == 2 || channels >= 4;
     const bool premultiplied = hasAlpha && spec.get_int_attribute("oiio:UnassociatedAlpha", 0) == 0;
 
-    // Expand to RGBA, decode sRGB (colour only: alpha is linear coverage) and flip the rows.
+    // Expand to RGBA, decode sRGB (colour only: alpha is linear coverage) and flip the rows. A
+    // scanline file is read in strips, so the file's own values never take a whole image of memory.
     MipChain::Level level0;
     level0.width = spec.width;
     level0.height = spec.height;
     level0.rgba.resize(pixelCount * 4);
-    for (int y = 0; y < spec.height; ++y) {
-        const float* src = file.data() + static_cast<std::size_t>(spec.height - 1 - y) *
-                                             static_cast<std::size_t>(spec.width) * static_cast<std::size_t>(channels);
-        float* dst = level0.rgba.data() + static_cast<std::size_t>(y) * static_cast<std::size_t>(spec.width) * 4;
-        for (int x = 0; x < spec.width; ++x, src += channels, dst += 4) {
-            const bool grey = channels < 3;
-            dst[0] = src[0];
-            dst[1] = grey ? src[0] : src[1];
-            dst[2] = grey ? src[0] : src[2];
-            dst[3] = channels == 2 ? src[1] : (channels >= 4 ? src[3] : 1.0f);
-            if (premultiplied && dst[3] > 0.0f) {
-                for (int c = 0; c < 3; ++c) dst[c] /= dst[3];
-            }
-            if (chain.srgb) {
-                for (int c = 0; c < 3; ++c) dst[c] = srgbToLinear(dst[c]);
+    const bool tiled = spec.tile_width > 0;
+    const int strip = tiled ? spec.height : std::min(spec.height, 64);
+    const std::size_t rowValues = static_cast<std::size_t>(spec.width) * static_cast<std::size_t>(channels);
+    std::vector<float> file(rowValues * static_cast<std::size_t>(strip));
+    for (int first = 0; first < spec.height; first += strip) {
+        const int end = std::min(spec.height, first + strip);
+        const bool read = tiled ? input->read_image(0, 0, 0, channels, OIIO::TypeDesc::FLOAT, file.data())
+                                : input->read_scanlines(0, 0, spec.y + first, spec.y + end, 0, 0, channels,
+                                                        OIIO::TypeDesc::FLOAT, file.data());
+        if (!read) {
+            setError(error, "cannot read texture \"" + path + "\": " + input->geterror());
+            return std::nullopt;
+        }
+        for (int row = first; row < end; ++row) {
+            const float* src = file.data() + static_cast<std::size_t>(row - first) * rowValues;
+            float* dst = level0.rgba.data() + static_cast<std::size_t>(spec.height - 1 - row) * static_cast<std::size_t>(spec.width) * 4;
+            for (int x = 0; x < spec.width; ++x, src += channels, dst += 4) {
+                const bool grey = channels < 3;
+                dst[0] = src[0];
+                dst[1] = grey ? src[0] : src[1];
+                dst[2] = grey ? src[0] : src[2];
+                dst[3] = channels == 2 ? src[1] : (channels >= 4 ? src[3] : 1.0f);
+                if (premultiplied && dst[3] > 0.0f) {
+                    for (int c = 0; c < 3; ++c) dst[c] /= dst[3];
+                }
+                if (chain.srgb) {
+                    for (int c = 0; c < 3; ++c) dst[c] = srgbToLinear(dst[c]);
+                }
             }
         }
     }
+    input->close();
     chain.levels.push_back(std::move(level0));
 
     // Each level from the previous one; premultiplied so transparent texels lend no colour.
@@ -150,6 +166,28 @@ std::optional<MipChain> loadMipChain(const std::string& path, const std::string&
     }
     return chain;
 }
+
+}  // namespace
+
+std::optional<MipChain> loadMipChain(const std::string& path, const std::string& colorspace, std::string* error) {
+    try {
+        return loadMipChainOrThrow(path, colorspace, error);
+    } catch (const std::bad_alloc&) {
+        // Within the pixel budget this means the machine is short of memory, not a bad file.
+        setError(error, "texture \"" + path + "\": not enough memory to load it");
+        return std::nullopt;
+    }
+}
+
+std::string checkTextureSize(const std::string& path, long long width, long long height) {
+    if (width <= kMaxTextureSide && height <= kMaxTextureSide && width * height <= kMaxTexturePixels) return "";
+    const long long megapixels = (width * height + 500000) / 1000000;
+    return "texture \"" + path + "\" is " + std::to_string(width) + "x" + std::to_string(height) + " (" +
+           std::to_string(megapixels) + " megapixels), over the limit of " + std::to_string(kMaxTextureSide) +
+           " pixels a side and " + std::to_string(kMaxTexturePixels / 1000000) +
+           " megapixels (8192x8192) a texture: scale it down";
+}
+
 
 std::optional<SamplerState> parseSamplerState(const codegen::SamplerInfo& info, std::string* error) {
     SamplerState state;

@@ -27,10 +27,21 @@ struct MipChain {
     bool floatSource = false;   // the file holds 16-bit+ integers or 32-bit floats: keep RGBA32F
 };
 
+// What one texture may be. Its levels are RGBA floats on the CPU before upload (about 21 bytes a
+// pixel with the MIP chain, and a premultiplied copy of a level while filtering one with alpha),
+// so the pixel budget keeps one load under about 2.5 GB; the side is GL's usual maximum. A file's
+// header is checked against both before anything is allocated.
+constexpr int kMaxTextureSide = 16384;
+constexpr long long kMaxTexturePixels = 8192LL * 8192LL;
+
+// "" when a width x height image fits the limits above, else the error that names `path`.
+std::string checkTextureSize(const std::string& path, long long width, long long height);
+
 // Reads `path` (PNG, JPEG, TIFF, EXR, HDR, anything OpenImageIO reads) and builds the whole MIP
 // chain. colorspace "srgb" decodes the file's values to linear before filtering (averaging
 // encoded values would darken); "linear" takes them as they are. Grey and grey+alpha become
-// RGBA. Filtering uses a Blackman-Harris kernel on alpha-premultiplied values.
+// RGBA. Filtering uses a Blackman-Harris kernel on alpha-premultiplied values. Never throws: an
+// image over the limits, or memory running out, is an error naming the file.
 std::optional<MipChain> loadMipChain(const std::string& path, const std::string& colorspace, std::string* error);
 
 // GL sampler parameters, as parsed from SamplerInfo's names.

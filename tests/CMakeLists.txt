@@ -14,6 +14,7 @@ function(shadegraph_test name label)
 endfunction()
 
 shadegraph_test(graph_tests graph
+  graph/atomic_file_test.cpp
   graph/json_io_test.cpp
   graph/validate_test.cpp
   graph/commands_test.cpp

@@ -2,11 +2,16 @@
 #include <array>
 #include <cstdlib>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <unistd.h>
 #include <memory>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "tests/support/lying_png.h"
 #include "tests/support/test_paths.h"
 
 namespace {
@@ -102,9 +107,57 @@ TEST(Cli, FormatCheck) {
     EXPECT_EQ(run("format --check " + example("blinn_phong_sphere.json")).code, 0);
 }
 
+// `format` used to overwrite a 0444 graph (and make it 0644) and to replace a link with a file.
+TEST(Cli, FormatLeavesReadOnlyFilesAloneAndWritesThroughLinks) {
+    namespace fs = std::filesystem;
+    const fs::path dir = fs::temp_directory_path() / ("sg_cli_format_" + std::to_string(::getpid()));
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    std::string text;
+    {
+        std::ifstream in(example("blinn_phong_sphere.json"));
+        text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    }
+    const std::string untidy = "  " + text;  // valid JSON, not the canonical layout
+    { std::ofstream(dir / "locked.json") << untidy; }
+    { std::ofstream(dir / "real.json") << untidy; }
+    fs::create_symlink("real.json", dir / "link.json");
+    fs::permissions(dir / "locked.json", fs::perms::owner_read | fs::perms::group_read | fs::perms::others_read);
+
+    CliRun r = run("format " + (dir / "locked.json").string() + " " + (dir / "link.json").string());
+    EXPECT_EQ(r.code, 1) << r.output;
+    EXPECT_NE(r.output.find("locked.json: error: the file is read-only"), std::string::npos) << r.output;
+    std::ifstream locked(dir / "locked.json");
+    EXPECT_EQ(std::string(std::istreambuf_iterator<char>(locked), std::istreambuf_iterator<char>()), untidy);
+    EXPECT_TRUE(fs::is_symlink(dir / "link.json"));
+    std::ifstream real(dir / "real.json");
+    EXPECT_EQ(std::string(std::istreambuf_iterator<char>(real), std::istreambuf_iterator<char>()), text);
+    fs::remove_all(dir);
+}
+
 }  // namespace
 
 namespace {
+
+// A texture whose header claims 100000x100000 aborted the whole batch with std::bad_alloc.
+TEST(Cli, RenderBatchGoesOnPastATextureClaimingAHugeSize) {
+    namespace fs = std::filesystem;
+    const fs::path dir = fs::temp_directory_path() / ("sg_cli_huge_" + std::to_string(::getpid()));
+    fs::remove_all(dir);
+    fs::create_directories(dir / "out");
+    std::ofstream(dir / "huge.png", std::ios::binary) << testing_support::pngClaiming(100000, 100000);
+    std::ofstream(dir / "huge.json") << R"({"format": "shadegraph", "version": 1, "nodes": [)"
+                                        R"({"id": "tex", "type": "texture", "settings": {"file": "huge.png"}},)"
+                                        R"({"id": "out", "type": "output", "inputs": {"color": {"link": "tex.color"}}}]})";
+    CliRun r = run("render " + (dir / "huge.json").string() + " " + example("gooch_sphere.json") + " --size 32 -o " +
+                   (dir / "out").string());
+    EXPECT_EQ(r.code, 1) << r.output;
+    EXPECT_NE(r.output.find("100000x100000"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("1 of 2 graphs failed"), std::string::npos) << r.output;
+    EXPECT_TRUE(fs::exists(dir / "out" / "gooch_sphere.png")) << "the rest of the batch must render";
+    EXPECT_FALSE(fs::exists(dir / "out" / "huge.png"));
+    fs::remove_all(dir);
+}
 
 TEST(Cli, CompiledExamplesPassGlslangValidator) {
     // The Khronos reference compiler as a separate program, on what `compile` prints for each stage.

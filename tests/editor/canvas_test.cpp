@@ -173,6 +173,35 @@ TEST_F(CanvasTest, ShiftATypeEnterPlacesANodeAtTheCursor) {
     EXPECT_EQ(canvas.selection(), (std::set<std::string>{"noise"}));
 }
 
+// ImGui kept the filter field's undo stack when the search reopened with its text cleared, and
+// Ctrl+Z replayed the old edits past the end of the new text (a heap overflow under ASan, glibc's
+// "double free or corruption" later in a normal build). Each opening must start a fresh field.
+TEST_F(CanvasTest, UndoInAReopenedSearchFieldDoesNotReplayTheOldText) {
+    const ImVec2 spot(300, 600);
+    moveTo(spot);
+    key(GLFW_KEY_A, {GLFW_KEY_LEFT_SHIFT});
+    frames(2);
+    imgui.input.text = "abcdef";
+    frames(2);
+    // A click elsewhere on the canvas closes the popup with the text still in the field.
+    moveTo(ImVec2(900, 200));
+    imgui.input.buttons[0] = true;
+    frame();
+    imgui.input.buttons[0] = false;
+    frames(2);
+    moveTo(spot);
+    key(GLFW_KEY_A, {GLFW_KEY_LEFT_SHIFT});
+    frames(2);
+    key(GLFW_KEY_Z, {GLFW_KEY_LEFT_CONTROL});
+    imgui.input.text = "af";
+    frames(2);
+    for (int i = 0; i < 2; ++i) key(GLFW_KEY_BACKSPACE);
+    imgui.input.text = "noise";
+    frames(2);
+    key(GLFW_KEY_ENTER);
+    EXPECT_TRUE(graph.find("noise")) << "the field held exactly what was typed after it reopened";
+}
+
 TEST(NodeSearch, PendingLinkFiltersToNodesThatAcceptIt) {
     const graph::NodeRegistry& registry = graph::NodeRegistry::builtin();
     const editor::PendingLink vec3Link{"n", "color", graph::ValueType::Vec3};

@@ -102,4 +102,47 @@ TEST_F(DocumentTest, RecoveryWritesAfterDirtyTimeAndRestores) {
     EXPECT_FALSE(recovery.pending());
 }
 
+// Autosave used to fail silently when its disk was full. Now the fallback folder takes the file
+// (and the next start finds it there), and when neither can, error() says so for the editor to show.
+TEST_F(DocumentTest, AutosaveThatCannotWriteFallsBackAndSaysSoWhenNothingWorks) {
+    editor::Document doc(editor::starterGraph());
+    ASSERT_TRUE(doc.saveAs(dir / "g.json", nullptr));
+    doc.execute(graph::moveNodes({"out"}, {5, 5}));
+    { std::ofstream(dir / "not_a_folder") << "a file where the config folder should be"; }
+    const fs::path brokenConfig = dir / "not_a_folder" / "config";
+
+    editor::Recovery withFallback(brokenConfig, 30.0, dir / "fallback");
+    withFallback.tick(doc, 31.0);
+    EXPECT_EQ(withFallback.error(), "");
+    EXPECT_TRUE(fs::exists(dir / "fallback" / "recovery.json"));
+    std::optional<editor::RecoveredGraph> found = editor::Recovery(brokenConfig, 30.0, dir / "fallback").pending();
+    ASSERT_TRUE(found) << "the next start must find the fallback";
+    EXPECT_EQ(graph::serializeGraph(found->graph), graph::serializeGraph(doc.graph()));
+
+    editor::Recovery nowhere(brokenConfig, 30.0, dir / "not_a_folder" / "fallback");
+    nowhere.tick(doc, 31.0);
+    EXPECT_NE(nowhere.error().find("not_a_folder"), std::string::npos) << nowhere.error();
+    // Tried again within seconds, not after another full interval.
+    fs::remove(dir / "not_a_folder");
+    nowhere.tick(doc, 6.0);
+    EXPECT_EQ(nowhere.error(), "");
+    EXPECT_TRUE(nowhere.pending());
+    nowhere.discard();
+    EXPECT_FALSE(nowhere.pending());
+}
+
+// A graph opened through a symbolic link is saved into the link's target; the link stays.
+TEST_F(DocumentTest, SavingThroughASymbolicLinkWritesItsTarget) {
+    editor::Document doc(editor::starterGraph());
+    ASSERT_TRUE(doc.saveAs(dir / "real.json", nullptr));
+    fs::create_symlink("real.json", dir / "link.json");
+    std::string error;
+    ASSERT_TRUE(doc.open(dir / "link.json", &error)) << error;
+    doc.execute(graph::moveNodes({"out"}, {5, 5}));
+    ASSERT_TRUE(doc.save(&error)) << error;
+    EXPECT_TRUE(fs::is_symlink(dir / "link.json"));
+    EXPECT_EQ(graph::loadGraphFile(dir / "real.json").graph.find("out")->pos,
+              doc.graph().find("out")->pos);
+}
+
 }  // namespace

@@ -22,6 +22,7 @@
 
 #include <gtest/gtest.h>
 
+#include "editor/recovery.h"
 #include "editor/screenshot.h"
 #include "editor/starter_graph.h"
 #include "graph/commands.h"
@@ -247,6 +248,61 @@ TEST_F(EditorWindow, BuildEditUndoSaveReopen) {
     ui2.frames(2);
     EXPECT_EQ(graph::serializeGraph(reopened.document().graph()), saved);
     EXPECT_FALSE(reopened.document().dirty());
+}
+
+// The editor started with a file used to delete the last session's recovery file while opening
+// it, before the user had answered "Recover unsaved work?": a second crash lost the work.
+TEST_F(EditorWindow, StartingWithAFileKeepsTheLastSessionsRecoveryUntilAnswered) {
+    const fs::path config = m_dir / "config";
+    {
+        editor::Document lost(editor::starterGraph());
+        ASSERT_TRUE(lost.saveAs(m_dir / "lost.json", nullptr));
+        lost.execute(graph::moveNodes({"out"}, {40, 40}));
+        editor::Recovery previous(config, 30.0);
+        previous.tick(lost, 31.0);
+        ASSERT_TRUE(previous.pending());
+    }
+    {
+        editor::App app(*m_window, options());
+        WindowDriver ui(app);
+        ui.frames(5);
+        EXPECT_EQ(app.document().path(), m_file) << "the file on the command line is open behind the prompt";
+        EXPECT_TRUE(editor::Recovery(config).pending()) << "opening the file deleted the recovery file";
+    }  // quit without answering
+    ASSERT_TRUE(editor::Recovery(config).pending()) << "quitting before answering deleted the recovery file";
+    editor::App app(*m_window, options());
+    WindowDriver ui(app);
+    ui.frames(5);
+    ui.click(centre("recovery/recover"));
+    ui.frames(2);
+    EXPECT_EQ(app.document().path().filename(), "lost.json");
+    EXPECT_TRUE(app.document().dirty());
+    EXPECT_TRUE(editor::Recovery(config).pending()) << "recovered work is unsaved: its recovery file must stay";
+}
+
+// Saving a read-only graph asks first; Replace keeps it read-only, Cancel leaves it alone.
+TEST_F(EditorWindow, SavingAReadOnlyFileAsksFirstAndKeepsItsMode) {
+    const std::string before = readFile(m_file);
+    fs::permissions(m_file, fs::perms::owner_read | fs::perms::group_read | fs::perms::others_read);
+    editor::App app(*m_window, options());
+    WindowDriver ui(app);
+    ui.frames(5);
+    app.document().execute(graph::moveNodes({"out"}, {40, 40}));
+    ui.frames(2);
+    ui.key(GLFW_KEY_S, {GLFW_KEY_LEFT_CONTROL});
+    ui.frames(2);
+    EXPECT_EQ(readFile(m_file), before) << "a read-only file was replaced without asking";
+    ui.click(centre("readonly/cancel"));
+    EXPECT_EQ(readFile(m_file), before);
+    EXPECT_TRUE(app.document().dirty());
+
+    ui.key(GLFW_KEY_S, {GLFW_KEY_LEFT_CONTROL});
+    ui.frames(2);
+    ui.click(centre("readonly/replace"));
+    EXPECT_EQ(readFile(m_file), graph::serializeGraph(app.document().graph()));
+    EXPECT_FALSE(app.document().dirty());
+    EXPECT_EQ(fs::status(m_file).permissions() & fs::perms::all,
+              fs::perms::owner_read | fs::perms::group_read | fs::perms::others_read);
 }
 
 TEST_F(EditorWindow, LinkDroppedOnEmptyCanvasOffersNodesThatTakeIt) {

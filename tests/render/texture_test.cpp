@@ -1,5 +1,8 @@
 // Texture cache: linear-light MIP chains, texel-exact nearest magnification, sampler state, LOD per distance.
 #include <cmath>
+#include <fstream>
+
+#include <sys/resource.h>
 
 #include <gtest/gtest.h>
 
@@ -8,6 +11,7 @@
 #include "gl_fixture.h"
 #include "render/srgb.h"
 #include "render/texture_cache.h"
+#include "tests/support/lying_png.h"
 
 namespace {
 
@@ -104,6 +108,38 @@ TEST(RenderTexture, MipChainOfNonPowerOfTwoHalvesDownToOne) {
     EXPECT_NEAR(chain->levels[2].rgba[0], 2.0f, 1e-3f);  // grey becomes RGB, HDR values survive
     EXPECT_NEAR(chain->levels[2].rgba[2], 2.0f, 1e-3f);
     EXPECT_NEAR(chain->levels[2].rgba[3], 1.0f, 1e-5f);
+}
+
+long peakMegabytes() {
+    rusage usage{};
+    getrusage(RUSAGE_SELF, &usage);
+    return usage.ru_maxrss / 1024;
+}
+
+// A 1 KB PNG claiming 100000x100000 threw an uncaught std::bad_alloc (render aborted, the rest of
+// the batch never rendered); one claiming 30000x30000 took 3.7 GB before failing. The header is
+// now checked against the pixel budget before anything is allocated.
+TEST(RenderTexture, AHeaderClaimingAHugeSizeIsAnErrorBeforeAnyAllocation) {
+    TempDir dir;
+    const long before = peakMegabytes();
+    for (const auto& [width, height] : {std::pair<uint32_t, uint32_t>{100000, 100000}, {30000, 30000}, {16385, 4}, {9000, 8000}}) {
+        const std::string path = dir.file("claims_" + std::to_string(width) + ".png");
+        std::ofstream(path, std::ios::binary) << testing_support::pngClaiming(width, height);
+        std::string error;
+        EXPECT_FALSE(render::loadMipChain(path, "srgb", &error)) << path;
+        EXPECT_NE(error.find(std::to_string(width) + "x" + std::to_string(height)), std::string::npos) << error;
+        EXPECT_NE(error.find("over the limit"), std::string::npos) << error;
+        EXPECT_NE(error.find(path), std::string::npos) << error;
+    }
+    EXPECT_LT(peakMegabytes() - before, 64) << "the claims were believed and memory allocated";
+    // Within the budget, a header whose data is missing is a read error, not a crash.
+    const std::string truncated = dir.file("truncated.png");
+    std::ofstream(truncated, std::ios::binary) << testing_support::pngClaiming(2048, 2048);
+    std::string error;
+    EXPECT_FALSE(render::loadMipChain(truncated, "srgb", &error));
+    EXPECT_NE(error.find("cannot read texture"), std::string::npos) << error;
+    EXPECT_EQ(render::checkTextureSize("a.png", 8192, 8192), "");
+    EXPECT_NE(render::checkTextureSize("a.png", 16384, 16384), "");
 }
 
 TEST(RenderTexture, MissingFileAndBadSettingsAreErrors) {
