@@ -1,4 +1,5 @@
 add_library(shadegraph_codegen STATIC
+  code_cost.cpp
   codegen.cpp
   glsl_check.cpp
   source_map.cpp

@@ -8,6 +8,7 @@
 #include <unordered_map>
 #include <unordered_set>
 
+#include "codegen/code_cost.h"
 #include "codegen/text.h"
 #include "graph/string_table.h"
 #include "graph/validate.h"
@@ -872,7 +873,17 @@ private:
 }  // namespace
 
 Result generate(const graph::Graph& graph, const graph::NodeRegistry& registry, const Options& options) {
-    return Generator(graph, registry, options).run();
+    Result result = Generator(graph, registry, options).run();
+    if (!result.ok()) return result;
+    // Custom code that would exhaust the driver's compile never leaves here (code_cost.h).
+    for (const std::string& id : result.program.sourceMap.nodes) {
+        const graph::Node* node = graph.find(id);
+        const graph::NodeDefinition* def = node ? registry.resolve(*node) : nullptr;
+        if (!def || !def->portsFromCode) continue;
+        std::vector<graph::Diagnostic> cost = checkCustomCodeCost(id, node->type, def->glsl);
+        result.diagnostics.insert(result.diagnostics.end(), cost.begin(), cost.end());
+    }
+    return result;
 }
 
 }  // namespace codegen

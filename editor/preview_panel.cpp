@@ -82,7 +82,12 @@ std::vector<graph::Diagnostic> PreviewPanel::checkDetachedCustomCode(const graph
         options.root = graph::Link{n.id, d->outputs.front().name};
         options.initializeUniforms = false;
         const codegen::Result cut = codegen::generate(graph, registry, options);
-        if (!cut.ok()) continue;  // validation's findings are listed already
+        if (!cut.ok()) {
+            // Validation's findings are listed already; the generator's verdict on the code is not.
+            for (const graph::Diagnostic& d : cut.diagnostics)
+                if (d.node == n.id && d.field == "code") out.push_back(d);
+            continue;
+        }
         const std::string key = n.id + '\0' + cut.program.vertexSource + '\0' + cut.program.fragmentSource;
         auto known = m_detachedVerdicts.find(key);
         std::vector<graph::Diagnostic> verdict;
@@ -108,6 +113,9 @@ void PreviewPanel::rebuildNodeErrors() {
     };
     for (const graph::Diagnostic& d : m_glslang)
         if (d.severity == graph::Severity::Error && !d.node.empty()) add(d.node, d.message);
+    // The generator's refusals of a custom node's code (arrays the driver could not afford).
+    for (const graph::Diagnostic& d : m_live.diagnostics())
+        if (d.severity == graph::Severity::Error && d.field == "code" && !d.node.empty()) add(d.node, d.message);
     // The driver usually says again what glslang said, in other words: a node glslang has
     // flagged keeps glslang's message (it has the line in the node's code), and a message on no
     // node adds nothing when glslang already rejected the program.

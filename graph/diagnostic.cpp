@@ -9,7 +9,8 @@ std::string Diagnostic::format() const {
     std::string out;
     if (!file.empty()) {
         out += file;
-        if (line > 0) out += ":" + std::to_string(line) + ":" + std::to_string(column);
+        // A custom node's code line is not the file's: the message names it.
+        if (line > 0 && field != "code") out += ":" + std::to_string(line) + ":" + std::to_string(column);
         out += ": ";
     }
     out += severity == Severity::Error ? "error: " : "warning: ";

@@ -15,7 +15,7 @@ struct Diagnostic {
     std::string field;    // input, setting or key name, "" when none
     std::string path;     // JSON pointer, e.g. "/nodes/2/inputs/kd"
     std::string file;
-    int line = 0;         // 1-based, 0 when unknown
+    int line = 0;         // 1-based, 0 when unknown; in the node's code when field is "code"
     int column = 0;
 
     // "file:line:col: error: message [at /nodes/2/inputs/kd]"

@@ -349,6 +349,44 @@ TEST(Custom, GlslangErrorsNameTheNodeAndTheLineInItsCode) {
     EXPECT_NE(problems[0].message.find("undefined_thing"), std::string::npos) << problems[0].message;
 }
 
+codegen::Result customGraph(const std::string& code) {
+    const nlohmann::json file = {
+        {"format", "shadegraph"},
+        {"version", 1},
+        {"nodes",
+         {{{"id", "mine"}, {"type", "custom"}, {"settings", {{"code", code}}}},
+          {{"id", "out"}, {"type", "output"}, {"inputs", {{"color", {{"link", "mine.c"}}}}}}}}};
+    LoadResult lr = parseGraph(file.dump());
+    EXPECT_TRUE(lr.ok());
+    return codegen::generate(lr.graph, NodeRegistry::builtin());
+}
+
+// A custom node with a used `float big[100000000]` passed validate and drove render to the
+// out-of-memory killer; `float big[65536]` with a loop took 57 s and 2.2 GB of Mesa's compile.
+TEST(Custom, ArraysThatWouldExhaustTheDriverAreAnErrorOnTheNode) {
+    const codegen::Result huge = customGraph("void f(vec3 a, out vec3 c) {\n    float big[100000000];\n    big[int(a.x)] = 2.0;\n    c = a * big[1];\n}\n");
+    ASSERT_FALSE(huge.ok());
+    const graph::Diagnostic& d = huge.diagnostics.back();
+    EXPECT_EQ(d.node, "mine");
+    EXPECT_EQ(d.field, "code");
+    EXPECT_EQ(d.line, 3) << "the line of its first use: glslang keeps no unused declaration";
+    EXPECT_NE(d.message.find("node \"mine\" (custom): code line 3: array \"big\" holds 100000000 values"), std::string::npos) << d.message;
+    EXPECT_EQ(d.format().find(":3:"), std::string::npos) << "a code line is not the file's: " << d.format();
+
+    // Vectors count their components, arrays of structs their members, globals count unused.
+    EXPECT_FALSE(customGraph("void f(vec3 a, out vec3 c) {\n    vec4 v[2000];\n    v[int(a.x)] = vec4(1.0);\n    c = v[0].xyz;\n}\n").ok());
+    EXPECT_FALSE(customGraph("struct S { float x[100]; };\nvoid f(vec3 a, out vec3 c) {\n    S s[50];\n    s[0].x[int(a.x)] = 1.0;\n    c = vec3(s[1].x[2]);\n}\n").ok());
+    EXPECT_FALSE(customGraph("float table[5000];\nvoid f(vec3 a, out vec3 c) {\n    c = a;\n}\n").ok());
+    // Arrays that are each within the limit but not together.
+    const codegen::Result together = customGraph("void f(vec3 a, out vec3 c) {\n    float p[3000];\n    float q[3000];\n    p[int(a.x)] = 1.0;\n    q[int(a.y)] = p[2];\n    c = vec3(q[1]);\n}\n");
+    ASSERT_FALSE(together.ok());
+    EXPECT_NE(together.diagnostics.back().message.find("6000 values together"), std::string::npos) << together.diagnostics.back().message;
+
+    // At the limit it compiles; an unused declaration costs the driver nothing (it is dropped).
+    EXPECT_TRUE(customGraph("void f(vec3 a, out vec3 c) {\n    float k[4096];\n    k[int(a.x)] = 1.0;\n    c = vec3(k[3]);\n}\n").ok());
+    EXPECT_TRUE(customGraph("void f(vec3 a, out vec3 c) {\n    float unused[100000000];\n    c = a;\n}\n").ok());
+}
+
 TEST(Custom, DefaultCodeWorks) {
     auto r = compile(R"({"id": "c", "type": "custom"}, {"id": "out", "type": "output", "inputs": {"color": {"link": "c.result"}}})");
     ASSERT_TRUE(r.ok());
