@@ -3,6 +3,7 @@
 #include "cli/render_command.h"
 
 #include <cstdio>
+#include <cstdlib>
 #include <exception>
 #include <filesystem>
 #include <unistd.h>
@@ -61,6 +62,10 @@ int renderOne(const std::string& file, const fs::path& target, const RenderArgs&
         std::fprintf(stderr, "%s: error: %s\n", file.c_str(), error.c_str());
         // Texture and shader problems come from the graph; anything else is the GL's.
         return error.find("node \"") != std::string::npos ? kInvalid : kSystem;
+    }
+    for (const codegen::SamplerInfo& sampler : generated.program.samplers) {
+        const std::string note = renderer.textures().anisotropyNote(sampler.node, std::atoi(sampler.anisotropy.c_str()));
+        if (!note.empty()) std::fprintf(stderr, "%s: warning: %s\n", file.c_str(), note.c_str());
     }
     if (!render::writeImage(target.string(), *image, &error)) {
         std::fprintf(stderr, "%s: error: %s\n", file.c_str(), error.c_str());

@@ -535,6 +535,7 @@ private:
         setting("wrap_s", s.wrapS);
         setting("wrap_t", s.wrapT);
         setting("colorspace", s.colorspace);
+        setting("anisotropy", s.anisotropy);
         s.resolvedFile = s.file.empty() ? "" : graph::resolvePath(m_graph, s.file).string();
         s.unit = static_cast<int>(m_samplers.size());
         m_samplerNames[key] = s.name;

@@ -35,6 +35,7 @@ struct SamplerInfo {
     std::string wrapS = "repeat";
     std::string wrapT = "repeat";
     std::string colorspace = "srgb";
+    std::string anisotropy = "1";  // the maximum anisotropy setting: 1, 2, 4, 8 or 16
     int unit = 0;            // texture unit, in order of appearance
 };
 

@@ -199,6 +199,10 @@ std::optional<SamplerState> parseSamplerState(const codegen::SamplerInfo& info, 
     if (!wrapS) return std::nullopt;
     auto wrapT = lookup(wraps(), info.wrapT, info, "wrap_t", error);
     if (!wrapT) return std::nullopt;
+    static const NameTable anisotropies = {{"1", 1}, {"2", 2}, {"4", 4}, {"8", 8}, {"16", 16}};
+    auto anisotropy = lookup(anisotropies, info.anisotropy, info, "anisotropy", error);
+    if (!anisotropy) return std::nullopt;
+    state.anisotropy = static_cast<int>(*anisotropy);
     state.minFilter = *minFilter;
     state.magFilter = *magFilter;
     state.wrapS = *wrapS;
@@ -282,15 +286,25 @@ GLuint TextureCache::sampler(const SamplerState& state) {
     glSamplerParameteri(id, GL_TEXTURE_MAG_FILTER, static_cast<GLint>(state.magFilter));
     glSamplerParameteri(id, GL_TEXTURE_WRAP_S, static_cast<GLint>(state.wrapS));
     glSamplerParameteri(id, GL_TEXTURE_WRAP_T, static_cast<GLint>(state.wrapT));
-    // Anisotropy only for the smooth choice (trilinear, linear magnification). Drivers may
-    // replace the whole filter when it is on: llvmpipe then filters every lookup its own
-    // linear way, magnification and nearest_mipmap_* included, so an explicit nearest or
-    // mipmap_nearest choice would be silently lost.
-    if (m_maxAnisotropy > 1.0f && state.minFilter == GL_LINEAR_MIPMAP_LINEAR && state.magFilter == GL_LINEAR) {
-        glSamplerParameterf(id, GL_TEXTURE_MAX_ANISOTROPY_EXT, m_maxAnisotropy);
-    }
+    // Only when asked: anisotropic filtering is the driver's own filter (llvmpipe's replaces the
+    // nearest choices with linear ones, and it made isolated specks along the far rows of a
+    // grazing checker when it was on by default), so it is never switched on behind the user's back.
+    const bool mipmapped = state.minFilter != GL_NEAREST && state.minFilter != GL_LINEAR;
+    if (mipmapped && appliedAnisotropy(state.anisotropy) > 1.0f)
+        glSamplerParameterf(id, GL_TEXTURE_MAX_ANISOTROPY_EXT, appliedAnisotropy(state.anisotropy));
     m_samplers.emplace(state, id);
     return id;
+}
+
+float TextureCache::appliedAnisotropy(int requested) const {
+    return std::min(static_cast<float>(std::max(requested, 1)), m_maxAnisotropy);
+}
+
+std::string TextureCache::anisotropyNote(const std::string& node, int requested) const {
+    if (appliedAnisotropy(requested) >= static_cast<float>(requested)) return "";
+    const int applied = static_cast<int>(appliedAnisotropy(requested));
+    return "node \"" + node + "\": anisotropy " + std::to_string(requested) + " is clamped to " + std::to_string(applied) +
+           (applied > 1 ? ", this driver's maximum" : " (this driver has no anisotropic filtering)");
 }
 
 bool TextureCache::bind(const codegen::SamplerInfo& info, std::string* error) {

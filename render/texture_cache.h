@@ -50,13 +50,15 @@ struct SamplerState {
     GLenum magFilter = GL_LINEAR;
     GLenum wrapS = GL_REPEAT;
     GLenum wrapT = GL_REPEAT;
+    int anisotropy = 1;  // as the user set it; applied only with a mipmapped minFilter
     bool operator<(const SamplerState& o) const {
-        return std::tie(minFilter, magFilter, wrapS, wrapT) < std::tie(o.minFilter, o.magFilter, o.wrapS, o.wrapT);
+        return std::tie(minFilter, magFilter, wrapS, wrapT, anisotropy) <
+               std::tie(o.minFilter, o.magFilter, o.wrapS, o.wrapT, o.anisotropy);
     }
 };
 
-// Parses min/mag filter and wrap names; an unknown name gives an error naming the node, the
-// setting and the valid values.
+// Parses min/mag filter and wrap names and the anisotropy; an unknown value gives an error naming
+// the node, the setting and the valid values.
 std::optional<SamplerState> parseSamplerState(const codegen::SamplerInfo& info, std::string* error);
 
 struct Texture {
@@ -80,10 +82,15 @@ public:
     // or clear(). A failure is remembered too (so a missing file is not retried every frame).
     const Texture* texture(const std::string& path, const std::string& colorspace, std::string* error);
 
-    // A sampler object with exactly this state, plus the maximum anisotropy (up to 16) when the
-    // filters are linear_mipmap_linear / linear and the driver has anisotropic filtering (with
-    // the other filters anisotropy would override the filter chosen; see the .cpp).
+    // A sampler object with exactly this state. The state's anisotropy is applied when the min
+    // filter is mipmapped and the driver has anisotropic filtering, clamped to the driver's
+    // maximum; nothing turns it on that the user did not ask for.
     GLuint sampler(const SamplerState& state);
+
+    // The anisotropy `requested` gets on this driver (1 without the extension), and what to tell
+    // the user when that is less than asked ("" when it is not).
+    float appliedAnisotropy(int requested) const;
+    std::string anisotropyNote(const std::string& node, int requested) const;
 
     // Binds info's texture and sampler to texture unit info.unit. Errors name the node and file.
     bool bind(const codegen::SamplerInfo& info, std::string* error);

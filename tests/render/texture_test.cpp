@@ -1,4 +1,5 @@
 // Texture cache: linear-light MIP chains, texel-exact nearest magnification, sampler state, LOD per distance.
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 
@@ -9,6 +10,8 @@
 #include <OpenImageIO/imageio.h>
 
 #include "gl_fixture.h"
+#include "graph_render.h"
+#include "tests/support/test_paths.h"
 #include "render/srgb.h"
 #include "render/texture_cache.h"
 #include "tests/support/lying_png.h"
@@ -255,12 +258,30 @@ TEST_F(RenderTextureGl, SamplerObjectsCarryTheStateAndAnisotropy) {
     EXPECT_EQ(parameter(a, GL_TEXTURE_WRAP_T), GL_CLAMP_TO_EDGE);
     EXPECT_EQ(parameter(b, GL_TEXTURE_MIN_FILTER), GL_LINEAR_MIPMAP_NEAREST);
     EXPECT_EQ(parameter(b, GL_TEXTURE_MAG_FILTER), GL_NEAREST);
-    GLfloat anisotropy = 0;
-    glGetSamplerParameterfv(a, GL_TEXTURE_MAX_ANISOTROPY_EXT, &anisotropy);
-    EXPECT_EQ(anisotropy, 16.0f);
-    // Anisotropic lookups would ignore the nearest choices (llvmpipe filters them linearly).
-    glGetSamplerParameterfv(b, GL_TEXTURE_MAX_ANISOTROPY_EXT, &anisotropy);
-    EXPECT_EQ(anisotropy, 1.0f);
+    auto anisotropyOf = [](GLuint sampler) {
+        GLfloat anisotropy = 0;
+        glGetSamplerParameterfv(sampler, GL_TEXTURE_MAX_ANISOTROPY_EXT, &anisotropy);
+        return anisotropy;
+    };
+    EXPECT_EQ(anisotropyOf(a), 1.0f) << "never switched on behind the user's back";
+    EXPECT_EQ(anisotropyOf(b), 1.0f);
+    // Asked for, it applies with any mipmapped min filter, and only there.
+    render::SamplerState asked = trilinear;
+    asked.anisotropy = 8;
+    EXPECT_EQ(anisotropyOf(cache.sampler(asked)), 8.0f);
+    asked.minFilter = GL_NEAREST_MIPMAP_NEAREST;
+    EXPECT_EQ(anisotropyOf(cache.sampler(asked)), 8.0f);
+    asked.minFilter = GL_LINEAR;
+    EXPECT_EQ(anisotropyOf(cache.sampler(asked)), 1.0f) << "no MIP levels, nothing to be anisotropic about";
+    EXPECT_EQ(cache.anisotropyNote("tex", 16), "") << "llvmpipe has all of 16x";
+    codegen::SamplerInfo info;
+    info.node = "tex";
+    info.anisotropy = "3";
+    std::string error;
+    EXPECT_FALSE(render::parseSamplerState(info, &error));
+    EXPECT_NE(error.find("unknown anisotropy \"3\" (expected one of: 1, 2, 4, 8, 16)"), std::string::npos) << error;
+    info.anisotropy = "16";
+    EXPECT_EQ(render::parseSamplerState(info, &error)->anisotropy, 16);
 }
 
 TEST_F(RenderTextureGl, LodRisesByOnePerDoublingOfDistance) {
@@ -339,3 +360,59 @@ TEST(RenderTexture, EveryDocumentedFormatLoads) {
 }
 
 }  // namespace
+
+namespace {
+
+// Pixels of `image` (sRGB-encoded luminance) outside the range of their 8 neighbours by more
+// than `tolerance`: an isolated speck, which no filter that averages a footprint can make.
+std::vector<std::pair<int, int>> specks(const render::Image& image, float tolerance) {
+    auto luminance = [&](int x, int y) {
+        const std::array<float, 4> p = image.at(x, y);
+        return render::linearToSrgb(0.2126f * p[0] + 0.7152f * p[1] + 0.0722f * p[2]);
+    };
+    std::vector<std::pair<int, int>> out;
+    for (int y = 1; y + 1 < image.height; ++y) {
+        for (int x = 1; x + 1 < image.width; ++x) {
+            float lo = 1e9f, hi = -1e9f;
+            for (int dy = -1; dy <= 1; ++dy)
+                for (int dx = -1; dx <= 1; ++dx)
+                    if (dx || dy) {
+                        lo = std::min(lo, luminance(x + dx, y + dy));
+                        hi = std::max(hi, luminance(x + dx, y + dy));
+                    }
+            const float v = luminance(x, y);
+            if (v > hi + tolerance || v < lo - tolerance) out.emplace_back(x, y);
+        }
+    }
+    return out;
+}
+
+graph::Graph grazingChecker(const std::string& minFilter, const std::string& extraSettings = "") {
+    const std::string file = (testing_support::examplesDir() / "textures" / "checker.png").string();
+    return rendertest::graphFrom(
+        R"({"id": "uv", "type": "uv_transform", "inputs": {"scale": [16, 16]}},
+           {"id": "tex", "type": "texture", "inputs": {"uv": {"link": "uv.uv"}},
+            "settings": {"file": ")" + file + R"(", "min_filter": ")" + minFilter + "\"" + extraSettings + R"(}},
+           {"id": "out", "type": "output", "inputs": {"color": {"link": "tex.color"}}})",
+        R"({"mesh": "plane", "camera": {"yaw": 0, "pitch": -76, "distance": 2.2, "fov": 50},
+                       "lights": [{"type": "directional", "direction": [0, 0, -1], "color": [1, 1, 1], "intensity": 1}]})");
+}
+
+}  // namespace
+
+// Along the far rows of a checker at a grazing angle, linear_mipmap_linear showed isolated pixels
+// much darker or brighter than all their neighbours (at 1 and 4 samples; linear and
+// nearest_mipmap_nearest did not). They were llvmpipe's anisotropic filter, which the sampler
+// switched on at 16x for that filter: 24 specks, the same pixels and values at any maximum from
+// 2 to 16, where the footprint's ratio is about 5, and none with anisotropy off. Anisotropy is now
+// the user's setting, off by default.
+TEST_F(RenderTextureGl, TrilinearAtAGrazingAngleHasNoSpecks) {
+    for (int samples : {1, 4}) {
+        std::optional<render::Image> image = rendertest::renderGraph(grazingChecker("linear_mipmap_linear"), 512, samples);
+        ASSERT_TRUE(image);
+        const auto found = specks(*image, 0.08f);
+        EXPECT_TRUE(found.empty()) << found.size() << " specks at " << samples << " samples, the first at ("
+                                   << (found.empty() ? 0 : found[0].first) << ", " << (found.empty() ? 0 : found[0].second) << ")";
+    }
+}
+
