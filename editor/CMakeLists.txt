@@ -32,6 +32,7 @@ add_library(shadegraph_editor_lib STATIC
   synthetic_input.cpp
   texture_preview.cpp
   thumbnails.cpp
+  wake.cpp
   window.cpp
 )
 target_include_directories(shadegraph_editor_lib PUBLIC ${PROJECT_SOURCE_DIR} /usr/include/imgui/backends)

@@ -15,6 +15,7 @@
 #include "editor/problems_panel.h"
 #include "editor/splitter.h"
 #include "editor/starter_graph.h"
+#include "editor/wake.h"
 #include "graph/json_io.h"
 #include "graph/validate.h"
 
@@ -103,7 +104,7 @@ void App::refreshAnalysis() {
 }
 
 bool App::frame(SyntheticInput* input, Screenshot* capture) {
-    m_window.beginFrame(input);
+    m_window.beginFrame(input, m_nextWait);
     const double dt = ImGui::GetIO().DeltaTime;
     handleDrops();
     checkDisk(dt);
@@ -146,10 +147,29 @@ bool App::frame(SyntheticInput* input, Screenshot* capture) {
         m_window.cancelClose();
         confirmThen([this] { m_quit = true; });
     }
-    m_window.render();
+    m_window.render(capture != nullptr);
     if (capture) *capture = m_window.capture();
     m_window.present();
+    m_nextWait = nextWait();
     return !m_quit;
+}
+
+// [SECTION] Idle
+
+double App::nextWait() {
+    const ImGuiIO& io = ImGui::GetIO();
+    bool input = io.MouseDelta.x != 0.0f || io.MouseDelta.y != 0.0f || io.MouseWheel != 0.0f || io.MouseWheelH != 0.0f ||
+                 !io.InputQueueCharacters.empty();
+    for (bool down : io.MouseDown) input = input || down;
+    for (bool down : io.KeysDown) input = input || down;
+    // ImGui settles hover, popups and layout over a frame or two after an event.
+    if (input) m_settleFrames = kSettleFrames;
+    const double requested = takeFrameRequest();
+    if (m_settleFrames > 0) {
+        --m_settleFrames;
+        return 0.0;
+    }
+    return requested >= 0.0 ? std::min(requested, kIdleWaitSeconds) : kIdleWaitSeconds;
 }
 
 // [SECTION] Layout

@@ -77,6 +77,11 @@ private:
     void saveAs(std::function<void()> after = nullptr);
     void saveTo(const std::filesystem::path& path, std::function<void()> after, bool replaceReadOnly = false);
     void discardRecovery();
+    // How long the next frame may sleep for an event (Window::beginFrame): not at all while input
+    // goes on or for a few frames after it, until a requested deadline (wake.h), else
+    // kIdleWaitSeconds (the file watch and the autosave count time in about that unit). Renders
+    // wake the loop when they finish, so an idle editor takes no CPU.
+    double nextWait();
     void addTextureNode(const std::string& path);
     void addNodeAtCentre(const graph::NodeDefinition& def);
     void exportGlsl(const std::string& path);
@@ -102,6 +107,10 @@ private:
     bool m_thumbnailsOn = true;
     bool m_helpOpen = false;
     bool m_quit = false;
+    static constexpr int kSettleFrames = 3;
+    static constexpr double kIdleWaitSeconds = 1.0;
+    int m_settleFrames = kSettleFrames;
+    double m_nextWait = 0.0;
 
     // Per-revision analysis: validation diagnostics and the pin types the canvas colours by.
     unsigned long long m_analysedRevision = ~0ull;

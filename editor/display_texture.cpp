@@ -1,6 +1,7 @@
 // sRGB encoding pass (one full-screen triangle) and the error checker texture.
 #include "editor/display_texture.h"
 
+#include <atomic>
 #include <cstdint>
 #include <cstdio>
 #include <vector>
@@ -77,7 +78,11 @@ std::shared_ptr<const EncodePass> sharedEncodePass() {
     return pass;
 }
 
+std::atomic<unsigned long long> g_generation{0};
+
 }  // namespace
+
+unsigned long long displayTextureGeneration() { return g_generation.load(); }
 
 DisplayTexture::~DisplayTexture() {
     if (m_fbo) glDeleteFramebuffers(1, &m_fbo);
@@ -87,6 +92,7 @@ DisplayTexture::~DisplayTexture() {
 ImTextureID DisplayTexture::imguiId() const { return reinterpret_cast<ImTextureID>(static_cast<intptr_t>(m_texture)); }
 
 void DisplayTexture::allocate(int width, int height, const void* pixels, bool tiled) {
+    ++g_generation;
     if (!m_texture) glGenTextures(1, &m_texture);
     glBindTexture(GL_TEXTURE_2D, m_texture);
     glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
@@ -111,6 +117,7 @@ void DisplayTexture::makeChecker() {
 }
 
 void DisplayTexture::upload(const unsigned char* rgba, int width, int height) {
+    ++g_generation;
     if (m_texture && width == m_width && height == m_height) {
         glBindTexture(GL_TEXTURE_2D, m_texture);
         glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
@@ -123,6 +130,7 @@ void DisplayTexture::upload(const unsigned char* rgba, int width, int height) {
 }
 
 void DisplayTexture::encode(GLuint linear, int width, int height) {
+    ++g_generation;
     if (!m_pass) m_pass = sharedEncodePass();
     if (width != m_width || height != m_height || !m_fbo) {
         allocate(width, height, nullptr, false);

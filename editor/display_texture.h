@@ -13,6 +13,10 @@ struct EncodePass;
 
 // An RGBA8 texture with a framebuffer to draw into it; owns both. The encoding shader is shared
 // by all display textures alive, and goes with the last of them (so with its GL context).
+// Counts changes of any DisplayTexture's pixels: the window redraws a frame whose draw lists are
+// unchanged only when this moved (a new preview image in the same texture).
+unsigned long long displayTextureGeneration();
+
 class DisplayTexture {
 public:
     DisplayTexture() = default;

@@ -9,6 +9,7 @@
 #include "codegen/glsl_check.h"
 #include "editor/imgui_values.h"
 #include "editor/probe.h"
+#include "editor/wake.h"
 #include "graph/commands.h"
 
 namespace editor {
@@ -153,7 +154,9 @@ void PreviewPanel::render(const Document& document, int size) {
         draft = !m_programChanged && now - m_lastChangeTime < kDraftWindow;
         m_lastChangeTime = now;
     } else if (!(m_postedDraft && now - m_lastChangeTime >= kDraftWindow)) {
-        return;  // nothing new, or a draft whose drag may still go on
+        // Nothing new, or a draft whose drag may still go on: its full picture is due then.
+        if (m_postedDraft) requestFrameWithin(kDraftWindow - (now - m_lastChangeTime));
+        return;
     }
     m_postedRevision = m_programRevision;
     m_postedSize = size;

@@ -9,6 +9,7 @@
 #include <memory>
 #include <optional>
 
+#include "editor/wake.h"
 #include "render/image_output.h"
 
 namespace editor {
@@ -175,6 +176,7 @@ void RenderWorker::run() {
             m_done.push_back(std::move(result));
             ++m_rendered;
             m_busy = false;
+            wakeMainLoop();  // the UI sleeps until something changes: this did
         }
     }
     if (haveContext) m_context(false, nullptr);

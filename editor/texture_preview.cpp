@@ -4,6 +4,7 @@
 #include <chrono>
 #include <filesystem>
 
+#include "editor/wake.h"
 #include "render/srgb.h"
 #include "render/texture_cache.h"
 
@@ -44,7 +45,10 @@ const TexturePreview* TexturePreviews::get(const std::string& path, const std::s
     auto found = m_loads.find(key);
     if (found == m_loads.end())
         found = m_loads.emplace(key, std::async(std::launch::async, loadTexturePreview, path, colorspace).share()).first;
-    if (found->second.wait_for(std::chrono::seconds(0)) != std::future_status::ready) return nullptr;
+    if (found->second.wait_for(std::chrono::seconds(0)) != std::future_status::ready) {
+        requestFrameWithin(0.05);  // the editor sleeps while idle: look again soon
+        return nullptr;
+    }
     return &found->second.get();
 }
 

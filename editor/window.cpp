@@ -11,6 +11,9 @@
 #include <imgui_impl_opengl3.h>
 #include <imgui_internal.h>
 
+#include "editor/display_texture.h"
+#include "editor/wake.h"
+
 namespace editor {
 
 namespace {
@@ -73,6 +76,7 @@ std::unique_ptr<Window> Window::create(int width, int height, std::string* error
     glfwSwapInterval(1);
     glfwSetWindowUserPointer(window->m_window, window.get());
     glfwSetDropCallback(window->m_window, onDrop);
+    glfwSetWindowRefreshCallback(window->m_window, onRefresh);
 
     IMGUI_CHECKVERSION();
     ImGui::CreateContext();
@@ -83,6 +87,9 @@ std::unique_ptr<Window> Window::create(int width, int height, std::string* error
     // In place of the backend's own key callback, which onKey passes the events on to.
     glfwSetKeyCallback(window->m_window, onKey);
     ImGui_ImplOpenGL3_Init("#version 330 core");
+    // A blinking cursor would need frames while nothing else happens.
+    io.ConfigInputTextCursorBlink = false;
+    setWakeHandler([] { glfwPostEmptyEvent(); });
     return window;
 }
 
@@ -110,6 +117,7 @@ std::unique_ptr<OffscreenContext> Window::createOffscreenContext(std::string* er
 }
 
 Window::~Window() {
+    setWakeHandler(nullptr);
     ImGui_ImplOpenGL3_Shutdown();
     ImGui_ImplGlfw_Shutdown();
     ImGui::DestroyContext();
@@ -117,11 +125,14 @@ Window::~Window() {
     glfwTerminate();
 }
 
-void Window::beginFrame(SyntheticInput* input) {
+void Window::beginFrame(SyntheticInput* input, double waitSeconds) {
     for (const KeyEvent& e : m_heldReleases) ImGui_ImplGlfw_KeyCallback(m_window, e.key, e.scancode, GLFW_RELEASE, e.mods);
+    const bool releasesHeld = !m_heldReleases.empty();
     m_heldReleases.clear();
     m_keyWentDown = false;
-    glfwPollEvents();
+    // Held key releases must reach ImGui in a frame of their own, so the loop may not sleep then.
+    if (waitSeconds > 0.0 && !input && !releasesHeld) glfwWaitEventsTimeout(waitSeconds);
+    else glfwPollEvents();
     ImGui_ImplOpenGL3_NewFrame();
     ImGui_ImplGlfw_NewFrame();
     if (input) input->apply(ImGui::GetIO());
@@ -129,18 +140,64 @@ void Window::beginFrame(SyntheticInput* input) {
     forgetInactiveTextEditState();
 }
 
-void Window::render() {
+namespace {
+
+// FNV-1a over everything that decides the pixels of ImGui's draw data, and the generation of the
+// textures it shows: equal signatures draw equal frames.
+uint64_t drawSignature(const ImDrawData* data, int width, int height) {
+    uint64_t hash = 14695981039346656037ull;
+    auto mix = [&hash](const void* bytes, size_t size) {
+        const auto* p = static_cast<const unsigned char*>(bytes);
+        for (size_t i = 0; i < size; ++i) hash = (hash ^ p[i]) * 1099511628211ull;
+    };
+    const unsigned long long generation = displayTextureGeneration();
+    mix(&generation, sizeof generation);
+    mix(&width, sizeof width);
+    mix(&height, sizeof height);
+    for (int l = 0; l < data->CmdListsCount; ++l) {
+        const ImDrawList* list = data->CmdLists[l];
+        mix(list->VtxBuffer.Data, static_cast<size_t>(list->VtxBuffer.Size) * sizeof(ImDrawVert));
+        mix(list->IdxBuffer.Data, static_cast<size_t>(list->IdxBuffer.Size) * sizeof(ImDrawIdx));
+        for (const ImDrawCmd& cmd : list->CmdBuffer) {
+            mix(&cmd.ClipRect, sizeof cmd.ClipRect);
+            mix(&cmd.TextureId, sizeof cmd.TextureId);
+            mix(&cmd.VtxOffset, sizeof cmd.VtxOffset);
+            mix(&cmd.IdxOffset, sizeof cmd.IdxOffset);
+            mix(&cmd.ElemCount, sizeof cmd.ElemCount);
+        }
+    }
+    return hash;
+}
+
+}  // namespace
+
+bool Window::render(bool force) {
     ImGui::Render();
     int width = 0, height = 0;
     glfwGetFramebufferSize(m_window, &width, &height);
+    // An idle editor redraws no unchanged picture: llvmpipe's draw of a whole window is most of
+    // what an idle frame would cost. The front buffer keeps showing the last one.
+    const uint64_t signature = drawSignature(ImGui::GetDrawData(), width, height);
+    m_skipPresent = !force && !m_damaged && signature == m_presented;
+    if (m_skipPresent) return false;
+    m_presented = signature;
+    m_damaged = false;
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     glViewport(0, 0, width, height);
     glClearColor(0.08f, 0.08f, 0.09f, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT);
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+    return true;
 }
 
-void Window::present() { glfwSwapBuffers(m_window); }
+void Window::present() {
+    if (!m_skipPresent) glfwSwapBuffers(m_window);
+}
+
+void Window::onRefresh(GLFWwindow* glfwWindow) {
+    // The window system lost our pixels (the window was uncovered): the next frame draws them.
+    static_cast<Window*>(glfwGetWindowUserPointer(glfwWindow))->m_damaged = true;
+}
 
 Screenshot Window::capture() const {
     Screenshot shot;

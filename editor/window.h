@@ -7,6 +7,7 @@
 // a key went down in a poll, the releases that follow it wait for the next frame.
 #pragma once
 
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -53,10 +54,14 @@ public:
     // A context for a worker thread; nullptr and *error on failure. Destroy it before the Window.
     std::unique_ptr<OffscreenContext> createOffscreenContext(std::string* error);
 
-    // Polls events and starts an ImGui frame (with `input` replacing the real mouse and keys).
-    void beginFrame(SyntheticInput* input = nullptr);
-    // Renders ImGui into the back buffer; then capture() may read it; then present() swaps.
-    void render();
+    // Takes the events (waiting up to `waitSeconds` for one when that is positive and there is
+    // no synthetic input; wakeMainLoop() ends the wait early) and starts an ImGui frame (with
+    // `input` replacing the real mouse and keys).
+    void beginFrame(SyntheticInput* input = nullptr, double waitSeconds = 0.0);
+    // Renders ImGui into the back buffer; then capture() may read it; then present() swaps. A
+    // frame that would draw exactly what is on screen already is neither drawn nor swapped
+    // (returns false) unless `force` (a capture needs the back buffer drawn).
+    bool render(bool force = false);
     void present();
     Screenshot capture() const;
 
@@ -76,6 +81,7 @@ private:
     };
     static void onKey(GLFWwindow* glfwWindow, int key, int scancode, int action, int mods);
     static void onDrop(GLFWwindow* glfwWindow, int count, const char** paths);
+    static void onRefresh(GLFWwindow* glfwWindow);
 
     Window() = default;
     GLFWwindow* m_window = nullptr;
@@ -83,6 +89,9 @@ private:
     std::vector<std::string> m_drops;
     bool m_keyWentDown = false;            // since this frame's events were polled
     std::vector<KeyEvent> m_heldReleases;  // passed on as the next frame begins
+    uint64_t m_presented = 0;              // drawSignature() of the frame on screen
+    bool m_damaged = true;                 // the window system asked for a redraw
+    bool m_skipPresent = false;
 };
 
 }  // namespace editor

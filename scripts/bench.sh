@@ -9,3 +9,4 @@ nproc; grep -m1 "model name" /proc/cpuinfo || true; uptime
 build-release/tests/bench/codegen_bench "$@"
 build-release/tests/bench/render_bench "$@"
 build-release/tests/bench/cache_bench "$@"  # sets up its own Mesa cache folder
+bash tests/bench/idle_cpu.sh build-release/editor/shadegraph-editor  # a real window under Xvfb

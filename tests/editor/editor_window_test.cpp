@@ -305,6 +305,22 @@ TEST_F(EditorWindow, SavingAReadOnlyFileAsksFirstAndKeepsItsMode) {
               fs::perms::owner_read | fs::perms::group_read | fs::perms::others_read);
 }
 
+// The editor used to redraw continuously, keeping 60% of a core busy with nothing to do. Idle, it
+// now waits for events (about one frame a second for the file watch and autosave clocks).
+TEST_F(EditorWindow, AnIdleEditorWaitsForEvents) {
+    editor::App app(*m_window, options());
+    WindowDriver ui(app);
+    ASSERT_TRUE(ui.settle());
+    const auto start = std::chrono::steady_clock::now();
+    int frames = 0;
+    while (std::chrono::steady_clock::now() - start < std::chrono::seconds(3)) {
+        app.frame();  // the real loop: no synthetic input
+        ++frames;
+    }
+    EXPECT_LE(frames, 10) << "an idle editor should sleep between events, not draw frame after frame";
+    EXPECT_GE(frames, 2) << "the idle loop still ticks (file watch, autosave)";
+}
+
 TEST_F(EditorWindow, LinkDroppedOnEmptyCanvasOffersNodesThatTakeIt) {
     editor::App app(*m_window, options());
     WindowDriver ui(app);
