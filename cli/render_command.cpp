@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <exception>
 #include <filesystem>
+#include <map>
 #include <unistd.h>
 
 #include "cli/commands.h"
@@ -60,8 +61,8 @@ int renderOne(const std::string& file, const fs::path& target, const RenderArgs&
     auto image = renderer.render(generated.program, loaded.graph.preview, settings, &error);
     if (!image) {
         std::fprintf(stderr, "%s: error: %s\n", file.c_str(), error.c_str());
-        // Texture and shader problems come from the graph; anything else is the GL's.
-        return error.find("node \"") != std::string::npos ? kInvalid : kSystem;
+        // Shaders that do not build (custom code the driver refuses) and textures are the graph's.
+        return renderer.lastFailureIsTheGraphs() ? kInvalid : kSystem;
     }
     for (const codegen::SamplerInfo& sampler : generated.program.samplers) {
         const std::string note = renderer.textures().anisotropyNote(sampler.node, std::atoi(sampler.anisotropy.c_str()));
@@ -87,6 +88,23 @@ int runRender(const RenderArgs& args) {
         std::fprintf(stderr, "error: --size must be between 1 and 8192\n");
         return kUsage;
     }
+    if (args.samples < 1 || (args.samples & (args.samples - 1)) != 0) {
+        std::fprintf(stderr, "error: --samples must be a power of two (1 for none, 2, 4, 8, ...), got %d\n", args.samples);
+        return kUsage;
+    }
+    // Two graphs with one file name would write one image: say so before rendering anything.
+    if (!toFile) {
+        std::map<fs::path, std::string> writers;
+        for (const std::string& file : args.graphs) {
+            const fs::path target = fs::path(args.output) / (fs::path(file).stem().string() + "." + args.format);
+            auto [it, fresh] = writers.emplace(target, file);
+            if (!fresh) {
+                std::fprintf(stderr, "error: %s and %s would both be written to %s; render them into separate folders\n",
+                             it->second.c_str(), file.c_str(), target.string().c_str());
+                return kUsage;
+            }
+        }
+    }
     if (!toFile) {
         std::error_code ec;
         fs::create_directories(args.output, ec);
@@ -102,6 +120,9 @@ int runRender(const RenderArgs& args) {
         return kSystem;
     }
     render::Renderer renderer;
+    if (args.samples > render::Renderer::maxSamples())
+        std::fprintf(stderr, "warning: --samples %d is clamped to %d, this GL's maximum\n", args.samples,
+                     render::Renderer::maxSamples());
     const bool progress = !args.quiet && ::isatty(STDERR_FILENO);
     int worst = kOk, failed = 0;
     for (size_t i = 0; i < args.graphs.size(); ++i) {

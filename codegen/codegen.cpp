@@ -876,6 +876,15 @@ private:
 Result generate(const graph::Graph& graph, const graph::NodeRegistry& registry, const Options& options) {
     Result result = Generator(graph, registry, options).run();
     if (!result.ok()) return result;
+    if (result.program.samplers.size() > kMaxTextureUnits) {
+        std::string nodes;
+        for (const SamplerInfo& s : result.program.samplers) nodes += (nodes.empty() ? "\"" : ", \"") + s.node + "\"";
+        graph::Diagnostic d;
+        d.message = "the graph samples " + std::to_string(result.program.samplers.size()) + " textures, more than the " +
+                    std::to_string(kMaxTextureUnits) + " texture units a fragment shader has (texture nodes: " + nodes + ")";
+        result.diagnostics.push_back(std::move(d));
+        return result;
+    }
     // Custom code that would exhaust the driver's compile never leaves here (code_cost.h).
     for (const std::string& id : result.program.sourceMap.nodes) {
         const graph::Node* node = graph.find(id);

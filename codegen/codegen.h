@@ -29,6 +29,10 @@ struct Result {
     bool ok() const { return !graph::hasErrors(diagnostics); }
 };
 
+// Textures one program may sample: llvmpipe's GL_MAX_TEXTURE_IMAGE_UNITS, and what desktop drivers
+// commonly have (GL 3.3 promises 16; the renderer checks the real limit at draw time too).
+constexpr size_t kMaxTextureUnits = 32;
+
 // Deterministic: the same graph gives byte-identical sources.
 Result generate(const graph::Graph& graph, const graph::NodeRegistry& registry, const Options& options = {});
 

@@ -108,11 +108,18 @@ const GpuMesh* Renderer::mesh(const std::string& name, MeshDetail detail, std::s
     return m_meshes.emplace(std::move(key), std::move(gpu)).first->second.get();
 }
 
+int Renderer::maxSamples() {
+    GLint maxSamples = 0;
+    glGetIntegerv(GL_MAX_SAMPLES, &maxSamples);
+    return maxSamples;
+}
+
 bool Renderer::draw(const codegen::Program& program, const graph::Preview& preview, const RenderSettings& settings,
                     std::string* error) {
     // Errors left by earlier code must not be blamed on this draw.
     while (glGetError() != GL_NO_ERROR) {
     }
+    m_graphsFault = true;  // until the checks of what the graph asks for are passed
     GLint maxSize = 0, maxSamples = 0;
     glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &maxSize);
     glGetIntegerv(GL_MAX_SAMPLES, &maxSamples);
@@ -132,10 +139,23 @@ bool Renderer::draw(const codegen::Program& program, const graph::Preview& previ
         setError(error, programError.summary());
         return false;
     }
+    GLint textureUnits = 0;
+    glGetIntegerv(GL_MAX_TEXTURE_IMAGE_UNITS, &textureUnits);
+    if (program.samplers.size() > static_cast<size_t>(textureUnits)) {
+        std::string nodes;
+        for (const codegen::SamplerInfo& s : program.samplers) nodes += (nodes.empty() ? "\"" : ", \"") + s.node + "\"";
+        setError(error, "the graph samples " + std::to_string(program.samplers.size()) + " textures, more than this GL's " +
+                            std::to_string(textureUnits) + " texture units (texture nodes: " + nodes + ")");
+        return false;
+    }
     // Targets first: creating them binds a texture, which would unbind a sampler's.
+    m_graphsFault = false;
     if (!ensureTargets(settings.width, settings.height, samples, error)) return false;
     for (const codegen::SamplerInfo& sampler : program.samplers) {
-        if (!m_textures.bind(sampler, error)) return false;
+        if (!m_textures.bind(sampler, error)) {
+            m_graphsFault = true;
+            return false;
+        }
     }
 
     glBindFramebuffer(GL_FRAMEBUFFER, m_msaaFbo);

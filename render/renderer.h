@@ -59,6 +59,12 @@ public:
     ProgramCache& programs() { return m_programs; }
     TextureCache& textures() { return m_textures; }
 
+    // Whose fault the last failed draw() was: the graph's (its shaders do not build, a texture or
+    // mesh is missing or too large, too many textures) or the system's (GL, memory).
+    bool lastFailureIsTheGraphs() const { return m_graphsFault; }
+    // The most MSAA samples this GL has (GL_MAX_SAMPLES); draw() clamps to it.
+    static int maxSamples();
+
 private:
     bool ensureTargets(int width, int height, int samples, std::string* error);
     const GpuMesh* mesh(const std::string& name, MeshDetail detail, std::string* error);
@@ -68,6 +74,7 @@ private:
     TextureCache m_textures;
     std::map<std::pair<std::string, MeshDetail>, std::unique_ptr<GpuMesh>> m_meshes;
     double m_time = 0.0;
+    bool m_graphsFault = false;
 
     // Multisampled colour + depth, then a single-sample float colour texture to resolve into.
     GLuint m_msaaFbo = 0, m_msaaColor = 0, m_msaaDepth = 0;

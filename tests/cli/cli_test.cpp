@@ -159,6 +159,79 @@ TEST(Cli, RenderBatchGoesOnPastATextureClaimingAHugeSize) {
     fs::remove_all(dir);
 }
 
+// --samples 64 gave the same bytes as 4 without a word; 3 was taken too.
+TEST(Cli, RenderSamplesArePowersOfTwoAndAClampIsStated) {
+    namespace fs = std::filesystem;
+    const fs::path out = fs::temp_directory_path() / ("sg_cli_samples_" + std::to_string(::getpid()) + ".png");
+    CliRun three = run("render " + example("gooch_sphere.json") + " --size 16 --samples 3 -o " + out.string());
+    EXPECT_EQ(three.code, 2) << three.output;
+    EXPECT_NE(three.output.find("--samples must be a power of two"), std::string::npos) << three.output;
+    CliRun many = run("render " + example("gooch_sphere.json") + " --size 16 --samples 64 -o " + out.string());
+    EXPECT_EQ(many.code, 0) << many.output;
+    EXPECT_NE(many.output.find("warning: --samples 64 is clamped to"), std::string::npos) << many.output;
+    fs::remove(out);
+}
+
+// Two inputs with one file name silently overwrote each other's image.
+TEST(Cli, RenderRefusesTwoGraphsThatWouldWriteOneImage) {
+    namespace fs = std::filesystem;
+    const fs::path dir = fs::temp_directory_path() / ("sg_cli_stems_" + std::to_string(::getpid()));
+    fs::remove_all(dir);
+    fs::create_directories(dir / "a");
+    fs::create_directories(dir / "b");
+    fs::copy_file(example("gooch_sphere.json"), dir / "a" / "g.json");
+    fs::copy_file(example("marble.json"), dir / "b" / "g.json");
+    CliRun r = run("render " + (dir / "a" / "g.json").string() + " " + (dir / "b" / "g.json").string() + " --size 16 -o " +
+                   (dir / "out").string());
+    EXPECT_EQ(r.code, 2) << r.output;
+    EXPECT_NE(r.output.find("would both be written to"), std::string::npos) << r.output;
+    EXPECT_FALSE(fs::exists(dir / "out" / "g.png")) << "nothing is rendered before the batch is known to be sound";
+    fs::remove_all(dir);
+}
+
+// Custom code that only the driver refuses (a second main) was exit 3, a system failure.
+TEST(Cli, ADriverOnlyCustomCodeErrorIsTheGraphsExit1) {
+    namespace fs = std::filesystem;
+    const fs::path dir = fs::temp_directory_path() / ("sg_cli_driver_" + std::to_string(::getpid()));
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    const nlohmann::json graph = {
+        {"format", "shadegraph"},
+        {"version", 1},
+        {"nodes",
+         {{{"id", "c"}, {"type", "custom"}, {"settings", {{"code", "void f(vec3 a, out vec3 c) {\n    c = a;\n}\nvoid main() {}\n"}}}},
+          {{"id", "out"}, {"type", "output"}, {"inputs", {{"color", {{"link", "c.c"}}}}}}}}};
+    std::ofstream(dir / "g.json") << graph.dump();
+    CliRun r = run("render " + (dir / "g.json").string() + " --size 16 -o " + (dir / "g.png").string());
+    EXPECT_EQ(r.code, 1) << r.output;
+    fs::remove_all(dir);
+}
+
+// 33 textures gave a GL error naming no node.
+TEST(Cli, MoreTexturesThanTextureUnitsIsAnErrorNamingTheNodes) {
+    namespace fs = std::filesystem;
+    const fs::path dir = fs::temp_directory_path() / ("sg_cli_units_" + std::to_string(::getpid()));
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    nlohmann::json nodes = nlohmann::json::array();
+    std::string sum = "t0.color";
+    for (int i = 0; i < 33; ++i) {
+        const std::string id = "t" + std::to_string(i);
+        nodes.push_back({{"id", id}, {"type", "texture"}, {"settings", {{"file", example("textures/checker.png")}}}});
+        if (i > 0) {
+            nodes.push_back({{"id", "s" + std::to_string(i)}, {"type", "add"}, {"inputs", {{"a", {{"link", sum}}}, {"b", {{"link", id + ".color"}}}}}});
+            sum = "s" + std::to_string(i) + ".value";
+        }
+    }
+    nodes.push_back({{"id", "out"}, {"type", "output"}, {"inputs", {{"color", {{"link", sum}}}}}});
+    std::ofstream(dir / "g.json") << nlohmann::json{{"format", "shadegraph"}, {"version", 1}, {"nodes", nodes}}.dump();
+    CliRun r = run("validate " + (dir / "g.json").string());
+    EXPECT_EQ(r.code, 1) << r.output;
+    EXPECT_NE(r.output.find("33 textures, more than the 32 texture units"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("\"t32\""), std::string::npos) << r.output;
+    fs::remove_all(dir);
+}
+
 TEST(Cli, CompiledExamplesPassGlslangValidator) {
     // The Khronos reference compiler as a separate program, on what `compile` prints for each stage.
     const auto dir = std::filesystem::temp_directory_path() / "sg_cli_glslang";
