@@ -11,6 +11,7 @@ add_library(shadegraph_editor_lib STATIC
   canvas_style.cpp
   clipboard.cpp
   code_panel.cpp
+  crash_recovery.cpp
   display_texture.cpp
   document.cpp
   edit_tracker.cpp

@@ -11,6 +11,7 @@
 
 #include "editor/arrange.h"
 #include "editor/canvas_style.h"
+#include "editor/crash_recovery.h"
 #include "editor/probe.h"
 #include "editor/problems_panel.h"
 #include "editor/splitter.h"
@@ -81,6 +82,7 @@ App::App(Window& window, AppOptions options)
       m_preview(std::make_unique<PreviewPanel>(m_worker)),
       m_thumbnails(m_worker) {
     m_recoverable = m_recovery.pending();
+    installCrashRecovery(m_recovery.file());
     if (!m_options.file.empty()) openFile(m_options.file);
 }
 
@@ -142,6 +144,7 @@ bool App::frame(SyntheticInput* input, Screenshot* capture) {
     drawHelp();
 
     m_recovery.tick(m_document, dt);
+    prepareCrashRecovery(m_document, ImGui::GetTime());
     m_window.setTitle(m_document.title());
     if (m_window.closeRequested()) {
         m_window.cancelClose();
@@ -359,6 +362,7 @@ void App::discardRecovery() {
     // the file given on the command line, or quitting, must not delete it.
     if (m_recoverable) return;
     m_recovery.discard();
+    clearCrashRecovery();
 }
 
 void App::confirmThen(std::function<void()> action) {

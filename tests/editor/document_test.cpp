@@ -1,9 +1,16 @@
 // Document state (dirty marker, save, reopen), recent files and crash recovery.
 #include <filesystem>
+#include <csignal>
 #include <fstream>
+#include <stdexcept>
+#include <thread>
+
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <gtest/gtest.h>
 
+#include "editor/crash_recovery.h"
 #include "editor/document.h"
 #include "editor/recent_files.h"
 #include "editor/recovery.h"
@@ -143,6 +150,47 @@ TEST_F(DocumentTest, SavingThroughASymbolicLinkWritesItsTarget) {
     EXPECT_TRUE(fs::is_symlink(dir / "link.json"));
     EXPECT_EQ(graph::loadGraphFile(dir / "real.json").graph.find("out")->pos,
               doc.graph().find("out")->pos);
+}
+
+// Unsaved work died with the process when the editor crashed between two autosaves. A fatal
+// signal or an uncaught exception now writes the text prepared in advance; the next start finds it.
+TEST_F(DocumentTest, ACrashWritesTheRecoveryFileFromTheTextPreparedInAdvance) {
+    for (const char* how : {"segfault", "uncaught exception", "abort"}) {
+        const fs::path config = dir / how;
+        editor::Document doc(editor::starterGraph());
+        ASSERT_TRUE(doc.saveAs(dir / "g.json", nullptr));
+        doc.execute(graph::moveNodes({"out"}, {7, 7}));
+        const pid_t child = ::fork();
+        ASSERT_GE(child, 0);
+        if (child == 0) {
+            editor::installCrashRecovery(config / "recovery.json");
+            editor::prepareCrashRecovery(doc, 10.0);
+            if (std::string(how) == "segfault") std::raise(SIGSEGV);
+            if (std::string(how) == "abort") std::abort();
+            std::thread([] { throw std::runtime_error("nobody catches this"); }).join();
+            ::_exit(0);
+        }
+        int status = 0;
+        ::waitpid(child, &status, 0);
+        EXPECT_TRUE(WIFSIGNALED(status)) << how << ": the process still dies of it";
+        std::optional<editor::RecoveredGraph> found = editor::Recovery(config, 30.0, dir / "unused").pending();
+        ASSERT_TRUE(found) << how << ": nothing to recover";
+        EXPECT_EQ(found->originalPath, doc.path());
+        EXPECT_EQ(graph::serializeGraph(found->graph), graph::serializeGraph(doc.graph()));
+    }
+    // A clean document leaves nothing for a crash to write.
+    const pid_t child = ::fork();
+    ASSERT_GE(child, 0);
+    if (child == 0) {
+        editor::Document clean(editor::starterGraph());
+        editor::installCrashRecovery(dir / "clean" / "recovery.json");
+        editor::prepareCrashRecovery(clean, 10.0);
+        std::raise(SIGSEGV);
+        ::_exit(0);
+    }
+    int status = 0;
+    ::waitpid(child, &status, 0);
+    EXPECT_FALSE(fs::exists(dir / "clean" / "recovery.json"));
 }
 
 }  // namespace
