@@ -36,3 +36,17 @@ find_package(benchmark REQUIRED)
 add_executable(editor_bench ${PROJECT_SOURCE_DIR}/tests/bench/editor_bench.cpp)
 target_include_directories(editor_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(editor_bench PRIVATE shadegraph_editor_lib benchmark::benchmark shadegraph_warnings)
+
+# The soak: a minute of seeded random real X input to the real editor (tests/editor/soak.sh; a
+# 30-minute run is in docs/robustness.md). Serial for the same reason as the window test.
+if(XVFB_RUN)
+  if(SHADEGRAPH_SANITIZE)
+    set(soak_memory 4000)  # AddressSanitizer's shadow memory and quarantine
+  else()
+    set(soak_memory 1500)
+  endif()
+  add_test(NAME editor_soak COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/soak.sh $<TARGET_FILE:shadegraph-editor>
+    ${PROJECT_SOURCE_DIR}/examples/textured_material.json 60)
+  set_tests_properties(editor_soak PROPERTIES LABELS "editor;window;soak" TIMEOUT 240 RUN_SERIAL TRUE
+    ENVIRONMENT "SOAK_MAX_RSS_MB=${soak_memory}")
+endif()
