@@ -90,6 +90,9 @@ public:
     bool mergeWith(const Command& next) override {
         auto* other = dynamic_cast<const SetEntry*>(&next);
         if (!other || other->m_node != m_node || other->m_name != m_name) return false;
+        // Only values replacing values (a slider drag): a clear then a set would redo in another
+        // entry order than it was done in.
+        if (!m_value || !other->m_value) return false;
         m_value = other->m_value;
         return true;
     }
@@ -145,30 +148,39 @@ CommandPtr makeSetEntry(std::string label, std::string node, std::string name, s
                                                           std::move(value), get, set, clear);
 }
 
+// Positions are restored, not shifted back: pos + d - d is not always pos in floating point, and
+// an undone move must leave the file exactly as it was.
 class MoveNodes : public Command {
 public:
     MoveNodes(std::vector<std::string> ids, std::array<double, 2> delta) : m_ids(std::move(ids)), m_delta(delta) {}
-    void apply(Graph& g) override { shift(g, 1.0); }
-    void revert(Graph& g) override { shift(g, -1.0); }
+    void apply(Graph& g) override {
+        if (m_before.empty()) {  // the first time: where the nodes are, and where they go
+            for (const auto& id : m_ids)
+                if (const Node* n = g.find(id)) {
+                    m_before.emplace_back(id, n->pos);
+                    m_after.emplace_back(id, std::array<double, 2>{n->pos[0] + m_delta[0], n->pos[1] + m_delta[1]});
+                }
+        }
+        place(g, m_after);
+    }
+    void revert(Graph& g) override { place(g, m_before); }
     std::string label() const override { return "Move"; }
     bool mergeWith(const Command& next) override {
         auto* other = dynamic_cast<const MoveNodes*>(&next);
         if (!other || other->m_ids != m_ids) return false;
-        m_delta[0] += other->m_delta[0];
-        m_delta[1] += other->m_delta[1];
+        m_after = other->m_after;  // from where this move started to where the next one ended
         return true;
     }
 
 private:
-    void shift(Graph& g, double sign) {
-        for (const auto& id : m_ids)
-            if (Node* n = g.find(id)) {
-                n->pos[0] += sign * m_delta[0];
-                n->pos[1] += sign * m_delta[1];
-            }
+    using Positions = std::vector<std::pair<std::string, std::array<double, 2>>>;
+    static void place(Graph& g, const Positions& positions) {
+        for (const auto& [id, pos] : positions)
+            if (Node* n = g.find(id)) n->pos = pos;
     }
     std::vector<std::string> m_ids;
     std::array<double, 2> m_delta;
+    Positions m_before, m_after;
 };
 
 template <typename T>

@@ -6,7 +6,7 @@ target_include_directories(shadegraph_random_graph PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(shadegraph_random_graph PRIVATE SHADEGRAPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(shadegraph_random_graph PUBLIC shadegraph_graph PRIVATE shadegraph_warnings)
 
-shadegraph_test(property_tests property property_test.cpp hostile_ids_test.cpp)
+shadegraph_test(property_tests property property_test.cpp hostile_ids_test.cpp undo_history_test.cpp)
 target_link_libraries(property_tests PRIVATE shadegraph_random_graph)
 
 if(TARGET render_test_support)
