@@ -455,14 +455,7 @@ void App::addTextureNode(const std::string& path) {
     std::string id;
     std::vector<graph::CommandPtr> steps;
     steps.push_back(placeNode(m_document.graph(), *def, {m_canvasCentre.x, m_canvasCentre.y}, std::nullopt, &id));
-    // Relative to the graph's folder, as files are written, when the graph has one.
-    std::filesystem::path file = std::filesystem::absolute(path);
-    const std::filesystem::path& base = m_document.graph().baseDir;
-    if (!base.empty()) {
-        const std::filesystem::path relative = file.lexically_relative(std::filesystem::absolute(base));
-        if (!relative.empty()) file = relative;
-    }
-    steps.push_back(graph::setSetting(id, "file", graph::Json(file.generic_string())));
+    steps.push_back(graph::setSetting(id, "file", graph::Json(graph::storedPath(m_document.graph(), path))));
     m_document.execute(graph::group("add texture", std::move(steps)));
     m_canvas.select(id);
 }

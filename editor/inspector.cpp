@@ -57,10 +57,7 @@ void Inspector::draw(Document& document, const graph::NodeRegistry& registry, co
     if (std::optional<std::string> chosen = m_fileDialog.draw()) {
         const size_t slash = m_fileDialogTarget.find('/');
         const std::string nodeId = m_fileDialogTarget.substr(0, slash), name = m_fileDialogTarget.substr(slash + 1);
-        std::filesystem::path file = *chosen;
-        const std::filesystem::path& base = document.graph().baseDir;
-        if (!base.empty()) file = file.lexically_relative(base).empty() ? file : file.lexically_relative(base);
-        document.execute(graph::setSetting(nodeId, name, graph::Json(file.generic_string())));
+        document.execute(graph::setSetting(nodeId, name, graph::Json(graph::storedPath(document.graph(), *chosen))));
     }
 }
 

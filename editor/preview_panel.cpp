@@ -214,8 +214,11 @@ void PreviewPanel::drawImage(Document& document, float size) {
     bool changed = false;
     if (ImGui::IsItemActive() && ImGui::IsMouseDragging(ImGuiMouseButton_Left, 0.0f)) {
         const ImVec2 delta = ImGui::GetIO().MouseDelta;
-        preview.camera.yaw = tidy(std::fmod(preview.camera.yaw - delta.x * 0.5, 360.0), 100.0);
-        preview.camera.pitch = tidy(std::clamp(preview.camera.pitch + delta.y * 0.5, -89.0, 89.0), 100.0);
+        // A drag across the whole preview turns the camera kOrbitDegrees, whatever its size;
+        // Shift for fine control.
+        const double degreesPerPixel = kOrbitDegrees / size * (ImGui::GetIO().KeyShift ? 0.2 : 1.0);
+        preview.camera.yaw = tidy(std::fmod(preview.camera.yaw - delta.x * degreesPerPixel, 360.0), 100.0);
+        preview.camera.pitch = tidy(std::clamp(preview.camera.pitch + delta.y * degreesPerPixel, -89.0, 89.0), 100.0);
         changed = delta.x != 0.0f || delta.y != 0.0f;
     }
     if (ImGui::IsItemHovered() && ImGui::GetIO().MouseWheel != 0.0f) {
@@ -224,7 +227,7 @@ void PreviewPanel::drawImage(Document& document, float size) {
     }
     bool merge = false;
     if (m_edits.changed(changed, &merge)) document.execute(graph::setPreview(preview), merge);
-    if (ImGui::IsItemHovered()) ImGui::SetTooltip("drag to orbit, wheel to zoom");
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("drag to orbit (Shift: finely), wheel to zoom");
 }
 
 void PreviewPanel::drawControls(Document& document) {

@@ -78,6 +78,7 @@ private:
     // While the graph or scene keeps changing (a drag), the preview renders drafts at half size
     // and the full picture once nothing changed for kDraftWindow seconds.
     static constexpr double kDraftWindow = 0.25;
+    static constexpr double kOrbitDegrees = 120.0;  // a drag across the whole preview
     bool m_postedDraft = false;
     double m_lastChangeTime = -1.0;
     unsigned long long m_postedTicket = 0;  // the newest render asked for

@@ -416,6 +416,16 @@ std::filesystem::path resolvePath(const Graph& graph, const std::string& file) {
     return (p.is_absolute() ? p : graph.baseDir / p).lexically_normal();
 }
 
+std::string storedPath(const Graph& graph, const std::filesystem::path& file) {
+    std::error_code ec;
+    const std::filesystem::path absolute = std::filesystem::absolute(file, ec).lexically_normal();
+    if (graph.baseDir.empty() || ec) return absolute.generic_string();
+    const std::filesystem::path base = std::filesystem::absolute(graph.baseDir, ec).lexically_normal();
+    const std::filesystem::path relative = absolute.lexically_relative(base);
+    const bool under = !ec && !relative.empty() && *relative.begin() != "..";
+    return (under ? relative : absolute).generic_string();
+}
+
 std::vector<Diagnostic> validateGraph(const Graph& graph, const NodeRegistry& registry, GraphTyping* typing,
                                       bool checkFiles) {
     GraphTyping local;

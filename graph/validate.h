@@ -82,6 +82,10 @@ ValueType resolveSettingType(const Node& node, const NodeDefinition& def, const 
 // A file named in the graph, resolved against the graph's folder.
 std::filesystem::path resolvePath(const Graph& graph, const std::string& file);
 
+// How a file the user picked is written into the graph: relative to the graph's folder when it
+// lies under it (the file and its textures move together), else absolute; '/'-separated.
+std::string storedPath(const Graph& graph, const std::filesystem::path& file);
+
 // The value an absent setting takes.
 std::string settingValue(const Node& node, const SettingDef& def);
 

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -319,6 +320,26 @@ TEST_F(EditorWindow, AnIdleEditorWaitsForEvents) {
     }
     EXPECT_LE(frames, 10) << "an idle editor should sleep between events, not draw frame after frame";
     EXPECT_GE(frames, 2) << "the idle loop still ticks (file watch, autosave)";
+}
+
+// The orbit was 0.5 degrees a pixel whatever the preview's size (30 px moved the view a lot): a
+// drag across the whole preview now turns it 120 degrees, and with Shift a fifth of that.
+TEST_F(EditorWindow, OrbitIsScaledToThePreviewAndShiftMakesItFine) {
+    editor::App app(*m_window, options());
+    WindowDriver ui(app);
+    ui.frames(5);
+    const editor::probe::Rect preview = *editor::probe::find("preview/image");
+    const float width = preview.max.x - preview.min.x;
+    const ImVec2 from(preview.min.x + width * 0.25f, preview.center().y);
+    const double yaw0 = app.document().graph().preview.camera.yaw;
+    ui.drag(from, ImVec2(from.x + width * 0.5f, from.y), 10);
+    const double turned = yaw0 - app.document().graph().preview.camera.yaw;
+    EXPECT_NEAR(std::fmod(turned + 360.0, 360.0), 60.0, 1.5) << "half the preview's width is 60 degrees";
+    const double yaw1 = app.document().graph().preview.camera.yaw;
+    ui.input().keys.insert(GLFW_KEY_LEFT_SHIFT);
+    ui.drag(from, ImVec2(from.x + width * 0.5f, from.y), 10);
+    ui.input().keys.erase(GLFW_KEY_LEFT_SHIFT);
+    EXPECT_NEAR(std::fmod(yaw1 - app.document().graph().preview.camera.yaw + 360.0, 360.0), 12.0, 1.0) << "Shift: a fifth";
 }
 
 TEST_F(EditorWindow, LinkDroppedOnEmptyCanvasOffersNodesThatTakeIt) {

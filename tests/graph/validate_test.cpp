@@ -125,4 +125,17 @@ TEST(Validate, LongChainIsHandledWithoutDeepRecursion) {
     EXPECT_EQ(typing.typedCount(), static_cast<size_t>(count + 1));
 }
 
+// A texture picked in the file browser was stored absolute even under the graph's folder.
+TEST(Validate, PickedFilesAreStoredRelativeUnderTheGraphsFolderElseAbsolute) {
+    graph::Graph g;
+    g.baseDir = "/work/graphs";
+    EXPECT_EQ(graph::storedPath(g, "/work/graphs/textures/brick.png"), "textures/brick.png");
+    EXPECT_EQ(graph::storedPath(g, "/work/graphs/./textures/../a.png"), "a.png");
+    EXPECT_EQ(graph::storedPath(g, "/work/other/a.png"), "/work/other/a.png") << "outside the folder: absolute";
+    g.baseDir = std::filesystem::path("relative") / "graphs";  // a folder given relative to the working one
+    EXPECT_EQ(graph::storedPath(g, std::filesystem::current_path() / "relative/graphs/t.png"), "t.png");
+    g.baseDir.clear();  // an untitled graph: absolute until it is saved (Save As rebases)
+    EXPECT_EQ(graph::storedPath(g, "/x/t.png"), "/x/t.png");
+}
+
 }  // namespace
