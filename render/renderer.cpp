@@ -151,6 +151,7 @@ bool Renderer::draw(const codegen::Program& program, const graph::Preview& previ
     // Targets first: creating them binds a texture, which would unbind a sampler's.
     m_graphsFault = false;
     if (!ensureTargets(settings.width, settings.height, samples, error)) return false;
+    m_textures.beginDraw();
     for (const codegen::SamplerInfo& sampler : program.samplers) {
         if (!m_textures.bind(sampler, error)) {
             m_graphsFault = true;

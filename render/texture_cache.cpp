@@ -241,6 +241,9 @@ const Texture* TextureCache::texture(const std::string& path, const std::string&
             t.height = chain->levels[0].height;
             t.levels = static_cast<int>(chain->levels.size());
             t.internalFormat = chain->srgb ? GL_SRGB8_ALPHA8 : (chain->floatSource ? GL_RGBA32F : GL_RGBA16F);
+            const std::size_t texelBytes = chain->srgb ? 4 : (chain->floatSource ? 16 : 8);
+            for (const MipChain::Level& level : chain->levels)
+                entry.bytes += texelBytes * static_cast<std::size_t>(level.width) * static_cast<std::size_t>(level.height);
             // Uploading must not disturb the texture bound for an earlier sampler on this unit.
             GLint previousBinding = 0;
             glGetIntegerv(GL_TEXTURE_BINDING_2D, &previousBinding);
@@ -268,8 +271,12 @@ const Texture* TextureCache::texture(const std::string& path, const std::string&
             glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
             glBindTexture(GL_TEXTURE_2D, static_cast<GLuint>(previousBinding));
         }
+        m_bytes += entry.bytes;
         found = m_textures.emplace(std::move(key), std::move(entry)).first;
+        found->second.lastUse = m_draw;
+        evictPastBudget();
     }
+    found->second.lastUse = m_draw;
     if (found->second.texture.id == 0) {
         setError(error, found->second.error);
         return nullptr;
@@ -324,10 +331,25 @@ bool TextureCache::bind(const codegen::SamplerInfo& info, std::string* error) {
     return true;
 }
 
+void TextureCache::evictPastBudget() {
+    // Least recently used first; what the current draw uses stays whatever it costs.
+    while (m_bytes > m_budget) {
+        auto oldest = m_textures.end();
+        for (auto it = m_textures.begin(); it != m_textures.end(); ++it)
+            if (it->second.bytes > 0 && it->second.lastUse < m_draw && (oldest == m_textures.end() || it->second.lastUse < oldest->second.lastUse))
+                oldest = it;
+        if (oldest == m_textures.end()) return;
+        glDeleteTextures(1, &oldest->second.texture.id);
+        m_bytes -= oldest->second.bytes;
+        m_textures.erase(oldest);
+    }
+}
+
 void TextureCache::invalidate(const std::string& path) {
     for (auto it = m_textures.begin(); it != m_textures.end();) {
         if (it->first.first == path) {
             if (it->second.texture.id) glDeleteTextures(1, &it->second.texture.id);
+            m_bytes -= it->second.bytes;
             it = m_textures.erase(it);
         } else {
             ++it;
@@ -340,6 +362,7 @@ void TextureCache::clear() {
         if (entry.texture.id) glDeleteTextures(1, &entry.texture.id);
     }
     m_textures.clear();
+    m_bytes = 0;
     for (auto& [state, id] : m_samplers) glDeleteSamplers(1, &id);
     m_samplers.clear();
 }

@@ -1,6 +1,7 @@
 // Textures for the samplers of a Program: OpenImageIO loading, linear-light MIP chains, GL sampler state.
 #pragma once
 
+#include <cstddef>
 #include <map>
 #include <optional>
 #include <string>
@@ -33,6 +34,10 @@ struct MipChain {
 // header is checked against both before anything is allocated.
 constexpr int kMaxTextureSide = 16384;
 constexpr long long kMaxTexturePixels = 8192LL * 8192LL;
+
+// GL memory the texture cache keeps before it frees the least recently used: room for dozens of
+// 2048^2 colour textures, or one at the pixel budget.
+constexpr std::size_t kDefaultTextureBudget = std::size_t(512) << 20;
 
 // "" when a width x height image fits the limits above, else the error that names `path`.
 std::string checkTextureSize(const std::string& path, long long width, long long height);
@@ -69,8 +74,10 @@ struct Texture {
     GLenum internalFormat = 0;
 };
 
-// Textures cached by (resolved path, colorspace), sampler objects by state. Needs a current GL
-// context for its whole life (the destructor deletes the GL objects).
+// Textures cached by (resolved path, colorspace), sampler objects by state. Past a memory budget
+// (GL memory of the levels, kDefaultTextureBudget unless set) the least recently used textures
+// are freed, never one the current draw uses: a batch of graphs with their own textures stays
+// bounded. Needs a current GL context for its whole life (the destructor deletes the GL objects).
 class TextureCache {
 public:
     TextureCache();
@@ -78,8 +85,9 @@ public:
     TextureCache(const TextureCache&) = delete;
     TextureCache& operator=(const TextureCache&) = delete;
 
-    // The texture, loaded and uploaded on first use; the pointer stays valid until invalidate()
-    // or clear(). A failure is remembered too (so a missing file is not retried every frame).
+    // The texture, loaded and uploaded on first use; the pointer stays valid until invalidate(),
+    // clear() or a later draw's eviction. A failure is remembered too (so a missing file is not
+    // retried every frame).
     const Texture* texture(const std::string& path, const std::string& colorspace, std::string* error);
 
     // A sampler object with exactly this state. The state's anisotropy is applied when the min
@@ -102,14 +110,30 @@ public:
     // 1 when anisotropic filtering is unavailable.
     float maxAnisotropy() const { return m_maxAnisotropy; }
 
+    // A new draw begins: textures used before it may be evicted from now on.
+    void beginDraw() { ++m_draw; }
+    void setBudget(std::size_t bytes) {
+        m_budget = bytes;
+        evictPastBudget();
+    }
+    std::size_t bytes() const { return m_bytes; }  // GL memory the cached textures take
+    std::size_t count() const { return m_textures.size(); }
+
 private:
+    void evictPastBudget();
+
     struct Entry {
         Texture texture;  // id 0 when loading failed
         std::string error;
+        std::size_t bytes = 0;
+        unsigned long long lastUse = 0;  // the draw that last asked for it
     };
     std::map<std::pair<std::string, std::string>, Entry> m_textures;
     std::map<SamplerState, GLuint> m_samplers;
     float m_maxAnisotropy = 1.0f;
+    std::size_t m_bytes = 0;
+    std::size_t m_budget = kDefaultTextureBudget;
+    unsigned long long m_draw = 0;
 };
 
 }  // namespace render

@@ -416,3 +416,39 @@ TEST_F(RenderTextureGl, TrilinearAtAGrazingAngleHasNoSpecks) {
     }
 }
 
+
+// Each graph's own texture stayed in the cache for good: 1.3 GB after a batch of 200 graphs.
+TEST_F(RenderTextureGl, TheCacheFreesTheLeastRecentlyUsedTexturesPastItsBudget) {
+    TempDir dir;
+    std::vector<std::string> files;
+    for (int i = 0; i < 3; ++i) {
+        files.push_back(dir.file("t" + std::to_string(i) + ".png"));
+        writeImage<std::uint8_t>(files.back(), 64, 64, 3, OIIO::TypeDesc::UINT8, [i](int x, int) {
+            return std::array<std::uint8_t, 4>{static_cast<std::uint8_t>(x * 4), static_cast<std::uint8_t>(i * 80), 0, 255};
+        });
+    }
+    render::TextureCache cache;
+    std::string error;
+    cache.beginDraw();
+    ASSERT_TRUE(cache.texture(files[0], "srgb", &error)) << error;
+    const std::size_t one = cache.bytes();
+    EXPECT_EQ(one, 4u * (64 * 64 + 32 * 32 + 16 * 16 + 8 * 8 + 4 * 4 + 2 * 2 + 1)) << "RGBA8 levels down to 1x1";
+    cache.setBudget(one * 2 + one / 2);
+    cache.beginDraw();
+    ASSERT_TRUE(cache.texture(files[1], "srgb", &error)) << error;
+    cache.beginDraw();
+    ASSERT_TRUE(cache.texture(files[2], "srgb", &error)) << error;
+    EXPECT_EQ(cache.count(), 2u) << "the least recently used went";
+    EXPECT_LE(cache.bytes(), one * 2 + one / 2);
+    cache.beginDraw();
+    ASSERT_TRUE(cache.texture(files[0], "srgb", &error)) << error << ": an evicted texture loads again when used";
+    cache.beginDraw();
+    ASSERT_TRUE(cache.texture(files[2], "srgb", &error)) << error;  // t2 is the most recent now, t1 the oldest
+    ASSERT_TRUE(cache.texture(files[1], "srgb", &error)) << error;
+    ASSERT_TRUE(cache.texture(files[0], "srgb", &error)) << error;
+    EXPECT_EQ(cache.count(), 3u) << "what one draw uses stays, even past the budget";
+    cache.beginDraw();
+    cache.setBudget(one);
+    EXPECT_EQ(cache.count(), 1u);
+    EXPECT_EQ(cache.bytes(), one);
+}
