@@ -66,6 +66,8 @@ int main(int argc, char** argv) {
     renderCmd->add_option("--mesh", mesh, "override the preview mesh: sphere, plane, cube, torus");
     renderCmd->add_option("--samples", render.samples, "MSAA samples (default 4; 1 for none)");
     renderCmd->add_flag("-q,--quiet", render.quiet, "print only errors");
+    renderCmd->add_flag("--confine", render.confine,
+                        "refuse files (textures) outside each graph's folder: for batches of graphs from elsewhere");
 
     std::string heightFile, normalFile;
     double bakeStrength = 1.0, bakeExtent = 2.0;

@@ -34,6 +34,10 @@ int renderOne(const std::string& file, const fs::path& target, const RenderArgs&
     graph::LoadResult loaded = graph::loadGraphFile(file);
     std::vector<graph::Diagnostic> problems = loaded.diagnostics;
     if (loaded.ok()) problems = graph::validateGraph(loaded.graph, graph::NodeRegistry::builtin());
+    if (loaded.ok() && args.confine) {
+        const std::vector<graph::Diagnostic> outside = graph::checkConfinement(loaded.graph, graph::NodeRegistry::builtin());
+        problems.insert(problems.end(), outside.begin(), outside.end());
+    }
     if (args.mesh) {
         const auto& names = graph::meshNames();
         if (std::find(names.begin(), names.end(), *args.mesh) == names.end()) {

@@ -15,6 +15,7 @@ struct RenderArgs {
     std::optional<std::string> mesh;  // overrides each file's preview.mesh
     int samples = 4;
     bool quiet = false;
+    bool confine = false;  // files a graph names must stay under its folder (graphs from elsewhere)
 };
 
 int runRender(const RenderArgs& args);

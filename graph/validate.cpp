@@ -416,6 +416,32 @@ std::filesystem::path resolvePath(const Graph& graph, const std::string& file) {
     return (p.is_absolute() ? p : graph.baseDir / p).lexically_normal();
 }
 
+std::vector<Diagnostic> checkConfinement(const Graph& graph, const NodeRegistry& registry) {
+    std::vector<Diagnostic> out;
+    std::error_code ec;
+    const std::filesystem::path folder = std::filesystem::weakly_canonical(std::filesystem::absolute(graph.baseDir, ec), ec);
+    for (size_t i = 0; i < graph.nodes.size(); ++i) {
+        const Node& n = graph.nodes[i];
+        const NodeDefinition* def = registry.resolve(n);
+        if (!def) continue;
+        for (const SettingDef& s : def->settings) {
+            const std::string file = s.kind == SettingDef::Kind::File ? settingValue(n, s) : "";
+            if (file.empty()) continue;
+            const std::filesystem::path real = std::filesystem::weakly_canonical(resolvePath(graph, file), ec);
+            const std::filesystem::path inside = real.lexically_relative(folder);
+            if (!ec && !inside.empty() && *inside.begin() != "..") continue;
+            Diagnostic d;
+            d.node = n.id;
+            d.field = s.name;
+            d.path = "/nodes/" + std::to_string(i) + "/settings/" + s.name;
+            d.message = "node \"" + n.id + "\" (" + n.type + "): setting \"" + s.name + "\": \"" + file +
+                        "\" is outside the graph's folder " + folder.string() + " (refused by --confine)";
+            out.push_back(std::move(d));
+        }
+    }
+    return out;
+}
+
 std::string storedPath(const Graph& graph, const std::filesystem::path& file) {
     std::error_code ec;
     const std::filesystem::path absolute = std::filesystem::absolute(file, ec).lexically_normal();

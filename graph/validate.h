@@ -82,6 +82,11 @@ ValueType resolveSettingType(const Node& node, const NodeDefinition& def, const 
 // A file named in the graph, resolved against the graph's folder.
 std::filesystem::path resolvePath(const Graph& graph, const std::string& file);
 
+// For graphs from elsewhere (render --confine): every file a node names must resolve, symbolic
+// links followed, to somewhere under the graph's folder; each one that does not is an error
+// naming the node, the setting and the path as written.
+std::vector<Diagnostic> checkConfinement(const Graph& graph, const NodeRegistry& registry);
+
 // How a file the user picked is written into the graph: relative to the graph's folder when it
 // lies under it (the file and its textures move together), else absolute; '/'-separated.
 std::string storedPath(const Graph& graph, const std::filesystem::path& file);

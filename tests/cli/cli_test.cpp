@@ -232,6 +232,41 @@ TEST(Cli, MoreTexturesThanTextureUnitsIsAnErrorNamingTheNodes) {
     fs::remove_all(dir);
 }
 
+// Batches of graphs from elsewhere: --confine keeps every file they name under their own folder.
+TEST(Cli, RenderConfineRefusesFilesOutsideTheGraphsFolder) {
+    namespace fs = std::filesystem;
+    const fs::path dir = fs::temp_directory_path() / ("sg_cli_confine_" + std::to_string(::getpid()));
+    fs::remove_all(dir);
+    fs::create_directories(dir / "graphs" / "textures");
+    const fs::path texture = example("textures/checker.png");
+    fs::copy_file(texture, dir / "outside.png");
+    fs::copy_file(texture, dir / "graphs" / "textures" / "inside.png");
+    fs::create_symlink(dir / "outside.png", dir / "graphs" / "textures" / "sneaky.png");
+    auto graphUsing = [&](const std::string& name, const std::string& file) {
+        const nlohmann::json graph = {
+            {"format", "shadegraph"},
+            {"version", 1},
+            {"nodes",
+             {{{"id", "tex"}, {"type", "texture"}, {"settings", {{"file", file}}}},
+              {{"id", "out"}, {"type", "output"}, {"inputs", {{"color", {{"link", "tex.color"}}}}}}}}};
+        std::ofstream(dir / "graphs" / name) << graph.dump();
+        return (dir / "graphs" / name).string();
+    };
+    const std::string inside = graphUsing("inside.json", "textures/inside.png");
+    CliRun ok = run("render " + inside + " --confine --size 16 -o " + (dir / "out").string());
+    EXPECT_EQ(ok.code, 0) << ok.output;
+    for (const std::string& file : {std::string("../outside.png"), (dir / "outside.png").string(), std::string("textures/sneaky.png")}) {
+        CliRun r = run("render " + graphUsing("outside.json", file) + " --confine --size 16 -o " + (dir / "out").string());
+        EXPECT_EQ(r.code, 1) << file << ": " << r.output;
+        EXPECT_NE(r.output.find("node \"tex\" (texture): setting \"file\": \"" + file + "\" is outside the graph's folder"),
+                  std::string::npos)
+            << r.output;
+        CliRun free = run("render " + (dir / "graphs" / "outside.json").string() + " --size 16 -o " + (dir / "out").string());
+        EXPECT_EQ(free.code, 0) << "without --confine the file is used: " << free.output;
+    }
+    fs::remove_all(dir);
+}
+
 TEST(Cli, CompiledExamplesPassGlslangValidator) {
     // The Khronos reference compiler as a separate program, on what `compile` prints for each stage.
     const auto dir = std::filesystem::temp_directory_path() / "sg_cli_glslang";
