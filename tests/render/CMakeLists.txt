@@ -3,7 +3,7 @@
 pkg_check_modules(OpenImageIO REQUIRED IMPORTED_TARGET OpenImageIO)
 include(GoogleTest)
 
-add_library(render_test_support STATIC gl_fixture.cpp graph_render.cpp)
+add_library(render_test_support STATIC gl_fixture.cpp graph_render.cpp reference_filter.cpp)
 target_link_libraries(render_test_support PUBLIC shadegraph_render shadegraph_shaders shadegraph_test_support
   PkgConfig::OpenImageIO GTest::gtest PRIVATE shadegraph_warnings)
 # Mesa's shader cache goes to the build tree rather than the user's home; the fixture sets it
@@ -26,5 +26,5 @@ shadegraph_render_test(render_tests render
   program_cache_test.cpp
   renderer_test.cpp
   texture_test.cpp)
-shadegraph_render_test(pipeline_tests render pipeline_test.cpp nodes_render_test.cpp)
+shadegraph_render_test(pipeline_tests render pipeline_test.cpp nodes_render_test.cpp filter_reference_test.cpp)
 shadegraph_render_test(golden_tests golden golden_test.cpp)
