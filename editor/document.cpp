@@ -1,6 +1,8 @@
 // The open document: open, save (atomic), undoable edits and the dirty state.
 #include "editor/document.h"
 
+#include <atomic>
+
 #include "graph/json_io.h"
 #include "graph/node_registry.h"
 
@@ -37,7 +39,10 @@ void Document::replace(graph::Graph graph, const std::filesystem::path& path) {
     m_graph = std::move(graph);
     m_history.clear();
     m_path = path;
-    ++m_generation;
+    // Unique across documents too (File > New makes a new one): what a generation showed never
+    // passes for another's.
+    static std::atomic<unsigned long long> generations{0};
+    m_generation = ++generations;
     rememberDiskTime();
 }
 

@@ -36,6 +36,8 @@ public:
     bool dirty() const { return !m_history.isClean(); }
     // Changes whenever the graph does (edits, undo, redo, open): what caches key on.
     unsigned long long revision() const { return m_generation * 1000003ull + m_history.revision(); }
+    // Changes only when the whole graph is replaced (open, new, reload, recover).
+    unsigned long long generation() const { return m_generation; }
 
     // "name.json" or "untitled", with "*" when dirty: the window title.
     std::string title() const;

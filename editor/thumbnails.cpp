@@ -10,7 +10,17 @@ namespace editor {
 
 void Thumbnails::update(const Document& document, const graph::NodeRegistry& registry,
                         const std::function<bool(const std::string&)>& wanted) {
+    // Thumbnails belong to a document, not to an id: a newly opened graph with a node of the same
+    // id briefly showed the previous graph's picture.
+    if (document.generation() != m_generation) {
+        m_generation = document.generation();
+        for (const auto& [id, entry] : m_entries) m_worker.cancel(RenderKind::Thumbnail, id);
+        m_entries.clear();
+        m_staleBefore = m_lastPosted + 1;
+        m_revision = ~0ull;
+    }
     for (const RenderResult& result : m_worker.take(RenderKind::Thumbnail)) {
+        if (result.ticket < m_staleBefore) continue;  // asked for by the previous document
         auto found = m_entries.find(result.node);
         if (found == m_entries.end() || result.ticket <= found->second.shownTicket) continue;
         Entry& entry = found->second;
@@ -74,6 +84,7 @@ void Thumbnails::update(const Document& document, const graph::NodeRegistry& reg
         job.preview = graph.preview;
         job.settings = settings;
         entry.postedTicket = m_worker.post(std::move(job));
+        m_lastPosted = entry.postedTicket;
     }
 }
 

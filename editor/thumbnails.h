@@ -44,6 +44,9 @@ private:
     RenderWorker& m_worker;
     std::map<std::string, Entry> m_entries;
     unsigned long long m_revision = ~0ull;
+    unsigned long long m_generation = 0;   // Document::generation() the entries belong to
+    unsigned long long m_lastPosted = 0;   // the newest ticket asked for
+    unsigned long long m_staleBefore = 0;  // results of older tickets are the previous document's
     std::string m_shown;  // the ids wanted at m_revision
 };
 

@@ -342,6 +342,24 @@ TEST_F(EditorWindow, OrbitIsScaledToThePreviewAndShiftMakesItFine) {
     EXPECT_NEAR(std::fmod(yaw1 - app.document().graph().preview.camera.yaw + 360.0, 360.0), 12.0, 1.0) << "Shift: a fifth";
 }
 
+// A newly opened file briefly showed the previous graph's thumbnail on a node with the same id.
+TEST_F(EditorWindow, ANewlyOpenedGraphNeverShowsThePreviousGraphsThumbnails) {
+    graph::Graph other = editor::starterGraph();
+    for (auto& [name, value] : other.find("base")->inputs)
+        if (name == "value") value = graph::Value{3, {0.0, 1.0, 0.0, 0.0}};
+    std::string error;
+    ASSERT_TRUE(graph::saveGraphFile(other, m_dir / "other.json", &error)) << error;
+    editor::App app(*m_window, options());
+    WindowDriver ui(app);
+    ASSERT_TRUE(ui.settle());
+    ASSERT_TRUE(app.canvasContext().thumbnail("shade")) << "the first graph's thumbnail should be there";
+    ASSERT_TRUE(app.document().open(m_dir / "other.json", &error)) << error;
+    ui.frames(1);
+    EXPECT_FALSE(app.canvasContext().thumbnail("shade")) << "the previous graph's picture of \"shade\" is shown";
+    ASSERT_TRUE(ui.settle());
+    EXPECT_TRUE(app.canvasContext().thumbnail("shade")) << "its own thumbnail follows";
+}
+
 TEST_F(EditorWindow, LinkDroppedOnEmptyCanvasOffersNodesThatTakeIt) {
     editor::App app(*m_window, options());
     WindowDriver ui(app);
