@@ -66,6 +66,13 @@ int main(int argc, char** argv) {
     renderCmd->add_option("--mesh", mesh, "override the preview mesh: sphere, plane, cube, torus");
     renderCmd->add_option("--samples", render.samples, "MSAA samples (default 4; 1 for none)");
     renderCmd->add_flag("-q,--quiet", render.quiet, "print only errors");
+    renderCmd->add_option("--timeout", render.timeout,
+                          "seconds one graph may take before it fails and the batch goes on (default 600; 0: no limit)")
+        ->check(CLI::NonNegativeNumber);
+    // How a batch goes on in a new process past a graph that timed out (render_command.cpp).
+    renderCmd->add_option("--resume-from", render.resume.from)->group("");
+    renderCmd->add_option("--resume-failed", render.resume.failed)->group("");
+    renderCmd->add_option("--resume-worst", render.resume.worst)->group("");
     renderCmd->add_flag("--confine", render.confine,
                         "refuse files (textures) outside each graph's folder: for batches of graphs from elsewhere");
 
@@ -93,6 +100,7 @@ int main(int argc, char** argv) {
 #else
     if (*renderCmd) {
         if (!mesh.empty()) render.mesh = mesh;
+        render.commandLine.assign(argv, argv + argc);
         return cli::runRender(render);
     }
     if (*bakeCmd) {

@@ -2,7 +2,13 @@
 // fails is reported and the batch goes on.
 #include "cli/render_command.h"
 
+#include <cerrno>
+#include <chrono>
+#include <condition_variable>
 #include <cstdio>
+#include <cstring>
+#include <mutex>
+#include <thread>
 #include <cstdlib>
 #include <exception>
 #include <filesystem>
@@ -79,6 +85,94 @@ int renderOne(const std::string& file, const fs::path& target, const RenderArgs&
     return kOk;
 }
 
+// Ends a graph that takes longer than --timeout. A GL draw cannot be interrupted, so the watchdog
+// reports the graph as failed and starts this program again (execv keeps the pid and the
+// terminal) on the rest of the batch, carrying the counts for the summary; every image already
+// written stays (they are renamed into place only when complete).
+class Watchdog {
+public:
+    Watchdog(const RenderArgs& args, bool progress) : m_args(args), m_progress(progress) {
+        if (args.timeout > 0.0) m_thread = std::thread([this] { run(); });
+    }
+    ~Watchdog() {
+        {
+            std::lock_guard<std::mutex> lock(m_mutex);
+            m_quit = true;
+        }
+        m_wake.notify_all();
+        if (m_thread.joinable()) m_thread.join();
+    }
+    void start(size_t graph, int failed, int worst) {
+        std::lock_guard<std::mutex> lock(m_mutex);
+        m_graph = graph;
+        m_failed = failed;
+        m_worst = worst;
+        m_deadline = std::chrono::steady_clock::now() +
+                     std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(m_args.timeout));
+        m_running = true;
+        m_wake.notify_all();
+    }
+    void stop() {
+        std::lock_guard<std::mutex> lock(m_mutex);
+        m_running = false;
+    }
+
+private:
+    void run() {
+        std::unique_lock<std::mutex> lock(m_mutex);
+        while (!m_quit) {
+            if (!m_running) {
+                m_wake.wait(lock);
+                continue;
+            }
+            if (m_wake.wait_until(lock, m_deadline) != std::cv_status::timeout || !m_running) continue;
+            if (std::chrono::steady_clock::now() < m_deadline) continue;
+            timedOut();  // does not return
+        }
+    }
+    [[noreturn]] void timedOut() {
+        const size_t total = m_args.graphs.size();
+        std::fprintf(stderr, "%s%s: error: took longer than --timeout %g s; skipped\n", m_progress ? "\r\033[K" : "",
+                     m_args.graphs[m_graph].c_str(), m_args.timeout);
+        const int failed = m_failed + 1, worst = std::max(m_worst, static_cast<int>(kInvalid));
+        std::fflush(stdout);
+        std::fflush(stderr);
+        if (m_graph + 1 >= total || m_args.commandLine.empty()) {
+            std::fprintf(stderr, "%d of %zu graphs failed\n", failed, total);
+            std::fflush(stderr);
+            std::_Exit(worst);
+        }
+        // The command line as given, without the counts of an earlier restart, and the new counts.
+        std::vector<std::string> argv;
+        for (size_t k = 0; k < m_args.commandLine.size(); ++k) {
+            if (m_args.commandLine[k].rfind("--resume-", 0) == 0) {
+                if (m_args.commandLine[k].find('=') == std::string::npos) ++k;  // its value
+                continue;
+            }
+            argv.push_back(m_args.commandLine[k]);
+        }
+        for (const std::string& extra : {std::string("--resume-from"), std::to_string(m_graph + 1), std::string("--resume-failed"),
+                                         std::to_string(failed), std::string("--resume-worst"), std::to_string(worst)})
+            argv.push_back(extra);
+        std::vector<char*> pointers;
+        for (std::string& a : argv) pointers.push_back(a.data());
+        pointers.push_back(nullptr);
+        ::execv("/proc/self/exe", pointers.data());
+        std::fprintf(stderr, "error: cannot go on with the rest of the batch: %s\n", std::strerror(errno));
+        std::_Exit(kSystem);
+    }
+
+    const RenderArgs& m_args;
+    const bool m_progress;
+    std::thread m_thread;
+    std::mutex m_mutex;
+    std::condition_variable m_wake;
+    bool m_quit = false, m_running = false;
+    size_t m_graph = 0;
+    int m_failed = 0, m_worst = 0;
+    std::chrono::steady_clock::time_point m_deadline;
+};
+
 }  // namespace
 
 int runRender(const RenderArgs& args) {
@@ -124,23 +218,26 @@ int runRender(const RenderArgs& args) {
         return kSystem;
     }
     render::Renderer renderer;
-    if (args.samples > render::Renderer::maxSamples())
+    if (args.samples > render::Renderer::maxSamples() && args.resume.from == 0)
         std::fprintf(stderr, "warning: --samples %d is clamped to %d, this GL's maximum\n", args.samples,
                      render::Renderer::maxSamples());
     const bool progress = !args.quiet && ::isatty(STDERR_FILENO);
-    int worst = kOk, failed = 0;
-    for (size_t i = 0; i < args.graphs.size(); ++i) {
+    int worst = args.resume.worst, failed = args.resume.failed;
+    Watchdog watchdog(args, progress);
+    for (size_t i = args.resume.from; i < args.graphs.size(); ++i) {
         const std::string& file = args.graphs[i];
         const fs::path target = toFile ? fs::path(args.output)
                                        : fs::path(args.output) / (fs::path(file).stem().string() + "." + args.format);
         if (progress) std::fprintf(stderr, "\r\033[K[%zu/%zu] %s", i + 1, args.graphs.size(), file.c_str());
         int code = kSystem;
+        watchdog.start(i, failed, worst);
         // One graph's failure of the system kind (memory) fails that graph, not the batch.
         try {
             code = renderOne(file, target, args, renderer);
         } catch (const std::exception& e) {
             std::fprintf(stderr, "%s%s: error: %s\n", progress ? "\r\033[K" : "", file.c_str(), e.what());
         }
+        watchdog.stop();
         if (progress) std::fprintf(stderr, "\r\033[K");
         if (code != kOk) {
             ++failed;

@@ -16,6 +16,16 @@ struct RenderArgs {
     int samples = 4;
     bool quiet = false;
     bool confine = false;  // files a graph names must stay under its folder (graphs from elsewhere)
+    double timeout = 600.0;  // seconds one graph may take; 0 for no limit
+
+    // A batch that went on past a graph that timed out (a new process: see runRender). Not for users.
+    struct Resume {
+        size_t from = 0;  // the first graph still to render
+        int failed = 0;
+        int worst = 0;
+    } resume;
+    // The process's command line, to start it again past a graph that timed out.
+    std::vector<std::string> commandLine;
 };
 
 int runRender(const RenderArgs& args);

@@ -267,6 +267,38 @@ TEST(Cli, RenderConfineRefusesFilesOutsideTheGraphsFolder) {
     fs::remove_all(dir);
 }
 
+// A graph that never finishes (a custom loop llvmpipe would run for hours) used to hold the batch
+// for good. Past --timeout it fails and the rest renders (in a new process: a draw cannot be stopped).
+TEST(Cli, RenderTimeoutFailsThatGraphAndTheBatchGoesOn) {
+    namespace fs = std::filesystem;
+    const fs::path dir = fs::temp_directory_path() / ("sg_cli_timeout_" + std::to_string(::getpid()));
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    const std::string code =
+        "void slow(vec3 a, out vec3 c) {\n    float x = a.x;\n"
+        "    for (int i = 0; i < 200000000; ++i) x = sin(x + float(i) * 1e-7);\n    c = vec3(x);\n}\n";
+    const nlohmann::json graph = {
+        {"format", "shadegraph"},
+        {"version", 1},
+        {"nodes",
+         {{{"id", "n"}, {"type", "normal"}},
+          {{"id", "s"}, {"type", "custom"}, {"inputs", {{"a", {{"link", "n.value"}}}}}, {"settings", {{"code", code}}}},
+          {{"id", "out"}, {"type", "output"}, {"inputs", {{"color", {{"link", "s.c"}}}}}}}}};
+    std::ofstream(dir / "slow_a.json") << graph.dump();
+    std::ofstream(dir / "slow_b.json") << graph.dump();
+    CliRun r = run("render " + (dir / "slow_a.json").string() + " " + example("gooch_sphere.json") + " " +
+                   (dir / "slow_b.json").string() + " " + example("marble.json") + " --size 32 --timeout 2 -o " +
+                   (dir / "out").string());
+    EXPECT_EQ(r.code, 1) << r.output;
+    EXPECT_NE(r.output.find("slow_a.json: error: took longer than --timeout 2 s"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("slow_b.json: error: took longer than --timeout 2 s"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("2 of 4 graphs failed"), std::string::npos) << r.output;
+    EXPECT_TRUE(fs::exists(dir / "out" / "gooch_sphere.png"));
+    EXPECT_TRUE(fs::exists(dir / "out" / "marble.png"));
+    EXPECT_FALSE(fs::exists(dir / "out" / "slow_a.png"));
+    fs::remove_all(dir);
+}
+
 TEST(Cli, CompiledExamplesPassGlslangValidator) {
     // The Khronos reference compiler as a separate program, on what `compile` prints for each stage.
     const auto dir = std::filesystem::temp_directory_path() / "sg_cli_glslang";
