@@ -66,6 +66,8 @@ int main(int argc, char** argv) {
     renderCmd->add_option("--mesh", mesh, "override the preview mesh: sphere, plane, cube, torus");
     renderCmd->add_option("--samples", render.samples, "MSAA samples (default 4; 1 for none)");
     renderCmd->add_flag("-q,--quiet", render.quiet, "print only errors");
+    renderCmd->add_option("--set", render.overrides,
+                          "override an input or setting of every graph: node.input=value (repeatable; e.g. shade.kd=1,0.5,0)");
     renderCmd->add_option("--timeout", render.timeout,
                           "seconds one graph may take before it fails and the batch goes on (default 600; 0: no limit)")
         ->check(CLI::NonNegativeNumber);

@@ -18,6 +18,7 @@
 #include "cli/commands.h"
 #include "codegen/codegen.h"
 #include "graph/json_io.h"
+#include "graph/overrides.h"
 #include "graph/validate.h"
 #include "render/egl_context.h"
 #include "render/image_output.h"
@@ -39,7 +40,12 @@ bool isImagePath(const std::string& path) {
 int renderOne(const std::string& file, const fs::path& target, const RenderArgs& args, render::Renderer& renderer) {
     graph::LoadResult loaded = graph::loadGraphFile(file);
     std::vector<graph::Diagnostic> problems = loaded.diagnostics;
-    if (loaded.ok()) problems = graph::validateGraph(loaded.graph, graph::NodeRegistry::builtin());
+    if (loaded.ok() && !args.overrides.empty()) {
+        std::vector<graph::Override> overrides;
+        for (const std::string& text : args.overrides) overrides.push_back(*graph::parseOverride(text, nullptr));
+        problems = graph::applyOverrides(loaded.graph, graph::NodeRegistry::builtin(), overrides);
+    }
+    if (loaded.ok() && !graph::hasErrors(problems)) problems = graph::validateGraph(loaded.graph, graph::NodeRegistry::builtin());
     if (loaded.ok() && args.confine) {
         const std::vector<graph::Diagnostic> outside = graph::checkConfinement(loaded.graph, graph::NodeRegistry::builtin());
         problems.insert(problems.end(), outside.begin(), outside.end());
@@ -185,6 +191,13 @@ int runRender(const RenderArgs& args) {
     if (args.size < 1 || args.size > 8192) {
         std::fprintf(stderr, "error: --size must be between 1 and 8192\n");
         return kUsage;
+    }
+    for (const std::string& text : args.overrides) {
+        std::string error;
+        if (!graph::parseOverride(text, &error)) {
+            std::fprintf(stderr, "error: %s\n", error.c_str());
+            return kUsage;
+        }
     }
     if (args.samples < 1 || (args.samples & (args.samples - 1)) != 0) {
         std::fprintf(stderr, "error: --samples must be a power of two (1 for none, 2, 4, 8, ...), got %d\n", args.samples);

@@ -16,6 +16,7 @@ struct RenderArgs {
     int samples = 4;
     bool quiet = false;
     bool confine = false;  // files a graph names must stay under its folder (graphs from elsewhere)
+    std::vector<std::string> overrides;  // --set node.input=value, applied to every graph
     double timeout = 600.0;  // seconds one graph may take; 0 for no limit
 
     // A batch that went on past a graph that timed out (a new process: see runRender). Not for users.

@@ -7,6 +7,7 @@ add_library(shadegraph_graph STATIC
   json_locate.cpp
   node_definition.cpp
   node_registry.cpp
+  overrides.cpp
   string_table.cpp
   validate.cpp
   value_type.cpp

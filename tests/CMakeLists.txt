@@ -15,6 +15,7 @@ endfunction()
 
 shadegraph_test(graph_tests graph
   graph/atomic_file_test.cpp
+  graph/overrides_test.cpp
   graph/json_io_test.cpp
   graph/validate_test.cpp
   graph/commands_test.cpp

@@ -299,6 +299,23 @@ TEST(Cli, RenderTimeoutFailsThatGraphAndTheBatchGoesOn) {
     fs::remove_all(dir);
 }
 
+// Pipelines changed a value by rewriting the JSON themselves; --set does it, type-checked.
+TEST(Cli, RenderSetOverridesValuesOfEveryGraphAndChecksThem) {
+    namespace fs = std::filesystem;
+    const fs::path out = fs::temp_directory_path() / ("sg_cli_set_" + std::to_string(::getpid()) + ".png");
+    CliRun ok = run("render " + example("bumpy_orange.json") + " --set shade.kd=0.1,0.4,1 --set n.scale=10 --size 16 -o " +
+                    out.string());
+    EXPECT_EQ(ok.code, 0) << ok.output;
+    EXPECT_TRUE(fs::exists(out));
+    CliRun shape = run("render " + example("bumpy_orange.json") + " --set shade.kd=1,2 --size 16 -o " + out.string());
+    EXPECT_EQ(shape.code, 1) << shape.output;
+    EXPECT_NE(shape.output.find("input \"kd\" expects vec3 (3 numbers, comma-separated), got \"1,2\""), std::string::npos)
+        << shape.output;
+    CliRun malformed = run("render " + example("bumpy_orange.json") + " --set kd --size 16 -o " + out.string());
+    EXPECT_EQ(malformed.code, 2) << malformed.output;
+    fs::remove(out);
+}
+
 TEST(Cli, CompiledExamplesPassGlslangValidator) {
     // The Khronos reference compiler as a separate program, on what `compile` prints for each stage.
     const auto dir = std::filesystem::temp_directory_path() / "sg_cli_glslang";
