@@ -219,6 +219,7 @@ void App::drawCentre() {
         std::vector<graph::Diagnostic> diagnostics = m_diagnostics.empty() ? m_preview->live().diagnostics() : m_diagnostics;
         if (m_diagnostics.empty())
             diagnostics.insert(diagnostics.end(), m_preview->shaderDiagnostics().begin(), m_preview->shaderDiagnostics().end());
+        diagnostics.insert(diagnostics.end(), m_preview->renderNotes().begin(), m_preview->renderNotes().end());
         m_problems = collectProblems(diagnostics, m_preview->driverMessages(), m_preview->renderError());
         const std::string problemsLabel = "Problems (" + std::to_string(m_problems.size()) + ")###problems";
         if (ImGui::BeginTabItem(problemsLabel.c_str())) {

@@ -133,6 +133,7 @@ void PreviewPanel::receive(const RenderResult& result) {
     m_shownTicket = result.ticket;
     m_shownOk = result.ok;
     m_shownSeconds = result.seconds;
+    m_renderNotes = result.notes;
     m_compileMessages.clear();
     for (const render::ShaderMessage& message : result.compileError.messages)
         if (message.error) m_compileMessages.push_back(message);

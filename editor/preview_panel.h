@@ -33,6 +33,8 @@ public:
     // code), and in custom nodes that do not feed the output yet: known as soon as the graph
     // changed, before the driver's compile on the worker.
     const std::vector<graph::Diagnostic>& shaderDiagnostics() const { return m_glslang; }
+    // Warnings from the last picture's render (a texture's anisotropy clamped to the driver's).
+    const std::vector<graph::Diagnostic>& renderNotes() const { return m_renderNotes; }
     // Driver compile errors of the program last rendered.
     const std::vector<render::ShaderMessage>& compileMessages() const { return m_compileMessages; }
     // Those of them that glslang has not already reported (what the Problems panel lists).
@@ -77,6 +79,7 @@ private:
     int m_postedSize = 0;
     // While the graph or scene keeps changing (a drag), the preview renders drafts at half size
     // and the full picture once nothing changed for kDraftWindow seconds.
+    std::vector<graph::Diagnostic> m_renderNotes;
     static constexpr double kDraftWindow = 0.25;
     static constexpr double kOrbitDegrees = 120.0;  // a drag across the whole preview
     bool m_postedDraft = false;

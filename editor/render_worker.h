@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "codegen/program.h"
+#include "graph/diagnostic.h"
 #include "graph/preview.h"
 #include "render/program_cache.h"
 #include "render/renderer.h"
@@ -54,6 +55,7 @@ struct RenderResult {
     std::vector<unsigned char> rgba;
     render::ProgramError compileError;  // messages and logs when the program does not build
     std::string error;                  // why the job failed; "" when ok
+    std::vector<graph::Diagnostic> notes;  // warnings on how it was drawn (an anisotropy clamped)
     double seconds = 0.0;               // worker time, compile and JIT included
 };
 

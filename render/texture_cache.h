@@ -1,6 +1,7 @@
 // Textures for the samplers of a Program: OpenImageIO loading, linear-light MIP chains, GL sampler state.
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
 #include <map>
 #include <optional>
@@ -109,6 +110,9 @@ public:
 
     // 1 when anisotropic filtering is unavailable.
     float maxAnisotropy() const { return m_maxAnisotropy; }
+    // Behaves as a driver whose maximum anisotropy is `maximum` (below the real one): for tests of
+    // what a user with a lesser GPU sees.
+    void limitAnisotropy(float maximum) { m_maxAnisotropy = std::clamp(maximum, 1.0f, m_maxAnisotropy); }
 
     // A new draw begins: textures used before it may be evicted from now on.
     void beginDraw() { ++m_draw; }

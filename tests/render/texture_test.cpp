@@ -274,6 +274,16 @@ TEST_F(RenderTextureGl, SamplerObjectsCarryTheStateAndAnisotropy) {
     asked.minFilter = GL_LINEAR;
     EXPECT_EQ(anisotropyOf(cache.sampler(asked)), 1.0f) << "no MIP levels, nothing to be anisotropic about";
     EXPECT_EQ(cache.anisotropyNote("tex", 16), "") << "llvmpipe has all of 16x";
+    // A driver with less: the sampler gets its maximum, and the user is told.
+    render::TextureCache lesser;
+    lesser.limitAnisotropy(8.0f);
+    render::SamplerState sixteen = trilinear;
+    sixteen.anisotropy = 16;
+    EXPECT_EQ(anisotropyOf(lesser.sampler(sixteen)), 8.0f);
+    EXPECT_EQ(lesser.anisotropyNote("tex", 16), "node \"tex\": anisotropy 16 is clamped to 8, this driver's maximum");
+    EXPECT_EQ(lesser.anisotropyNote("tex", 4), "");
+    lesser.limitAnisotropy(1.0f);
+    EXPECT_EQ(lesser.anisotropyNote("tex", 2), "node \"tex\": anisotropy 2 is clamped to 1 (this driver has no anisotropic filtering)");
     codegen::SamplerInfo info;
     info.node = "tex";
     info.anisotropy = "3";
