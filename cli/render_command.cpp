@@ -9,7 +9,6 @@
 #include <cstring>
 #include <mutex>
 #include <thread>
-#include <cstdlib>
 #include <exception>
 #include <filesystem>
 #include <map>
@@ -37,14 +36,16 @@ bool isImagePath(const std::string& path) {
 }
 
 // Renders one graph; returns an exit code and prints what went wrong.
-int renderOne(const std::string& file, const fs::path& target, const RenderArgs& args, render::Renderer& renderer) {
+// Where `file`'s image goes: -o itself when it names one image, else a file of its stem in -o.
+fs::path imageFor(const RenderArgs& args, const std::string& file, bool toFile) {
+    return toFile ? fs::path(args.output) : fs::path(args.output) / (fs::path(file).stem().string() + "." + args.format);
+}
+
+int renderOne(const std::string& file, const fs::path& target, const RenderArgs& args,
+              const std::vector<graph::Override>& overrides, render::Renderer& renderer) {
     graph::LoadResult loaded = graph::loadGraphFile(file);
     std::vector<graph::Diagnostic> problems = loaded.diagnostics;
-    if (loaded.ok() && !args.overrides.empty()) {
-        std::vector<graph::Override> overrides;
-        for (const std::string& text : args.overrides) overrides.push_back(*graph::parseOverride(text, nullptr));
-        problems = graph::applyOverrides(loaded.graph, graph::NodeRegistry::builtin(), overrides);
-    }
+    if (loaded.ok() && !overrides.empty()) problems = graph::applyOverrides(loaded.graph, graph::NodeRegistry::builtin(), overrides);
     if (loaded.ok() && !graph::hasErrors(problems)) problems = graph::validateGraph(loaded.graph, graph::NodeRegistry::builtin());
     if (loaded.ok() && args.confine) {
         const std::vector<graph::Diagnostic> outside = graph::checkConfinement(loaded.graph, graph::NodeRegistry::builtin());
@@ -80,10 +81,8 @@ int renderOne(const std::string& file, const fs::path& target, const RenderArgs&
         // Shaders that do not build (custom code the driver refuses) and textures are the graph's.
         return renderer.lastFailureIsTheGraphs() ? kInvalid : kSystem;
     }
-    for (const codegen::SamplerInfo& sampler : generated.program.samplers) {
-        const std::string note = renderer.textures().anisotropyNote(sampler.node, std::atoi(sampler.anisotropy.c_str()));
-        if (!note.empty()) std::fprintf(stderr, "%s: warning: %s\n", file.c_str(), note.c_str());
-    }
+    for (const graph::Diagnostic& note : renderer.textures().anisotropyNotes(generated.program.samplers))
+        std::fprintf(stderr, "%s: warning: %s\n", file.c_str(), note.message.c_str());
     if (!render::writeImage(target.string(), *image, &error)) {
         std::fprintf(stderr, "%s: error: %s\n", file.c_str(), error.c_str());
         return kSystem;
@@ -192,12 +191,15 @@ int runRender(const RenderArgs& args) {
         std::fprintf(stderr, "error: --size must be between 1 and 8192\n");
         return kUsage;
     }
+    std::vector<graph::Override> overrides;
     for (const std::string& text : args.overrides) {
         std::string error;
-        if (!graph::parseOverride(text, &error)) {
+        std::optional<graph::Override> parsed = graph::parseOverride(text, &error);
+        if (!parsed) {
             std::fprintf(stderr, "error: %s\n", error.c_str());
             return kUsage;
         }
+        overrides.push_back(std::move(*parsed));
     }
     if (args.samples < 1 || (args.samples & (args.samples - 1)) != 0) {
         std::fprintf(stderr, "error: --samples must be a power of two (1 for none, 2, 4, 8, ...), got %d\n", args.samples);
@@ -207,7 +209,7 @@ int runRender(const RenderArgs& args) {
     if (!toFile) {
         std::map<fs::path, std::string> writers;
         for (const std::string& file : args.graphs) {
-            const fs::path target = fs::path(args.output) / (fs::path(file).stem().string() + "." + args.format);
+            const fs::path target = imageFor(args, file, toFile);
             auto [it, fresh] = writers.emplace(target, file);
             if (!fresh) {
                 std::fprintf(stderr, "error: %s and %s would both be written to %s; render them into separate folders\n",
@@ -239,14 +241,13 @@ int runRender(const RenderArgs& args) {
     Watchdog watchdog(args, progress);
     for (size_t i = args.resume.from; i < args.graphs.size(); ++i) {
         const std::string& file = args.graphs[i];
-        const fs::path target = toFile ? fs::path(args.output)
-                                       : fs::path(args.output) / (fs::path(file).stem().string() + "." + args.format);
+        const fs::path target = imageFor(args, file, toFile);
         if (progress) std::fprintf(stderr, "\r\033[K[%zu/%zu] %s", i + 1, args.graphs.size(), file.c_str());
         int code = kSystem;
         watchdog.start(i, failed, worst);
         // One graph's failure of the system kind (memory) fails that graph, not the batch.
         try {
-            code = renderOne(file, target, args, renderer);
+            code = renderOne(file, target, args, overrides, renderer);
         } catch (const std::exception& e) {
             std::fprintf(stderr, "%s%s: error: %s\n", progress ? "\r\033[K" : "", file.c_str(), e.what());
         }

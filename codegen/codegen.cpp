@@ -877,11 +877,10 @@ Result generate(const graph::Graph& graph, const graph::NodeRegistry& registry, 
     Result result = Generator(graph, registry, options).run();
     if (!result.ok()) return result;
     if (result.program.samplers.size() > kMaxTextureUnits) {
-        std::string nodes;
-        for (const SamplerInfo& s : result.program.samplers) nodes += (nodes.empty() ? "\"" : ", \"") + s.node + "\"";
         graph::Diagnostic d;
         d.message = "the graph samples " + std::to_string(result.program.samplers.size()) + " textures, more than the " +
-                    std::to_string(kMaxTextureUnits) + " texture units a fragment shader has (texture nodes: " + nodes + ")";
+                    std::to_string(kMaxTextureUnits) + " texture units a fragment shader has (texture nodes: " +
+                    quotedSamplerNodes(result.program.samplers) + ")";
         result.diagnostics.push_back(std::move(d));
         return result;
     }

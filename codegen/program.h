@@ -39,6 +39,13 @@ struct SamplerInfo {
     int unit = 0;            // texture unit, in order of appearance
 };
 
+// The samplers' nodes as a message lists them: "a", "b", "c".
+inline std::string quotedSamplerNodes(const std::vector<SamplerInfo>& samplers) {
+    std::string nodes;
+    for (const SamplerInfo& s : samplers) nodes += (nodes.empty() ? "\"" : ", \"") + s.node + "\"";
+    return nodes;
+}
+
 // Which node produced each line of a generated stage. A line holds an index into `nodes` (or
 // kNoNode), not a copy of the id: a 10,000-node graph has some 30,000 lines.
 struct SourceMap {

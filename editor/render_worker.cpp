@@ -6,7 +6,6 @@
 #include <array>
 #include <chrono>
 #include <cmath>
-#include <cstdlib>
 #include <memory>
 #include <optional>
 
@@ -73,10 +72,7 @@ RenderResult renderJob(const RenderJob& job, render::Renderer& renderer) {
             result.rgba = encodeBottomUp(*image);
             result.ok = true;
         }
-        for (const codegen::SamplerInfo& sampler : job.program.samplers) {
-            const std::string note = renderer.textures().anisotropyNote(sampler.node, std::atoi(sampler.anisotropy.c_str()));
-            if (!note.empty()) result.notes.push_back({graph::Severity::Warning, note, sampler.node, "anisotropy", "", ""});
-        }
+        result.notes = renderer.textures().anisotropyNotes(job.program.samplers);
     }
     result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return result;

@@ -142,10 +142,9 @@ bool Renderer::draw(const codegen::Program& program, const graph::Preview& previ
     GLint textureUnits = 0;
     glGetIntegerv(GL_MAX_TEXTURE_IMAGE_UNITS, &textureUnits);
     if (program.samplers.size() > static_cast<size_t>(textureUnits)) {
-        std::string nodes;
-        for (const codegen::SamplerInfo& s : program.samplers) nodes += (nodes.empty() ? "\"" : ", \"") + s.node + "\"";
         setError(error, "the graph samples " + std::to_string(program.samplers.size()) + " textures, more than this GL's " +
-                            std::to_string(textureUnits) + " texture units (texture nodes: " + nodes + ")");
+                            std::to_string(textureUnits) + " texture units (texture nodes: " +
+                            codegen::quotedSamplerNodes(program.samplers) + ")");
         return false;
     }
     // Targets first: creating them binds a texture, which would unbind a sampler's.

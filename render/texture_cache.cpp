@@ -314,6 +314,17 @@ std::string TextureCache::anisotropyNote(const std::string& node, int requested)
            (applied > 1 ? ", this driver's maximum" : " (this driver has no anisotropic filtering)");
 }
 
+std::vector<graph::Diagnostic> TextureCache::anisotropyNotes(const std::vector<codegen::SamplerInfo>& samplers) const {
+    std::vector<graph::Diagnostic> notes;
+    for (const codegen::SamplerInfo& sampler : samplers) {
+        std::string ignored;
+        const std::optional<SamplerState> state = parseSamplerState(sampler, &ignored);
+        const std::string note = state ? anisotropyNote(sampler.node, state->anisotropy) : "";
+        if (!note.empty()) notes.push_back({graph::Severity::Warning, note, sampler.node, "anisotropy", "", ""});
+    }
+    return notes;
+}
+
 bool TextureCache::bind(const codegen::SamplerInfo& info, std::string* error) {
     std::optional<SamplerState> state = parseSamplerState(info, error);
     if (!state) return false;

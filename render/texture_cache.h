@@ -13,6 +13,7 @@
 #include <epoxy/gl.h>
 
 #include "codegen/program.h"
+#include "graph/diagnostic.h"
 
 namespace render {
 
@@ -100,6 +101,9 @@ public:
     // the user when that is less than asked ("" when it is not).
     float appliedAnisotropy(int requested) const;
     std::string anisotropyNote(const std::string& node, int requested) const;
+    // The notes of every sampler of a program whose anisotropy this driver clamps (warnings on
+    // their nodes): what `render` prints and the editor lists.
+    std::vector<graph::Diagnostic> anisotropyNotes(const std::vector<codegen::SamplerInfo>& samplers) const;
 
     // Binds info's texture and sampler to texture unit info.unit. Errors name the node and file.
     bool bind(const codegen::SamplerInfo& info, std::string* error);
