@@ -1,38 +1,43 @@
-// Texture previews: loadMipChain on a thread, the level that fits, sRGB-encoded on the CPU.
+// Texture previews: the MIP levels made on a thread, the one that fits kept, sRGB-encoded on the CPU.
 #include "editor/texture_preview.h"
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 
 #include "editor/wake.h"
 #include "render/srgb.h"
-#include "render/texture_cache.h"
+#include "render/mip_chain.h"
 
 namespace editor {
 
 TexturePreview loadTexturePreview(const std::string& path, const std::string& colorspace) {
     TexturePreview preview;
+    int keep = -1;  // the largest level that fits: the levels are already filtered in linear light
+    render::MipSink sink;
+    sink.begin = [&](const render::MipFormat& format, std::string*) {
+        preview.width = format.width;
+        preview.height = format.height;
+        preview.levels = format.levels;
+        for (keep = 0; keep + 1 < format.levels; ++keep)
+            if ((format.width >> keep) <= TexturePreview::kSize && (format.height >> keep) <= TexturePreview::kSize) break;
+        preview.previewWidth = std::max(1, format.width >> keep);
+        preview.previewHeight = std::max(1, format.height >> keep);
+        preview.rgba.resize(static_cast<std::size_t>(preview.previewWidth) * static_cast<std::size_t>(preview.previewHeight) * 4);
+        return true;
+    };
+    sink.rows = [&](int level, int first, int count, const float* rgba, std::string*) {
+        if (level != keep) return true;
+        const std::size_t offset = static_cast<std::size_t>(first) * static_cast<std::size_t>(preview.previewWidth) * 4;
+        const std::size_t values = static_cast<std::size_t>(count) * static_cast<std::size_t>(preview.previewWidth) * 4;
+        for (std::size_t i = 0; i < values; ++i)
+            preview.rgba[offset + i] = render::toByte(i % 4 == 3 ? rgba[i] : render::linearToSrgb(rgba[i]));
+        return true;
+    };
     std::string error;
-    const std::optional<render::MipChain> chain = render::loadMipChain(path, colorspace, &error);
-    if (!chain || chain->levels.empty()) {
+    if (!render::streamMipLevels(path, colorspace, sink, &error)) {
+        preview = TexturePreview{};
         preview.error = error.empty() ? "cannot read " + path : error;
-        return preview;
-    }
-    preview.width = chain->levels[0].width;
-    preview.height = chain->levels[0].height;
-    preview.levels = static_cast<int>(chain->levels.size());
-    // The largest level that fits: the chain is already filtered in linear light.
-    const render::MipChain::Level* level = &chain->levels.back();
-    for (const auto& l : chain->levels)
-        if (l.width <= TexturePreview::kSize && l.height <= TexturePreview::kSize) {
-            level = &l;
-            break;
-        }
-    preview.previewWidth = level->width;
-    preview.previewHeight = level->height;
-    preview.rgba.resize(level->rgba.size());
-    for (size_t i = 0; i < level->rgba.size(); ++i) {
-        preview.rgba[i] = render::toByte(i % 4 == 3 ? level->rgba[i] : render::linearToSrgb(level->rgba[i]));
     }
     return preview;
 }

@@ -21,8 +21,8 @@ struct TexturePreview {
     static constexpr int kSize = 128;
 };
 
-// The texture read as the renderer reads it (render::loadMipChain), reduced to a MIP level that
-// fits kSize and encoded for display. Runs anywhere: no GL.
+// The texture read as the renderer reads it (render::streamMipLevels), reduced to the MIP level
+// that fits kSize and encoded for display; only that level is kept. Runs anywhere: no GL.
 TexturePreview loadTexturePreview(const std::string& path, const std::string& colorspace);
 
 class TexturePreviews {

@@ -1,12 +1,8 @@
-// Texture loading (OpenImageIO), CPU MIP chains in linear light, level-by-level upload, sampler objects.
+// The texture cache: MIP levels uploaded band by band as mip_chain makes them, LRU eviction, sampler objects.
 #include "render/texture_cache.h"
 
 #include <algorithm>
 #include <cstddef>
-
-#include <OpenImageIO/imagebuf.h>
-#include <OpenImageIO/imagebufalgo.h>
-#include <OpenImageIO/imageio.h>
 
 #include "render/srgb.h"
 #include "render/set_error.h"
@@ -51,143 +47,7 @@ std::optional<GLenum> lookup(const NameTable& table, const std::string& name, co
     return std::nullopt;
 }
 
-// Wraps RGBA float pixels in an ImageBuf without copying.
-OIIO::ImageBuf wrap(MipChain::Level& level) {
-    return OIIO::ImageBuf(OIIO::ImageSpec(level.width, level.height, 4, OIIO::TypeDesc::FLOAT), level.rgba.data());
-}
-
-MipChain::Level fromImageBuf(const OIIO::ImageBuf& buf) {
-    MipChain::Level level;
-    level.width = buf.spec().width;
-    level.height = buf.spec().height;
-    level.rgba.resize(static_cast<std::size_t>(level.width) * static_cast<std::size_t>(level.height) * 4);
-    buf.get_pixels(buf.roi(), OIIO::TypeDesc::FLOAT, level.rgba.data());
-    return level;
-}
-
 }  // namespace
-
-namespace {
-
-std::optional<MipChain> loadMipChainOrThrow(const std::string& path, const std::string& colorspace, std::string* error) {
-    if (colorspace != "srgb" && colorspace != "linear") {
-        setError(error, "texture \"" + path + "\": unknown colorspace \"" + colorspace +
-                            "\" (expected one of: srgb, linear)");
-        return std::nullopt;
-    }
-    // Colour with straight alpha is what a texture node outputs: ask the reader not to
-    // premultiply (PNG), and undo the premultiplication of files that store it (EXR) below.
-    OIIO::ImageSpec config;
-    config.attribute("oiio:UnassociatedAlpha", 1);
-    auto input = OIIO::ImageInput::open(path, &config);
-    if (!input) {
-        std::string reason = OIIO::geterror();
-        setError(error, "cannot read texture \"" + path + "\": " + (reason.empty() ? "unreadable file" : reason));
-        return std::nullopt;
-    }
-    const OIIO::ImageSpec spec = input->spec();
-    if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0) {
-        setError(error, "cannot read texture \"" + path + "\": empty image");
-        return std::nullopt;
-    }
-    // The header's claim is checked before anything is allocated: a small file may claim any size.
-    if (std::string tooLarge = checkTextureSize(path, spec.width, spec.height); !tooLarge.empty()) {
-        setError(error, tooLarge);
-        return std::nullopt;
-    }
-    // Channels past the fourth are never used (and a header may claim thousands): not read.
-    const int channels = std::min(spec.nchannels, 4);
-    const auto pixelCount = static_cast<std::size_t>(spec.width) * static_cast<std::size_t>(spec.height);
-    MipChain chain;
-    chain.srgb = colorspace == "srgb";
-    const OIIO::TypeDesc::BASETYPE base = static_cast<OIIO::TypeDesc::BASETYPE>(spec.format.basetype);
-    chain.floatSource = base != OIIO::TypeDesc::UINT8 && base != OIIO::TypeDesc::INT8 && base != OIIO::TypeDesc::HALF;
-    const bool hasAlpha = channels == 2 || channels >= 4;
-    const bool premultiplied = hasAlpha && spec.get_int_attribute("oiio:UnassociatedAlpha", 0) == 0;
-
-    // Expand to RGBA, decode sRGB (colour only: alpha is linear coverage) and flip the rows. A
-    // scanline file is read in strips, so the file's own values never take a whole image of memory.
-    MipChain::Level level0;
-    level0.width = spec.width;
-    level0.height = spec.height;
-    level0.rgba.resize(pixelCount * 4);
-    const bool tiled = spec.tile_width > 0;
-    const int strip = tiled ? spec.height : std::min(spec.height, 64);
-    const std::size_t rowValues = static_cast<std::size_t>(spec.width) * static_cast<std::size_t>(channels);
-    std::vector<float> file(rowValues * static_cast<std::size_t>(strip));
-    for (int first = 0; first < spec.height; first += strip) {
-        const int end = std::min(spec.height, first + strip);
-        const bool read = tiled ? input->read_image(0, 0, 0, channels, OIIO::TypeDesc::FLOAT, file.data())
-                                : input->read_scanlines(0, 0, spec.y + first, spec.y + end, 0, 0, channels,
-                                                        OIIO::TypeDesc::FLOAT, file.data());
-        if (!read) {
-            setError(error, "cannot read texture \"" + path + "\": " + input->geterror());
-            return std::nullopt;
-        }
-        for (int row = first; row < end; ++row) {
-            const float* src = file.data() + static_cast<std::size_t>(row - first) * rowValues;
-            float* dst = level0.rgba.data() + static_cast<std::size_t>(spec.height - 1 - row) * static_cast<std::size_t>(spec.width) * 4;
-            for (int x = 0; x < spec.width; ++x, src += channels, dst += 4) {
-                const bool grey = channels < 3;
-                dst[0] = src[0];
-                dst[1] = grey ? src[0] : src[1];
-                dst[2] = grey ? src[0] : src[2];
-                dst[3] = channels == 2 ? src[1] : (channels >= 4 ? src[3] : 1.0f);
-                if (premultiplied && dst[3] > 0.0f) {
-                    for (int c = 0; c < 3; ++c) dst[c] /= dst[3];
-                }
-                if (chain.srgb) {
-                    for (int c = 0; c < 3; ++c) dst[c] = srgbToLinear(dst[c]);
-                }
-            }
-        }
-    }
-    input->close();
-    chain.levels.push_back(std::move(level0));
-
-    // Each level from the previous one; premultiplied so transparent texels lend no colour.
-    while (chain.levels.back().width > 1 || chain.levels.back().height > 1) {
-        MipChain::Level& previous = chain.levels.back();
-        OIIO::ImageBuf source = wrap(previous);
-        if (hasAlpha) source = OIIO::ImageBufAlgo::premult(source);
-        const int width = std::max(1, previous.width / 2);
-        const int height = std::max(1, previous.height / 2);
-        OIIO::ImageBuf smaller = OIIO::ImageBufAlgo::resize(source, "blackman-harris", 0.0f,
-                                                            OIIO::ROI(0, width, 0, height, 0, 1, 0, 4));
-        if (smaller.has_error()) {
-            setError(error, "texture \"" + path + "\": building the MIP chain failed: " + smaller.geterror());
-            return std::nullopt;
-        }
-        if (hasAlpha) smaller = OIIO::ImageBufAlgo::unpremult(smaller);
-        MipChain::Level next = fromImageBuf(smaller);
-        // Negative light is meaningless and a byte cannot hold it; the filter is nearly positive anyway.
-        for (float& v : next.rgba) v = std::max(v, 0.0f);
-        chain.levels.push_back(std::move(next));
-    }
-    return chain;
-}
-
-}  // namespace
-
-std::optional<MipChain> loadMipChain(const std::string& path, const std::string& colorspace, std::string* error) {
-    try {
-        return loadMipChainOrThrow(path, colorspace, error);
-    } catch (const std::bad_alloc&) {
-        // Within the pixel budget this means the machine is short of memory, not a bad file.
-        setError(error, "texture \"" + path + "\": not enough memory to load it");
-        return std::nullopt;
-    }
-}
-
-std::string checkTextureSize(const std::string& path, long long width, long long height) {
-    if (width <= kMaxTextureSide && height <= kMaxTextureSide && width * height <= kMaxTexturePixels) return "";
-    const long long megapixels = (width * height + 500000) / 1000000;
-    return "texture \"" + path + "\" is " + std::to_string(width) + "x" + std::to_string(height) + " (" +
-           std::to_string(megapixels) + " megapixels), over the limit of " + std::to_string(kMaxTextureSide) +
-           " pixels a side and " + std::to_string(kMaxTexturePixels / 1000000) +
-           " megapixels (8192x8192) a texture: scale it down";
-}
-
 
 std::optional<SamplerState> parseSamplerState(const codegen::SamplerInfo& info, std::string* error) {
     SamplerState state;
@@ -225,54 +85,8 @@ const Texture* TextureCache::texture(const std::string& path, const std::string&
     auto key = std::make_pair(path, colorspace);
     auto found = m_textures.find(key);
     if (found == m_textures.end()) {
-        Entry entry;
-        std::optional<MipChain> chain = loadMipChain(path, colorspace, &entry.error);
-        GLint maxSize = 0;
-        glGetIntegerv(GL_MAX_TEXTURE_SIZE, &maxSize);
-        if (chain && (chain->levels[0].width > maxSize || chain->levels[0].height > maxSize)) {
-            entry.error = "texture \"" + path + "\" is " + std::to_string(chain->levels[0].width) + "x" +
-                          std::to_string(chain->levels[0].height) + ", larger than this GL's limit of " +
-                          std::to_string(maxSize);
-            chain.reset();
-        }
-        if (chain) {
-            Texture& t = entry.texture;
-            t.width = chain->levels[0].width;
-            t.height = chain->levels[0].height;
-            t.levels = static_cast<int>(chain->levels.size());
-            t.internalFormat = chain->srgb ? GL_SRGB8_ALPHA8 : (chain->floatSource ? GL_RGBA32F : GL_RGBA16F);
-            const std::size_t texelBytes = chain->srgb ? 4 : (chain->floatSource ? 16 : 8);
-            for (const MipChain::Level& level : chain->levels)
-                entry.bytes += texelBytes * static_cast<std::size_t>(level.width) * static_cast<std::size_t>(level.height);
-            // Uploading must not disturb the texture bound for an earlier sampler on this unit.
-            GLint previousBinding = 0;
-            glGetIntegerv(GL_TEXTURE_BINDING_2D, &previousBinding);
-            glGenTextures(1, &t.id);
-            glBindTexture(GL_TEXTURE_2D, t.id);
-            glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-            glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_BASE_LEVEL, 0);
-            glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, t.levels - 1);
-            std::vector<unsigned char> bytes;
-            for (int i = 0; i < t.levels; ++i) {
-                const MipChain::Level& level = chain->levels[static_cast<std::size_t>(i)];
-                if (chain->srgb) {
-                    // Re-encode so that GL's sRGB decode on lookup gives back the linear values.
-                    bytes.resize(level.rgba.size());
-                    for (std::size_t k = 0; k < level.rgba.size(); ++k) {
-                        bytes[k] = toByte(k % 4 == 3 ? level.rgba[k] : linearToSrgb(level.rgba[k]));
-                    }
-                    glTexImage2D(GL_TEXTURE_2D, i, static_cast<GLint>(t.internalFormat), level.width, level.height, 0,
-                                 GL_RGBA, GL_UNSIGNED_BYTE, bytes.data());
-                } else {
-                    glTexImage2D(GL_TEXTURE_2D, i, static_cast<GLint>(t.internalFormat), level.width, level.height, 0,
-                                 GL_RGBA, GL_FLOAT, level.rgba.data());
-                }
-            }
-            glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
-            glBindTexture(GL_TEXTURE_2D, static_cast<GLuint>(previousBinding));
-        }
-        m_bytes += entry.bytes;
-        found = m_textures.emplace(std::move(key), std::move(entry)).first;
+        found = m_textures.emplace(std::move(key), load(path, colorspace)).first;
+        m_bytes += found->second.bytes;
         found->second.lastUse = m_draw;
         evictPastBudget();
     }
@@ -282,6 +96,68 @@ const Texture* TextureCache::texture(const std::string& path, const std::string&
         return nullptr;
     }
     return &found->second.texture;
+}
+
+// Each band of each level goes to GL as it is made: nothing but the level being filtered from is
+// ever whole on the CPU.
+TextureCache::Entry TextureCache::load(const std::string& path, const std::string& colorspace) {
+    Entry entry;
+    Texture t;
+    GLint maxSize = 0;
+    glGetIntegerv(GL_MAX_TEXTURE_SIZE, &maxSize);
+    // Uploading must not disturb the texture bound for an earlier sampler on this unit.
+    GLint previousBinding = 0;
+    glGetIntegerv(GL_TEXTURE_BINDING_2D, &previousBinding);
+    std::vector<unsigned char> bytes;
+    MipSink sink;
+    sink.begin = [&](const MipFormat& format, std::string* error) {
+        if (format.width > maxSize || format.height > maxSize) {
+            setError(error, "texture \"" + path + "\" is " + std::to_string(format.width) + "x" +
+                                std::to_string(format.height) + ", larger than this GL's limit of " + std::to_string(maxSize));
+            return false;
+        }
+        t.width = format.width;
+        t.height = format.height;
+        t.levels = format.levels;
+        t.internalFormat = format.srgb ? GL_SRGB8_ALPHA8 : (format.floatSource ? GL_RGBA32F : GL_RGBA16F);
+        const std::size_t texelBytes = format.srgb ? 4 : (format.floatSource ? 16 : 8);
+        glGenTextures(1, &t.id);
+        glBindTexture(GL_TEXTURE_2D, t.id);
+        glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_BASE_LEVEL, 0);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, t.levels - 1);
+        for (int i = 0; i < t.levels; ++i) {
+            const int width = std::max(1, t.width >> i);
+            const int height = std::max(1, t.height >> i);
+            glTexImage2D(GL_TEXTURE_2D, i, static_cast<GLint>(t.internalFormat), width, height, 0, GL_RGBA,
+                         format.srgb ? GL_UNSIGNED_BYTE : GL_FLOAT, nullptr);
+            entry.bytes += texelBytes * static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
+        }
+        return true;
+    };
+    sink.rows = [&](int level, int first, int count, const float* rgba, std::string*) {
+        const int width = std::max(1, t.width >> level);
+        if (t.internalFormat == GL_SRGB8_ALPHA8) {
+            // Re-encode so that GL's sRGB decode on lookup gives back the linear values.
+            bytes.resize(static_cast<std::size_t>(width) * static_cast<std::size_t>(count) * 4);
+            for (std::size_t k = 0; k < bytes.size(); ++k)
+                bytes[k] = toByte(k % 4 == 3 ? rgba[k] : linearToSrgb(rgba[k]));
+            glTexSubImage2D(GL_TEXTURE_2D, level, 0, first, width, count, GL_RGBA, GL_UNSIGNED_BYTE, bytes.data());
+        } else {
+            glTexSubImage2D(GL_TEXTURE_2D, level, 0, first, width, count, GL_RGBA, GL_FLOAT, rgba);
+        }
+        return true;
+    };
+    const bool loaded = streamMipLevels(path, colorspace, sink, &entry.error);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+    glBindTexture(GL_TEXTURE_2D, static_cast<GLuint>(previousBinding));
+    if (loaded) {
+        entry.texture = t;
+    } else {
+        if (t.id) glDeleteTextures(1, &t.id);
+        entry.bytes = 0;
+    }
+    return entry;
 }
 
 GLuint TextureCache::sampler(const SamplerState& state) {

@@ -1,4 +1,4 @@
-// Textures for the samplers of a Program: OpenImageIO loading, linear-light MIP chains, GL sampler state.
+// Textures for the samplers of a Program: levels from mip_chain uploaded as they are made, GL sampler state.
 #pragma once
 
 #include <algorithm>
@@ -14,42 +14,13 @@
 
 #include "codegen/program.h"
 #include "graph/diagnostic.h"
+#include "render/mip_chain.h"
 
 namespace render {
-
-// A texture's levels on the CPU, in linear light, RGBA float, each level's rows bottom-up (GL's
-// order: the image's top row ends up at t = 1, so a picture stands upright on the plane).
-struct MipChain {
-    struct Level {
-        int width = 0;
-        int height = 0;
-        std::vector<float> rgba;
-    };
-    std::vector<Level> levels;  // level 0 is the image; each next one halves (floor), down to 1x1
-    bool srgb = false;          // uploaded as GL_SRGB8_ALPHA8 (else RGBA16F or RGBA32F)
-    bool floatSource = false;   // the file holds 16-bit+ integers or 32-bit floats: keep RGBA32F
-};
-
-// What one texture may be. Its levels are RGBA floats on the CPU before upload (about 21 bytes a
-// pixel with the MIP chain, and a premultiplied copy of a level while filtering one with alpha),
-// so the pixel budget keeps one load under about 2.5 GB; the side is GL's usual maximum. A file's
-// header is checked against both before anything is allocated.
-constexpr int kMaxTextureSide = 16384;
-constexpr long long kMaxTexturePixels = 8192LL * 8192LL;
 
 // GL memory the texture cache keeps before it frees the least recently used: room for dozens of
 // 2048^2 colour textures, or one at the pixel budget.
 constexpr std::size_t kDefaultTextureBudget = std::size_t(512) << 20;
-
-// "" when a width x height image fits the limits above, else the error that names `path`.
-std::string checkTextureSize(const std::string& path, long long width, long long height);
-
-// Reads `path` (PNG, JPEG, TIFF, EXR, HDR, anything OpenImageIO reads) and builds the whole MIP
-// chain. colorspace "srgb" decodes the file's values to linear before filtering (averaging
-// encoded values would darken); "linear" takes them as they are. Grey and grey+alpha become
-// RGBA. Filtering uses a Blackman-Harris kernel on alpha-premultiplied values. Never throws: an
-// image over the limits, or memory running out, is an error naming the file.
-std::optional<MipChain> loadMipChain(const std::string& path, const std::string& colorspace, std::string* error);
 
 // GL sampler parameters, as parsed from SamplerInfo's names.
 struct SamplerState {
@@ -128,14 +99,15 @@ public:
     std::size_t count() const { return m_textures.size(); }
 
 private:
-    void evictPastBudget();
-
     struct Entry {
         Texture texture;  // id 0 when loading failed
         std::string error;
         std::size_t bytes = 0;
         unsigned long long lastUse = 0;  // the draw that last asked for it
     };
+    Entry load(const std::string& path, const std::string& colorspace);
+    void evictPastBudget();
+
     std::map<std::pair<std::string, std::string>, Entry> m_textures;
     std::map<SamplerState, GLuint> m_samplers;
     float m_maxAnisotropy = 1.0f;

@@ -2,11 +2,14 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <iostream>
 
 #include <sys/resource.h>
 
 #include <gtest/gtest.h>
 
+#include <OpenImageIO/imagebuf.h>
+#include <OpenImageIO/imagebufalgo.h>
 #include <OpenImageIO/imageio.h>
 
 #include "gl_fixture.h"
@@ -111,6 +114,114 @@ TEST(RenderTexture, MipChainOfNonPowerOfTwoHalvesDownToOne) {
     EXPECT_NEAR(chain->levels[2].rgba[0], 2.0f, 1e-3f);  // grey becomes RGB, HDR values survive
     EXPECT_NEAR(chain->levels[2].rgba[2], 2.0f, 1e-3f);
     EXPECT_NEAR(chain->levels[2].rgba[3], 1.0f, 1e-5f);
+}
+
+// The levels made whole, the way OpenImageIO makes them: premultiply, resize the whole level with
+// Blackman-Harris, divide back, clamp. What the band-by-band loader must equal.
+std::vector<std::vector<float>> wholeLevelChain(std::vector<float> level, int width, int height) {
+    std::vector<std::vector<float>> chain{level};
+    while (width > 1 || height > 1) {
+        const OIIO::ImageBuf source(OIIO::ImageSpec(width, height, 4, OIIO::TypeDesc::FLOAT), chain.back().data());
+        width = std::max(1, width / 2);
+        height = std::max(1, height / 2);
+        OIIO::ImageBuf smaller = OIIO::ImageBufAlgo::unpremult(OIIO::ImageBufAlgo::resize(
+            OIIO::ImageBufAlgo::premult(source), "blackman-harris", 0.0f, OIIO::ROI(0, width, 0, height, 0, 1, 0, 4)));
+        std::vector<float> next(static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 4);
+        smaller.get_pixels(smaller.roi(), OIIO::TypeDesc::FLOAT, next.data());
+        for (float& v : next) v = std::max(v, 0.0f);
+        chain.push_back(std::move(next));
+    }
+    return chain;
+}
+
+// Levels are filtered a band of rows at a time so that no level is whole in memory; each band
+// reads its kernel's rows and a margin. The bands must join without a seam: every level equals
+// the one made from the whole level before it.
+TEST(RenderTexture, BandByBandLevelsEqualWholeLevelFiltering) {
+    TempDir dir;
+    const int width = 301, height = 300;  // odd and even, several bands on the first levels
+    const std::string path = dir.file("bands.tif");  // TIFF keeps straight colour under zero alpha
+    const auto value = [](int x, int y) {
+        const float a = (x * 7 + y * 3) % 11 == 0 ? 0.0f : 0.25f + 0.75f * static_cast<float>((x + y) % 5) / 4.0f;
+        return std::array<float, 4>{static_cast<float>((x * 13) % 17) / 16.0f, static_cast<float>((y * 5) % 23) / 11.0f,
+                                    static_cast<float>(x ^ y) / 512.0f, a};
+    };
+    writeImage<float>(path, width, height, 4, OIIO::TypeDesc::FLOAT, value);
+    std::vector<float> level0;
+    for (int row = height - 1; row >= 0; --row)  // bottom-up, as the loader gives them
+        for (int x = 0; x < width; ++x) {
+            const auto v = value(x, row);
+            level0.insert(level0.end(), v.begin(), v.end());
+        }
+    const auto expected = wholeLevelChain(level0, width, height);
+    std::string error;
+    const auto chain = render::loadMipChain(path, "linear", &error);
+    ASSERT_TRUE(chain) << error;
+    ASSERT_EQ(chain->levels.size(), expected.size());
+    for (std::size_t level = 0; level < expected.size(); ++level) {
+        const std::vector<float>& got = chain->levels[level].rgba;
+        ASSERT_EQ(got.size(), expected[level].size()) << "level " << level;
+        std::size_t worst = 0;
+        for (std::size_t i = 0; i < got.size(); ++i)
+            if (std::abs(got[i] - expected[level][i]) > std::abs(got[worst] - expected[level][worst])) worst = i;
+        EXPECT_NEAR(got[worst], expected[level][worst], 1e-6f)
+            << "level " << level << ", row " << worst / 4 / static_cast<std::size_t>(chain->levels[level].width);
+    }
+}
+
+// Writes a tiled OpenEXR whose level i is the solid colour colours[i] at size sides[i] (OpenEXR's
+// rule: each level half the last, rounded down, or up when roundUp).
+void writeMipmappedExr(const std::string& path, const std::vector<std::pair<int, int>>& sides,
+                       const std::vector<std::array<float, 4>>& colours, bool roundUp = false) {
+    auto out = OIIO::ImageOutput::create(path);
+    ASSERT_TRUE(out && out->supports("mipmap"));
+    for (std::size_t i = 0; i < sides.size(); ++i) {
+        OIIO::ImageSpec spec(sides[i].first, sides[i].second, 4, OIIO::TypeDesc::FLOAT);
+        spec.tile_width = spec.tile_height = 16;
+        spec.attribute("textureformat", "Plain Texture");  // what tells OpenEXR to keep MIP levels
+        spec.attribute("openexr:roundingmode", roundUp ? 1 : 0);
+        ASSERT_TRUE(out->open(path, spec, i == 0 ? OIIO::ImageOutput::Create : OIIO::ImageOutput::AppendMIPLevel))
+            << out->geterror();
+        std::vector<float> pixels;
+        for (int p = 0; p < spec.width * spec.height; ++p) pixels.insert(pixels.end(), colours[i].begin(), colours[i].end());
+        ASSERT_TRUE(out->write_image(OIIO::TypeDesc::FLOAT, pixels.data())) << out->geterror();
+    }
+    ASSERT_TRUE(out->close());
+}
+
+// A file made with its own MIP levels (maketx, a baker) is used level for level, as far as the
+// levels have GL's sizes; the rest are filtered from the last one.
+TEST(RenderTexture, AFileWithMipLevelsGivesItsOwnLevels) {
+    TempDir dir;
+    const std::string path = dir.file("mipmapped.exr");
+    const std::vector<std::array<float, 4>> colours{
+        {1, 1, 1, 1}, {0.25f, 0.5f, 0.75f, 1}, {1, 0, 0, 1}, {0, 1, 0, 1}, {0, 0, 0.5f, 1}};
+    writeMipmappedExr(path, {{16, 8}, {8, 4}, {4, 2}, {2, 1}, {1, 1}}, colours);
+    int levels = 0, fileLevels = 0;
+    std::vector<std::array<float, 4>> firstTexel(5);
+    render::MipSink sink;
+    sink.begin = [&](const render::MipFormat& format, std::string*) {
+        levels = format.levels;
+        fileLevels = format.fileLevels;
+        return true;
+    };
+    sink.rows = [&](int level, int first, int, const float* rgba, std::string*) {
+        if (first == 0) std::copy_n(rgba, 4, firstTexel[static_cast<std::size_t>(level)].begin());
+        return true;
+    };
+    std::string error;
+    ASSERT_TRUE(render::streamMipLevels(path, "linear", sink, &error)) << error;
+    EXPECT_EQ(levels, 5);
+    EXPECT_EQ(fileLevels, 5);
+    EXPECT_EQ(firstTexel, colours) << "each level is the file's, not white filtered from level 0";
+
+    // Levels of other sizes than GL's (a tool that rounds up: 5, 3, 2, 1) are not used.
+    const std::string roundedUp = dir.file("rounded_up.exr");
+    writeMipmappedExr(roundedUp, {{5, 5}, {3, 3}, {2, 2}, {1, 1}}, {colours[0], colours[1], colours[2], colours[3]}, true);
+    ASSERT_TRUE(render::streamMipLevels(roundedUp, "linear", sink, &error)) << error;
+    EXPECT_EQ(levels, 3);
+    EXPECT_EQ(fileLevels, 1);
+    for (int c = 0; c < 4; ++c) EXPECT_NEAR(firstTexel[1][static_cast<std::size_t>(c)], 1.0f, 1e-5f) << "level 1 is white filtered";
 }
 
 long peakMegabytes() {
@@ -461,4 +572,53 @@ TEST_F(RenderTextureGl, TheCacheFreesTheLeastRecentlyUsedTexturesPastItsBudget) 
     cache.setBudget(one);
     EXPECT_EQ(cache.count(), 1u);
     EXPECT_EQ(cache.bytes(), one);
+}
+
+// The process's peak resident memory (VmHWM) in bytes; resetPeakMemory() starts it again from now.
+std::size_t peakMemory() {
+    std::ifstream status("/proc/self/status");
+    std::string line;
+    while (std::getline(status, line))
+        if (line.rfind("VmHWM:", 0) == 0) return static_cast<std::size_t>(std::stoull(line.substr(6))) * 1024;
+    return 0;
+}
+
+bool resetPeakMemory() {
+    std::ofstream clear("/proc/self/clear_refs");
+    clear << "5";
+    return static_cast<bool>(clear.flush());
+}
+
+// A 16k x 16k texture took 8.2 GB: level 0 and the whole chain as floats, a premultiplied copy of
+// each level, then the driver's copy. Levels are now made in strips from OpenImageIO's ImageCache,
+// so only the next level (a quarter of the pixels) and the driver's copy are whole.
+TEST_F(RenderTextureGl, LoadingALargeTextureTakesAFewBytesAPixel) {
+#if defined(__SANITIZE_ADDRESS__)
+    GTEST_SKIP() << "AddressSanitizer keeps freed memory in quarantine: peak memory means nothing here";
+#endif
+    TempDir dir;
+    const int side = 4096;
+    const std::string path = dir.file("large.tif");
+    {
+        std::vector<std::uint8_t> pixels(static_cast<std::size_t>(side) * side * 4);
+        for (std::size_t i = 0; i < pixels.size(); ++i) pixels[i] = static_cast<std::uint8_t>((i * 7) ^ (i >> 13));
+        auto out = OIIO::ImageOutput::create(path);
+        OIIO::ImageSpec spec(side, side, 4, OIIO::TypeDesc::UINT8);
+        spec.attribute("compression", "none");
+        spec.attribute("oiio:UnassociatedAlpha", 1);
+        ASSERT_TRUE(out->open(path, spec)) << out->geterror();
+        ASSERT_TRUE(out->write_image(OIIO::TypeDesc::UINT8, pixels.data())) << out->geterror();
+        ASSERT_TRUE(out->close());
+    }
+    render::TextureCache cache;
+    if (!resetPeakMemory()) GTEST_SKIP() << "/proc/self/clear_refs is not writable here";
+    const std::size_t before = peakMemory();
+    std::string error;
+    cache.beginDraw();
+    ASSERT_TRUE(cache.texture(path, "srgb", &error)) << error;
+    const double bytesPerPixel = static_cast<double>(peakMemory() - before) / (double(side) * side);
+    std::cout << "peak memory while loading a " << side << "^2 RGBA8 texture: " << bytesPerPixel << " bytes a pixel\n";
+    // The driver's RGBA8 levels (llvmpipe keeps them in this process) are 5.3 bytes a pixel and
+    // the next level as floats 4; the file's strips and the cache's tiles are bounded.
+    EXPECT_LT(bytesPerPixel, 14.0);
 }
