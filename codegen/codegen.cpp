@@ -241,6 +241,7 @@ public:
         m_used.assign(m_typing.outputTypes.size(), false);
         m_uniformFor.assign(m_typing.links.size(), -1);
         m_mapEntries.assign(m_graph.nodes.size(), kNoNode);
+        findPassThroughs();
         if (!findRoot()) {
             result.diagnostics = std::move(m_diagnostics);
             return result;
@@ -303,6 +304,51 @@ private:
         return entry;
     }
 
+    // Muted nodes and nodes whose outputs are aliases (reroute) have no code: each of their outputs
+    // names the value of one of their inputs, or a zero of its type (m_passInput, per output).
+    static constexpr int kComputed = -2;  // the output is computed: not a pass-through
+    static constexpr int kZero = -1;      // a muted output with no input of its type
+
+    void findPassThroughs() {
+        m_passInput.assign(m_typing.outputTypes.size(), kComputed);
+        m_passThrough.assign(m_graph.nodes.size(), false);
+        m_aliases.assign(m_typing.outputTypes.size(), std::string());
+        for (size_t i = 0; i < m_graph.nodes.size(); ++i) {
+            const NodeDefinition* d = def(i);
+            if (!d || !m_typing.typed[i] || d->outputs.empty()) continue;
+            const bool muted = m_graph.nodes[i].mute && !d->isOutput;
+            bool passes = true;
+            for (size_t k = 0; k < d->outputs.size(); ++k) {
+                int& source = m_passInput[m_typing.firstOutput[i] + k];
+                if (muted) source = mutedSource(i, k);
+                else if (!d->outputs[k].alias.empty()) source = d->inputIndex(d->outputs[k].alias);
+                else passes = false;
+            }
+            m_passThrough[i] = passes;
+        }
+    }
+
+    // What output k of a muted node passes on: the first input of the output's type, a linked one
+    // first (a function input is a function, not a value: never).
+    int mutedSource(size_t i, size_t k) const {
+        const NodeDefinition* d = def(i);
+        int unlinked = kZero;
+        for (size_t in = 0; in < d->inputs.size(); ++in) {
+            if (d->inputs[in].isFunction() || inputType(i, in) != outputType(i, k)) continue;
+            if (m_typing.link(i, in).node >= 0) return static_cast<int>(in);
+            if (unlinked == kZero) unlinked = static_cast<int>(in);
+        }
+        return unlinked;
+    }
+
+    // Input k of node i is read: always, unless the node is a pass-through whose outputs pass others.
+    bool inputRead(size_t i, size_t k) const {
+        if (!m_passThrough[i]) return true;
+        for (size_t out = 0; out < def(i)->outputs.size(); ++out)
+            if (m_passInput[m_typing.firstOutput[i] + out] == static_cast<int>(k)) return true;
+        return false;
+    }
+
     bool findRoot() {
         if (m_options.root) {
             const int root = m_typing.indexOf(m_options.root->node);
@@ -336,7 +382,7 @@ private:
             if (d && next < d->inputs.size()) {
                 const size_t k = next++;
                 const graph::LinkTarget& link = m_typing.link(node, k);
-                if (link.node < 0) continue;
+                if (link.node < 0 || !inputRead(node, k)) continue;
                 const size_t src = static_cast<size_t>(link.node);
                 markUsed(src, link.output);
                 if (d->inputs[k].isFunction()) {
@@ -433,6 +479,7 @@ private:
     int version() const {
         int v = 330;
         for (size_t i : m_allNodes) {
+            if (m_passThrough[i]) continue;
             const NodeDefinition* d = def(i);
             v = std::max(v, d->glslVersion);
             for (size_t k = 0; k < d->outputs.size(); ++k)
@@ -442,6 +489,10 @@ private:
     }
 
     void appendOutputVar(Text& out, size_t node, const std::string& output) const {
+        if (m_passThrough[node]) {
+            out += m_aliases[m_typing.firstOutput[node] + static_cast<size_t>(def(node)->outputIndex(output))];
+            return;
+        }
         out += m_names[m_idents[node]];
         out += '_';
         out += output;
@@ -597,7 +648,32 @@ private:
         }
     }
 
+    // A pass-through node's outputs become names for what they pass, in this scope (a function
+    // subgraph has its own texture coordinate); no code, only a comment for a muted node.
+    void emitPassThrough(Emitter& body, size_t i, const Scope& scope) {
+        const NodeDefinition* d = def(i);
+        if (m_graph.nodes[i].mute) {
+            body << "    // node ";
+            appendQuoted(body.text(), m_graph.nodes[i].id);
+            body << " (" << d->type << ") is muted: it passes its inputs on";
+            body.endLine(mapEntry(i));
+        }
+        for (size_t k = 0; k < d->outputs.size(); ++k) {
+            if (!outputUsed(i, k)) continue;
+            const int source = m_passInput[m_typing.firstOutput[i] + k];
+            Text alias;
+            if (source >= 0) {
+                appendArgument(alias, i, static_cast<size_t>(source), scope);
+            } else {
+                alias += graph::typeName(outputType(i, k));
+                alias += "(0.0)";
+            }
+            m_aliases[m_typing.firstOutput[i] + k] = alias.str();
+        }
+    }
+
     void emitNode(Emitter& body, size_t i, const Scope& scope) {
+        if (m_passThrough[i]) return emitPassThrough(body, i, scope);
         const Node& n = m_graph.nodes[i];
         const NodeDefinition* d = def(i);
         const int node = mapEntry(i);
@@ -678,6 +754,17 @@ private:
         body.reserve(128 * m_order.size(), 2 * m_order.size());
         const Scope mainScope{"sg_texcoord"};
         for (size_t i : m_order) emitNode(body, i, mainScope);
+        // Before the functions: a pass-through root's alias is main's, not a function's.
+        if (m_options.root) {
+            const NodeDefinition* d = def(m_root);
+            const ValueType t = outputType(m_root, static_cast<size_t>(d->outputIndex(m_options.root->output)));
+            const graph::Coercion c = graph::coercion(t, ValueType::Vec3);
+            body << "    sg_emit(vec4(" << c.prefix;
+            appendOutputVar(body.text(), m_root, m_options.root->output);
+            body << c.suffix << ", 1.0));  // preview of ";
+            appendQuoted(body.text(), m_options.root->node + "." + m_options.root->output);
+            body.endLine(mapEntry(m_root));
+        }
         // Each function input's subgraph, with the texture coordinate as its parameter.
         Emitter functions;
         for (const auto& f : m_functions) {  // prototypes: a function's subgraph may call another's
@@ -704,16 +791,6 @@ private:
             functions.endLine(owner);
             functions.line("}", owner);
         }
-        if (m_options.root) {
-            const NodeDefinition* d = def(m_root);
-            const ValueType t = outputType(m_root, static_cast<size_t>(d->outputIndex(m_options.root->output)));
-            const graph::Coercion c = graph::coercion(t, ValueType::Vec3);
-            body << "    sg_emit(vec4(" << c.prefix;
-            appendOutputVar(body.text(), m_root, m_options.root->output);
-            body << c.suffix << ", 1.0));  // preview of ";
-            appendQuoted(body.text(), m_options.root->node + "." + m_options.root->output);
-            body.endLine(mapEntry(m_root));
-        }
 
         Emitter e;  // the header
         e.reserve(64 * 1024 + 96 * m_uniforms.size(), 1024 + m_uniforms.size());  // shared code, a line per uniform
@@ -726,6 +803,7 @@ private:
         std::vector<const NodeDefinition*> defs;
         std::vector<size_t> firstUse;
         for (size_t i : m_allNodes) {
+            if (m_passThrough[i]) continue;  // no call: neither its GLSL nor its modules
             const NodeDefinition* d = def(i);
             for (const auto& lib : d->uses)
                 if (std::find(libs.begin(), libs.end(), lib) == libs.end()) libs.push_back(lib);
@@ -855,6 +933,9 @@ private:
     std::vector<size_t> m_allNodes;  // main's and every function subgraph's
     std::vector<FunctionInput> m_functions;
     std::vector<bool> m_used;           // per output of every node (laid out like m_typing's): read by some node
+    std::vector<int> m_passInput;       // per output: the input a pass-through passes, kZero, or kComputed
+    std::vector<bool> m_passThrough;    // per node: muted, or all its outputs are aliases
+    std::vector<std::string> m_aliases; // per output of a pass-through: the GLSL it names, in the current scope
     std::vector<int> m_uniformFor;      // per input (laid out like m_typing.links): index in m_uniforms, or -1
     std::vector<size_t> m_idents;       // per node: its GLSL name ("n_<id>"), a number in m_names
     std::vector<Text> m_args;           // the current node's argument expressions
@@ -888,7 +969,7 @@ Result generate(const graph::Graph& graph, const graph::NodeRegistry& registry, 
     for (const std::string& id : result.program.sourceMap.nodes) {
         const graph::Node* node = graph.find(id);
         const graph::NodeDefinition* def = node ? registry.resolve(*node) : nullptr;
-        if (!def || !def->portsFromCode) continue;
+        if (!def || !def->portsFromCode || node->mute) continue;
         std::vector<graph::Diagnostic> cost = checkCustomCodeCost(id, node->type, def->glsl);
         result.diagnostics.insert(result.diagnostics.end(), cost.begin(), cost.end());
     }

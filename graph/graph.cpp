@@ -87,4 +87,24 @@ std::string Graph::uniqueId(const std::string& base) const {
     }
 }
 
+const Frame* Graph::findFrame(const std::string& id) const {
+    for (const Frame& f : frames)
+        if (f.id == id) return &f;
+    return nullptr;
+}
+
+int formatVersionNeeded(const Graph& graph, std::string* feature) {
+    auto needs = [&](std::string what) {
+        if (feature) *feature = std::move(what);
+        return 2;
+    };
+    if (!graph.frames.empty()) return needs("frames");
+    for (const Node& n : graph.nodes) {
+        if (n.mute) return needs("node \"" + n.id + "\" is muted");
+        if (!n.frame.empty()) return needs("node \"" + n.id + "\" is in a frame");
+        if (n.type == kRerouteType) return needs("node \"" + n.id + "\" is a reroute");
+    }
+    return 1;
+}
+
 }  // namespace graph

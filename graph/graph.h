@@ -47,6 +47,8 @@ std::optional<Link> parseLinkText(const std::string& text);
 struct Node {
     std::string id;
     std::string type;
+    std::string frame;  // the id of the frame that holds it; "" for none (format version 2)
+    bool mute = false;  // passes an input of each output's type through, no code (version 2)
     std::array<double, 2> pos{0.0, 0.0};
     // Only inputs set explicitly; the rest take their definition's default. File order is kept.
     std::vector<std::pair<std::string, InputValue>> inputs;
@@ -62,11 +64,27 @@ struct Node {
 
 enum class Shading { Fragment, Vertex };
 
+// A labelled, coloured box on the canvas that holds nodes (their `frame`); it changes no shader.
+struct Frame {
+    std::string id;
+    std::string label;
+    Vec3d color{0.3, 0.3, 0.3};
+    std::array<double, 2> pos{0.0, 0.0};
+    std::array<double, 2> size{200.0, 100.0};
+    bool operator==(const Frame& o) const {
+        return id == o.id && label == o.label && color == o.color && pos == o.pos && size == o.size;
+    }
+};
+
+// The node type that only routes a link: one input "in", one output "out" of its type (version 2).
+constexpr const char* kRerouteType = "reroute";
+
 struct Graph {
     std::string name;
     Shading shading = Shading::Fragment;
     Preview preview;
     std::vector<Node> nodes;
+    std::vector<Frame> frames;
     std::filesystem::path baseDir;  // folder that relative file paths are resolved against
 
     Node* find(const std::string& id);
@@ -74,6 +92,12 @@ struct Graph {
     int indexOf(const std::string& id) const;  // -1 if absent
     // An id not used yet, "base", "base_2", "base_3", ...
     std::string uniqueId(const std::string& base) const;
+    const Frame* findFrame(const std::string& id) const;
 };
+
+// The oldest file format version that can hold the graph: 1 unless it uses a version 2 feature
+// (a frame, a muted node, a reroute), so that untouched version 1 files stay version 1. What the
+// first such feature is goes to *feature.
+int formatVersionNeeded(const Graph& graph, std::string* feature = nullptr);
 
 }  // namespace graph

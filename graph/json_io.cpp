@@ -192,6 +192,58 @@ public:
         error(path, what + " must be a number, an array of 2 to 4 numbers, or {\"link\": \"node.output\"}", node.id, name);
     }
 
+    // A version 2 feature in a file that says version 1: an error that says which version it needs
+    // (an old shadegraph would refuse the file, so the version must be right).
+    void needsVersion2(const std::string& path, const std::string& what, const std::string& node, const std::string& field) {
+        if (m_version < 2)
+            error(path, what + " needs format version 2, but the file says version " + std::to_string(m_version) +
+                            " (set \"version\": 2)", node, field);
+    }
+
+    bool pair(const Json& obj, const char* key, std::array<double, 2>& out, const std::string& path, const std::string& what) {
+        auto it = obj.find(key);
+        if (it == obj.end()) return false;
+        if (!it->is_array() || it->size() != 2 || !(*it)[0].is_number() || !(*it)[1].is_number() ||
+            !std::isfinite((*it)[0].get<double>()) || !std::isfinite((*it)[1].get<double>())) {
+            error(path + "/" + key, what + ": \"" + key + "\" must be an array of 2 numbers", "", key);
+            return false;
+        }
+        out = {(*it)[0].get<double>(), (*it)[1].get<double>()};
+        return true;
+    }
+
+    void frames(const Json& j) {
+        needsVersion2("/frames", "\"frames\"", "", "frames");
+        if (!j.is_array()) return error("/frames", "\"frames\" must be an array", "", "frames");
+        for (size_t i = 0; i < j.size(); ++i) {
+            const std::string path = "/frames/" + std::to_string(i);
+            const Json& f = j[i];
+            if (!f.is_object()) {
+                error(path, "frame " + std::to_string(i) + " must be an object");
+                continue;
+            }
+            Frame frame;
+            auto id = f.find("id");
+            if (id == f.end() || !id->is_string() || id->get<std::string>().empty()) {
+                error(path + "/id", "frame " + std::to_string(i) + ": \"id\" must be a non-empty string", "", "id");
+                continue;
+            }
+            frame.id = id->get<std::string>();
+            const std::string what = "frame \"" + frame.id + "\"";
+            if (m_result.graph.findFrame(frame.id)) error(path + "/id", what + ": another frame has this id", "", "id");
+            checkKeys(f, {"id", "label", "color", "pos", "size"}, path, what);
+            if (auto label = f.find("label"); label != f.end()) {
+                if (label->is_string()) frame.label = label->get<std::string>();
+                else error(path + "/label", what + ": \"label\" must be a string", "", "label");
+            }
+            vec3(f, "color", frame.color, path, what);
+            pair(f, "pos", frame.pos, path, what);
+            if (pair(f, "size", frame.size, path, what) && (frame.size[0] <= 0 || frame.size[1] <= 0))
+                error(path + "/size", what + ": \"size\" must be positive", "", "size");
+            m_result.graph.frames.push_back(std::move(frame));
+        }
+    }
+
     void node(const Json& j, size_t index) {
         const std::string path = "/nodes/" + std::to_string(index);
         if (!j.is_object()) return error(path, "node " + std::to_string(index) + " must be an object");
@@ -207,7 +259,20 @@ public:
         if (type == j.end() || !type->is_string()) error(path + "/type", "node \"" + n.id + "\": \"type\" must be a string", n.id, "type");
         else n.type = type->get<std::string>();
         const std::string what = "node \"" + n.id + "\"";
-        checkKeys(j, {"id", "type", "pos", "inputs", "settings"}, path, what, n.id);
+        checkKeys(j, {"id", "type", "frame", "mute", "pos", "inputs", "settings"}, path, what, n.id);
+        if (n.type == kRerouteType) needsVersion2(path + "/type", what + " is a reroute", n.id, "type");
+        if (auto frame = j.find("frame"); frame != j.end()) {
+            if (!frame->is_string() || frame->get<std::string>().empty())
+                error(path + "/frame", what + ": \"frame\" must be a frame's id", n.id, "frame");
+            else
+                n.frame = frame->get<std::string>();
+            needsVersion2(path + "/frame", what + ": \"frame\"", n.id, "frame");
+        }
+        if (auto mute = j.find("mute"); mute != j.end()) {
+            if (!mute->is_boolean()) error(path + "/mute", what + ": \"mute\" must be true or false", n.id, "mute");
+            else n.mute = mute->get<bool>();
+            needsVersion2(path + "/mute", what + ": \"mute\"", n.id, "mute");
+        }
         if (auto pos = j.find("pos"); pos != j.end()) {
             if (!pos->is_array() || pos->size() != 2 || !(*pos)[0].is_number() || !(*pos)[1].is_number())
                 error(path + "/pos", what + ": \"pos\" must be [x, y]", n.id, "pos");
@@ -239,11 +304,12 @@ public:
             return error("/format", "not a shadegraph file: \"format\" must be \"shadegraph\"", "", "format");
         auto version = j.find("version");
         if (version == j.end() || !version->is_number_integer() || version->get<long long>() < 1)
-            return error("/version", "\"version\" must be a positive integer (this shadegraph reads version 1)", "", "version");
+            return error("/version", "\"version\" must be a positive integer (this shadegraph reads versions 1 to " + std::to_string(kFormatVersion) + ")", "", "version");
         if (version->get<long long>() > kFormatVersion)
             return error("/version", "this file is version " + version->dump() + ", newer than this shadegraph reads (" +
                                          std::to_string(kFormatVersion) + "); update shadegraph to open it", "", "version");
-        checkKeys(j, {"format", "version", "name", "shading", "preview", "nodes"}, "", "graph");
+        m_version = static_cast<int>(version->get<long long>());
+        checkKeys(j, {"format", "version", "name", "shading", "preview", "frames", "nodes"}, "", "graph");
         Graph& g = m_result.graph;
         if (auto name = j.find("name"); name != j.end()) {
             if (name->is_string()) g.name = name->get<std::string>();
@@ -255,14 +321,20 @@ public:
             else error("/shading", "unknown shading " + shown(*shading) + " (expected one of: fragment, vertex)", "", "shading");
         }
         if (auto preview = j.find("preview"); preview != j.end()) this->preview(*preview, g.preview);
+        if (auto frames = j.find("frames"); frames != j.end()) this->frames(*frames);
         auto nodes = j.find("nodes");
         if (nodes == j.end() || !nodes->is_array()) return error("/nodes", "\"nodes\" must be an array", "", "nodes");
         for (size_t i = 0; i < nodes->size(); ++i) node((*nodes)[i], i);
+        for (size_t i = 0; i < g.nodes.size(); ++i)
+            if (!g.nodes[i].frame.empty() && !g.findFrame(g.nodes[i].frame))
+                error("/nodes/" + std::to_string(i) + "/frame",
+                      "node \"" + g.nodes[i].id + "\": no frame has the id \"" + g.nodes[i].frame + "\"", g.nodes[i].id, "frame");
     }
 
 private:
     LoadResult& m_result;
     std::string m_file;
+    int m_version = 1;
 };
 
 // [SECTION] Writing
@@ -441,7 +513,7 @@ LoadResult loadGraphFile(const std::filesystem::path& path) {
 std::string serializeGraph(const Graph& g) {
     Json j;
     j["format"] = "shadegraph";
-    j["version"] = kFormatVersion;
+    j["version"] = formatVersionNeeded(g);
     j["name"] = g.name;
     j["shading"] = g.shading == Shading::Vertex ? "vertex" : "fragment";
     Json p;
@@ -457,11 +529,19 @@ std::string serializeGraph(const Graph& g) {
     if (g.preview.model.scale != Vec3d{1, 1, 1} || g.preview.model.rotation != Vec3d{0, 0, 0})
         p["model"] = {{"scale", toJson(g.preview.model.scale)}, {"rotation", toJson(g.preview.model.rotation)}};
     j["preview"] = p;
+    if (!g.frames.empty()) {
+        j["frames"] = Json::array();
+        for (const Frame& f : g.frames)
+            j["frames"].push_back({{"id", f.id}, {"label", f.label}, {"color", toJson(f.color)},
+                                   {"pos", Json::array({f.pos[0], f.pos[1]})}, {"size", Json::array({f.size[0], f.size[1]})}});
+    }
     j["nodes"] = Json::array();
     for (const auto& n : g.nodes) {
         Json node;
         node["id"] = n.id;
         node["type"] = n.type;
+        if (!n.frame.empty()) node["frame"] = n.frame;
+        if (n.mute) node["mute"] = true;
         node["pos"] = Json::array({n.pos[0], n.pos[1]});
         if (!n.inputs.empty()) {
             Json inputs = Json::object();

@@ -13,7 +13,9 @@
 
 namespace graph {
 
-constexpr int kFormatVersion = 1;
+// The newest file format version this build reads. Files are written at the oldest version that
+// holds them (formatVersionNeeded).
+constexpr int kFormatVersion = 2;
 
 struct LoadResult {
     Graph graph;

@@ -154,6 +154,7 @@ public:
         out.name = str(j, "name", path, true);
         out.type = portType(j, path);
         out.expr = str(j, "expr", path, false);
+        out.alias = str(j, "alias", path, false);
         out.doc = str(j, "doc", path, false);
         out.uses = strings(j, "uses", path);
         out.glslVersion = j.value("glsl_version", 0);
@@ -238,9 +239,16 @@ std::optional<NodeDefinition> parseNodeDefinition(const std::string& jsonText, c
     }
 
     // Cross-checks: every output is computed somehow, every $setting type names an enum setting.
-    for (const auto& out : def.outputs)
+    for (const auto& out : def.outputs) {
+        if (!out.alias.empty()) {
+            const InputDef* in = def.findInput(out.alias);
+            if (!in || in->isFunction() || in->type.describe() != out.type.describe() || !out.expr.empty())
+                r.fail("/outputs", "output \"" + out.name + "\": alias must name an input of the same type, without an expr");
+            continue;
+        }
         if (out.expr.empty() && def.function.empty() && !def.portsFromCode)
             r.fail("/outputs", "output \"" + out.name + "\" has no expr and the node has no function");
+    }
     auto checkSettingType = [&](const PortType& t, const std::string& port) {
         if (t.kind != PortType::Kind::FromSetting) return;
         const SettingDef* s = def.findSetting(t.setting);

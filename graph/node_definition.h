@@ -51,6 +51,9 @@ struct OutputDef {
     std::string name;
     PortType type;
     std::string expr;                   // GLSL template with {{input}}, {{sampler}}, {{@context}}
+    // The output is this input passed on, with no code of its own (the reroute node): the code
+    // generator names the input's value wherever the output is read.
+    std::string alias;
     std::optional<ValueType> exprType;  // the expression's own type if it differs from `type`
     int glslVersion = 0;                // minimum version when this output is used
     std::vector<std::string> uses;      // shaders/lib modules needed when it is used

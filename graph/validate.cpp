@@ -249,6 +249,12 @@ private:
         for (size_t i = 0; i < m_graph.nodes.size(); ++i)
             if (def(i) && def(i)->isOutput) outputs.push_back(i);
         if (outputs.empty()) error("/nodes", "the graph has no output node; add one node of type \"output\"", "", "nodes");
+        for (size_t i : outputs)
+            if (m_graph.nodes[i].mute) {
+                error(nodePath(i) + "/mute", "node \"" + m_graph.nodes[i].id + "\": the output node cannot be muted; the mute is ignored",
+                      m_graph.nodes[i].id, "mute");
+                m_diagnostics.back().severity = Severity::Warning;
+            }
         for (size_t k = 1; k < outputs.size(); ++k) {
             const Node& n = m_graph.nodes[outputs[k]];
             error(nodePath(outputs[k]), "node \"" + n.id + "\": a second output node (the first is \"" +

@@ -17,6 +17,7 @@ shadegraph_test(graph_tests graph
   graph/atomic_file_test.cpp
   graph/overrides_test.cpp
   graph/json_io_test.cpp
+  graph/format_v2_test.cpp
   graph/validate_test.cpp
   graph/commands_test.cpp
   graph/value_type_test.cpp
@@ -25,7 +26,8 @@ shadegraph_test(graph_tests graph
 
 shadegraph_test(codegen_tests codegen
   codegen/codegen_test.cpp
-  codegen/glslang_test.cpp)
+  codegen/glslang_test.cpp
+  codegen/pass_through_test.cpp)
 
 add_subdirectory(bench)
 

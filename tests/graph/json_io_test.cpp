@@ -94,7 +94,7 @@ TEST(JsonIo, MalformedJsonHasLineAndColumn) {
 }
 
 TEST(JsonIo, NewerVersionIsRefusedNotGuessed) {
-    LoadResult r = parseGraph(R"({"format": "shadegraph", "version": 2, "nodes": [{"id": 5}]})");
+    LoadResult r = parseGraph(R"({"format": "shadegraph", "version": 3, "nodes": [{"id": 5}]})");
     ASSERT_EQ(r.diagnostics.size(), 1u) << "nothing of a newer file is interpreted";
     EXPECT_EQ(r.diagnostics[0].field, "version");
     EXPECT_NE(r.diagnostics[0].message.find("newer"), std::string::npos);

@@ -60,7 +60,8 @@ TEST(Registry, EveryDefinitionIsDocumented) {
 
 TEST(Registry, EveryDefinitionHasAnImplementation) {
     for (const auto& def : NodeRegistry::builtin().all())
-        for (const auto& out : def.outputs) EXPECT_TRUE(!out.expr.empty() || !def.function.empty()) << def.type;
+        for (const auto& out : def.outputs)
+            EXPECT_TRUE(!out.expr.empty() || !out.alias.empty() || !def.function.empty()) << def.type;
 }
 
 TEST(Registry, BrokenDefinitionsAreReported) {

@@ -255,3 +255,12 @@ TEST_F(PipelineLarge, PackedUniformsOfAThousandNodeChainReachTheShader) {
 }
 
 }  // namespace
+
+// Frames, reroutes and a muted node change no pixel: the organised orange is the bumpy orange
+// with all three (its reroute feeds bump's height function, its muted tint would recolour it).
+TEST_F(Pipeline, FramesReroutesAndMuteRenderAsTheGraphWithoutThem) {
+    const auto organised = rendertest::renderGraphFile((testing_support::examplesDir() / "organised_orange.json").string(), 128, 1);
+    const auto plain = rendertest::renderGraphFile((testing_support::examplesDir() / "bumpy_orange.json").string(), 128, 1);
+    ASSERT_TRUE(organised && plain);
+    EXPECT_EQ(organised->pixels, plain->pixels);
+}
