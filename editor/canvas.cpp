@@ -192,6 +192,7 @@ std::vector<CanvasEdit> Canvas::draw(const CanvasContext& context, ImVec2 size) 
     ImDrawList* draw = ImGui::GetWindowDrawList();
     draw->PushClipRect(m_view.origin, add(m_view.origin, size), true);
     drawGrid(draw, size);
+    drawFrames(context, draw);
     drawLinks(context, layouts, draw);
     for (size_t i = 0; i < context.graph.nodes.size(); ++i) drawNode(context, layouts, i, draw);
     drawDragFeedback(context, layouts, draw);
@@ -373,6 +374,14 @@ void Canvas::handleKeys(const CanvasContext& context, std::vector<CanvasEdit>& e
             m_selection = std::set<std::string>(ids.begin(), ids.end());
         }
     }
+    if (letterPressed(GLFW_KEY_M) && !io.KeyCtrl && !selected.empty()) {
+        // Blender's M: mutes the selection, or unmutes it when all of it is muted already.
+        const bool allMuted = std::all_of(selected.begin(), selected.end(), [&](const std::string& id) {
+            const graph::Node* n = context.graph.find(id);
+            return n && n->mute;
+        });
+        edits.push_back({graph::setMute(selected, !allMuted), false});
+    }
     if (letterPressed(GLFW_KEY_F) && !io.KeyCtrl) m_frameRequest = m_selection.empty() ? Frame::All : Frame::Selection;
     if (keyPressed(ImGuiKey_Home)) m_frameRequest = Frame::All;
     if (hovered && ((io.KeyShift && letterPressed(GLFW_KEY_A)) || keyPressed(ImGuiKey_Tab))) m_search.open(mouseGrid);
@@ -404,6 +413,23 @@ void Canvas::drawGrid(ImDrawList* draw, ImVec2 size) const {
     const ImU32 line = IM_COL32(50, 50, 56, 255);
     for (float x = std::fmod(m_view.pan.x, step); x < size.x; x += step) draw->AddLine(ImVec2(o.x + x, o.y), ImVec2(o.x + x, o.y + size.y), line);
     for (float y = std::fmod(m_view.pan.y, step); y < size.y; y += step) draw->AddLine(ImVec2(o.x, o.y + y), ImVec2(o.x + size.x, o.y + y), line);
+}
+
+// Frames lie under the links and nodes: a tinted box with its label along the top.
+void Canvas::drawFrames(const CanvasContext& context, ImDrawList* draw) const {
+    const float z = m_view.zoom;
+    const float fontSize = ImGui::GetFontSize() * std::clamp(z, 0.5f, 1.6f);
+    for (const graph::Frame& frame : context.graph.frames) {
+        const ImVec2 gridMin(static_cast<float>(frame.pos[0]), static_cast<float>(frame.pos[1]));
+        const ImVec2 min = m_view.gridToScreen(gridMin);
+        const ImVec2 max = m_view.gridToScreen(add(gridMin, ImVec2(static_cast<float>(frame.size[0]), static_cast<float>(frame.size[1]))));
+        const ImVec4 colour(static_cast<float>(frame.color[0]), static_cast<float>(frame.color[1]), static_cast<float>(frame.color[2]), 1.0f);
+        draw->AddRectFilled(min, max, withAlpha(ImGui::ColorConvertFloat4ToU32(colour), 90), 6.0f * z);
+        draw->AddRect(min, max, withAlpha(ImGui::ColorConvertFloat4ToU32(colour), 200), 6.0f * z, 0, 1.5f);
+        draw->AddText(ImGui::GetFont(), fontSize, ImVec2(min.x + 8 * z, min.y + 6 * z), IM_COL32(235, 235, 235, 255),
+                      frame.label.empty() ? frame.id.c_str() : frame.label.c_str());
+        probe::record("canvas/frame/" + frame.id, min, max);
+    }
 }
 
 void Canvas::drawLinks(const CanvasContext& context, const Layouts& layouts, ImDrawList* draw) const {
@@ -442,12 +468,15 @@ void Canvas::drawNode(const CanvasContext& context, const Layouts& layouts, size
     const bool selected = m_selection.count(node.id) > 0;
 
     draw->AddRectFilled(add(min, ImVec2(3, 4)), add(max, ImVec2(3, 4)), IM_COL32(0, 0, 0, 70), rounding);
-    draw->AddRectFilled(min, max, IM_COL32(48, 48, 52, 255), rounding);  // opaque: links behind stay hidden
+    // A muted node, as in Blender: a red header on a dimmed body.
+    draw->AddRectFilled(min, max, node.mute ? IM_COL32(40, 34, 36, 255) : IM_COL32(48, 48, 52, 255), rounding);  // opaque: links behind stay hidden
     const ImVec2 headerMax = m_view.gridToScreen(ImVec2(layout.max.x, layout.min.y + kHeaderHeight));
-    draw->AddRectFilled(min, headerMax, def ? categoryColor(def->category) : IM_COL32(160, 30, 30, 255), rounding,
-                        ImDrawFlags_RoundCornersTop);
+    const ImU32 header = node.mute ? IM_COL32(150, 40, 40, 255) : def ? categoryColor(def->category) : IM_COL32(160, 30, 30, 255);
+    draw->AddRectFilled(min, headerMax, header, rounding, ImDrawFlags_RoundCornersTop);
+    if (node.mute) probe::record("canvas/muted/" + node.id, min, max);
     draw->PushClipRect(min, ImVec2(headerMax.x - 22.0f * z, headerMax.y), true);
-    const std::string title = node.id == node.type || node.type.empty() ? node.id : node.id + "  " + node.type;
+    std::string title = node.id == node.type || node.type.empty() ? node.id : node.id + "  " + node.type;
+    if (node.mute) title += "  (muted)";
     draw->AddText(font, fontSize, ImVec2(min.x + 8 * z, min.y + (kHeaderHeight * z - fontSize) * 0.5f), IM_COL32_WHITE, title.c_str());
     draw->PopClipRect();
     draw->AddRect(min, max, selected ? IM_COL32(255, 170, 60, 255) : IM_COL32(20, 20, 20, 255), rounding, 0, selected ? 2.5f : 1.0f);

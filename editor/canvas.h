@@ -100,6 +100,7 @@ private:
     void applyFrame(const Layouts& layouts, ImVec2 size);
 
     void drawGrid(ImDrawList* draw, ImVec2 size) const;
+    void drawFrames(const CanvasContext& context, ImDrawList* draw) const;
     void drawLinks(const CanvasContext& context, const Layouts& layouts, ImDrawList* draw) const;
     void drawNode(const CanvasContext& context, const Layouts& layouts, size_t index, ImDrawList* draw) const;
     void drawDragFeedback(const CanvasContext& context, const Layouts& layouts, ImDrawList* draw) const;

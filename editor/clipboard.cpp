@@ -18,6 +18,7 @@ std::string copyNodes(const graph::Graph& graph, const std::vector<std::string>&
         for (const auto& [name, value] : node.inputs)
             if (const graph::Link* link = graph::asLink(value); link && !copy.find(link->node)) outside.push_back(name);
         for (const std::string& name : outside) node.clearInput(name);
+        node.frame.clear();  // the frames stay where they are; a pasted node lands in none
     }
     return graph::serializeGraph(copy);
 }

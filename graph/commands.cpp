@@ -183,6 +183,29 @@ private:
     Positions m_before, m_after;
 };
 
+class SetMute : public Command {
+public:
+    SetMute(std::vector<std::string> ids, bool mute) : m_ids(std::move(ids)), m_mute(mute) {}
+    void apply(Graph& g) override {
+        m_before.clear();
+        for (const auto& id : m_ids)
+            if (Node* n = g.find(id)) {
+                m_before.emplace_back(id, n->mute);
+                n->mute = m_mute;
+            }
+    }
+    void revert(Graph& g) override {
+        for (const auto& [id, mute] : m_before)
+            if (Node* n = g.find(id)) n->mute = mute;
+    }
+    std::string label() const override { return m_mute ? "Mute" : "Unmute"; }
+
+private:
+    std::vector<std::string> m_ids;
+    bool m_mute;
+    std::vector<std::pair<std::string, bool>> m_before;
+};
+
 template <typename T>
 class SetGraphField : public Command {
 public:
@@ -251,6 +274,8 @@ CommandPtr setSetting(std::string node, std::string name, std::optional<Json> va
     return makeSetEntry<Json>(std::move(label), std::move(node), std::move(name), std::move(value), getSetting, putSetting,
                               dropSetting);
 }
+
+CommandPtr setMute(std::vector<std::string> ids, bool mute) { return std::make_unique<SetMute>(std::move(ids), mute); }
 
 CommandPtr moveNodes(std::vector<std::string> ids, std::array<double, 2> delta) {
     return std::make_unique<MoveNodes>(std::move(ids), delta);

@@ -33,6 +33,8 @@ CommandPtr disconnect(std::string node, std::string input);
 // Sets a setting; nothing restores its default.
 CommandPtr setSetting(std::string node, std::string name, std::optional<Json> value);
 CommandPtr moveNodes(std::vector<std::string> ids, std::array<double, 2> delta);
+// Mutes or unmutes nodes (a muted node passes its inputs on: format version 2).
+CommandPtr setMute(std::vector<std::string> ids, bool mute);
 CommandPtr setPreview(Preview preview);
 CommandPtr setShading(Shading shading);
 // Several commands as one undo step (paste, duplicate).

@@ -700,4 +700,35 @@ TEST_F(EditorWindow, BumpyOrangeShowsInPreviewAndThumbnails) {
     EXPECT_GT(p[0], p[2] + 60) << "expected an orange sphere at the preview's centre";
 }
 
+// Version 2 on the canvas: frames under the nodes, a muted node drawn red, M mutes and unmutes
+// the selection with real keys (one undo step each), and the preview keeps the same picture
+// since muting the tint passes the shading on.
+TEST_F(EditorWindow, FramesShowAndMTogglesMuteWithRealKeys) {
+    ASSERT_TRUE(RealInput::available()) << "xdotool is not installed (Debian package xdotool; run scripts/setup.sh)";
+    std::filesystem::copy_file(std::filesystem::path(SHADEGRAPH_SOURCE_DIR) / "examples" / "organised_orange.json", m_file,
+                               std::filesystem::copy_options::overwrite_existing);
+    editor::App app(*m_window, options());
+    RealInput x(app, *m_window);
+    ASSERT_TRUE(x.settle());
+    const graph::Graph& g = app.document().graph();
+    EXPECT_TRUE(editor::probe::find("canvas/frame/skin")) << "the frame is drawn";
+    EXPECT_TRUE(editor::probe::find("canvas/muted/tint")) << "the muted node is drawn as muted";
+    editor::Screenshot shot;
+    app.frame(nullptr, &shot);
+    std::string error;
+    ASSERT_TRUE(editor::writeScreenshotPng(std::string(EDITOR_TEST_OUTPUT_DIR) + "/organised_orange.png", shot, &error)) << error;
+    ASSERT_TRUE(x.run(x.moveTo(*app.canvas().headerScreenPos(app.canvasContext(), "tint")) + std::vector<std::string>{"click", "1"}));
+    ASSERT_TRUE(x.run({"key", "m"}));
+    EXPECT_FALSE(g.find("tint")->mute) << "M on a muted selection unmutes it";
+    ASSERT_TRUE(x.run({"key", "m"}));
+    EXPECT_TRUE(g.find("tint")->mute) << "and M again mutes it";
+    ASSERT_TRUE(x.run({"key", "ctrl+z"}));
+    EXPECT_FALSE(g.find("tint")->mute) << "each is one undo step";
+    ASSERT_TRUE(x.settle());
+    ASSERT_TRUE(x.run({"key", "ctrl+s"}));
+    EXPECT_EQ(readFile(m_file), graph::serializeGraph(g));
+    EXPECT_NE(readFile(m_file).find("\"frames\""), std::string::npos) << "frames survive the save";
+    EXPECT_EQ(readFile(m_file).find("\"mute\""), std::string::npos) << "no node is muted now";
+}
+
 }  // namespace

@@ -22,7 +22,7 @@ public:
     // of a group are all made before it applies, so a group deletes nothing (a later step could
     // name a deleted node; the editor's groups never do).
     graph::CommandPtr command(int depth = 0) {
-        size_t kind = m_rng.below(depth == 0 ? 10 : 9);
+        size_t kind = m_rng.below(depth == 0 ? 11 : 10);
         if (depth > 0 && kind == 1) kind = 6;
         switch (kind) {
             case 0:
@@ -43,6 +43,8 @@ public:
                 return preview();
             case 8:
                 return graph::setShading(m_rng.chance(0.5) ? graph::Shading::Vertex : graph::Shading::Fragment);
+            case 9:
+                return mute();
             default: {
                 std::vector<graph::CommandPtr> steps;
                 for (size_t k = 1 + m_rng.below(4); k > 0; --k)
@@ -115,6 +117,13 @@ private:
             if (m_rng.chance(0.2)) ids.push_back(n.id);
         if (ids.empty()) return nullptr;
         return graph::moveNodes(std::move(ids), {m_rng.uniform(-50, 50), m_rng.uniform(-50, 50)});
+    }
+    graph::CommandPtr mute() {  // the saved file changes version with it: 2 while a node is muted
+        std::vector<std::string> ids;
+        for (const graph::Node& n : m_graph.nodes)
+            if (m_rng.chance(0.3)) ids.push_back(n.id);
+        if (ids.empty()) return nullptr;
+        return graph::setMute(std::move(ids), m_rng.chance(0.7));
     }
     graph::CommandPtr preview() {
         graph::Preview p = m_graph.preview;
