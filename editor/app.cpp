@@ -53,6 +53,7 @@ constexpr const char* kShortcuts[][2] = {
     {"X, Delete", "delete the selected nodes (or link)"},
     {"Ctrl+D", "duplicate"},
     {"Ctrl+C, Ctrl+V", "copy, paste (as graph JSON text)"},
+    {"M", "mute the selection (it passes its inputs on), or unmute it"},
     {"F, Home", "frame the selection, frame all"},
     {"middle drag, Alt+drag, wheel", "pan, zoom about the cursor"},
     {"Ctrl+Z, Ctrl+Shift+Z or Ctrl+Y", "undo, redo"},
