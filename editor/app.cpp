@@ -54,6 +54,7 @@ constexpr const char* kShortcuts[][2] = {
     {"Ctrl+D", "duplicate"},
     {"Ctrl+C, Ctrl+V", "copy, paste (as graph JSON text)"},
     {"M", "mute the selection (it passes its inputs on), or unmute it"},
+    {"Ctrl+J", "put the selection in a new frame (drag a frame to move it with its nodes)"},
     {"F, Home", "frame the selection, frame all"},
     {"middle drag, Alt+drag, wheel", "pan, zoom about the cursor"},
     {"Ctrl+Z, Ctrl+Shift+Z or Ctrl+Y", "undo, redo"},
@@ -251,6 +252,7 @@ void App::drawSidePanel() {
     ImGui::TextDisabled("Inspector");
     const std::set<std::string>& selection = m_canvas.selection();
     if (selection.size() > 1) ImGui::TextDisabled("%d nodes selected", int(selection.size()));
+    else if (selection.empty() && !m_canvas.selectedFrame().empty()) m_inspector.drawFrame(m_document, m_canvas.selectedFrame());
     else m_inspector.draw(m_document, m_registry, selection.empty() ? std::string() : *selection.begin());
     ImGui::EndChild();
 }

@@ -1,9 +1,11 @@
-// Node canvas: layout, hit testing (pins, then nodes from the top, then links), the interaction
+// Node canvas: layout, hit testing (pins, then nodes from the top, then links, then frames), the interaction
 // state machine, shortcuts, and drawing.
 #include "editor/canvas.h"
 
 #include <algorithm>
+#include <cfloat>
 #include <cmath>
+#include <map>
 
 #define GLFW_INCLUDE_NONE  // GL comes from libepoxy
 #include <GLFW/glfw3.h>
@@ -187,7 +189,7 @@ std::vector<CanvasEdit> Canvas::draw(const CanvasContext& context, ImVec2 size) 
     handleMouse(context, layouts, edits);
     // Keys act on the canvas it is focused or under the mouse (Blender's rule: the hovered editor).
     const bool active = ImGui::IsWindowFocused() || ImGui::IsWindowHovered();
-    if (active && !ImGui::GetIO().WantTextInput && !m_search.isOpen()) handleKeys(context, edits);
+    if (active && !ImGui::GetIO().WantTextInput && !m_search.isOpen()) handleKeys(context, layouts, edits);
 
     ImDrawList* draw = ImGui::GetWindowDrawList();
     draw->PushClipRect(m_view.origin, add(m_view.origin, size), true);
@@ -251,6 +253,7 @@ void Canvas::handleMouse(const CanvasContext& context, const Layouts& layouts, s
                 break;
             }
             m_selectedLink.reset();
+            m_selectedFrame.clear();
             if (io.KeyCtrl) {
                 if (!m_selection.erase(*id)) m_selection.insert(*id);
             } else if (io.KeyShift) {
@@ -264,9 +267,18 @@ void Canvas::handleMouse(const CanvasContext& context, const Layouts& layouts, s
             m_interaction = m_selection.count(*id) ? Interaction::DraggingNodes : Interaction::Idle;
             break;
         }
+        m_selectedFrame.clear();
         if (std::optional<LinkRef> link = hitLink(context, layouts, mouse)) {
             m_selectedLink = link;
             m_selection.clear();
+            break;
+        }
+        if (std::string frame = frameAt(context, grid); !frame.empty()) {
+            m_selectedFrame = frame;
+            m_selection.clear();
+            m_selectedLink.reset();
+            m_dragMoved = false;
+            m_interaction = Interaction::DraggingFrame;
             break;
         }
         m_boxStart = grid;
@@ -286,8 +298,17 @@ void Canvas::handleMouse(const CanvasContext& context, const Layouts& layouts, s
         }
         if (!ImGui::IsMouseDown(ImGuiMouseButton_Left)) {
             if (!m_dragMoved && !m_pressedNode.empty()) m_selection = {m_pressedNode};
+            if (m_dragMoved) updateFrameMembership(context, layouts, edits);
             m_interaction = Interaction::Idle;
         }
+        break;
+    case Interaction::DraggingFrame:  // moves the frame and the nodes in it
+        if (io.MouseDelta.x != 0.0f || io.MouseDelta.y != 0.0f) {
+            const std::array<double, 2> delta{io.MouseDelta.x / m_view.zoom, io.MouseDelta.y / m_view.zoom};
+            edits.push_back({graph::moveFrame(m_selectedFrame, delta), m_dragMoved});
+            m_dragMoved = true;
+        }
+        if (!ImGui::IsMouseDown(ImGuiMouseButton_Left)) m_interaction = Interaction::Idle;
         break;
     case Interaction::DraggingLink:
         if (!ImGui::IsMouseDown(ImGuiMouseButton_Left)) {
@@ -337,7 +358,7 @@ void Canvas::finishLinkDrag(const CanvasContext& context, const Layouts& layouts
     }
 }
 
-void Canvas::handleKeys(const CanvasContext& context, std::vector<CanvasEdit>& edits) {
+void Canvas::handleKeys(const CanvasContext& context, const Layouts& layouts, std::vector<CanvasEdit>& edits) {
     const ImGuiIO& io = ImGui::GetIO();
     const bool hovered = ImGui::IsItemHovered();
     const ImVec2 mouseGrid = m_view.screenToGrid(io.MousePos);
@@ -350,8 +371,13 @@ void Canvas::handleKeys(const CanvasContext& context, std::vector<CanvasEdit>& e
         } else if (m_selectedLink) {
             edits.push_back({graph::disconnect(m_selectedLink->node, m_selectedLink->input), false});
             m_selectedLink.reset();
+        } else if (!m_selectedFrame.empty() && context.graph.findFrame(m_selectedFrame)) {
+            edits.push_back({graph::removeFrame(m_selectedFrame), false});  // its nodes stay
+            m_selectedFrame.clear();
         }
     }
+    if (io.KeyCtrl && letterPressed(GLFW_KEY_J) && !selected.empty())
+        if (graph::CommandPtr command = frameSelection(context, layouts)) edits.push_back({std::move(command), false});
     if (io.KeyCtrl && letterPressed(GLFW_KEY_C) && !selected.empty()) ImGui::SetClipboardText(copyNodes(context.graph, selected).c_str());
     const bool duplicate = io.KeyCtrl && letterPressed(GLFW_KEY_D) && !selected.empty();
     const bool paste = io.KeyCtrl && letterPressed(GLFW_KEY_V);
@@ -385,6 +411,52 @@ void Canvas::handleKeys(const CanvasContext& context, std::vector<CanvasEdit>& e
     if (letterPressed(GLFW_KEY_F) && !io.KeyCtrl) m_frameRequest = m_selection.empty() ? Frame::All : Frame::Selection;
     if (keyPressed(ImGuiKey_Home)) m_frameRequest = Frame::All;
     if (hovered && ((io.KeyShift && letterPressed(GLFW_KEY_A)) || keyPressed(ImGuiKey_Tab))) m_search.open(mouseGrid);
+}
+
+std::string Canvas::frameAt(const CanvasContext& context, ImVec2 grid) const {
+    for (auto it = context.graph.frames.rbegin(); it != context.graph.frames.rend(); ++it) {
+        const ImVec2 min(static_cast<float>(it->pos[0]), static_cast<float>(it->pos[1]));
+        const ImVec2 max(min.x + static_cast<float>(it->size[0]), min.y + static_cast<float>(it->size[1]));
+        if (contains(min, max, grid)) return it->id;
+    }
+    return "";
+}
+
+graph::CommandPtr Canvas::frameSelection(const CanvasContext& context, const Layouts& layouts) {
+    ImVec2 lo(FLT_MAX, FLT_MAX), hi(-FLT_MAX, -FLT_MAX);
+    std::vector<std::string> members;
+    for (const std::string& id : m_selection) {
+        auto at = layouts.index.find(id);
+        if (at == layouts.index.end()) continue;
+        const NodeLayout& layout = layouts.nodes[at->second];
+        lo = ImVec2(std::min(lo.x, layout.min.x), std::min(lo.y, layout.min.y));
+        hi = ImVec2(std::max(hi.x, layout.max.x), std::max(hi.y, layout.max.y));
+        members.push_back(id);
+    }
+    if (members.empty()) return nullptr;
+    graph::Frame frame;
+    frame.id = "frame";
+    for (int k = 2; context.graph.findFrame(frame.id); ++k) frame.id = "frame_" + std::to_string(k);
+    frame.label = "Frame";
+    // Room around the nodes, and above them for the label.
+    frame.pos = {std::round(lo.x) - 20.0, std::round(lo.y) - 40.0};
+    frame.size = {std::round(hi.x - lo.x) + 40.0, std::round(hi.y - lo.y) + 60.0};
+    m_selectedFrame = frame.id;
+    m_selection.clear();
+    return graph::addFrame(std::move(frame), std::move(members));
+}
+
+void Canvas::updateFrameMembership(const CanvasContext& context, const Layouts& layouts, std::vector<CanvasEdit>& edits) const {
+    std::map<std::string, std::vector<std::string>> joining;  // frame ("" for none) -> nodes
+    for (const std::string& id : m_dragIds) {
+        const graph::Node* node = context.graph.find(id);
+        auto at = layouts.index.find(id);
+        if (!node || at == layouts.index.end()) continue;
+        const NodeLayout& layout = layouts.nodes[at->second];
+        const std::string frame = frameAt(context, ImVec2((layout.min.x + layout.max.x) * 0.5f, (layout.min.y + layout.max.y) * 0.5f));
+        if (frame != node->frame) joining[frame].push_back(id);
+    }
+    for (auto& [frame, ids] : joining) edits.push_back({graph::setNodeFrame(std::move(ids), frame), false});
 }
 
 void Canvas::applyFrame(const Layouts& layouts, ImVec2 size) {
@@ -425,7 +497,9 @@ void Canvas::drawFrames(const CanvasContext& context, ImDrawList* draw) const {
         const ImVec2 max = m_view.gridToScreen(add(gridMin, ImVec2(static_cast<float>(frame.size[0]), static_cast<float>(frame.size[1]))));
         const ImVec4 colour(static_cast<float>(frame.color[0]), static_cast<float>(frame.color[1]), static_cast<float>(frame.color[2]), 1.0f);
         draw->AddRectFilled(min, max, withAlpha(ImGui::ColorConvertFloat4ToU32(colour), 90), 6.0f * z);
-        draw->AddRect(min, max, withAlpha(ImGui::ColorConvertFloat4ToU32(colour), 200), 6.0f * z, 0, 1.5f);
+        const bool selected = frame.id == m_selectedFrame;
+        draw->AddRect(min, max, selected ? IM_COL32(255, 170, 60, 255) : withAlpha(ImGui::ColorConvertFloat4ToU32(colour), 200),
+                      6.0f * z, 0, selected ? 2.5f : 1.5f);
         draw->AddText(ImGui::GetFont(), fontSize, ImVec2(min.x + 8 * z, min.y + 6 * z), IM_COL32(235, 235, 235, 255),
                       frame.label.empty() ? frame.id.c_str() : frame.label.c_str());
         probe::record("canvas/frame/" + frame.id, min, max);

@@ -60,6 +60,8 @@ public:
     std::vector<CanvasEdit> draw(const CanvasContext& context, ImVec2 size);
 
     const std::set<std::string>& selection() const { return m_selection; }
+    // The selected frame's id ("" for none): a click on a frame's empty part selects it.
+    const std::string& selectedFrame() const { return m_selectedFrame; }
     void select(const std::string& id);  // selects only this node and frames it
     void frameAll() { m_frameRequest = Frame::All; }
     const CanvasView& view() const { return m_view; }
@@ -73,7 +75,7 @@ public:
     std::optional<std::pair<ImVec2, ImVec2>> nodeScreenRect(const CanvasContext& context, const std::string& node) const;
 
 private:
-    enum class Interaction { Idle, DraggingNodes, DraggingLink, BoxSelect, Panning };
+    enum class Interaction { Idle, DraggingNodes, DraggingFrame, DraggingLink, BoxSelect, Panning };
     enum class Frame { None, All, Selection };
 
     struct PinRef {
@@ -91,11 +93,17 @@ private:
     std::optional<PinRef> hitPin(const Layouts& layouts, ImVec2 grid) const;
     std::optional<std::string> hitNode(const Layouts& layouts, ImVec2 grid) const;
     std::optional<LinkRef> hitLink(const CanvasContext& context, const Layouts& layouts, ImVec2 screen) const;
+    // The topmost frame (the last drawn) under a grid point; "" if none.
+    std::string frameAt(const CanvasContext& context, ImVec2 grid) const;
+    // Ctrl+J: a frame around the selected nodes, which join it.
+    graph::CommandPtr frameSelection(const CanvasContext& context, const Layouts& layouts);
+    // After a drag: each moved node joins the frame under its centre, or leaves its frame.
+    void updateFrameMembership(const CanvasContext& context, const Layouts& layouts, std::vector<CanvasEdit>& edits) const;
     std::optional<graph::ValueType> outputType(const CanvasContext& context, const std::string& node, int index) const;
     bool accepts(const CanvasContext& context, const PinRef& input) const;
 
     void handleMouse(const CanvasContext& context, const Layouts& layouts, std::vector<CanvasEdit>& edits);
-    void handleKeys(const CanvasContext& context, std::vector<CanvasEdit>& edits);
+    void handleKeys(const CanvasContext& context, const Layouts& layouts, std::vector<CanvasEdit>& edits);
     void finishLinkDrag(const CanvasContext& context, const Layouts& layouts, std::vector<CanvasEdit>& edits);
     void applyFrame(const Layouts& layouts, ImVec2 size);
 
@@ -110,6 +118,7 @@ private:
     Frame m_frameRequest = Frame::All;
     std::set<std::string> m_selection;
     std::optional<LinkRef> m_selectedLink;
+    std::string m_selectedFrame;
     std::set<std::string> m_hiddenThumbnails;
 
     // DraggingNodes: the nodes moved (sorted, so merged moves match) and whether it moved yet.

@@ -61,6 +61,38 @@ void Inspector::draw(Document& document, const graph::NodeRegistry& registry, co
     }
 }
 
+void Inspector::drawFrame(Document& document, const std::string& id) {
+    const graph::Frame* found = document.graph().findFrame(id);
+    if (!found) {
+        ImGui::TextDisabled("select a node to edit it");
+        return;
+    }
+    graph::Frame frame = *found;  // a copy: an edit changes the graph while the widgets read it
+    ImGui::Text("%s", frame.id.c_str());
+    ImGui::SameLine();
+    ImGui::TextDisabled("frame");
+    ImGui::Separator();
+    ImGui::PushItemWidth(-90.0f);
+    // Typing a label or dragging in the colour picker is one undo step, until the widget is left.
+    std::string edited;
+    if (ImGui::InputText("label", &frame.label)) edited = "label";
+    const bool labelActive = ImGui::IsItemActive();
+    float colour[3] = {static_cast<float>(frame.color[0]), static_cast<float>(frame.color[1]), static_cast<float>(frame.color[2])};
+    if (ImGui::ColorEdit3("colour", colour)) {
+        frame.color = {colour[0], colour[1], colour[2]};
+        edited = "colour";
+    }
+    const bool colourActive = ImGui::IsItemActive();
+    if (!edited.empty()) {
+        document.execute(graph::setFrame(frame), m_frameEdit == frame.id + "/" + edited);
+        m_frameEdit = frame.id + "/" + edited;
+    } else if (!labelActive && !colourActive) {
+        m_frameEdit.clear();
+    }
+    ImGui::PopItemWidth();
+    probe::recordItem("inspector/frame/" + frame.id);
+}
+
 void Inspector::drawInput(Document& document, const graph::Node& node, const graph::NodeDefinition& def,
                           const graph::InputDef& input) {
     ImGui::PushID(input.name.c_str());

@@ -18,6 +18,8 @@ class Inspector {
 public:
     // Draws the inspector for node `id` ("" for none); every edit goes to `document`.
     void draw(Document& document, const graph::NodeRegistry& registry, const std::string& id);
+    // A frame's label and colour (one undo step per edit, a colour drag as one).
+    void drawFrame(Document& document, const std::string& id);
 
 private:
     void drawInput(Document& document, const graph::Node& node, const graph::NodeDefinition& def, const graph::InputDef& input);
@@ -31,6 +33,7 @@ private:
     TexturePreviews m_textures;
     DisplayTexture m_thumbnail;
     const TexturePreview* m_thumbnailOf = nullptr;  // what m_thumbnail holds
+    std::string m_frameEdit;  // "<frame>/<widget>" while an edit of it goes on (merged into one step)
 };
 
 }  // namespace editor

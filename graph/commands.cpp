@@ -206,6 +206,160 @@ private:
     std::vector<std::pair<std::string, bool>> m_before;
 };
 
+// [SECTION] Frames
+
+// Sets the frame of nodes, remembering each one's before.
+class FrameMembers {
+public:
+    void set(Graph& g, const std::vector<std::string>& ids, const std::string& frame) {
+        m_before.clear();
+        for (const auto& id : ids)
+            if (Node* n = g.find(id)) {
+                m_before.emplace_back(id, n->frame);
+                n->frame = frame;
+            }
+    }
+    void restore(Graph& g) const {
+        for (const auto& [id, frame] : m_before)
+            if (Node* n = g.find(id)) n->frame = frame;
+    }
+
+private:
+    std::vector<std::pair<std::string, std::string>> m_before;
+};
+
+class AddFrame : public Command {
+public:
+    AddFrame(Frame frame, std::vector<std::string> members) : m_frame(std::move(frame)), m_members(std::move(members)) {}
+    void apply(Graph& g) override {
+        m_added = !g.findFrame(m_frame.id);  // an id taken (by an earlier step of a group): nothing to do
+        if (!m_added) return;
+        g.frames.push_back(m_frame);
+        m_before.set(g, m_members, m_frame.id);
+    }
+    void revert(Graph& g) override {
+        if (!m_added) return;
+        m_before.restore(g);
+        g.frames.erase(std::find_if(g.frames.begin(), g.frames.end(), [&](const Frame& f) { return f.id == m_frame.id; }));
+    }
+    std::string label() const override { return "Frame nodes"; }
+
+private:
+    Frame m_frame;
+    std::vector<std::string> m_members;
+    FrameMembers m_before;
+    bool m_added = false;
+};
+
+class RemoveFrame : public Command {
+public:
+    explicit RemoveFrame(std::string id) : m_id(std::move(id)) {}
+    void apply(Graph& g) override {
+        auto it = std::find_if(g.frames.begin(), g.frames.end(), [&](const Frame& f) { return f.id == m_id; });
+        m_removed = it != g.frames.end();  // gone already (an earlier step of a group): nothing to do
+        if (!m_removed) return;
+        m_index = static_cast<size_t>(it - g.frames.begin());
+        m_frame = *it;
+        g.frames.erase(it);
+        std::vector<std::string> members;
+        for (const Node& n : g.nodes)
+            if (n.frame == m_id) members.push_back(n.id);
+        m_before.set(g, members, "");
+    }
+    void revert(Graph& g) override {
+        if (!m_removed) return;
+        g.frames.insert(g.frames.begin() + static_cast<long>(m_index), m_frame);
+        m_before.restore(g);
+    }
+    std::string label() const override { return "Delete frame"; }
+
+private:
+    std::string m_id;
+    bool m_removed = false;
+    size_t m_index = 0;
+    Frame m_frame;
+    FrameMembers m_before;
+};
+
+// A frame's label, colour, place or size; a drag or a colour pick merges into one step.
+class SetFrame : public Command {
+public:
+    explicit SetFrame(Frame frame) : m_frame(std::move(frame)) {}
+    void apply(Graph& g) override { swap(g); }
+    void revert(Graph& g) override { swap(g); }
+    std::string label() const override { return "Edit frame"; }
+    bool mergeWith(const Command& next) override {
+        // Both are applied: this one holds the state before the first, which a merged undo restores.
+        auto* other = dynamic_cast<const SetFrame*>(&next);
+        return other && other->m_frame.id == m_frame.id;
+    }
+
+private:
+    // apply and revert are the same exchange: the stored frame for the graph's.
+    void swap(Graph& g) {
+        for (Frame& f : g.frames)
+            if (f.id == m_frame.id) std::swap(f, m_frame);
+    }
+    Frame m_frame;
+};
+
+// Positions are stored, not deltas added and taken away again: undo gives back the same bits.
+class MoveFrame : public Command {
+public:
+    MoveFrame(std::string id, std::array<double, 2> delta) : m_id(std::move(id)), m_delta(delta) {}
+    void apply(Graph& g) override {
+        if (m_before.empty()) {
+            for (const Frame& f : g.frames)
+                if (f.id == m_id) record(m_frameKey, f.pos);
+            for (const Node& n : g.nodes)
+                if (n.frame == m_id) record(n.id, n.pos);
+        }
+        place(g, m_after);
+    }
+    void revert(Graph& g) override { place(g, m_before); }
+    std::string label() const override { return "Move frame"; }
+    bool mergeWith(const Command& next) override {
+        auto* other = dynamic_cast<const MoveFrame*>(&next);
+        if (!other || other->m_id != m_id || other->m_before.size() != m_before.size()) return false;
+        m_after = other->m_after;
+        return true;
+    }
+
+private:
+    using Positions = std::vector<std::pair<std::string, std::array<double, 2>>>;
+    void record(const std::string& key, std::array<double, 2> pos) {
+        m_before.emplace_back(key, pos);
+        m_after.emplace_back(key, std::array<double, 2>{pos[0] + m_delta[0], pos[1] + m_delta[1]});
+    }
+    void place(Graph& g, const Positions& positions) const {
+        for (const auto& [key, pos] : positions) {
+            if (key == m_frameKey) {
+                for (Frame& f : g.frames)
+                    if (f.id == m_id) f.pos = pos;
+            } else if (Node* n = g.find(key)) {
+                n->pos = pos;
+            }
+        }
+    }
+    const std::string m_frameKey = std::string(1, '\0');  // no node id is empty
+    std::string m_id;
+    std::array<double, 2> m_delta;
+    Positions m_before, m_after;
+};
+
+class SetNodeFrame : public Command {
+public:
+    SetNodeFrame(std::vector<std::string> ids, std::string frame) : m_ids(std::move(ids)), m_frame(std::move(frame)) {}
+    void apply(Graph& g) override { m_before.set(g, m_ids, m_frame); }
+    void revert(Graph& g) override { m_before.restore(g); }
+    std::string label() const override { return m_frame.empty() ? "Take out of frame" : "Put in frame"; }
+
+private:
+    std::vector<std::string> m_ids;
+    std::string m_frame;
+    FrameMembers m_before;
+};
+
 template <typename T>
 class SetGraphField : public Command {
 public:
@@ -279,6 +433,16 @@ CommandPtr setMute(std::vector<std::string> ids, bool mute) { return std::make_u
 
 CommandPtr moveNodes(std::vector<std::string> ids, std::array<double, 2> delta) {
     return std::make_unique<MoveNodes>(std::move(ids), delta);
+}
+
+CommandPtr addFrame(Frame frame, std::vector<std::string> members) {
+    return std::make_unique<AddFrame>(std::move(frame), std::move(members));
+}
+CommandPtr removeFrame(std::string id) { return std::make_unique<RemoveFrame>(std::move(id)); }
+CommandPtr setFrame(Frame frame) { return std::make_unique<SetFrame>(std::move(frame)); }
+CommandPtr moveFrame(std::string id, std::array<double, 2> delta) { return std::make_unique<MoveFrame>(std::move(id), delta); }
+CommandPtr setNodeFrame(std::vector<std::string> ids, std::string frame) {
+    return std::make_unique<SetNodeFrame>(std::move(ids), std::move(frame));
 }
 
 CommandPtr setPreview(Preview preview) {

@@ -35,6 +35,14 @@ CommandPtr setSetting(std::string node, std::string name, std::optional<Json> va
 CommandPtr moveNodes(std::vector<std::string> ids, std::array<double, 2> delta);
 // Mutes or unmutes nodes (a muted node passes its inputs on: format version 2).
 CommandPtr setMute(std::vector<std::string> ids, bool mute);
+// Frames (format version 2): a new frame holding `members`; a frame deleted (its nodes stay, in no
+// frame); its label, colour, place or size set (by id); moved with its nodes; nodes put in a frame
+// (or "" for none).
+CommandPtr addFrame(Frame frame, std::vector<std::string> members);
+CommandPtr removeFrame(std::string id);
+CommandPtr setFrame(Frame frame);
+CommandPtr moveFrame(std::string id, std::array<double, 2> delta);
+CommandPtr setNodeFrame(std::vector<std::string> ids, std::string frame);
 CommandPtr setPreview(Preview preview);
 CommandPtr setShading(Shading shading);
 // Several commands as one undo step (paste, duplicate).

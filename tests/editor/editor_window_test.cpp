@@ -731,4 +731,54 @@ TEST_F(EditorWindow, FramesShowAndMTogglesMuteWithRealKeys) {
     EXPECT_EQ(readFile(m_file).find("\"mute\""), std::string::npos) << "no node is muted now";
 }
 
+// Ctrl+J frames the selection; dragging the frame moves it with its nodes (one undo step); a
+// node dragged out of it leaves it. Real keys and a real mouse.
+TEST_F(EditorWindow, CtrlJFramesTheSelectionAndAFrameMovesItsNodes) {
+    ASSERT_TRUE(RealInput::available()) << "xdotool is not installed (Debian package xdotool; run scripts/setup.sh)";
+    editor::App app(*m_window, options());
+    RealInput x(app, *m_window);
+    ASSERT_TRUE(x.settle());
+    const graph::Graph& g = app.document().graph();
+    ASSERT_TRUE(x.run(x.moveTo(*app.canvas().headerScreenPos(app.canvasContext(), "base")) + std::vector<std::string>{"click", "1"}));
+    ASSERT_TRUE(x.run({"keydown", "shift"}));
+    ASSERT_TRUE(x.run(x.moveTo(*app.canvas().headerScreenPos(app.canvasContext(), "shade")) + std::vector<std::string>{"click", "1"}));
+    ASSERT_TRUE(x.run({"keyup", "shift"}));
+    ASSERT_EQ(app.canvas().selection().size(), 2u);
+    ASSERT_TRUE(x.run({"key", "ctrl+j"}));
+    ASSERT_EQ(g.frames.size(), 1u) << "Ctrl+J made a frame";
+    EXPECT_EQ(g.find("base")->frame, g.frames[0].id);
+    EXPECT_EQ(g.find("shade")->frame, g.frames[0].id);
+    EXPECT_EQ(g.find("out")->frame, "");
+    EXPECT_EQ(app.canvas().selectedFrame(), g.frames[0].id);
+    EXPECT_TRUE(editor::probe::find("inspector/frame/" + g.frames[0].id)) << "the inspector edits the selected frame";
+    editor::Screenshot shot;
+    app.frame(nullptr, &shot);
+    std::string error;
+    ASSERT_TRUE(editor::writeScreenshotPng(std::string(EDITOR_TEST_OUTPUT_DIR) + "/frame_selection.png", shot, &error)) << error;
+
+    // Drag the frame by its label strip: it and its two nodes move, the output stays.
+    ASSERT_TRUE(x.settle());
+    const std::optional<editor::probe::Rect> frameRect = editor::probe::find("canvas/frame/" + g.frames[0].id);
+    ASSERT_TRUE(frameRect);
+    const ImVec2 grip(frameRect->min.x + 6, frameRect->min.y + 6);
+    const auto base = g.find("base")->pos, out = g.find("out")->pos;
+    ASSERT_TRUE(x.run(x.moveTo(grip) + std::vector<std::string>{"mousedown", "1"}));
+    for (int i = 1; i <= 6; ++i) ASSERT_TRUE(x.run(x.moveTo(ImVec2(grip.x + 20.0f * static_cast<float>(i), grip.y + 10.0f * static_cast<float>(i))), 1));
+    ASSERT_TRUE(x.run({"mouseup", "1"}));
+    EXPECT_GT(g.find("base")->pos[0], base[0] + 50) << "the frame's nodes moved with it";
+    EXPECT_EQ(g.find("out")->pos, out);
+    ASSERT_TRUE(x.run({"key", "ctrl+z"}));
+    EXPECT_EQ(g.find("base")->pos, base) << "the whole drag is one undo step";
+    EXPECT_EQ(g.frames.size(), 1u);
+
+    // A node dragged far out of the frame leaves it.
+    ASSERT_TRUE(x.settle());
+    const ImVec2 from = *app.canvas().headerScreenPos(app.canvasContext(), "shade");
+    ASSERT_TRUE(x.run(x.moveTo(from) + std::vector<std::string>{"mousedown", "1"}));
+    for (int i = 1; i <= 8; ++i) ASSERT_TRUE(x.run(x.moveTo(ImVec2(from.x, from.y + 40.0f * static_cast<float>(i))), 1));
+    ASSERT_TRUE(x.run({"mouseup", "1"}));
+    EXPECT_EQ(g.find("shade")->frame, "") << "dragged out, it is in no frame";
+    EXPECT_EQ(g.find("base")->frame, g.frames[0].id);
+}
+
 }  // namespace

@@ -162,3 +162,49 @@ TEST(Commands, UndoingBackToTheSaveIsClean) {
 }
 
 }  // namespace
+
+// Frames (format version 2): each edit undoes to the byte-identical file, a version 1 one again.
+TEST(Commands, FrameCommandsUndoToTheSameBytes) {
+    Frame frame;
+    frame.id = "look";
+    frame.label = "Look";
+    frame.pos = {-20, -40};
+    frame.size = {400, 200};
+    roundTrip(addFrame(frame, {"c", "shade"}), [](const Graph& g) {
+        ASSERT_EQ(g.frames.size(), 1u);
+        EXPECT_EQ(g.find("c")->frame, "look");
+        EXPECT_EQ(g.find("out")->frame, "");
+        EXPECT_EQ(formatVersionNeeded(g), 2);
+    });
+
+    Graph g = sample();
+    History history;
+    history.execute(g, addFrame(frame, {"c", "shade"}));
+    const std::string framed = serializeGraph(g);
+    // A drag of the frame, in many small moves, is one step that moves its nodes and not the others.
+    const auto outBefore = g.find("out")->pos;
+    for (int i = 0; i < 10; ++i) history.execute(g, moveFrame("look", {0.1, 0.7}), i > 0);
+    EXPECT_NEAR(g.frames[0].pos[0], -19.0, 1e-9);
+    EXPECT_NEAR(g.find("c")->pos[1], 7.0, 1e-9);
+    EXPECT_EQ(g.find("out")->pos, outBefore);
+    ASSERT_TRUE(history.undo(g));
+    EXPECT_EQ(serializeGraph(g), framed) << "one undo for the whole drag, to the same bits";
+    // Label and colour edits merge; membership; deleting the frame keeps its nodes.
+    Frame renamed = g.frames[0];
+    renamed.label = "L";
+    history.execute(g, setFrame(renamed));
+    renamed.label = "Lo";
+    history.execute(g, setFrame(renamed), true);
+    EXPECT_EQ(g.frames[0].label, "Lo");
+    ASSERT_TRUE(history.undo(g));
+    EXPECT_EQ(serializeGraph(g), framed);
+    history.execute(g, setNodeFrame({"shade"}, ""));
+    EXPECT_EQ(g.find("shade")->frame, "");
+    history.execute(g, removeFrame("look"));
+    EXPECT_TRUE(g.frames.empty());
+    EXPECT_EQ(g.find("c")->frame, "");
+    EXPECT_EQ(formatVersionNeeded(g), 1);
+    ASSERT_TRUE(history.undo(g));
+    ASSERT_TRUE(history.undo(g));
+    EXPECT_EQ(serializeGraph(g), framed);
+}

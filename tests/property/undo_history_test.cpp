@@ -22,7 +22,7 @@ public:
     // of a group are all made before it applies, so a group deletes nothing (a later step could
     // name a deleted node; the editor's groups never do).
     graph::CommandPtr command(int depth = 0) {
-        size_t kind = m_rng.below(depth == 0 ? 11 : 10);
+        size_t kind = m_rng.below(depth == 0 ? 12 : 11);
         if (depth > 0 && kind == 1) kind = 6;
         switch (kind) {
             case 0:
@@ -45,6 +45,8 @@ public:
                 return graph::setShading(m_rng.chance(0.5) ? graph::Shading::Vertex : graph::Shading::Fragment);
             case 9:
                 return mute();
+            case 10:
+                return frame();
             default: {
                 std::vector<graph::CommandPtr> steps;
                 for (size_t k = 1 + m_rng.below(4); k > 0; --k)
@@ -124,6 +126,37 @@ private:
             if (m_rng.chance(0.3)) ids.push_back(n.id);
         if (ids.empty()) return nullptr;
         return graph::setMute(std::move(ids), m_rng.chance(0.7));
+    }
+    // Frame edits: a new frame of some nodes, or one of an existing frame's (move, edit, delete,
+    // membership).
+    graph::CommandPtr frame() {
+        if (m_graph.frames.empty() || m_rng.chance(0.3)) {
+            graph::Frame f;
+            f.id = "f" + std::to_string(m_rng.below(1000));
+            if (m_graph.findFrame(f.id)) return nullptr;
+            f.label = "frame " + f.id;
+            f.pos = {m_rng.uniform(-500, 500), m_rng.uniform(-500, 500)};
+            f.size = {m_rng.uniform(50, 900), m_rng.uniform(50, 900)};
+            std::vector<std::string> members;
+            for (const graph::Node& n : m_graph.nodes)
+                if (m_rng.chance(0.3)) members.push_back(n.id);
+            return graph::addFrame(std::move(f), std::move(members));
+        }
+        const graph::Frame& f = m_graph.frames[m_rng.below(m_graph.frames.size())];
+        switch (m_rng.below(4)) {
+            case 0: return graph::moveFrame(f.id, {m_rng.uniform(-50, 50), m_rng.uniform(-50, 50)});
+            case 1: {
+                graph::Frame edited = f;
+                edited.color = {m_rng.uniform(0, 1), m_rng.uniform(0, 1), m_rng.uniform(0, 1)};
+                return graph::setFrame(edited);
+            }
+            case 2: return graph::removeFrame(f.id);
+            default: {
+                const graph::Node* n = anyNode();
+                if (!n) return nullptr;
+                return graph::setNodeFrame({n->id}, m_rng.chance(0.5) ? f.id : "");
+            }
+        }
     }
     graph::CommandPtr preview() {
         graph::Preview p = m_graph.preview;
