@@ -75,6 +75,10 @@ int main(int argc, char** argv) {
     renderCmd->add_option("--resume-from", render.resume.from)->group("");
     renderCmd->add_option("--resume-failed", render.resume.failed)->group("");
     renderCmd->add_option("--resume-worst", render.resume.worst)->group("");
+    renderCmd->add_option("--shard", render.shard,
+                          "render one slice of the batch: i/N takes jobs i, i+N, i+2N, ... (0 <= i < N; N processes render each job once)");
+    renderCmd->add_flag("--skip-existing", render.skipExisting,
+                        "leave images that exist already (a killed batch resumes; images are only ever written whole)");
     renderCmd->add_flag("--confine", render.confine,
                         "refuse files (textures) outside each graph's folder: for batches of graphs from elsewhere");
 

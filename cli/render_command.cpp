@@ -41,6 +41,31 @@ fs::path imageFor(const RenderArgs& args, const std::string& file, bool toFile) 
     return toFile ? fs::path(args.output) : fs::path(args.output) / (fs::path(file).stem().string() + "." + args.format);
 }
 
+// "i/N" with 0 <= i < N: this process renders jobs i, i + N, i + 2N, ... of the batch, so N
+// processes given the same command line render every job exactly once.
+struct Shard {
+    size_t index = 0;
+    size_t count = 1;
+    bool takes(size_t job) const { return job % count == index; }
+};
+
+std::optional<Shard> parseShard(const std::string& text, std::string* error) {
+    if (text.empty()) return Shard{};
+    const size_t slash = text.find('/');
+    auto number = [](const std::string& digits, size_t& out) {
+        if (digits.empty() || digits.size() > 9 || digits.find_first_not_of("0123456789") != std::string::npos) return false;
+        out = std::stoul(digits);
+        return true;
+    };
+    Shard shard;
+    if (slash == std::string::npos || !number(text.substr(0, slash), shard.index) || !number(text.substr(slash + 1), shard.count) ||
+        shard.count == 0 || shard.index >= shard.count) {
+        *error = "--shard must be i/N with 0 <= i < N (e.g. 3/16: the fourth of 16 slices), got \"" + text + "\"";
+        return std::nullopt;
+    }
+    return shard;
+}
+
 int renderOne(const std::string& file, const fs::path& target, const RenderArgs& args,
               const std::vector<graph::Override>& overrides, render::Renderer& renderer) {
     graph::LoadResult loaded = graph::loadGraphFile(file);
@@ -96,7 +121,7 @@ int renderOne(const std::string& file, const fs::path& target, const RenderArgs&
 // written stays (they are renamed into place only when complete).
 class Watchdog {
 public:
-    Watchdog(const RenderArgs& args, bool progress) : m_args(args), m_progress(progress) {
+    Watchdog(const RenderArgs& args, bool progress, size_t jobs) : m_args(args), m_progress(progress), m_jobs(jobs) {
         if (args.timeout > 0.0) m_thread = std::thread([this] { run(); });
     }
     ~Watchdog() {
@@ -136,14 +161,14 @@ private:
         }
     }
     [[noreturn]] void timedOut() {
-        const size_t total = m_args.graphs.size();
+        const size_t total = m_args.graphs.size();  // the batch's graphs; m_jobs of them are this shard's
         std::fprintf(stderr, "%s%s: error: took longer than --timeout %g s; skipped\n", m_progress ? "\r\033[K" : "",
                      m_args.graphs[m_graph].c_str(), m_args.timeout);
         const int failed = m_failed + 1, worst = std::max(m_worst, static_cast<int>(kInvalid));
         std::fflush(stdout);
         std::fflush(stderr);
         if (m_graph + 1 >= total || m_args.commandLine.empty()) {
-            std::fprintf(stderr, "%d of %zu graphs failed\n", failed, total);
+            std::fprintf(stderr, "%d of %zu graphs failed\n", failed, m_jobs);
             std::fflush(stderr);
             std::_Exit(worst);
         }
@@ -169,6 +194,7 @@ private:
 
     const RenderArgs& m_args;
     const bool m_progress;
+    const size_t m_jobs;
     std::thread m_thread;
     std::mutex m_mutex;
     std::condition_variable m_wake;
@@ -200,6 +226,12 @@ int runRender(const RenderArgs& args) {
             return kUsage;
         }
         overrides.push_back(std::move(*parsed));
+    }
+    std::string shardError;
+    const std::optional<Shard> shard = parseShard(args.shard, &shardError);
+    if (!shard) {
+        std::fprintf(stderr, "error: %s\n", shardError.c_str());
+        return kUsage;
     }
     if (args.samples < 1 || (args.samples & (args.samples - 1)) != 0) {
         std::fprintf(stderr, "error: --samples must be a power of two (1 for none, 2, 4, 8, ...), got %d\n", args.samples);
@@ -238,11 +270,22 @@ int runRender(const RenderArgs& args) {
                      render::Renderer::maxSamples());
     const bool progress = !args.quiet && ::isatty(STDERR_FILENO);
     int worst = args.resume.worst, failed = args.resume.failed;
-    Watchdog watchdog(args, progress);
+    size_t jobs = 0;  // this shard's
+    for (size_t i = 0; i < args.graphs.size(); ++i) jobs += shard->takes(i);
+    size_t skipped = 0;
+    Watchdog watchdog(args, progress, jobs);
     for (size_t i = args.resume.from; i < args.graphs.size(); ++i) {
+        if (!shard->takes(i)) continue;
         const std::string& file = args.graphs[i];
         const fs::path target = imageFor(args, file, toFile);
-        if (progress) std::fprintf(stderr, "\r\033[K[%zu/%zu] %s", i + 1, args.graphs.size(), file.c_str());
+        std::error_code ec;
+        if (args.skipExisting && fs::exists(target, ec)) {
+            // Complete: an image is renamed into place only once it is whole.
+            ++skipped;
+            if (!args.quiet) std::printf("%s -> %s (exists, skipped)\n", file.c_str(), target.string().c_str());
+            continue;
+        }
+        if (progress) std::fprintf(stderr, "\r\033[K[%zu/%zu] %s", i / shard->count + 1, jobs, file.c_str());
         int code = kSystem;
         watchdog.start(i, failed, worst);
         // One graph's failure of the system kind (memory) fails that graph, not the batch.
@@ -260,7 +303,8 @@ int runRender(const RenderArgs& args) {
             std::printf("%s -> %s\n", file.c_str(), target.string().c_str());
         }
     }
-    if (failed) std::fprintf(stderr, "%d of %zu graphs failed\n", failed, args.graphs.size());
+    if (failed) std::fprintf(stderr, "%d of %zu graphs failed\n", failed, jobs);
+    if (skipped && !args.quiet) std::printf("%zu of %zu images existed already and were skipped\n", skipped, jobs);
     return worst;
 }
 

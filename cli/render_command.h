@@ -18,6 +18,8 @@ struct RenderArgs {
     bool confine = false;  // files a graph names must stay under its folder (graphs from elsewhere)
     std::vector<std::string> overrides;  // --set node.input=value, applied to every graph
     double timeout = 600.0;  // seconds one graph may take; 0 for no limit
+    std::string shard;       // "i/N": render only jobs i, i + N, i + 2N, ... of the batch ("" for all)
+    bool skipExisting = false;  // an image already there is a job done (images are written atomically)
 
     // A batch that went on past a graph that timed out (a new process: see runRender). Not for users.
     struct Resume {

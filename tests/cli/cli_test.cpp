@@ -354,4 +354,49 @@ TEST(Cli, RenderBatchGoesOnPastAFailureAndExits1) {
     std::filesystem::remove_all(dir);
 }
 
+std::string readBytes(const std::filesystem::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+// --shard i/N as N separate processes into one folder renders each job exactly once: the union is
+// the unsharded run, image for image; --skip-existing then redoes only what is missing.
+TEST(Cli, ShardsTogetherRenderTheBatchOnceAndSkipExistingResumesIt) {
+    const auto dir = std::filesystem::temp_directory_path() / ("sg_cli_shard_" + std::to_string(::getpid()));
+    std::filesystem::remove_all(dir);
+    std::string graphs;
+    const std::vector<std::string> names{"blinn_phong_sphere", "gooch_sphere", "toon_outline", "marble", "waves", "checker_floor"};
+    for (const std::string& name : names) graphs += " " + example(name + ".json");
+    const std::string common = " --size 16 --samples 1 -q";
+    ASSERT_EQ(run("render" + graphs + " -o " + (dir / "whole").string() + common).code, 0);
+    size_t rendered = 0;
+    for (int i = 0; i < 4; ++i) {
+        const CliRun r = run("render" + graphs + " -o " + (dir / "sharded").string() + common + " --shard " + std::to_string(i) + "/4");
+        EXPECT_EQ(r.code, 0) << r.output;
+        size_t files = 0;
+        for ([[maybe_unused]] const auto& e : std::filesystem::directory_iterator(dir / "sharded")) ++files;
+        EXPECT_EQ(files - rendered, i < 2 ? 2u : 1u) << "shard " << i << " renders jobs i and i + 4 of the six";
+        rendered = files;
+    }
+    for (const std::string& name : names)
+        EXPECT_EQ(readBytes(dir / "sharded" / (name + ".png")), readBytes(dir / "whole" / (name + ".png"))) << name;
+
+    // A killed batch: two images missing. --skip-existing renders those and leaves the rest.
+    std::filesystem::remove(dir / "whole" / "marble.png");
+    std::filesystem::remove(dir / "whole" / "waves.png");
+    const auto kept = std::filesystem::last_write_time(dir / "whole" / "gooch_sphere.png");
+    const CliRun resumed = run("render" + graphs + " -o " + (dir / "whole").string() + " --size 16 --samples 1 --skip-existing");
+    EXPECT_EQ(resumed.code, 0) << resumed.output;
+    EXPECT_NE(resumed.output.find("4 of 6 images existed already and were skipped"), std::string::npos) << resumed.output;
+    EXPECT_EQ(readBytes(dir / "whole" / "marble.png"), readBytes(dir / "sharded" / "marble.png"));
+    EXPECT_EQ(std::filesystem::last_write_time(dir / "whole" / "gooch_sphere.png"), kept) << "an existing image is not touched";
+
+    for (const char* bad : {"4/4", "1", "a/3", "0/0", "-1/2"}) {
+        const CliRun r = run("render" + graphs + " -o " + (dir / "x").string() + " --shard " + bad);
+        EXPECT_EQ(r.code, 2) << bad << ": " << r.output;
+        EXPECT_NE(r.output.find("--shard must be i/N"), std::string::npos) << r.output;
+    }
+    std::filesystem::remove_all(dir);
+}
+
 }  // namespace
