@@ -79,6 +79,8 @@ int main(int argc, char** argv) {
                           "render one slice of the batch: i/N takes jobs i, i+N, i+2N, ... (0 <= i < N; N processes render each job once)");
     renderCmd->add_flag("--skip-existing", render.skipExisting,
                         "leave images that exist already (a killed batch resumes; images are only ever written whole)");
+    renderCmd->add_option("--manifest", render.manifest,
+                          "where the manifest goes (default: manifest.jsonl beside the images; none: no manifest)");
     renderCmd->add_flag("--confine", render.confine,
                         "refuse files (textures) outside each graph's folder: for batches of graphs from elsewhere");
 

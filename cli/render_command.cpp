@@ -3,6 +3,7 @@
 #include "cli/render_command.h"
 
 #include <cerrno>
+#include <cmath>
 #include <chrono>
 #include <condition_variable>
 #include <cstdio>
@@ -11,10 +12,13 @@
 #include <thread>
 #include <exception>
 #include <filesystem>
+#include <fstream>
 #include <map>
+#include <sstream>
 #include <unistd.h>
 
 #include "cli/commands.h"
+#include "cli/manifest.h"
 #include "codegen/codegen.h"
 #include "graph/json_io.h"
 #include "graph/overrides.h"
@@ -64,6 +68,31 @@ std::optional<Shard> parseShard(const std::string& text, std::string* error) {
         return std::nullopt;
     }
     return shard;
+}
+
+// What the manifest says of one finished image.
+nlohmann::ordered_json manifestLine(const std::string& file, const fs::path& target, const RenderArgs& args, double seconds) {
+    std::ifstream in(file, std::ios::binary);
+    std::stringstream bytes;
+    bytes << in.rdbuf();
+    nlohmann::ordered_json line;
+    line["image"] = target.string();
+    line["graph"] = file;
+    line["graph_hash"] = contentHash(bytes.str());
+    line["size"] = args.size;
+    line["samples"] = args.samples;
+    if (args.mesh) line["mesh"] = *args.mesh;
+    if (!args.overrides.empty()) {
+        nlohmann::ordered_json set = nlohmann::ordered_json::object();
+        for (const std::string& text : args.overrides) {
+            const size_t equals = text.find('=');
+            set[text.substr(0, equals)] = text.substr(equals + 1);
+        }
+        line["set"] = set;
+    }
+    if (!args.shard.empty()) line["shard"] = args.shard;
+    line["seconds"] = seconds;
+    return line;
 }
 
 int renderOne(const std::string& file, const fs::path& target, const RenderArgs& args,
@@ -258,6 +287,16 @@ int runRender(const RenderArgs& args) {
             return kSystem;
         }
     }
+    Manifest manifest;
+    if (args.manifest != "none") {
+        const fs::path folder = toFile ? fs::absolute(args.output).parent_path() : fs::path(args.output);
+        const fs::path path = args.manifest.empty() ? manifestPath(folder, shard->index, shard->count) : fs::path(args.manifest);
+        std::string error;
+        if (!manifest.open(path, &error)) {
+            std::fprintf(stderr, "error: %s\n", error.c_str());
+            return kSystem;
+        }
+    }
     std::string error;
     auto context = render::EglContext::create(&error);
     if (!context) {
@@ -287,6 +326,7 @@ int runRender(const RenderArgs& args) {
         }
         if (progress) std::fprintf(stderr, "\r\033[K[%zu/%zu] %s", i / shard->count + 1, jobs, file.c_str());
         int code = kSystem;
+        const auto started = std::chrono::steady_clock::now();
         watchdog.start(i, failed, worst);
         // One graph's failure of the system kind (memory) fails that graph, not the batch.
         try {
@@ -296,6 +336,14 @@ int runRender(const RenderArgs& args) {
         }
         watchdog.stop();
         if (progress) std::fprintf(stderr, "\r\033[K");
+        if (code == kOk && manifest.isOpen()) {
+            const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+            std::string manifestError;
+            if (!manifest.add(manifestLine(file, target, args, std::round(seconds * 1000.0) / 1000.0), &manifestError)) {
+                std::fprintf(stderr, "%s: error: %s\n", file.c_str(), manifestError.c_str());
+                code = kSystem;
+            }
+        }
         if (code != kOk) {
             ++failed;
             worst = std::max(worst, code);

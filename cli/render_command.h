@@ -20,6 +20,7 @@ struct RenderArgs {
     double timeout = 600.0;  // seconds one graph may take; 0 for no limit
     std::string shard;       // "i/N": render only jobs i, i + N, i + 2N, ... of the batch ("" for all)
     bool skipExisting = false;  // an image already there is a job done (images are written atomically)
+    std::string manifest;       // the manifest file; "" beside the images (cli/manifest.h), "none" for none
 
     // A batch that went on past a graph that timed out (a new process: see runRender). Not for users.
     struct Resume {

@@ -7,6 +7,7 @@
 #include <iterator>
 #include <unistd.h>
 #include <memory>
+#include <set>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -344,8 +345,18 @@ TEST(Cli, RenderBatchGoesOnPastAFailureAndExits1) {
     EXPECT_NE(r.output.find("node \"tex\""), std::string::npos) << r.output;
     EXPECT_NE(r.output.find("1 of 3 graphs failed"), std::string::npos) << r.output;
     size_t files = 0;
-    for ([[maybe_unused]] const auto& e : std::filesystem::directory_iterator(dir)) ++files;
+    for (const auto& e : std::filesystem::directory_iterator(dir)) files += e.path().filename() != "manifest.jsonl";
     EXPECT_EQ(files, 2u) << "no temporary or partial file left";
+    std::ifstream manifest(dir / "manifest.jsonl");
+    std::string line;
+    size_t lines = 0;
+    while (std::getline(manifest, line)) {
+        ++lines;
+        const nlohmann::json entry = nlohmann::json::parse(line);
+        EXPECT_NE(entry["image"].get<std::string>().find(".png"), std::string::npos) << line;
+        EXPECT_EQ(entry["graph_hash"].get<std::string>().rfind("fnv1a64:", 0), 0u) << line;
+    }
+    EXPECT_EQ(lines, 2u) << "a line per image written, none for the graph that failed";
     CliRun one = run("render " + example("gooch_sphere.json") + " -o " + (dir / "g.exr").string() + " --size 16");
     EXPECT_EQ(one.code, 0) << one.output;
     EXPECT_TRUE(std::filesystem::exists(dir / "g.exr"));
@@ -374,12 +385,33 @@ TEST(Cli, ShardsTogetherRenderTheBatchOnceAndSkipExistingResumesIt) {
         const CliRun r = run("render" + graphs + " -o " + (dir / "sharded").string() + common + " --shard " + std::to_string(i) + "/4");
         EXPECT_EQ(r.code, 0) << r.output;
         size_t files = 0;
-        for ([[maybe_unused]] const auto& e : std::filesystem::directory_iterator(dir / "sharded")) ++files;
+        for (const auto& e : std::filesystem::directory_iterator(dir / "sharded")) files += e.path().extension() == ".png";
         EXPECT_EQ(files - rendered, i < 2 ? 2u : 1u) << "shard " << i << " renders jobs i and i + 4 of the six";
         rendered = files;
     }
     for (const std::string& name : names)
         EXPECT_EQ(readBytes(dir / "sharded" / (name + ".png")), readBytes(dir / "whole" / (name + ".png"))) << name;
+    // The shards' manifests together are the whole run's, line for line (order, timings, the
+    // shard and the folder aside).
+    auto manifestLines = [](const std::filesystem::path& file) {
+        std::multiset<std::string> lines;
+        std::ifstream in(file);
+        for (std::string line; std::getline(in, line);) {
+            nlohmann::json entry = nlohmann::json::parse(line);
+            entry.erase("seconds");
+            entry.erase("shard");
+            entry["image"] = std::filesystem::path(entry["image"].get<std::string>()).filename().string();
+            lines.insert(entry.dump());
+        }
+        return lines;
+    };
+    std::multiset<std::string> sharded;
+    for (int i = 0; i < 4; ++i) {
+        const auto part = manifestLines(dir / "sharded" / ("manifest.shard-" + std::to_string(i) + "-of-4.jsonl"));
+        sharded.insert(part.begin(), part.end());
+    }
+    EXPECT_EQ(sharded, manifestLines(dir / "whole" / "manifest.jsonl"));
+    EXPECT_EQ(sharded.size(), names.size());
 
     // A killed batch: two images missing. --skip-existing renders those and leaves the rest.
     std::filesystem::remove(dir / "whole" / "marble.png");
@@ -390,6 +422,11 @@ TEST(Cli, ShardsTogetherRenderTheBatchOnceAndSkipExistingResumesIt) {
     EXPECT_NE(resumed.output.find("4 of 6 images existed already and were skipped"), std::string::npos) << resumed.output;
     EXPECT_EQ(readBytes(dir / "whole" / "marble.png"), readBytes(dir / "sharded" / "marble.png"));
     EXPECT_EQ(std::filesystem::last_write_time(dir / "whole" / "gooch_sphere.png"), kept) << "an existing image is not touched";
+    EXPECT_EQ(manifestLines(dir / "whole" / "manifest.jsonl").size(), names.size() + 2) << "the resumed run adds its two lines";
+
+    ASSERT_EQ(run("render " + example("marble.json") + " -o " + (dir / "bare").string() + common + " --manifest none").code, 0);
+    EXPECT_TRUE(std::filesystem::exists(dir / "bare" / "marble.png"));
+    EXPECT_FALSE(std::filesystem::exists(dir / "bare" / "manifest.jsonl")) << "--manifest none writes none";
 
     for (const char* bad : {"4/4", "1", "a/3", "0/0", "-1/2"}) {
         const CliRun r = run("render" + graphs + " -o " + (dir / "x").string() + " --shard " + bad);

@@ -1,0 +1,37 @@
+// The batch manifest (manifest.jsonl beside the images): one JSON line per finished image with its
+// graph, the graph's content hash, the overrides and timings. Each line is appended with one
+// write, after its image is in place, so a killed batch leaves a valid record of what exists.
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+namespace cli {
+
+class Manifest {
+public:
+    Manifest() = default;
+    ~Manifest();
+    Manifest(const Manifest&) = delete;
+    Manifest& operator=(const Manifest&) = delete;
+
+    // Opens `path` for appending (created if missing); false and *error if it cannot be.
+    bool open(const std::filesystem::path& path, std::string* error);
+    bool isOpen() const { return m_fd >= 0; }
+    // Appends `line` and a newline in one write; false and *error if the disk refuses.
+    bool add(const nlohmann::ordered_json& line, std::string* error);
+
+private:
+    int m_fd = -1;
+};
+
+// Where a batch's manifest goes: `folder`/manifest.jsonl, or manifest.shard-I-of-N.jsonl for one
+// shard of a batch, so that shards on other hosts never write one file (`cat` merges them).
+std::filesystem::path manifestPath(const std::filesystem::path& folder, size_t shardIndex, size_t shardCount);
+
+// "fnv1a64:<16 hex digits>" of `bytes`: names a graph file's content, to trace an image to it.
+std::string contentHash(const std::string& bytes);
+
+}  // namespace cli
