@@ -70,6 +70,23 @@ std::optional<Shard> parseShard(const std::string& text, std::string* error) {
     return shard;
 }
 
+// "[12/400] 3.1 images/s, 2 min 6 s left  graphs/g.json": the terminal's progress line, the rate
+// from the images this process has rendered (not those it skipped).
+std::string progressLine(size_t done, size_t total, size_t rendered, std::chrono::steady_clock::time_point start,
+                         const std::string& file) {
+    std::string line = "[" + std::to_string(done + 1) + "/" + std::to_string(total) + "]";
+    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (rendered > 0 && elapsed > 0.0) {
+        const double rate = static_cast<double>(rendered) / elapsed;
+        const long left = std::lround(static_cast<double>(total - done) / rate);
+        char text[96];
+        if (left >= 60) std::snprintf(text, sizeof text, " %.1f images/s, %ld min %ld s left", rate, left / 60, left % 60);
+        else std::snprintf(text, sizeof text, " %.1f images/s, %ld s left", rate, left);
+        line += text;
+    }
+    return line + "  " + file;
+}
+
 // What the manifest says of one finished image.
 nlohmann::ordered_json manifestLine(const std::string& file, const fs::path& target, const RenderArgs& args, double seconds) {
     std::ifstream in(file, std::ios::binary);
@@ -311,7 +328,8 @@ int runRender(const RenderArgs& args) {
     int worst = args.resume.worst, failed = args.resume.failed;
     size_t jobs = 0;  // this shard's
     for (size_t i = 0; i < args.graphs.size(); ++i) jobs += shard->takes(i);
-    size_t skipped = 0;
+    size_t skipped = 0, rendered = 0;
+    const auto batchStart = std::chrono::steady_clock::now();
     Watchdog watchdog(args, progress, jobs);
     for (size_t i = args.resume.from; i < args.graphs.size(); ++i) {
         if (!shard->takes(i)) continue;
@@ -324,7 +342,7 @@ int runRender(const RenderArgs& args) {
             if (!args.quiet) std::printf("%s -> %s (exists, skipped)\n", file.c_str(), target.string().c_str());
             continue;
         }
-        if (progress) std::fprintf(stderr, "\r\033[K[%zu/%zu] %s", i / shard->count + 1, jobs, file.c_str());
+        if (progress) std::fprintf(stderr, "\r\033[K%s", progressLine(i / shard->count, jobs, rendered, batchStart, file).c_str());
         int code = kSystem;
         const auto started = std::chrono::steady_clock::now();
         watchdog.start(i, failed, worst);
@@ -336,6 +354,7 @@ int runRender(const RenderArgs& args) {
         }
         watchdog.stop();
         if (progress) std::fprintf(stderr, "\r\033[K");
+        ++rendered;
         if (code == kOk && manifest.isOpen()) {
             const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
             std::string manifestError;
