@@ -79,6 +79,9 @@ int main(int argc, char** argv) {
                           "render one slice of the batch: i/N takes jobs i, i+N, i+2N, ... (0 <= i < N; N processes render each job once)");
     renderCmd->add_flag("--skip-existing", render.skipExisting,
                         "leave images that exist already (a killed batch resumes; images are only ever written whole)");
+    renderCmd->add_option("--variations", render.variations,
+                          "N images of each graph, its unconnected numeric inputs random within their UI ranges (name_v0000.png, ...)");
+    renderCmd->add_option("--seed", render.seed, "the variations' seed: the same seed gives the same values (default 0)");
     renderCmd->add_option("--manifest", render.manifest,
                           "where the manifest goes (default: manifest.jsonl beside the images; none: no manifest)");
     renderCmd->add_flag("--confine", render.confine,

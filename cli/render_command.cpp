@@ -23,6 +23,7 @@
 #include "graph/json_io.h"
 #include "graph/overrides.h"
 #include "graph/validate.h"
+#include "graph/variations.h"
 #include "render/egl_context.h"
 #include "render/image_output.h"
 #include "render/renderer.h"
@@ -41,8 +42,32 @@ bool isImagePath(const std::string& path) {
 
 // Renders one graph; returns an exit code and prints what went wrong.
 // Where `file`'s image goes: -o itself when it names one image, else a file of its stem in -o.
-fs::path imageFor(const RenderArgs& args, const std::string& file, bool toFile) {
-    return toFile ? fs::path(args.output) : fs::path(args.output) / (fs::path(file).stem().string() + "." + args.format);
+// One image to make: a graph, and which variation of it (-1: the graph as it is).
+struct Job {
+    std::string file;
+    long variation = -1;
+    fs::path target;
+};
+
+fs::path imageFor(const RenderArgs& args, const std::string& file, bool toFile, long variation) {
+    if (toFile) return fs::path(args.output);
+    std::string name = fs::path(file).stem().string();
+    if (variation >= 0) {
+        char suffix[32];
+        std::snprintf(suffix, sizeof suffix, "_v%04ld", variation);
+        name += suffix;
+    }
+    return fs::path(args.output) / (name + "." + args.format);
+}
+
+// Every image of the batch in order: graphs x variations.
+std::vector<Job> expandJobs(const RenderArgs& args, bool toFile) {
+    std::vector<Job> jobs;
+    for (const std::string& file : args.graphs) {
+        if (args.variations <= 0) jobs.push_back({file, -1, imageFor(args, file, toFile, -1)});
+        for (long v = 0; v < args.variations; ++v) jobs.push_back({file, v, imageFor(args, file, toFile, v)});
+    }
+    return jobs;
 }
 
 // "i/N" with 0 <= i < N: this process renders jobs i, i + N, i + 2N, ... of the batch, so N
@@ -88,7 +113,10 @@ std::string progressLine(size_t done, size_t total, size_t rendered, std::chrono
 }
 
 // What the manifest says of one finished image.
-nlohmann::ordered_json manifestLine(const std::string& file, const fs::path& target, const RenderArgs& args, double seconds) {
+nlohmann::ordered_json manifestLine(const Job& job, const RenderArgs& args, const std::vector<graph::SampledValue>& sampled,
+                                    double seconds) {
+    const std::string& file = job.file;
+    const fs::path& target = job.target;
     std::ifstream in(file, std::ios::binary);
     std::stringstream bytes;
     bytes << in.rdbuf();
@@ -107,15 +135,43 @@ nlohmann::ordered_json manifestLine(const std::string& file, const fs::path& tar
         }
         line["set"] = set;
     }
+    if (job.variation >= 0) {
+        line["variation"] = job.variation;
+        line["seed"] = args.seed;
+        nlohmann::ordered_json values = nlohmann::ordered_json::object();
+        for (const graph::SampledValue& v : sampled) {
+            nlohmann::ordered_json value;
+            if (v.value.size == 1) value = v.value.v[0];
+            else
+                for (int c = 0; c < v.value.size; ++c) value.push_back(v.value.v[static_cast<size_t>(c)]);
+            values[v.node + "." + v.input] = value;
+        }
+        line["values"] = values;
+    }
     if (!args.shard.empty()) line["shard"] = args.shard;
     line["seconds"] = seconds;
     return line;
 }
 
-int renderOne(const std::string& file, const fs::path& target, const RenderArgs& args,
-              const std::vector<graph::Override>& overrides, render::Renderer& renderer) {
+int renderOne(const Job& job, const RenderArgs& args, const std::vector<graph::Override>& overrides,
+              render::Renderer& renderer, std::vector<graph::SampledValue>* sampled) {
+    const std::string& file = job.file;
+    const fs::path& target = job.target;
     graph::LoadResult loaded = graph::loadGraphFile(file);
     std::vector<graph::Diagnostic> problems = loaded.diagnostics;
+    if (loaded.ok() && job.variation >= 0) {
+        // Sampled first, so that --set (applied next) fixes what it names; those are not sampled.
+        *sampled = graph::sampleVariation(loaded.graph, graph::NodeRegistry::builtin(), args.seed,
+                                          static_cast<unsigned long long>(job.variation));
+        sampled->erase(std::remove_if(sampled->begin(), sampled->end(),
+                                      [&](const graph::SampledValue& v) {
+                                          return std::any_of(overrides.begin(), overrides.end(), [&](const graph::Override& o) {
+                                              return o.node == v.node && o.name == v.input;
+                                          });
+                                      }),
+                       sampled->end());
+        graph::applySamples(loaded.graph, *sampled);
+    }
     if (loaded.ok() && !overrides.empty()) problems = graph::applyOverrides(loaded.graph, graph::NodeRegistry::builtin(), overrides);
     if (loaded.ok() && !graph::hasErrors(problems)) problems = graph::validateGraph(loaded.graph, graph::NodeRegistry::builtin());
     if (loaded.ok() && args.confine) {
@@ -167,7 +223,8 @@ int renderOne(const std::string& file, const fs::path& target, const RenderArgs&
 // written stays (they are renamed into place only when complete).
 class Watchdog {
 public:
-    Watchdog(const RenderArgs& args, bool progress, size_t jobs) : m_args(args), m_progress(progress), m_jobs(jobs) {
+    Watchdog(const RenderArgs& args, const std::vector<Job>& batch, bool progress, size_t jobs)
+        : m_args(args), m_batch(batch), m_progress(progress), m_jobs(jobs) {
         if (args.timeout > 0.0) m_thread = std::thread([this] { run(); });
     }
     ~Watchdog() {
@@ -207,9 +264,9 @@ private:
         }
     }
     [[noreturn]] void timedOut() {
-        const size_t total = m_args.graphs.size();  // the batch's graphs; m_jobs of them are this shard's
+        const size_t total = m_batch.size();  // the batch's jobs; m_jobs of them are this shard's
         std::fprintf(stderr, "%s%s: error: took longer than --timeout %g s; skipped\n", m_progress ? "\r\033[K" : "",
-                     m_args.graphs[m_graph].c_str(), m_args.timeout);
+                     m_batch[m_graph].file.c_str(), m_args.timeout);
         const int failed = m_failed + 1, worst = std::max(m_worst, static_cast<int>(kInvalid));
         std::fflush(stdout);
         std::fflush(stderr);
@@ -239,6 +296,7 @@ private:
     }
 
     const RenderArgs& m_args;
+    const std::vector<Job>& m_batch;
     const bool m_progress;
     const size_t m_jobs;
     std::thread m_thread;
@@ -254,11 +312,16 @@ private:
 
 int runRender(const RenderArgs& args) {
     const bool toFile = isImagePath(args.output);
-    if (toFile && args.graphs.size() != 1) {
-        std::fprintf(stderr, "error: -o %s names one image, but %zu graphs were given; give a folder\n", args.output.c_str(),
-                     args.graphs.size());
+    if (toFile && (args.graphs.size() != 1 || args.variations > 1)) {
+        std::fprintf(stderr, "error: -o %s names one image, but %zu graphs and %d variations were given; give a folder\n",
+                     args.output.c_str(), args.graphs.size(), std::max(args.variations, 1));
         return kUsage;
     }
+    if (args.variations < 0) {
+        std::fprintf(stderr, "error: --variations must be positive, got %d\n", args.variations);
+        return kUsage;
+    }
+    const std::vector<Job> batch = expandJobs(args, toFile);
     if (args.size < 1 || args.size > 8192) {
         std::fprintf(stderr, "error: --size must be between 1 and 8192\n");
         return kUsage;
@@ -286,12 +349,11 @@ int runRender(const RenderArgs& args) {
     // Two graphs with one file name would write one image: say so before rendering anything.
     if (!toFile) {
         std::map<fs::path, std::string> writers;
-        for (const std::string& file : args.graphs) {
-            const fs::path target = imageFor(args, file, toFile);
-            auto [it, fresh] = writers.emplace(target, file);
+        for (const Job& job : batch) {
+            auto [it, fresh] = writers.emplace(job.target, job.file);
             if (!fresh) {
                 std::fprintf(stderr, "error: %s and %s would both be written to %s; render them into separate folders\n",
-                             it->second.c_str(), file.c_str(), target.string().c_str());
+                             it->second.c_str(), job.file.c_str(), job.target.string().c_str());
                 return kUsage;
             }
         }
@@ -327,14 +389,15 @@ int runRender(const RenderArgs& args) {
     const bool progress = !args.quiet && ::isatty(STDERR_FILENO);
     int worst = args.resume.worst, failed = args.resume.failed;
     size_t jobs = 0;  // this shard's
-    for (size_t i = 0; i < args.graphs.size(); ++i) jobs += shard->takes(i);
+    for (size_t i = 0; i < batch.size(); ++i) jobs += shard->takes(i);
     size_t skipped = 0, rendered = 0;
     const auto batchStart = std::chrono::steady_clock::now();
-    Watchdog watchdog(args, progress, jobs);
-    for (size_t i = args.resume.from; i < args.graphs.size(); ++i) {
+    Watchdog watchdog(args, batch, progress, jobs);
+    for (size_t i = args.resume.from; i < batch.size(); ++i) {
         if (!shard->takes(i)) continue;
-        const std::string& file = args.graphs[i];
-        const fs::path target = imageFor(args, file, toFile);
+        const Job& job = batch[i];
+        const std::string& file = job.file;
+        const fs::path& target = job.target;
         std::error_code ec;
         if (args.skipExisting && fs::exists(target, ec)) {
             // Complete: an image is renamed into place only once it is whole.
@@ -344,11 +407,12 @@ int runRender(const RenderArgs& args) {
         }
         if (progress) std::fprintf(stderr, "\r\033[K%s", progressLine(i / shard->count, jobs, rendered, batchStart, file).c_str());
         int code = kSystem;
+        std::vector<graph::SampledValue> sampled;
         const auto started = std::chrono::steady_clock::now();
         watchdog.start(i, failed, worst);
         // One graph's failure of the system kind (memory) fails that graph, not the batch.
         try {
-            code = renderOne(file, target, args, overrides, renderer);
+            code = renderOne(job, args, overrides, renderer, &sampled);
         } catch (const std::exception& e) {
             std::fprintf(stderr, "%s%s: error: %s\n", progress ? "\r\033[K" : "", file.c_str(), e.what());
         }
@@ -358,7 +422,7 @@ int runRender(const RenderArgs& args) {
         if (code == kOk && manifest.isOpen()) {
             const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
             std::string manifestError;
-            if (!manifest.add(manifestLine(file, target, args, std::round(seconds * 1000.0) / 1000.0), &manifestError)) {
+            if (!manifest.add(manifestLine(job, args, sampled, std::round(seconds * 1000.0) / 1000.0), &manifestError)) {
                 std::fprintf(stderr, "%s: error: %s\n", file.c_str(), manifestError.c_str());
                 code = kSystem;
             }
@@ -370,7 +434,7 @@ int runRender(const RenderArgs& args) {
             std::printf("%s -> %s\n", file.c_str(), target.string().c_str());
         }
     }
-    if (failed) std::fprintf(stderr, "%d of %zu graphs failed\n", failed, jobs);
+    if (failed) std::fprintf(stderr, "%d of %zu %s failed\n", failed, jobs, args.variations > 0 ? "images" : "graphs");
     if (skipped && !args.quiet) std::printf("%zu of %zu images existed already and were skipped\n", skipped, jobs);
     return worst;
 }

@@ -21,6 +21,8 @@ struct RenderArgs {
     std::string shard;       // "i/N": render only jobs i, i + N, i + 2N, ... of the batch ("" for all)
     bool skipExisting = false;  // an image already there is a job done (images are written atomically)
     std::string manifest;       // the manifest file; "" beside the images (cli/manifest.h), "none" for none
+    int variations = 0;         // > 0: that many images of each graph, its inputs sampled (graph/variations.h)
+    unsigned long long seed = 0;
 
     // A batch that went on past a graph that timed out (a new process: see runRender). Not for users.
     struct Resume {

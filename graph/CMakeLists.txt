@@ -11,6 +11,7 @@ add_library(shadegraph_graph STATIC
   string_table.cpp
   validate.cpp
   value_type.cpp
+  variations.cpp
 )
 target_include_directories(shadegraph_graph PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(shadegraph_graph PUBLIC nlohmann_json::nlohmann_json shadegraph_shaders

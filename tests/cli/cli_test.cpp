@@ -6,12 +6,15 @@
 #include <fstream>
 #include <iterator>
 #include <unistd.h>
+#include <map>
 #include <memory>
 #include <set>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "graph/json_io.h"
+#include "graph/node_registry.h"
 #include "tests/support/lying_png.h"
 #include "tests/support/test_paths.h"
 
@@ -433,6 +436,60 @@ TEST(Cli, ShardsTogetherRenderTheBatchOnceAndSkipExistingResumesIt) {
         EXPECT_EQ(r.code, 2) << bad << ": " << r.output;
         EXPECT_NE(r.output.find("--shard must be i/N"), std::string::npos) << r.output;
     }
+    std::filesystem::remove_all(dir);
+}
+
+// --variations N --seed S: each image's values come from the seed and its number alone (the same in
+// any shard), lie within the inputs' UI ranges, and are in the manifest; another seed, other values.
+TEST(Cli, VariationsAreReproducibleFromTheSeedAndStayInTheirRanges) {
+    const auto dir = std::filesystem::temp_directory_path() / ("sg_cli_variations_" + std::to_string(::getpid()));
+    std::filesystem::remove_all(dir);
+    const std::string graph = example("bumpy_orange.json");
+    const std::string common = " --size 16 --samples 1 -q --variations 4";
+    auto valuesIn = [](const std::filesystem::path& folder) {
+        std::map<long, nlohmann::json> values;
+        for (const auto& e : std::filesystem::directory_iterator(folder)) {
+            if (e.path().extension() != ".jsonl") continue;
+            std::ifstream in(e.path());
+            for (std::string line; std::getline(in, line);) {
+                const nlohmann::json entry = nlohmann::json::parse(line);
+                values[entry["variation"].get<long>()] = entry["values"];
+            }
+        }
+        return values;
+    };
+    ASSERT_EQ(run("render " + graph + " -o " + (dir / "a").string() + common + " --seed 7").code, 0);
+    ASSERT_EQ(run("render " + graph + " -o " + (dir / "b").string() + common + " --seed 7 --shard 1/2").code, 0);
+    ASSERT_EQ(run("render " + graph + " -o " + (dir / "b").string() + common + " --seed 7 --shard 0/2").code, 0);
+    ASSERT_EQ(run("render " + graph + " -o " + (dir / "c").string() + common + " --seed 8").code, 0);
+    const auto a = valuesIn(dir / "a"), b = valuesIn(dir / "b"), c = valuesIn(dir / "c");
+    ASSERT_EQ(a.size(), 4u);
+    EXPECT_EQ(a, b) << "the same values whatever the shard and the order";
+    for (int v = 0; v < 4; ++v) {
+        const std::string name = "bumpy_orange_v000" + std::to_string(v) + ".png";
+        EXPECT_EQ(readBytes(dir / "a" / name), readBytes(dir / "b" / name)) << name;
+        EXPECT_NE(a.at(v), c.at(v)) << "another seed gives other values";
+    }
+    EXPECT_NE(a.at(0), a.at(1)) << "each variation its own values";
+    // Every value within its input's UI range.
+    const graph::LoadResult loaded = graph::loadGraphFile(graph);
+    ASSERT_TRUE(loaded.ok());
+    size_t checked = 0;
+    for (const auto& [variation, values] : a)
+        for (const auto& [key, value] : values.items()) {
+            const size_t dot = key.rfind('.');
+            const graph::Node* node = loaded.graph.find(key.substr(0, dot));
+            ASSERT_TRUE(node) << key;
+            const graph::InputDef* in = graph::NodeRegistry::builtin().resolve(*node)->findInput(key.substr(dot + 1));
+            ASSERT_TRUE(in && in->min && in->max) << key;
+            for (const double x : value.is_array() ? value.get<std::vector<double>>() : std::vector<double>{value.get<double>()}) {
+                EXPECT_GE(x, *in->min) << key;
+                EXPECT_LE(x, *in->max) << key;
+                ++checked;
+            }
+        }
+    EXPECT_GT(checked, 20u);
+    EXPECT_EQ(run("render " + graph + " -o " + (dir / "one.png").string() + " --variations 2").code, 2) << "two images, one file";
     std::filesystem::remove_all(dir);
 }
 
