@@ -45,28 +45,51 @@ bool isImagePath(const std::string& path) {
 // One image to make: a graph, and which variation of it (-1: the graph as it is).
 struct Job {
     std::string file;
-    long variation = -1;
+    long variation = -1;  // -1: the graph's own values
+    long frame = -1;      // -1: no animation (time 0)
     fs::path target;
 };
 
-fs::path imageFor(const RenderArgs& args, const std::string& file, bool toFile, long variation) {
+fs::path imageFor(const RenderArgs& args, const std::string& file, bool toFile, long variation, long frame) {
     if (toFile) return fs::path(args.output);
     std::string name = fs::path(file).stem().string();
+    char suffix[32];
     if (variation >= 0) {
-        char suffix[32];
         std::snprintf(suffix, sizeof suffix, "_v%04ld", variation);
+        name += suffix;
+    }
+    if (frame >= 0) {
+        std::snprintf(suffix, sizeof suffix, "_%04ld", frame);
         name += suffix;
     }
     return fs::path(args.output) / (name + "." + args.format);
 }
 
-// Every image of the batch in order: graphs x variations.
-std::vector<Job> expandJobs(const RenderArgs& args, bool toFile) {
+// "A:B" with 0 <= A <= B: the frames of an image sequence, both ends included.
+std::optional<std::pair<long, long>> parseFrames(const std::string& text) {
+    const size_t colon = text.find(':');
+    auto number = [](const std::string& digits, long& out) {
+        if (digits.empty() || digits.size() > 7 || digits.find_first_not_of("0123456789") != std::string::npos) return false;
+        out = std::stol(digits);
+        return true;
+    };
+    long first = 0, last = 0;
+    if (colon == std::string::npos || !number(text.substr(0, colon), first) || !number(text.substr(colon + 1), last) || last < first)
+        return std::nullopt;
+    return std::pair{first, last};
+}
+
+// Every image of the batch in order: graphs x variations x frames.
+std::vector<Job> expandJobs(const RenderArgs& args, bool toFile, std::optional<std::pair<long, long>> frames) {
     std::vector<Job> jobs;
-    for (const std::string& file : args.graphs) {
-        if (args.variations <= 0) jobs.push_back({file, -1, imageFor(args, file, toFile, -1)});
-        for (long v = 0; v < args.variations; ++v) jobs.push_back({file, v, imageFor(args, file, toFile, v)});
-    }
+    const long variations = args.variations > 0 ? args.variations : 1;
+    const long firstFrame = frames ? frames->first : -1, lastFrame = frames ? frames->second : -1;
+    for (const std::string& file : args.graphs)
+        for (long v = 0; v < variations; ++v)
+            for (long f = firstFrame; f <= lastFrame; ++f) {
+                const long variation = args.variations > 0 ? v : -1;
+                jobs.push_back({file, variation, f, imageFor(args, file, toFile, variation, f)});
+            }
     return jobs;
 }
 
@@ -148,6 +171,10 @@ nlohmann::ordered_json manifestLine(const Job& job, const RenderArgs& args, cons
         }
         line["values"] = values;
     }
+    if (job.frame >= 0) {
+        line["frame"] = job.frame;
+        line["time"] = static_cast<double>(job.frame) / args.fps;
+    }
     if (!args.shard.empty()) line["shard"] = args.shard;
     line["seconds"] = seconds;
     return line;
@@ -202,6 +229,7 @@ int renderOne(const Job& job, const RenderArgs& args, const std::vector<graph::O
     settings.samples = args.samples;
     settings.detail = loaded.graph.preview.detail == "coarse" ? render::MeshDetail::Coarse : render::MeshDetail::Fine;
     std::string error;
+    renderer.setTime(job.frame >= 0 ? static_cast<double>(job.frame) / args.fps : 0.0);
     auto image = renderer.render(generated.program, loaded.graph.preview, settings, &error);
     if (!image) {
         std::fprintf(stderr, "%s: error: %s\n", file.c_str(), error.c_str());
@@ -321,7 +349,21 @@ int runRender(const RenderArgs& args) {
         std::fprintf(stderr, "error: --variations must be positive, got %d\n", args.variations);
         return kUsage;
     }
-    const std::vector<Job> batch = expandJobs(args, toFile);
+    std::optional<std::pair<long, long>> frames;
+    if (!args.frames.empty()) {
+        frames = parseFrames(args.frames);
+        if (!frames || !(args.fps > 0.0) || !std::isfinite(args.fps)) {
+            std::fprintf(stderr, "error: --frames must be A:B with 0 <= A <= B (e.g. 0:119) and --fps positive, got %s at %g fps\n",
+                         args.frames.c_str(), args.fps);
+            return kUsage;
+        }
+        if (toFile && frames->second > frames->first) {
+            std::fprintf(stderr, "error: -o %s names one image, but --frames %s makes several; give a folder\n", args.output.c_str(),
+                         args.frames.c_str());
+            return kUsage;
+        }
+    }
+    const std::vector<Job> batch = expandJobs(args, toFile, frames);
     if (args.size < 1 || args.size > 8192) {
         std::fprintf(stderr, "error: --size must be between 1 and 8192\n");
         return kUsage;
@@ -434,7 +476,7 @@ int runRender(const RenderArgs& args) {
             std::printf("%s -> %s\n", file.c_str(), target.string().c_str());
         }
     }
-    if (failed) std::fprintf(stderr, "%d of %zu %s failed\n", failed, jobs, args.variations > 0 ? "images" : "graphs");
+    if (failed) std::fprintf(stderr, "%d of %zu %s failed\n", failed, jobs, batch.size() > args.graphs.size() ? "images" : "graphs");
     if (skipped && !args.quiet) std::printf("%zu of %zu images existed already and were skipped\n", skipped, jobs);
     return worst;
 }

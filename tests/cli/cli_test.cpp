@@ -493,4 +493,31 @@ TEST(Cli, VariationsAreReproducibleFromTheSeedAndStayInTheirRanges) {
     std::filesystem::remove_all(dir);
 }
 
+// --frames A:B --fps F renders frame k at time k / F: frame 3 at 4 fps of a graph showing `time`
+// is, byte for byte, the same graph showing the constant 0.75.
+TEST(Cli, FramesRenderTheGraphAtTimeFrameOverFps) {
+    const auto dir = std::filesystem::temp_directory_path() / ("sg_cli_frames_" + std::to_string(::getpid()));
+    std::filesystem::remove_all(dir);
+    std::filesystem::create_directories(dir);
+    const std::string head = R"({"format": "shadegraph", "version": 1, "nodes": [)";
+    std::ofstream(dir / "clock.json") << head << R"({"id": "t", "type": "time"},
+        {"id": "out", "type": "output", "inputs": {"color": {"link": "t.value"}}}]})";
+    std::ofstream(dir / "still.json") << head << R"({"id": "t", "type": "constant", "inputs": {"value": 0.75}},
+        {"id": "out", "type": "output", "inputs": {"color": {"link": "t.value"}}}]})";
+    const std::string common = " --size 16 --samples 1 -q";
+    const CliRun frames = run("render " + (dir / "clock.json").string() + " -o " + (dir / "seq").string() + common + " --frames 2:3 --fps 4");
+    ASSERT_EQ(frames.code, 0) << frames.output;
+    ASSERT_EQ(run("render " + (dir / "still.json").string() + " -o " + (dir / "still.png").string() + common).code, 0);
+    EXPECT_TRUE(std::filesystem::exists(dir / "seq" / "clock_0002.png"));
+    EXPECT_EQ(readBytes(dir / "seq" / "clock_0003.png"), readBytes(dir / "still.png"));
+    EXPECT_NE(readBytes(dir / "seq" / "clock_0002.png"), readBytes(dir / "still.png")) << "frame 2 is at 0.5 s";
+    std::ifstream manifest(dir / "seq" / "manifest.jsonl");
+    std::string first;
+    std::getline(manifest, first);
+    EXPECT_EQ(nlohmann::json::parse(first)["time"].get<double>(), 0.5);
+    for (const char* bad : {"3:2", "x", "1", "-1:2"}) EXPECT_EQ(run("render " + (dir / "clock.json").string() + " -o " + (dir / "x").string() + " --frames " + bad).code, 2) << bad;
+    EXPECT_EQ(run("render " + (dir / "clock.json").string() + " -o " + (dir / "x").string() + " --frames 0:1 --fps 0").code, 2);
+    std::filesystem::remove_all(dir);
+}
+
 }  // namespace
