@@ -82,6 +82,8 @@ int main(int argc, char** argv) {
     renderCmd->add_option("--variations", render.variations,
                           "N images of each graph, its unconnected numeric inputs random within their UI ranges (name_v0000.png, ...)");
     renderCmd->add_option("--seed", render.seed, "the variations' seed: the same seed gives the same values (default 0)");
+    renderCmd->add_option("--sweep", render.sweep,
+                          "a sweep file: lists or ranges per input, as a grid or zipped (an image per point: name_s0000.png, ...)");
     renderCmd->add_option("--frames", render.frames,
                           "an image sequence A:B (both included) of graphs that use time: name_0000.png, ... at time frame / fps");
     renderCmd->add_option("--fps", render.fps, "frames per second of --frames (default 24)");

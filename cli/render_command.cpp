@@ -23,6 +23,7 @@
 #include "graph/json_io.h"
 #include "graph/overrides.h"
 #include "graph/validate.h"
+#include "graph/sweep.h"
 #include "graph/variations.h"
 #include "render/egl_context.h"
 #include "render/image_output.h"
@@ -45,15 +46,20 @@ bool isImagePath(const std::string& path) {
 // One image to make: a graph, and which variation of it (-1: the graph as it is).
 struct Job {
     std::string file;
+    long sweep = -1;      // the sweep's point; -1: no sweep
     long variation = -1;  // -1: the graph's own values
     long frame = -1;      // -1: no animation (time 0)
     fs::path target;
 };
 
-fs::path imageFor(const RenderArgs& args, const std::string& file, bool toFile, long variation, long frame) {
+fs::path imageFor(const RenderArgs& args, const std::string& file, bool toFile, long sweep, long variation, long frame) {
     if (toFile) return fs::path(args.output);
     std::string name = fs::path(file).stem().string();
     char suffix[32];
+    if (sweep >= 0) {
+        std::snprintf(suffix, sizeof suffix, "_s%04ld", sweep);
+        name += suffix;
+    }
     if (variation >= 0) {
         std::snprintf(suffix, sizeof suffix, "_v%04ld", variation);
         name += suffix;
@@ -79,17 +85,20 @@ std::optional<std::pair<long, long>> parseFrames(const std::string& text) {
     return std::pair{first, last};
 }
 
-// Every image of the batch in order: graphs x variations x frames.
-std::vector<Job> expandJobs(const RenderArgs& args, bool toFile, std::optional<std::pair<long, long>> frames) {
+// Every image of the batch in order: graphs x sweep points x variations x frames.
+std::vector<Job> expandJobs(const RenderArgs& args, bool toFile, const graph::Sweep* sweep,
+                            std::optional<std::pair<long, long>> frames) {
     std::vector<Job> jobs;
+    const long points = sweep ? static_cast<long>(sweep->points.size()) : 1;
     const long variations = args.variations > 0 ? args.variations : 1;
     const long firstFrame = frames ? frames->first : -1, lastFrame = frames ? frames->second : -1;
     for (const std::string& file : args.graphs)
-        for (long v = 0; v < variations; ++v)
-            for (long f = firstFrame; f <= lastFrame; ++f) {
-                const long variation = args.variations > 0 ? v : -1;
-                jobs.push_back({file, variation, f, imageFor(args, file, toFile, variation, f)});
-            }
+        for (long p = 0; p < points; ++p)
+            for (long v = 0; v < variations; ++v)
+                for (long f = firstFrame; f <= lastFrame; ++f) {
+                    const long point = sweep ? p : -1, variation = args.variations > 0 ? v : -1;
+                    jobs.push_back({file, point, variation, f, imageFor(args, file, toFile, point, variation, f)});
+                }
     return jobs;
 }
 
@@ -136,8 +145,8 @@ std::string progressLine(size_t done, size_t total, size_t rendered, std::chrono
 }
 
 // What the manifest says of one finished image.
-nlohmann::ordered_json manifestLine(const Job& job, const RenderArgs& args, const std::vector<graph::SampledValue>& sampled,
-                                    double seconds) {
+nlohmann::ordered_json manifestLine(const Job& job, const RenderArgs& args, const graph::Sweep& sweep,
+                                    const std::vector<graph::SampledValue>& sampled, double seconds) {
     const std::string& file = job.file;
     const fs::path& target = job.target;
     std::ifstream in(file, std::ios::binary);
@@ -157,6 +166,12 @@ nlohmann::ordered_json manifestLine(const Job& job, const RenderArgs& args, cons
             set[text.substr(0, equals)] = text.substr(equals + 1);
         }
         line["set"] = set;
+    }
+    if (job.sweep >= 0) {
+        line["sweep"] = job.sweep;
+        nlohmann::ordered_json values = nlohmann::ordered_json::object();
+        for (const graph::Override& o : sweep.points[static_cast<size_t>(job.sweep)]) values[o.node + "." + o.name] = o.value;
+        line["sweep_values"] = values;
     }
     if (job.variation >= 0) {
         line["variation"] = job.variation;
@@ -180,8 +195,13 @@ nlohmann::ordered_json manifestLine(const Job& job, const RenderArgs& args, cons
     return line;
 }
 
-int renderOne(const Job& job, const RenderArgs& args, const std::vector<graph::Override>& overrides,
-              render::Renderer& renderer, std::vector<graph::SampledValue>* sampled) {
+int renderOne(const Job& job, const RenderArgs& args, const std::vector<graph::Override>& commandLine,
+              const graph::Sweep& sweep, render::Renderer& renderer, std::vector<graph::SampledValue>* sampled) {
+    std::vector<graph::Override> overrides = commandLine;
+    if (job.sweep >= 0) {
+        const auto& point = sweep.points[static_cast<size_t>(job.sweep)];
+        overrides.insert(overrides.end(), point.begin(), point.end());
+    }
     const std::string& file = job.file;
     const fs::path& target = job.target;
     graph::LoadResult loaded = graph::loadGraphFile(file);
@@ -349,21 +369,6 @@ int runRender(const RenderArgs& args) {
         std::fprintf(stderr, "error: --variations must be positive, got %d\n", args.variations);
         return kUsage;
     }
-    std::optional<std::pair<long, long>> frames;
-    if (!args.frames.empty()) {
-        frames = parseFrames(args.frames);
-        if (!frames || !(args.fps > 0.0) || !std::isfinite(args.fps)) {
-            std::fprintf(stderr, "error: --frames must be A:B with 0 <= A <= B (e.g. 0:119) and --fps positive, got %s at %g fps\n",
-                         args.frames.c_str(), args.fps);
-            return kUsage;
-        }
-        if (toFile && frames->second > frames->first) {
-            std::fprintf(stderr, "error: -o %s names one image, but --frames %s makes several; give a folder\n", args.output.c_str(),
-                         args.frames.c_str());
-            return kUsage;
-        }
-    }
-    const std::vector<Job> batch = expandJobs(args, toFile, frames);
     if (args.size < 1 || args.size > 8192) {
         std::fprintf(stderr, "error: --size must be between 1 and 8192\n");
         return kUsage;
@@ -378,6 +383,47 @@ int runRender(const RenderArgs& args) {
         }
         overrides.push_back(std::move(*parsed));
     }
+    std::optional<std::pair<long, long>> frames;
+    if (!args.frames.empty()) {
+        frames = parseFrames(args.frames);
+        if (!frames || !(args.fps > 0.0) || !std::isfinite(args.fps)) {
+            std::fprintf(stderr, "error: --frames must be A:B with 0 <= A <= B (e.g. 0:119) and --fps positive, got %s at %g fps\n",
+                         args.frames.c_str(), args.fps);
+            return kUsage;
+        }
+        if (toFile && frames->second > frames->first) {
+            std::fprintf(stderr, "error: -o %s names one image, but --frames %s makes several; give a folder\n", args.output.c_str(),
+                         args.frames.c_str());
+            return kUsage;
+        }
+    }
+    graph::Sweep sweep;
+    if (!args.sweep.empty()) {
+        std::ifstream in(args.sweep, std::ios::binary);
+        if (!in) {
+            std::fprintf(stderr, "%s: error: cannot open the sweep file\n", args.sweep.c_str());
+            return kInvalid;
+        }
+        std::stringstream text;
+        text << in.rdbuf();
+        std::vector<graph::Diagnostic> problems;
+        sweep = graph::parseSweep(text.str(), args.sweep, problems);
+        for (const graph::Diagnostic& d : problems) std::fprintf(stderr, "%s\n", d.format().c_str());
+        if (graph::hasErrors(problems)) return kInvalid;
+        for (const graph::Override& o : sweep.points.front())
+            for (const graph::Override& set : overrides)
+                if (set.node == o.node && set.name == o.name) {
+                    std::fprintf(stderr, "error: --set %s and the sweep %s both give %s.%s; give it in one of them\n",
+                                 set.text.c_str(), args.sweep.c_str(), o.node.c_str(), o.name.c_str());
+                    return kUsage;
+                }
+        if (toFile && sweep.points.size() > 1) {
+            std::fprintf(stderr, "error: -o %s names one image, but the sweep has %zu points; give a folder\n", args.output.c_str(),
+                         sweep.points.size());
+            return kUsage;
+        }
+    }
+    const std::vector<Job> batch = expandJobs(args, toFile, args.sweep.empty() ? nullptr : &sweep, frames);
     std::string shardError;
     const std::optional<Shard> shard = parseShard(args.shard, &shardError);
     if (!shard) {
@@ -454,7 +500,7 @@ int runRender(const RenderArgs& args) {
         watchdog.start(i, failed, worst);
         // One graph's failure of the system kind (memory) fails that graph, not the batch.
         try {
-            code = renderOne(job, args, overrides, renderer, &sampled);
+            code = renderOne(job, args, overrides, sweep, renderer, &sampled);
         } catch (const std::exception& e) {
             std::fprintf(stderr, "%s%s: error: %s\n", progress ? "\r\033[K" : "", file.c_str(), e.what());
         }
@@ -464,7 +510,7 @@ int runRender(const RenderArgs& args) {
         if (code == kOk && manifest.isOpen()) {
             const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
             std::string manifestError;
-            if (!manifest.add(manifestLine(job, args, sampled, std::round(seconds * 1000.0) / 1000.0), &manifestError)) {
+            if (!manifest.add(manifestLine(job, args, sweep, sampled, std::round(seconds * 1000.0) / 1000.0), &manifestError)) {
                 std::fprintf(stderr, "%s: error: %s\n", file.c_str(), manifestError.c_str());
                 code = kSystem;
             }

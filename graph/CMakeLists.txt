@@ -11,6 +11,7 @@ add_library(shadegraph_graph STATIC
   string_table.cpp
   validate.cpp
   value_type.cpp
+  sweep.cpp
   variations.cpp
 )
 target_include_directories(shadegraph_graph PUBLIC ${PROJECT_SOURCE_DIR})

@@ -18,6 +18,7 @@ shadegraph_test(graph_tests graph
   graph/overrides_test.cpp
   graph/json_io_test.cpp
   graph/format_v2_test.cpp
+  graph/sweep_test.cpp
   graph/validate_test.cpp
   graph/commands_test.cpp
   graph/value_type_test.cpp

@@ -520,4 +520,26 @@ TEST(Cli, FramesRenderTheGraphAtTimeFrameOverFps) {
     std::filesystem::remove_all(dir);
 }
 
+// --sweep: an image per point, each the same as --set with that point's values.
+TEST(Cli, ASweepRendersEachPointAsSetWouldAndRefusesToFightSet) {
+    const auto dir = std::filesystem::temp_directory_path() / ("sg_cli_sweep_" + std::to_string(::getpid()));
+    std::filesystem::remove_all(dir);
+    std::filesystem::create_directories(dir);
+    std::ofstream(dir / "sweep.json") << R"({"mode": "grid", "inputs": {"n.scale": [10, 40], "bump.strength": {"from": 0, "to": 0.02, "steps": 3}}})";
+    const std::string graph = example("bumpy_orange.json"), common = " --size 16 --samples 1 -q";
+    const CliRun swept = run("render " + graph + " -o " + (dir / "out").string() + common + " --sweep " + (dir / "sweep.json").string());
+    ASSERT_EQ(swept.code, 0) << swept.output;
+    EXPECT_TRUE(std::filesystem::exists(dir / "out" / "bumpy_orange_s0005.png"));
+    ASSERT_EQ(run("render " + graph + " -o " + (dir / "one.png").string() + common + " --set n.scale=40 --set bump.strength=0.01").code, 0);
+    EXPECT_EQ(readBytes(dir / "out" / "bumpy_orange_s0004.png"), readBytes(dir / "one.png")) << "point 4 is scale 40, strength 0.01";
+    const CliRun both = run("render " + graph + " -o " + (dir / "x").string() + " --set n.scale=3 --sweep " + (dir / "sweep.json").string());
+    EXPECT_EQ(both.code, 2) << both.output;
+    EXPECT_NE(both.output.find("both give n.scale"), std::string::npos) << both.output;
+    std::ofstream(dir / "bad.json") << R"({"mode": "zip", "inputs": {"n.scale": [1, 2], "bump.strength": [1]}})";
+    const CliRun bad = run("render " + graph + " -o " + (dir / "x").string() + " --sweep " + (dir / "bad.json").string());
+    EXPECT_EQ(bad.code, 1) << bad.output;
+    EXPECT_NE(bad.output.find("bad.json"), std::string::npos) << bad.output;
+    std::filesystem::remove_all(dir);
+}
+
 }  // namespace
