@@ -1,4 +1,5 @@
-// The command line as a user runs it: exit codes and messages.
+// The command line as a user runs it: exit codes and messages. Tests that render are named
+// Cli.Render*: the sanitizer stage runs those without leak checking (Mesa's, scripts/sanitize.sh).
 #include <array>
 #include <cstdlib>
 #include <cstdio>
@@ -375,7 +376,7 @@ std::string readBytes(const std::filesystem::path& path) {
 
 // --shard i/N as N separate processes into one folder renders each job exactly once: the union is
 // the unsharded run, image for image; --skip-existing then redoes only what is missing.
-TEST(Cli, ShardsTogetherRenderTheBatchOnceAndSkipExistingResumesIt) {
+TEST(Cli, RenderShardsTogetherCoverTheBatchOnceAndSkipExistingResumesIt) {
     const auto dir = std::filesystem::temp_directory_path() / ("sg_cli_shard_" + std::to_string(::getpid()));
     std::filesystem::remove_all(dir);
     std::string graphs;
@@ -441,7 +442,7 @@ TEST(Cli, ShardsTogetherRenderTheBatchOnceAndSkipExistingResumesIt) {
 
 // --variations N --seed S: each image's values come from the seed and its number alone (the same in
 // any shard), lie within the inputs' UI ranges, and are in the manifest; another seed, other values.
-TEST(Cli, VariationsAreReproducibleFromTheSeedAndStayInTheirRanges) {
+TEST(Cli, RenderVariationsAreReproducibleFromTheSeedAndStayInTheirRanges) {
     const auto dir = std::filesystem::temp_directory_path() / ("sg_cli_variations_" + std::to_string(::getpid()));
     std::filesystem::remove_all(dir);
     const std::string graph = example("bumpy_orange.json");
@@ -495,7 +496,7 @@ TEST(Cli, VariationsAreReproducibleFromTheSeedAndStayInTheirRanges) {
 
 // --frames A:B --fps F renders frame k at time k / F: frame 3 at 4 fps of a graph showing `time`
 // is, byte for byte, the same graph showing the constant 0.75.
-TEST(Cli, FramesRenderTheGraphAtTimeFrameOverFps) {
+TEST(Cli, RenderFramesDrawTheGraphAtTimeFrameOverFps) {
     const auto dir = std::filesystem::temp_directory_path() / ("sg_cli_frames_" + std::to_string(::getpid()));
     std::filesystem::remove_all(dir);
     std::filesystem::create_directories(dir);
@@ -521,7 +522,7 @@ TEST(Cli, FramesRenderTheGraphAtTimeFrameOverFps) {
 }
 
 // --sweep: an image per point, each the same as --set with that point's values.
-TEST(Cli, ASweepRendersEachPointAsSetWouldAndRefusesToFightSet) {
+TEST(Cli, RenderSweepDrawsEachPointAsSetWouldAndRefusesToFightSet) {
     const auto dir = std::filesystem::temp_directory_path() / ("sg_cli_sweep_" + std::to_string(::getpid()));
     std::filesystem::remove_all(dir);
     std::filesystem::create_directories(dir);
