@@ -71,16 +71,20 @@ fs::path imageFor(const RenderArgs& args, const std::string& file, bool toFile, 
     return fs::path(args.output) / (name + "." + args.format);
 }
 
+// Plain decimal digits, at most `maxDigits` of them (no sign, no overflow): the numbers of --frames and --shard.
+template <typename Integer>
+bool parseDigits(const std::string& digits, size_t maxDigits, Integer& out) {
+    if (digits.empty() || digits.size() > maxDigits || digits.find_first_not_of("0123456789") != std::string::npos) return false;
+    out = static_cast<Integer>(std::stoul(digits));
+    return true;
+}
+
 // "A:B" with 0 <= A <= B: the frames of an image sequence, both ends included.
 std::optional<std::pair<long, long>> parseFrames(const std::string& text) {
     const size_t colon = text.find(':');
-    auto number = [](const std::string& digits, long& out) {
-        if (digits.empty() || digits.size() > 7 || digits.find_first_not_of("0123456789") != std::string::npos) return false;
-        out = std::stol(digits);
-        return true;
-    };
     long first = 0, last = 0;
-    if (colon == std::string::npos || !number(text.substr(0, colon), first) || !number(text.substr(colon + 1), last) || last < first)
+    if (colon == std::string::npos || !parseDigits(text.substr(0, colon), 7, first) || !parseDigits(text.substr(colon + 1), 7, last) ||
+        last < first)
         return std::nullopt;
     return std::pair{first, last};
 }
@@ -113,13 +117,9 @@ struct Shard {
 std::optional<Shard> parseShard(const std::string& text, std::string* error) {
     if (text.empty()) return Shard{};
     const size_t slash = text.find('/');
-    auto number = [](const std::string& digits, size_t& out) {
-        if (digits.empty() || digits.size() > 9 || digits.find_first_not_of("0123456789") != std::string::npos) return false;
-        out = std::stoul(digits);
-        return true;
-    };
     Shard shard;
-    if (slash == std::string::npos || !number(text.substr(0, slash), shard.index) || !number(text.substr(slash + 1), shard.count) ||
+    if (slash == std::string::npos || !parseDigits(text.substr(0, slash), 9, shard.index) ||
+        !parseDigits(text.substr(slash + 1), 9, shard.count) ||
         shard.count == 0 || shard.index >= shard.count) {
         *error = "--shard must be i/N with 0 <= i < N (e.g. 3/16: the fourth of 16 slices), got \"" + text + "\"";
         return std::nullopt;
