@@ -7,6 +7,8 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include "graph/fnv1a.h"
+
 namespace cli {
 
 Manifest::~Manifest() {
@@ -33,13 +35,8 @@ std::filesystem::path manifestPath(const std::filesystem::path& folder, size_t s
 }
 
 std::string contentHash(const std::string& bytes) {
-    unsigned long long h = 14695981039346656037ull;
-    for (unsigned char c : bytes) {
-        h ^= c;
-        h *= 1099511628211ull;
-    }
     char hex[17];
-    std::snprintf(hex, sizeof hex, "%016llx", h);
+    std::snprintf(hex, sizeof hex, "%016llx", graph::fnv1a(bytes));
     return std::string("fnv1a64:") + hex;
 }
 

@@ -247,7 +247,8 @@ public:
             return result;
         }
         order();
-        if (m_options.root) keepRelevantDiagnostics();
+        // Several roots: the whole graph's program (its output node too), whose problems all count.
+        if (m_options.root && m_options.roots.empty()) keepRelevantDiagnostics();
         if (graph::hasErrors(m_diagnostics)) {
             result.diagnostics = std::move(m_diagnostics);
             return result;
@@ -259,6 +260,7 @@ public:
         p.glslVersion = version();
         StageCode graphStage = emitGraphStage(p.graphStage, p.glslVersion);
         StageCode fixedStage = emitFixedStage(p.graphStage);
+        for (const graph::Link& root : m_options.roots) p.previewRoots.push_back(root.node);
         if (m_packedSlots > 0) {
             p.packedArray = kPackedArray;
             p.packedSlots = m_packedSlots;
@@ -349,32 +351,47 @@ private:
         return false;
     }
 
+    // The node outputs the program previews (Options::root, or each of Options::roots), or else
+    // the graph's output node: m_roots, what main() starts from.
     bool findRoot() {
-        if (m_options.root) {
-            const int root = m_typing.indexOf(m_options.root->node);
+        std::vector<graph::Link> previews = m_options.roots;
+        if (previews.empty() && m_options.root) previews.push_back(*m_options.root);
+        for (const graph::Link& link : previews) {
+            const int root = m_typing.indexOf(link.node);
             const NodeDefinition* d = root < 0 ? nullptr : def(static_cast<size_t>(root));
-            if (!d || !d->findOutput(m_options.root->output)) {
-                fail("cannot preview \"" + m_options.root->node + "." + m_options.root->output + "\": no such node output",
-                     m_options.root->node);
+            if (!d || !d->findOutput(link.output)) {
+                fail("cannot preview \"" + link.node + "." + link.output + "\": no such node output", link.node);
                 return false;
             }
-            m_root = static_cast<size_t>(root);
-            return true;
+            m_roots.push_back(static_cast<size_t>(root));
+            m_previews.push_back(link);
         }
+        if (m_options.roots.empty() && m_options.root) return true;
+        // The graph's output node: main() computes it first (with several roots, the default).
         for (size_t i = 0; i < m_graph.nodes.size(); ++i)
             if (const NodeDefinition* d = def(i); d && d->isOutput) {
-                m_root = i;
+                m_roots.insert(m_roots.begin(), i);
                 return true;
             }
-        return false;  // validation already reported the missing output node
+        return !m_roots.empty();  // else validation already reported the missing output node
     }
+
+    // The node of m_previews[k]: the output node, when there is one in m_roots, comes first.
+    size_t previewed(size_t k) const { return m_roots[m_roots.size() - m_previews.size() + k]; }
 
     // Post-order of the nodes `start` depends on (itself last), iteratively: graph depth never
     // becomes stack depth. Function inputs are not followed; they are queued in m_functions.
     std::vector<size_t> postOrder(size_t start) {
         std::vector<size_t> out;
-        std::vector<std::pair<size_t, size_t>> stack{{start, 0}};
         std::vector<bool> seen(m_graph.nodes.size(), false);
+        appendPostOrder(start, seen, out);
+        return out;
+    }
+
+    // The same, appended to `out`, skipping nodes already `seen` (several roots share one main()).
+    void appendPostOrder(size_t start, std::vector<bool>& seen, std::vector<size_t>& out) {
+        if (seen[start]) return;
+        std::vector<std::pair<size_t, size_t>> stack{{start, 0}};
         seen[start] = true;
         while (!stack.empty()) {
             auto& [node, next] = stack.back();
@@ -398,7 +415,6 @@ private:
             out.push_back(node);
             stack.pop_back();
         }
-        return out;
     }
 
     void queueFunction(size_t node, size_t input) {
@@ -409,12 +425,14 @@ private:
 
     // The main body's nodes, then every function subgraph (which may queue further functions).
     void order() {
-        m_order = postOrder(m_root);
+        std::vector<bool> seen(m_graph.nodes.size(), false);
+        for (size_t root : m_roots) appendPostOrder(root, seen, m_order);
         for (size_t f = 0; f < m_functions.size(); ++f) {
             const graph::LinkTarget& source = m_typing.link(m_functions[f].node, m_functions[f].input);
             m_functions[f].order = postOrder(static_cast<size_t>(source.node));
         }
-        if (m_options.root) markUsed(m_root, def(m_root)->outputIndex(m_options.root->output));
+        for (size_t k = 0; k < m_previews.size(); ++k)
+            markUsed(previewed(k), def(previewed(k))->outputIndex(m_previews[k].output));
         std::vector<bool> added(m_graph.nodes.size(), false);
         auto add = [&](size_t i) {
             if (!added[i]) m_allNodes.push_back(i);
@@ -755,16 +773,27 @@ private:
         const Scope mainScope{"sg_texcoord"};
         for (size_t i : m_order) emitNode(body, i, mainScope);
         // Before the functions: a pass-through root's alias is main's, not a function's.
-        if (m_options.root) {
-            const NodeDefinition* d = def(m_root);
-            const ValueType t = outputType(m_root, static_cast<size_t>(d->outputIndex(m_options.root->output)));
+        const bool selector = !m_options.roots.empty();
+        if (selector) body.line("    switch (sg_preview_root) {");
+        for (size_t k = 0; k < m_previews.size(); ++k) {
+            const size_t root = previewed(k);
+            const graph::Link& preview = m_previews[k];
+            const ValueType t = outputType(root, static_cast<size_t>(def(root)->outputIndex(preview.output)));
             const graph::Coercion c = graph::coercion(t, ValueType::Vec3);
+            if (selector) {
+                body << "    case ";
+                appendInt(body.text(), k);
+                body << ": ";
+            }
             body << "    sg_emit(vec4(" << c.prefix;
-            appendOutputVar(body.text(), m_root, m_options.root->output);
-            body << c.suffix << ", 1.0));  // preview of ";
-            appendQuoted(body.text(), m_options.root->node + "." + m_options.root->output);
-            body.endLine(mapEntry(m_root));
+            appendOutputVar(body.text(), root, preview.output);
+            body << c.suffix << ", 1.0));";
+            if (selector) body << " break;";
+            body << "  // preview of ";
+            appendQuoted(body.text(), preview.node + "." + preview.output);
+            body.endLine(mapEntry(root));
         }
+        if (selector) body.line("    }");
         // Each function input's subgraph, with the texture coordinate as its parameter.
         Emitter functions;
         for (const auto& f : m_functions) {  // prototypes: a function's subgraph may call another's
@@ -825,6 +854,7 @@ private:
 
         if (m_uniforms.size() > kPlainUniformLimit) declarePackedUniforms(e);
         else declarePlainUniforms(e);
+        if (selector) e.line(m_options.initializeUniforms ? "uniform int sg_preview_root = -1;" : "uniform int sg_preview_root;");
         for (size_t k = 0; k < m_samplers.size(); ++k) {
             e << "uniform sampler2D " << m_samplers[k].name << ";";
             e.endLine(m_samplerEntries[k]);
@@ -928,7 +958,8 @@ private:
     const Options& m_options;
     std::vector<Diagnostic> m_diagnostics;
     graph::GraphTyping m_typing;  // also the id index, definitions and resolved links
-    size_t m_root = 0;
+    std::vector<size_t> m_roots;         // main()'s starting nodes: the previewed ones, or the output node
+    std::vector<graph::Link> m_previews;  // per previewed root: its output (empty: the graph's output node)
     std::vector<size_t> m_order;     // main()'s nodes, dependencies first
     std::vector<size_t> m_allNodes;  // main's and every function subgraph's
     std::vector<FunctionInput> m_functions;

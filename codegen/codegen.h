@@ -17,6 +17,12 @@ struct Options {
     // Compile the graph cut at this node output (per-node previews): its value becomes the colour.
     // Unset: the graph's output node is the root.
     std::optional<graph::Link> root;
+    // One program that can show any of these node outputs or the graph's own output (the editor's
+    // preview and thumbnails: one compile for all, instead of one per node): `uniform int
+    // sg_preview_root` picks which, by index here, and a negative value (the default) shows the
+    // graph's output node. Each root is computed as `root` would show it. Non-empty, it takes the
+    // place of root.
+    std::vector<graph::Link> roots;
     // Uniforms declared with their values as initializers, so the shader stands alone (what
     // `shadegraph compile` prints). Off, a value edit leaves the source byte-identical, so a
     // program cache keyed by source never recompiles for it: the renderer sets the values.

@@ -72,6 +72,9 @@ struct Program {
     int packedSlots = 0;      // its length in vec4s
     std::vector<SamplerInfo> samplers;
     SourceMap sourceMap;
+    // Generated with Options::roots: their node ids, in order (sg_preview_root's value is an index
+    // here, the renderer sets it); empty otherwise.
+    std::vector<std::string> previewRoots;
 };
 
 }  // namespace codegen

@@ -32,6 +32,7 @@ add_library(shadegraph_editor_lib STATIC
   starter_graph.cpp
   synthetic_input.cpp
   texture_preview.cpp
+  thumbnail_plan.cpp
   thumbnails.cpp
   wake.cpp
   window.cpp

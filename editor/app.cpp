@@ -113,13 +113,16 @@ bool App::frame(SyntheticInput* input, Screenshot* capture) {
     handleDrops();
     checkDisk(dt);
     refreshAnalysis();
+    m_preview->setThumbnailRoots(m_thumbnailsOn);
     m_preview->update(m_document, m_registry);
     for (const auto& [path, error] : m_preview->takeExported()) {
         if (error.empty()) m_status = "exported " + path;
         else m_error = "cannot export " + path + ":\n" + error;
     }
     if (m_thumbnailsOn)
-        m_thumbnails.update(m_document, m_registry, [this](const std::string& id) { return m_canvas.thumbnailShown(id); });
+        m_thumbnails.update(
+            m_document, m_registry, [this](const std::string& id) { return m_canvas.thumbnailShown(id); },
+            m_preview->thumbnailProgram());
 
     const ImGuiViewport* viewport = ImGui::GetMainViewport();
     ImGui::SetNextWindowPos(viewport->Pos);

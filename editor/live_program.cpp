@@ -43,6 +43,7 @@ LiveProgram::Change LiveProgram::update(const graph::Graph& graph, const graph::
     if (sameBindings) return Change::None;
     codegen::Options standalone = options;
     standalone.initializeUniforms = true;
+    standalone.roots.clear();  // what `shadegraph compile` prints: the preview's extra roots are the editor's
     m_generated = codegen::generate(graph, registry, standalone).program;
     return sameShape ? Change::Uniforms : Change::Shaders;
 }

@@ -25,7 +25,7 @@ public:
     // What the renderer draws: shape-only sources, current uniform values. Meaningful when ok().
     const codegen::Program& program() const { return m_live; }
     // The same graph with the values as initializers, a shader that stands alone: what the GLSL
-    // panel shows and exports. Regenerated only when program() changed.
+    // panel shows and exports (without Options::roots). Regenerated only when program() changed.
     const codegen::Program& generated() const { return m_generated; }
     bool ok() const { return m_ok; }
     const std::vector<graph::Diagnostic>& diagnostics() const { return m_diagnostics; }

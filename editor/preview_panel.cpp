@@ -9,6 +9,7 @@
 #include "codegen/glsl_check.h"
 #include "editor/imgui_values.h"
 #include "editor/probe.h"
+#include "editor/thumbnail_plan.h"
 #include "editor/wake.h"
 #include "graph/commands.h"
 
@@ -42,14 +43,24 @@ void dropTrailers(std::vector<graph::Diagnostic>& diagnostics) {
 
 void PreviewPanel::update(const Document& document, const graph::NodeRegistry& registry) {
     for (const RenderResult& result : m_worker.take(RenderKind::Preview)) receive(result);
-    if (document.revision() == m_programRevision) return;
+    if (document.revision() == m_programRevision && m_thumbnailRoots == m_programThumbnailRoots) return;
     m_programRevision = document.revision();
-    m_lastChange = m_live.update(document.graph(), registry);
+    m_programThumbnailRoots = m_thumbnailRoots;
+    codegen::Options options;
+    if (m_thumbnailRoots) options.roots = thumbnailRoots(document.graph(), registry);
+    m_lastChange = m_live.update(document.graph(), registry, options);
     if (m_lastChange == LiveProgram::Change::Shaders) {
         m_programChanged = true;
         // A couple of ms in-process (glslang is laxer than Mesa: the driver's verdict still comes).
         m_programGlslang = m_live.ok() ? codegen::checkWithGlslang(m_live.program(), document.graph()) : std::vector<graph::Diagnostic>();
         dropTrailers(m_programGlslang);
+        if (!m_programGlslang.empty() && !options.roots.empty()) {
+            // The roots bring in code that does not feed the output (a broken custom node on its
+            // own): the preview goes on without them, and the thumbnails make programs of their own.
+            m_live.update(document.graph(), registry);
+            m_programGlslang = m_live.ok() ? codegen::checkWithGlslang(m_live.program(), document.graph()) : std::vector<graph::Diagnostic>();
+            dropTrailers(m_programGlslang);
+        }
     }
     m_glslang = m_programGlslang;
     if (m_live.ok()) {
@@ -148,7 +159,7 @@ void PreviewPanel::render(const Document& document, int size) {
     // draws before the preview) is posted next frame, with its program.
     if (!m_live.ok()) return;
     const double now = ImGui::GetTime();
-    const bool changed = m_programRevision != m_postedRevision || size != m_postedSize;
+    const bool changed = m_programChanged || m_programRevision != m_postedRevision || size != m_postedSize;
     bool draft = false;
     if (changed) {
         // A change soon after the previous one is a drag (a slider, the orbit): a draft keeps up.
@@ -169,7 +180,7 @@ void PreviewPanel::render(const Document& document, int size) {
     job.preview = graph.preview;
     // Half the size in each direction: a quarter of the fragments. The multisampling stays, since
     // llvmpipe JIT-compiles a shader again for another sample count.
-    job.settings = settingsFor(graph, draft ? std::max(64, size / 2) : size, 4);
+    job.settings = settingsFor(graph, draft ? std::max(64, size / 2) : size, kPreviewSamples);
     m_postedTicket = m_worker.post(std::move(job));
     if (m_programChanged) m_shaderTicket = m_postedTicket;
     m_programChanged = false;

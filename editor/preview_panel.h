@@ -29,6 +29,13 @@ public:
     void draw(Document& document);
 
     const LiveProgram& live() const { return m_live; }
+    // Whether the program is generated with every node as a root too (thumbnail_plan.h), so that
+    // thumbnails are drawn with it.
+    void setThumbnailRoots(bool on) { m_thumbnailRoots = on; }
+    // The program the preview draws, when it has the thumbnails' roots; else null.
+    const codegen::Program* thumbnailProgram() const {
+        return m_live.ok() && !m_live.program().previewRoots.empty() ? &m_live.program() : nullptr;
+    }
     // glslang's errors in the current program, each on its node (with the line in a custom node's
     // code), and in custom nodes that do not feed the output yet: known as soon as the graph
     // changed, before the driver's compile on the worker.
@@ -70,6 +77,8 @@ private:
 
     RenderWorker& m_worker;
     LiveProgram m_live;
+    bool m_thumbnailRoots = false;
+    bool m_programThumbnailRoots = false;  // m_thumbnailRoots when m_live was made
     LiveProgram::Change m_lastChange = LiveProgram::Change::None;
     DisplayTexture m_display;
     DisplayTexture m_checker;

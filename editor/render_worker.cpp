@@ -16,6 +16,10 @@ namespace editor {
 
 namespace {
 
+// Thumbnails drawn in one atlas at a time: 16 of 64x64 make a 256x256 draw (~10-30 ms on llvmpipe),
+// which is as long as a preview posted meanwhile waits.
+constexpr size_t kTilesPerDraw = 16;
+
 // Linear light -> the sRGB byte render/srgb.h gives (toByte(linearToSrgb(v)); checked on 150M
 // floats, 35 right at a boundary differ by one), by counting the byte boundaries below v: eight
 // comparisons instead of a pow() per channel.
@@ -53,17 +57,18 @@ std::vector<unsigned char> encodeBottomUp(const render::Image& image) {
     return out;
 }
 
-RenderResult renderJob(const RenderJob& job, render::Renderer& renderer) {
+// Draws `program` for `job` (a preview, an export, or one thumbnail of a batch).
+RenderResult renderJob(const RenderJob& job, const codegen::Program& program, const render::RenderSettings& settings,
+                       render::Renderer& renderer) {
     const auto start = std::chrono::steady_clock::now();
     RenderResult result;
     result.kind = job.kind;
     result.node = job.node;
     result.exportPath = job.exportPath;
     // The program first, so that a failure comes with its messages (the draw then hits the cache).
-    if (!renderer.programs().get(job.program, &result.compileError)) {
+    if (!renderer.programs().get(program, &result.compileError)) {
         result.error = result.compileError.summary();
-    } else if (std::optional<render::Image> image =
-                   renderer.render(job.program, job.preview, job.settings, &result.error)) {
+    } else if (std::optional<render::Image> image = renderer.render(program, job.preview, settings, &result.error)) {
         if (job.kind == RenderKind::Export) {
             result.ok = render::writeImage(job.exportPath, *image, &result.error);
         } else {
@@ -72,10 +77,49 @@ RenderResult renderJob(const RenderJob& job, render::Renderer& renderer) {
             result.rgba = encodeBottomUp(*image);
             result.ok = true;
         }
-        result.notes = renderer.textures().anisotropyNotes(job.program.samplers);
+        result.notes = renderer.textures().anisotropyNotes(program.samplers);
     }
     result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return result;
+}
+
+// Thumbnails [first, first + count) of a batch: tiles of one atlas drawn by the preview's renderer
+// (the preview's program, built already), or one program of the batch's own on the thumbnails'.
+std::vector<RenderResult> renderThumbnails(const RenderJob& batch, size_t first, size_t count,
+                                           render::Renderer& preview, render::Renderer& thumbnails) {
+    std::vector<RenderResult> results(count);
+    for (RenderResult& result : results) result.kind = RenderKind::Thumbnail;
+    if (!batch.sharedProgram) {
+        const ThumbnailItem& item = batch.thumbnails[first];
+        if (item.program >= batch.programs.size()) {
+            results[0].error = "no program for this thumbnail";
+            return results;
+        }
+        render::RenderSettings settings = batch.settings;
+        settings.previewRoot = item.root;
+        results[0] = renderJob(batch, batch.programs[item.program], settings, thumbnails);
+        return results;
+    }
+    const auto start = std::chrono::steady_clock::now();
+    std::vector<int> roots;
+    for (size_t i = first; i < first + count; ++i) roots.push_back(batch.thumbnails[i].root);
+    const codegen::Program& program = batch.programs.front();
+    std::string error;
+    std::optional<std::vector<render::Image>> images = preview.renderTiles(program, batch.preview, batch.settings, roots, &error);
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    for (size_t i = 0; i < count; ++i) {
+        RenderResult& result = results[i];
+        result.seconds = seconds / static_cast<double>(count);
+        if (!images) {
+            result.error = error;
+            continue;
+        }
+        result.width = (*images)[i].width;
+        result.height = (*images)[i].height;
+        result.rgba = encodeBottomUp((*images)[i]);
+        result.ok = true;
+    }
+    return results;
 }
 
 }  // namespace
@@ -134,6 +178,16 @@ size_t RenderWorker::rendered() const {
     return m_rendered;
 }
 
+void RenderWorker::finish(RenderResult result) {
+    // Only the newest result of a slot matters; an untaken older one goes.
+    m_done.erase(std::remove_if(m_done.begin(), m_done.end(),
+                                [&](const RenderResult& r) { return r.kind == result.kind && r.node == result.node; }),
+                 m_done.end());
+    m_done.push_back(std::move(result));
+    ++m_rendered;
+    wakeMainLoop();  // the UI sleeps until something changes: this did
+}
+
 void RenderWorker::run() {
     std::string contextError;
     const bool haveContext = m_context(true, &contextError);
@@ -144,6 +198,14 @@ void RenderWorker::run() {
             preview = std::make_unique<render::Renderer>();
             thumbnails = std::make_unique<render::Renderer>();
         }
+        auto failed = [&](const RenderJob& job) {
+            RenderResult result;
+            result.kind = job.kind;
+            result.node = job.node;
+            result.exportPath = job.exportPath;
+            result.error = "no GL context for rendering: " + contextError;
+            return result;
+        };
         std::unique_lock<std::mutex> lock(m_mutex);
         for (;;) {
             m_wake.wait(lock, [this] { return m_stop || !m_pending.empty(); });
@@ -151,33 +213,50 @@ void RenderWorker::run() {
             auto next = std::min_element(m_pending.begin(), m_pending.end(), [](const auto& a, const auto& b) {
                 return std::make_pair(a.first.first, a.second.ticket) < std::make_pair(b.first.first, b.second.ticket);
             });
+            const Slot slot = next->first;
             Pending job = std::move(next->second);
             m_pending.erase(next);
             m_busy = true;
             lock.unlock();
 
-            RenderResult result;
-            if (haveContext) {
-                result = renderJob(job.job, job.job.kind == RenderKind::Thumbnail ? *thumbnails : *preview);
-            } else {
-                result.kind = job.job.kind;
-                result.node = job.job.node;
-                result.exportPath = job.job.exportPath;
-                result.error = "no GL context for rendering: " + contextError;
+            if (job.job.kind != RenderKind::Thumbnail) {
+                RenderResult result = haveContext ? renderJob(job.job, job.job.program, job.job.settings, *preview)
+                                                  : failed(job.job);
+                result.ticket = job.ticket;
+                lock.lock();
+                if (haveContext) m_previewPrograms = preview->programs().size();
+                finish(std::move(result));
+                m_busy = false;
+                continue;
             }
-            result.ticket = job.ticket;
-
-            lock.lock();
-            if (haveContext) m_previewPrograms = preview->programs().size();
-            // Only the newest result of a slot matters; an untaken older one goes.
-            m_done.erase(
-                std::remove_if(m_done.begin(), m_done.end(),
-                               [&](const RenderResult& r) { return r.kind == result.kind && r.node == result.node; }),
-                m_done.end());
-            m_done.push_back(std::move(result));
-            ++m_rendered;
+            // A batch, a draw at a time (a few tiles of one atlas when the program is the preview's).
+            // Between draws: a newer batch replaces the rest of this one, and a preview or export
+            // goes first, this batch resuming after it.
+            const RenderJob& batch = job.job;
+            for (size_t k = job.nextThumbnail; k < batch.thumbnails.size();) {
+                const size_t count = batch.sharedProgram ? std::min(kTilesPerDraw, batch.thumbnails.size() - k) : 1;
+                std::vector<RenderResult> results = haveContext ? renderThumbnails(batch, k, count, *preview, *thumbnails)
+                                                                : std::vector<RenderResult>(count, failed(batch));
+                for (size_t i = 0; i < count; ++i) {
+                    results[i].node = batch.thumbnails[k + i].node;
+                    results[i].key = batch.thumbnails[k + i].key;
+                    results[i].ticket = job.ticket;
+                }
+                k += count;
+                lock.lock();
+                for (RenderResult& result : results) finish(std::move(result));
+                if (m_stop || k == batch.thumbnails.size() || m_pending.count(slot)) break;  // done, or a newer batch waits
+                const bool urgent = std::any_of(m_pending.begin(), m_pending.end(),
+                                                [](const auto& p) { return p.first.first != RenderKind::Thumbnail; });
+                if (urgent) {
+                    job.nextThumbnail = k;
+                    m_pending.emplace(slot, std::move(job));
+                    break;
+                }
+                lock.unlock();
+            }
+            if (!lock.owns_lock()) lock.lock();
             m_busy = false;
-            wakeMainLoop();  // the UI sleeps until something changes: this did
         }
     }
     if (haveContext) m_context(false, nullptr);

@@ -9,7 +9,8 @@
 //
 // Jobs coalesce: one pending job per (kind, node), a newer one replacing it, so a slider dragged
 // for a second renders only as often as the worker keeps up. The preview goes first, then
-// exports, then thumbnails.
+// exports, then thumbnails. Thumbnails come as one batch, drawn item by item: a preview or export
+// posted meanwhile waits for one small draw at most, and a newer batch drops what is left.
 #pragma once
 
 #include <condition_variable>
@@ -22,6 +23,7 @@
 #include <vector>
 
 #include "codegen/program.h"
+#include "editor/thumbnail_plan.h"
 #include "graph/diagnostic.h"
 #include "graph/preview.h"
 #include "render/program_cache.h"
@@ -29,14 +31,25 @@
 
 namespace editor {
 
+// The preview's MSAA samples; thumbnails drawn with its program use them too, as llvmpipe
+// JIT-compiles a program again for another sample count.
+constexpr int kPreviewSamples = 4;
+
 // In priority order. Preview and Export share one renderer (so an export reuses the preview's
 // compiled program), thumbnails have their own (their size never changes).
 enum class RenderKind { Preview, Export, Thumbnail };
 
 struct RenderJob {
     RenderKind kind = RenderKind::Preview;
-    std::string node;  // Thumbnail: whose thumbnail it is
-    codegen::Program program;
+    std::string node;
+    codegen::Program program;  // Preview and Export
+    // Thumbnail: the batch, each item a result of its own (node and key as the item's); the
+    // settings' previewRoot is the item's root.
+    std::vector<codegen::Program> programs;
+    std::vector<ThumbnailItem> thumbnails;
+    // Thumbnail: programs[0] is the preview's (ThumbnailPlan::shared), drawn by the preview's
+    // renderer, which has built it, as tiles of an atlas a few at a time.
+    bool sharedProgram = false;
     graph::Preview preview;
     render::RenderSettings settings;
     std::string exportPath;  // Export: written there (PNG, EXR or JPEG by extension)
@@ -45,6 +58,7 @@ struct RenderJob {
 struct RenderResult {
     RenderKind kind = RenderKind::Preview;
     std::string node;
+    std::string key;  // Thumbnail: the item's
     std::string exportPath;
     unsigned long long ticket = 0;  // post()'s return value for the job
     bool ok = false;
@@ -92,9 +106,12 @@ private:
     struct Pending {
         unsigned long long ticket = 0;
         RenderJob job;
+        size_t nextThumbnail = 0;  // a batch put back for a preview resumes here
     };
 
     void run();
+    // Stores a result (replacing an untaken older one of its slot) and wakes the UI; needs m_mutex.
+    void finish(RenderResult result);
 
     ThreadContext m_context;
     mutable std::mutex m_mutex;

@@ -1,6 +1,6 @@
-// Per-node preview thumbnails: the graph cut at each node's first output (codegen's Options.root),
-// rendered small on the preview mesh by the RenderWorker, keyed by what they show so that an
-// unchanged node is not redrawn.
+// Per-node preview thumbnails: the graph cut at each node's first output, rendered small on the
+// preview mesh by the RenderWorker (one shared program, one batch; see thumbnail_plan.h), keyed by
+// what they show so that an unchanged node is not redrawn.
 #pragma once
 
 #include <functional>
@@ -23,9 +23,10 @@ public:
     explicit Thumbnails(RenderWorker& worker) : m_worker(worker) {}
 
     // Takes finished thumbnails, and asks for those of the nodes `wanted` says yes to that are
-    // out of date (the worker renders them after the preview, newest request per node).
+    // out of date (the worker renders them after the preview, newest request per node). `preview`:
+    // the preview's program for this revision of the document, if it has one (see thumbnail_plan.h).
     void update(const Document& document, const graph::NodeRegistry& registry,
-                const std::function<bool(const std::string&)>& wanted);
+                const std::function<bool(const std::string&)>& wanted, const codegen::Program* preview);
     // The node's thumbnail, or null if it has none yet (or its cut graph does not compile).
     ImTextureID get(const std::string& node) const;
     // Thumbnails asked for and not received yet.
@@ -33,14 +34,17 @@ public:
 
 private:
     struct Entry {
-        std::string key;        // sources, values and scene: changes when the picture would
+        std::string key;        // what its picture depends on: changes when the picture would
         std::string postedKey;  // the key of the last request
+        std::string shownKey;   // the key of the picture on show
         unsigned long long postedTicket = 0;
         unsigned long long shownTicket = 0;
-        codegen::Program program;
         std::unique_ptr<DisplayTexture> texture;
         bool ok = false;  // the cut graph generates and its last render succeeded
     };
+    // Its picture is not its key's, and no batch on its way has it.
+    static bool orphaned(const Entry& entry);
+
     RenderWorker& m_worker;
     std::map<std::string, Entry> m_entries;
     unsigned long long m_revision = ~0ull;

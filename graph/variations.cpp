@@ -4,6 +4,8 @@
 
 #include <cmath>
 
+#include "graph/fnv1a.h"
+
 namespace graph {
 
 namespace {
@@ -14,15 +16,6 @@ unsigned long long mix(unsigned long long x) {
     x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ull;
     x = (x ^ (x >> 27)) * 0x94d049bb133111ebull;
     return x ^ (x >> 31);
-}
-
-unsigned long long hashText(const std::string& text) {
-    unsigned long long h = 14695981039346656037ull;
-    for (unsigned char c : text) {
-        h ^= c;
-        h *= 1099511628211ull;
-    }
-    return h;
 }
 
 }  // namespace
@@ -38,7 +31,7 @@ std::vector<SampledValue> sampleVariation(const Graph& graph, const NodeRegistry
             if ((current && asLink(*current)) || in.isFunction() || !in.contextDefault.empty() || !in.min || !in.max) continue;
             const Value* constant = current ? asConstant(*current) : nullptr;
             Value value = constant ? *constant : in.defaultValue;
-            const unsigned long long key = mix(mix(seed) ^ mix(variation + 0x632be59bd9b4e019ull) ^ hashText(node.id + '.' + in.name));
+            const unsigned long long key = mix(mix(seed) ^ mix(variation + 0x632be59bd9b4e019ull) ^ fnv1a(node.id + '.' + in.name));
             for (int c = 0; c < value.size; ++c) {
                 const double u = static_cast<double>(mix(key + static_cast<unsigned long long>(c)) >> 11) * 0x1.0p-53;
                 value.v[static_cast<size_t>(c)] = std::round((*in.min + u * (*in.max - *in.min)) * 1e6) / 1e6;

@@ -28,6 +28,9 @@ struct Mesh {
 // silhouette smooth at 1024 px; kCoarseResolution shows Gouraud shading's facets and highlights.
 constexpr int kFineResolution = 128;
 constexpr int kCoarseResolution = 16;
+// For pictures of about 64 px: the sphere's silhouette within 0.2 px of a circle, at a tenth of
+// the fine mesh's triangle setup, which is most of a small MSAA draw's cost on llvmpipe.
+constexpr int kThumbnailResolution = 32;
 
 // Radius 1. s runs once around the equator (the seam at -Z, s = 0.5 facing +Z), t from the
 // south pole (t = 0, y = -1) to the north pole. resolution x resolution/2 quads. At the poles

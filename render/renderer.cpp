@@ -2,6 +2,7 @@
 #include "render/renderer.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 
@@ -101,7 +102,9 @@ const GpuMesh* Renderer::mesh(const std::string& name, MeshDetail detail, std::s
     auto key = std::make_pair(name, detail);
     auto found = m_meshes.find(key);
     if (found != m_meshes.end()) return found->second.get();
-    const int resolution = detail == MeshDetail::Fine ? kFineResolution : kCoarseResolution;
+    const int resolution = detail == MeshDetail::Fine     ? kFineResolution
+                           : detail == MeshDetail::Coarse ? kCoarseResolution
+                                                          : kThumbnailResolution;
     std::optional<Mesh> cpu = makeMesh(name, resolution, error);
     if (!cpu) return nullptr;
     auto gpu = std::make_unique<GpuMesh>(*cpu);
@@ -116,6 +119,13 @@ int Renderer::maxSamples() {
 
 bool Renderer::draw(const codegen::Program& program, const graph::Preview& preview, const RenderSettings& settings,
                     std::string* error) {
+    return drawTiles(program, preview, settings, {settings.previewRoot}, 1, error);
+}
+
+bool Renderer::drawTiles(const codegen::Program& program, const graph::Preview& preview, const RenderSettings& settings,
+                         const std::vector<int>& roots, int columns, std::string* error) {
+    const int rows = (static_cast<int>(roots.size()) + columns - 1) / columns;
+    const int width = settings.width * columns, height = settings.height * rows;
     // Errors left by earlier code must not be blamed on this draw.
     while (glGetError() != GL_NO_ERROR) {
     }
@@ -123,8 +133,8 @@ bool Renderer::draw(const codegen::Program& program, const graph::Preview& previ
     GLint maxSize = 0, maxSamples = 0;
     glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &maxSize);
     glGetIntegerv(GL_MAX_SAMPLES, &maxSamples);
-    if (settings.width <= 0 || settings.height <= 0 || settings.width > maxSize || settings.height > maxSize) {
-        setError(error, "render size " + std::to_string(settings.width) + "x" + std::to_string(settings.height) +
+    if (settings.width <= 0 || settings.height <= 0 || width > maxSize || height > maxSize) {
+        setError(error, "render size " + std::to_string(width) + "x" + std::to_string(height) +
                             " is outside 1.." + std::to_string(maxSize));
         return false;
     }
@@ -149,7 +159,7 @@ bool Renderer::draw(const codegen::Program& program, const graph::Preview& previ
     }
     // Targets first: creating them binds a texture, which would unbind a sampler's.
     m_graphsFault = false;
-    if (!ensureTargets(settings.width, settings.height, samples, error)) return false;
+    if (!ensureTargets(width, height, samples, error)) return false;
     m_textures.beginDraw();
     for (const codegen::SamplerInfo& sampler : program.samplers) {
         if (!m_textures.bind(sampler, error)) {
@@ -159,7 +169,7 @@ bool Renderer::draw(const codegen::Program& program, const graph::Preview& previ
     }
 
     glBindFramebuffer(GL_FRAMEBUFFER, m_msaaFbo);
-    glViewport(0, 0, settings.width, settings.height);
+    glViewport(0, 0, width, height);
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);
     glDepthMask(GL_TRUE);
@@ -174,13 +184,22 @@ bool Renderer::draw(const codegen::Program& program, const graph::Preview& previ
     setUniforms(glProgram, program);
     setSceneUniforms(glProgram, preview, static_cast<float>(settings.width) / static_cast<float>(settings.height),
                      m_time);
-    gpuMesh->draw();
+    // Each root in a tile of its own, left to right and bottom-up in GL's rows; the scissor keeps
+    // a tile's pixels (and its MSAA edge samples) inside it.
+    if (roots.size() > 1) glEnable(GL_SCISSOR_TEST);
+    for (size_t k = 0; k < roots.size(); ++k) {
+        const int x = static_cast<int>(k) % columns * settings.width, y = static_cast<int>(k) / columns * settings.height;
+        glViewport(x, y, settings.width, settings.height);
+        glScissor(x, y, settings.width, settings.height);
+        if (!program.previewRoots.empty()) glUniform1i(location(glProgram, "sg_preview_root"), roots[k]);
+        gpuMesh->draw();
+    }
+    glDisable(GL_SCISSOR_TEST);
     glUseProgram(0);
 
     glBindFramebuffer(GL_READ_FRAMEBUFFER, m_msaaFbo);
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, m_resolveFbo);
-    glBlitFramebuffer(0, 0, settings.width, settings.height, 0, 0, settings.width, settings.height,
-                      GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    glBlitFramebuffer(0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
 
     if (const GLenum glError = glGetError(); glError != GL_NO_ERROR) {
@@ -212,6 +231,36 @@ std::optional<Image> Renderer::render(const codegen::Program& program, const gra
                     rowFloats * sizeof(float));
     }
     return image;
+}
+
+std::optional<std::vector<Image>> Renderer::renderTiles(const codegen::Program& program, const graph::Preview& preview,
+                                                         const RenderSettings& settings, const std::vector<int>& roots,
+                                                         std::string* error) {
+    if (roots.empty()) return std::vector<Image>();
+    const int columns = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(roots.size()))));
+    if (!drawTiles(program, preview, settings, roots, columns, error)) return std::nullopt;
+    const int rows = (static_cast<int>(roots.size()) + columns - 1) / columns;
+    const size_t atlasRow = static_cast<size_t>(settings.width) * static_cast<size_t>(columns) * 4;
+    std::vector<float> atlas(atlasRow * static_cast<size_t>(settings.height) * static_cast<size_t>(rows));
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, m_resolveFbo);
+    glPixelStorei(GL_PACK_ALIGNMENT, 4);
+    glReadPixels(0, 0, settings.width * columns, settings.height * rows, GL_RGBA, GL_FLOAT, atlas.data());
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+    std::vector<Image> images(roots.size());
+    const size_t tileRow = static_cast<size_t>(settings.width) * 4;
+    for (size_t k = 0; k < roots.size(); ++k) {
+        Image& image = images[k];
+        image.width = settings.width;
+        image.height = settings.height;
+        image.pixels.resize(tileRow * static_cast<size_t>(settings.height));
+        const size_t x = k % static_cast<size_t>(columns) * tileRow;
+        const size_t y0 = k / static_cast<size_t>(columns) * static_cast<size_t>(settings.height);
+        for (int y = 0; y < settings.height; ++y)  // top-down, as render() gives
+            std::memcpy(image.pixels.data() + static_cast<size_t>(y) * tileRow,
+                        atlas.data() + (y0 + static_cast<size_t>(settings.height - 1 - y)) * atlasRow + x,
+                        tileRow * sizeof(float));
+    }
+    return images;
 }
 
 }  // namespace render

@@ -6,6 +6,7 @@
 #include <optional>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include <epoxy/gl.h>
 
@@ -18,13 +19,17 @@
 
 namespace render {
 
-enum class MeshDetail { Fine, Coarse };  // kFineResolution / kCoarseResolution
+// kFineResolution / kCoarseResolution / kThumbnailResolution
+enum class MeshDetail { Fine, Coarse, Thumbnail };
 
 struct RenderSettings {
     int width = 512;
     int height = 512;
     int samples = 4;  // MSAA samples; 1 (or 0) for none; clamped to what the driver offers
     MeshDetail detail = MeshDetail::Fine;  // Coarse makes per-vertex (Gouraud) shading visible
+    // A program generated with codegen's Options::roots shows the root of this index, or the
+    // graph's output when negative.
+    int previewRoot = -1;
 };
 
 // Owns the program and texture caches, the preview meshes and an FBO, so that a batch of
@@ -48,6 +53,14 @@ public:
     std::optional<Image> render(const codegen::Program& program, const graph::Preview& preview,
                                 const RenderSettings& settings, std::string* error);
 
+    // A program generated with several roots (codegen's Options::roots): each of `roots` (values
+    // of sg_preview_root) drawn at settings' size into a tile of one atlas, in one pass and one
+    // read-back; the images in the order of `roots`. What a batch of thumbnails needs: one
+    // program's state, not a program (and llvmpipe JIT) per thumbnail.
+    std::optional<std::vector<Image>> renderTiles(const codegen::Program& program, const graph::Preview& preview,
+                                                  const RenderSettings& settings, const std::vector<int>& roots,
+                                                  std::string* error);
+
     // The resolved colour texture of the last draw() (RGBA32F, GL's bottom-up rows), e.g. for
     // the editor to show with ImGui::Image; 0 before the first draw.
     GLuint resolvedTexture() const { return m_resolveColor; }
@@ -66,6 +79,9 @@ public:
     static int maxSamples();
 
 private:
+    // draw() of each root into tiles of settings' size, `columns` a row.
+    bool drawTiles(const codegen::Program& program, const graph::Preview& preview, const RenderSettings& settings,
+                   const std::vector<int>& roots, int columns, std::string* error);
     bool ensureTargets(int width, int height, int samples, std::string* error);
     const GpuMesh* mesh(const std::string& name, MeshDetail detail, std::string* error);
     void releaseTargets();

@@ -28,7 +28,8 @@ shadegraph_test(graph_tests graph
 shadegraph_test(codegen_tests codegen
   codegen/codegen_test.cpp
   codegen/glslang_test.cpp
-  codegen/pass_through_test.cpp)
+  codegen/pass_through_test.cpp
+  codegen/preview_roots_test.cpp)
 
 add_subdirectory(bench)
 

@@ -4,10 +4,14 @@
 //   Topology  a new shader (a link, a mute, an add): a source no cache has seen;
 //   Undo      back and forth between two shaders the worker has built already;
 //   Parameter a value edit: the same shader with another uniform value.
+// And what a user sees after a topology edit, the preview and every node's thumbnail
+// (EditToAllPictures), with thumbnails from one shared program (the editor's way) or one program
+// per node (the way before), to compare.
 // It reports and never fails. Run it on an idle machine and write the load average beside it.
 #include <algorithm>
 #include <chrono>
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <string>
 #include <thread>
@@ -16,7 +20,9 @@
 #include <benchmark/benchmark.h>
 
 #include "editor/live_program.h"
+#include "editor/node_layout.h"
 #include "editor/render_worker.h"
+#include "editor/thumbnail_plan.h"
 #include "graph/json_io.h"
 #include "render/egl_context.h"
 
@@ -31,6 +37,9 @@ std::vector<fs::path> examples() {
     std::sort(files.begin(), files.end());
     return files;
 }
+
+// Thumbnails drawn with the preview's program (the editor's way), or a program per node (before).
+enum class ThumbnailPrograms { Shared, PerNode };
 
 // The editor's preview: a worker thread with its own EGL context, 512x512 at 4 samples.
 class Preview {
@@ -62,7 +71,62 @@ public:
         }
     }
 
+    // As the editor does after an edit: the preview, then a batch of the thumbnails whose key
+    // changed; waits for all of them. Seconds from the call to the preview's picture and to the
+    // last thumbnail's. False on any failure.
+    bool showAll(const graph::Graph& graph, ThumbnailPrograms mode, double* previewSeconds,
+                 double* thumbnailSeconds) {
+        const auto start = std::chrono::steady_clock::now();
+        codegen::Options options;
+        if (mode == ThumbnailPrograms::Shared) options.roots = editor::thumbnailRoots(graph, graph::NodeRegistry::builtin());
+        m_live.update(graph, graph::NodeRegistry::builtin(), options);
+        if (!m_live.ok()) return false;
+        editor::RenderJob job;
+        job.program = m_live.program();
+        job.preview = graph.preview;
+        job.settings.width = job.settings.height = 512;
+        job.settings.samples = editor::kPreviewSamples;
+        const unsigned long long ticket = m_worker.post(std::move(job));
+        std::vector<std::string> ids;
+        for (const graph::Node& n : graph.nodes) ids.push_back(n.id);
+        editor::ThumbnailPlan plan = editor::planThumbnails(
+            graph, graph::NodeRegistry::builtin(), ids, mode == ThumbnailPrograms::Shared ? &m_live.program() : nullptr);
+        editor::RenderJob batch;
+        batch.kind = editor::RenderKind::Thumbnail;
+        batch.preview = graph.preview;
+        batch.settings.width = batch.settings.height = static_cast<int>(editor::kThumbnailSize);
+        batch.settings.samples = plan.shared ? editor::kPreviewSamples : 1;
+        batch.settings.detail = editor::thumbnailDetail(graph);
+        batch.sharedProgram = plan.shared;
+        for (editor::ThumbnailItem& item : plan.items)
+            if (m_shownKeys[item.node] != item.key) batch.thumbnails.push_back(std::move(item));
+        size_t waiting = batch.thumbnails.size();
+        batch.programs = std::move(plan.programs);
+        const unsigned long long batchTicket = m_worker.post(std::move(batch));
+        bool previewDone = false, ok = true;
+        auto seconds = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
+        *thumbnailSeconds = 0.0;
+        while (!previewDone || waiting > 0) {
+            for (const editor::RenderResult& r : m_worker.take(editor::RenderKind::Preview))
+                if (r.ticket == ticket) {
+                    previewDone = true;
+                    ok = ok && r.ok;
+                    *previewSeconds = seconds();
+                }
+            for (const editor::RenderResult& r : m_worker.take(editor::RenderKind::Thumbnail))
+                if (r.ticket == batchTicket) {
+                    --waiting;
+                    ok = ok && r.ok;
+                    m_shownKeys[r.node] = r.key;
+                    *thumbnailSeconds = seconds();
+                }
+            std::this_thread::sleep_for(std::chrono::microseconds(200));
+        }
+        return ok;
+    }
+
 private:
+    std::map<std::string, std::string> m_shownKeys;  // per node, the key of its thumbnail on show
     std::unique_ptr<render::EglContext> m_context;  // the worker thread's
     editor::LiveProgram m_live;
     editor::RenderWorker m_worker;
@@ -129,6 +193,88 @@ void EditToPicture(benchmark::State& state, Edit edit) {
     }
 }
 
+// Renames node `from` to `to`, links to it included: its GLSL names change, so every program that
+// computes it is new, and only those (as after a real link edit downstream of it).
+void renameNode(graph::Graph& g, const std::string& from, const std::string& to) {
+    for (graph::Node& n : g.nodes) {
+        if (n.id == from) n.id = to;
+        for (auto& [name, value] : n.inputs)
+            if (const graph::Link* link = graph::asLink(value); link && link->node == from)
+                value = graph::Link{to, link->output};
+    }
+}
+
+// The node most others depend on (ties: the first): an edit there changes the most thumbnails.
+graph::Node* mostDependedOn(graph::Graph& g) {
+    graph::Node* best = nullptr;
+    size_t most = 0;
+    for (graph::Node& n : g.nodes) {
+        if (n.type == "output") continue;
+        std::vector<std::string> reached{n.id};
+        for (size_t k = 0; k < reached.size(); ++k)
+            for (const graph::Node& m : g.nodes)
+                for (const auto& [name, value] : m.inputs)
+                    if (const graph::Link* link = graph::asLink(value);
+                        link && link->node == reached[k] &&
+                        std::find(reached.begin(), reached.end(), m.id) == reached.end())
+                        reached.push_back(m.id);
+        if (reached.size() > most) {
+            most = reached.size();
+            best = &n;
+        }
+    }
+    return best;
+}
+
+enum class Where { Output, Source };
+
+// A topology edit (mute or unmute the node feeding the output, or the node most others depend on,
+// under a new id each step) to the preview's picture and every thumbnail's.
+void EditToAllPictures(benchmark::State& state, ThumbnailPrograms mode, Where where) {
+    const fs::path file = examples()[static_cast<size_t>(state.range(0))];
+    state.SetLabel(file.stem().string());
+    graph::LoadResult loaded = graph::loadGraphFile(file);
+    graph::Graph g = loaded.graph;
+    graph::Node* feeder = where == Where::Output ? feedingTheOutput(g) : mostDependedOn(g);
+    if (!loaded.ok() || !feeder) {
+        state.SkipWithError("nothing to edit in this example");
+        return;
+    }
+    const std::string base = feeder->id;
+    std::string id = base;
+    const std::string tag = (mode == ThumbnailPrograms::Shared ? "shared" : "pernode") +
+                            std::to_string(std::chrono::steady_clock::now().time_since_epoch().count()) + "_";
+    Preview preview;
+    double previewSeconds = 0.0, thumbnailSeconds = 0.0;
+    if (!preview.showAll(g, mode, &previewSeconds, &thumbnailSeconds)) {
+        state.SkipWithError("the example does not render");
+        return;
+    }
+    state.counters["open_thumbs_ms"] = 1e3 * thumbnailSeconds;  // every thumbnail, as after opening the file
+    double previewTotal = 0.0, thumbnailTotal = 0.0, slowestThumbnails = 0.0;
+    int step = 0;
+    for (auto _ : state) {
+        ++step;
+        // Unique to this run: Mesa's disk cache must not have seen it in another mode's run.
+        const std::string next = base + "_" + tag + std::to_string(step);
+        renameNode(g, id, next);
+        id = next;
+        graph::Node* node = g.find(id);
+        node->mute = !node->mute;
+        if (!preview.showAll(g, mode, &previewSeconds, &thumbnailSeconds)) {
+            state.SkipWithError("an edited graph did not render");
+            return;
+        }
+        previewTotal += previewSeconds;
+        thumbnailTotal += thumbnailSeconds;
+        slowestThumbnails = std::max(slowestThumbnails, thumbnailSeconds);
+    }
+    state.counters["preview_ms"] = 1e3 * previewTotal / step;
+    state.counters["thumbs_ms"] = 1e3 * thumbnailTotal / step;
+    state.counters["thumbs_max_ms"] = 1e3 * slowestThumbnails;
+    state.counters["nodes"] = static_cast<double>(g.nodes.size());
+}
+
 void registerAll() {
     const struct {
         const char* name;
@@ -140,6 +286,23 @@ void registerAll() {
             ->Unit(benchmark::kMillisecond)
             ->Iterations(6)
             ->UseRealTime();
+    const struct {
+        const char* name;
+        ThumbnailPrograms mode;
+    } modes[] = {{"Shared", ThumbnailPrograms::Shared}, {"PerNode", ThumbnailPrograms::PerNode}};
+    const struct {
+        const char* name;
+        Where where;
+    } places[] = {{"AtOutput", Where::Output}, {"AtSource", Where::Source}};
+    for (const auto& place : places)
+        for (const auto& mode : modes)
+            benchmark::RegisterBenchmark(
+                (std::string("EditToAllPictures/") + place.name + "/" + mode.name).c_str(), EditToAllPictures,
+                mode.mode, place.where)
+                ->DenseRange(0, static_cast<int>(examples().size()) - 1)
+                ->Unit(benchmark::kMillisecond)
+                ->Iterations(6)
+                ->UseRealTime();
 }
 
 }  // namespace

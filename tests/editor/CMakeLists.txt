@@ -7,7 +7,8 @@ shadegraph_test(editor_tests editor
   document_test.cpp
   live_program_test.cpp
   texture_preview_test.cpp
-  render_worker_test.cpp)
+  render_worker_test.cpp
+  thumbnail_plan_test.cpp)
 target_link_libraries(editor_tests PRIVATE shadegraph_editor_lib)
 # Mesa's shader cache goes to the build tree rather than the user's home.
 target_compile_definitions(editor_tests PRIVATE EDITOR_TEST_SHADER_CACHE="${CMAKE_CURRENT_BINARY_DIR}/mesa_shader_cache")

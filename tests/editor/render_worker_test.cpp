@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <thread>
 
@@ -14,6 +15,7 @@
 #include "editor/live_program.h"
 #include "editor/render_worker.h"
 #include "editor/starter_graph.h"
+#include "editor/thumbnail_plan.h"
 #include "graph/commands.h"
 #include "render/egl_context.h"
 
@@ -47,6 +49,28 @@ protected:
             std::this_thread::sleep_for(std::chrono::milliseconds(5));
         }
         return true;
+    }
+    // A batch of `count` thumbnails of the starter graph's nodes, in turn, drawn with the preview's
+    // program (every node a root), as the editor posts it; node ids "<prefix><k>".
+    static editor::RenderJob thumbnailBatch(size_t count, const std::string& prefix) {
+        const graph::Graph graph = editor::starterGraph();
+        codegen::Options options;
+        options.roots = editor::thumbnailRoots(graph, graph::NodeRegistry::builtin());
+        editor::LiveProgram live;
+        live.update(graph, graph::NodeRegistry::builtin(), options);
+        EXPECT_TRUE(live.ok());
+        editor::RenderJob job;
+        job.kind = editor::RenderKind::Thumbnail;
+        job.preview = graph.preview;
+        job.settings.width = job.settings.height = 32;
+        job.settings.samples = editor::kPreviewSamples;
+        job.settings.detail = render::MeshDetail::Thumbnail;
+        job.sharedProgram = true;
+        job.programs.push_back(live.program());
+        for (size_t k = 0; k < count; ++k)
+            job.thumbnails.push_back({prefix + std::to_string(k), 0, static_cast<int>(k % options.roots.size()),
+                                      "key " + std::to_string(k)});
+        return job;
     }
     static editor::RenderJob previewJob(const graph::Graph& graph) {
         editor::LiveProgram live;
@@ -142,15 +166,74 @@ TEST_F(RenderWorkerTest, WithoutAContextEveryJobSaysWhy) {
     EXPECT_NE(results[0].error.find("no display here"), std::string::npos) << results[0].error;
 }
 
+TEST_F(RenderWorkerTest, ABatchGivesEachThumbnailWithItsNodeAndKey) {
+    std::unique_ptr<editor::RenderWorker> worker = makeWorker();
+    const size_t count = 20;  // two atlases
+    const unsigned long long ticket = worker->post(thumbnailBatch(count, "n"));
+    ASSERT_TRUE(waitIdle(*worker));
+    std::vector<editor::RenderResult> results = worker->take(editor::RenderKind::Thumbnail);
+    ASSERT_EQ(results.size(), count);
+    std::map<std::string, const editor::RenderResult*> byNode;
+    for (const editor::RenderResult& r : results) {
+        EXPECT_TRUE(r.ok) << r.node << ": " << r.error;
+        EXPECT_EQ(r.ticket, ticket);
+        EXPECT_EQ(r.width, 32);
+        EXPECT_EQ(r.rgba.size(), 32u * 32u * 4u);
+        byNode[r.node] = &r;
+    }
+    ASSERT_EQ(byNode.size(), count);
+    EXPECT_EQ(byNode["n7"]->key, "key 7");
+    const size_t roots = editor::thumbnailRoots(editor::starterGraph(), graph::NodeRegistry::builtin()).size();
+    ASSERT_GE(roots, 2u);
+    EXPECT_EQ(byNode["n0"]->rgba, byNode["n" + std::to_string(roots)]->rgba) << "the same root, the same picture";
+    EXPECT_NE(byNode["n0"]->rgba, byNode["n1"]->rgba) << "another root, another picture";
+}
+
+// Stale work is dropped: a newer batch replaces what is left of the one in hand.
+TEST_F(RenderWorkerTest, ANewerBatchDropsTheRestOfTheOneInHand) {
+    std::unique_ptr<editor::RenderWorker> worker = makeWorker();
+    worker->post(thumbnailBatch(800, "old"));
+    worker->post(thumbnailBatch(3, "new"));
+    ASSERT_TRUE(waitIdle(*worker));
+    size_t old = 0, fresh = 0;
+    for (const editor::RenderResult& r : worker->take(editor::RenderKind::Thumbnail)) (r.node.rfind("old", 0) == 0 ? old : fresh) += 1;
+    EXPECT_EQ(fresh, 3u);
+    EXPECT_LE(old, 16u) << "at most the atlas in hand when the newer batch came";
+}
+
+// A preview posted while a batch is drawn waits for one atlas at most, not for the batch.
+TEST_F(RenderWorkerTest, APreviewGoesBeforeTheRestOfABatch) {
+    std::unique_ptr<editor::RenderWorker> worker = makeWorker();
+    const size_t count = 800;  // 50 atlases
+    worker->post(thumbnailBatch(count, "n"));
+    size_t thumbnails = 0;
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+    while (thumbnails == 0 && std::chrono::steady_clock::now() < deadline) {
+        thumbnails += worker->take(editor::RenderKind::Thumbnail).size();
+        std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
+    ASSERT_GT(thumbnails, 0u) << "the batch has begun";
+    worker->post(previewJob(editor::starterGraph()));
+    bool preview = false;
+    while (!preview && std::chrono::steady_clock::now() < deadline) {
+        preview = !worker->take(editor::RenderKind::Preview).empty();
+        std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
+    ASSERT_TRUE(preview);
+    thumbnails += worker->take(editor::RenderKind::Thumbnail).size();
+    EXPECT_LT(thumbnails, count / 2) << "the preview came while the batch was far from done";
+    ASSERT_TRUE(waitIdle(*worker));
+    thumbnails += worker->take(editor::RenderKind::Thumbnail).size();
+    EXPECT_EQ(thumbnails, count) << "and the batch resumed after it";
+}
+
 TEST_F(RenderWorkerTest, ShutsDownWithWorkPending) {
     std::unique_ptr<editor::RenderWorker> worker = makeWorker();
-    graph::Graph g = editor::starterGraph();
-    for (int i = 0; i < 20; ++i) {
-        editor::RenderJob job = previewJob(g);
-        job.kind = editor::RenderKind::Thumbnail;
-        job.node = "n" + std::to_string(i);
-        worker->post(std::move(job));
-    }
+    editor::RenderJob job = previewJob(editor::starterGraph());
+    job.kind = editor::RenderKind::Thumbnail;
+    job.programs.push_back(job.program);
+    for (int i = 0; i < 20; ++i) job.thumbnails.push_back({"n" + std::to_string(i), 0, 0, "key"});
+    worker->post(std::move(job));
     const auto start = std::chrono::steady_clock::now();
     worker.reset();  // finishes at most the job in hand
     EXPECT_TRUE(m_released) << "the worker releases its context on its thread before it ends";

@@ -1,0 +1,163 @@
+// Thumbnail programs and keys.
+#include "editor/thumbnail_plan.h"
+
+#include <cstdio>
+#include <unordered_map>
+#include <utility>
+
+#include "codegen/codegen.h"
+#include "editor/live_program.h"
+#include "graph/fnv1a.h"
+#include "graph/json_io.h"
+
+namespace editor {
+
+std::vector<unsigned long long> upstreamHashes(const graph::Graph& graph) {
+    const size_t n = graph.nodes.size();
+    std::unordered_map<std::string, size_t> index;
+    index.reserve(n);
+    for (size_t i = 0; i < n; ++i) index.emplace(graph.nodes[i].id, i);
+    enum : unsigned char { Unseen, Open, Done };
+    std::vector<unsigned char> state(n, Unseen);
+    std::vector<unsigned long long> hashes(n, 0);
+    // Iterative post-order: a node is hashed once all its sources are. A cycle (an invalid graph)
+    // hashes the link that closes it by name alone.
+    auto sourceOf = [&](const graph::InputValue& value) -> const size_t* {
+        const graph::Link* link = graph::asLink(value);
+        if (!link) return nullptr;
+        auto found = index.find(link->node);
+        return found == index.end() ? nullptr : &found->second;
+    };
+    std::vector<size_t> stack;
+    for (size_t start = 0; start < n; ++start) {
+        if (state[start] != Unseen) continue;
+        stack.push_back(start);
+        while (!stack.empty()) {
+            const size_t i = stack.back();
+            const graph::Node& node = graph.nodes[i];
+            if (state[i] == Unseen) {
+                state[i] = Open;
+                for (const auto& [name, value] : node.inputs)
+                    if (const size_t* src = sourceOf(value); src && state[*src] == Unseen) stack.push_back(*src);
+                continue;
+            }
+            stack.pop_back();
+            if (state[i] == Done) continue;
+            state[i] = Done;
+            graph::Fnv1a h;
+            h.add(node.type).add("\n").addBytesOf(node.mute);
+            for (const auto& [name, value] : node.inputs) {
+                h.add("\n").add(name).add("=");
+                if (const graph::Value* constant = graph::asConstant(value)) {
+                    h.addBytesOf(constant->size);
+                    for (int c = 0; c < constant->size; ++c) h.addBytesOf(constant->v[static_cast<size_t>(c)]);
+                } else {
+                    const graph::Link& link = *graph::asLink(value);
+                    const size_t* src = sourceOf(value);
+                    if (src && state[*src] == Done) h.addBytesOf(hashes[*src]);
+                    else h.add(link.node);  // missing, or closing a cycle
+                    h.add(".").add(link.output);
+                }
+            }
+            for (const auto& [name, value] : node.settings) h.add("\n").add(name).add("=").add(value.dump());
+            hashes[i] = h.value();
+        }
+    }
+    return hashes;
+}
+
+namespace {
+
+// The scene in text form: a light or mesh change redraws every thumbnail.
+std::string sceneKey(const graph::Graph& graph) {
+    graph::Graph scene;
+    scene.preview = graph.preview;
+    scene.shading = graph.shading;
+    return graph::serializeGraph(scene);
+}
+
+std::string hex(unsigned long long x) {
+    char text[17];
+    std::snprintf(text, sizeof text, "%016llx", x);
+    return text;
+}
+
+void planFromPreview(const graph::Graph& graph, const std::vector<std::pair<std::string, graph::Link>>& roots,
+                     const codegen::Program& preview, const std::string& scene, ThumbnailPlan& plan) {
+    std::unordered_map<std::string, int> rootIndex;
+    for (size_t k = 0; k < preview.previewRoots.size(); ++k) rootIndex.emplace(preview.previewRoots[k], static_cast<int>(k));
+    std::vector<unsigned long long> hashes = upstreamHashes(graph);
+    std::unordered_map<std::string, size_t> index;
+    for (size_t i = 0; i < graph.nodes.size(); ++i) index.emplace(graph.nodes[i].id, i);
+    // The sampler bindings are the program's, shared by all: a texture change redraws them all.
+    std::string common = scene;
+    for (const codegen::SamplerInfo& s : preview.samplers) common += s.resolvedFile + '\n';
+    for (const auto& [node, link] : roots) {
+        auto root = rootIndex.find(node);
+        if (root == rootIndex.end()) continue;  // not a root of this program: no thumbnail from it
+        ThumbnailItem item;
+        item.node = node;
+        item.program = 0;
+        item.root = root->second;
+        item.key = hex(hashes[index.at(node)]) + common;
+        plan.items.push_back(std::move(item));
+    }
+    plan.programs.push_back(preview);
+    plan.shared = true;
+}
+
+void planPerNode(const graph::Graph& graph, const graph::NodeRegistry& registry,
+                 const std::vector<std::pair<std::string, graph::Link>>& roots, const std::string& scene,
+                 ThumbnailPlan& plan) {
+    for (const auto& [node, link] : roots) {
+        codegen::Options options;
+        options.root = link;
+        options.initializeUniforms = false;
+        codegen::Result result = codegen::generate(graph, registry, options);
+        if (!result.ok()) {
+            plan.failed.push_back(node);
+            continue;
+        }
+        ThumbnailItem item;
+        item.node = node;
+        item.program = plan.programs.size();
+        item.key =
+            result.program.vertexSource + result.program.fragmentSource + bindingsKey(result.program) + scene;
+        plan.items.push_back(std::move(item));
+        plan.programs.push_back(std::move(result.program));
+    }
+}
+
+}  // namespace
+
+render::MeshDetail thumbnailDetail(const graph::Graph& graph) {
+    if (graph.shading != graph::Shading::Vertex) return render::MeshDetail::Thumbnail;
+    return graph.preview.detail == "coarse" ? render::MeshDetail::Coarse : render::MeshDetail::Fine;
+}
+
+std::vector<graph::Link> thumbnailRoots(const graph::Graph& graph, const graph::NodeRegistry& registry) {
+    std::vector<graph::Link> roots;
+    for (const graph::Node& node : graph.nodes)
+        if (const graph::NodeDefinition* def = registry.resolve(node); def && !def->outputs.empty())
+            roots.push_back(graph::Link{node.id, def->outputs.front().name});
+    return roots;
+}
+
+ThumbnailPlan planThumbnails(const graph::Graph& graph, const graph::NodeRegistry& registry,
+                             const std::vector<std::string>& nodes, const codegen::Program* preview) {
+    std::vector<std::pair<std::string, graph::Link>> roots;
+    for (const std::string& id : nodes) {
+        const graph::Node* node = graph.find(id);
+        const graph::NodeDefinition* def = node ? registry.resolve(*node) : nullptr;
+        if (!def || def->outputs.empty()) continue;
+        roots.emplace_back(id, graph::Link{id, def->outputs.front().name});
+    }
+    ThumbnailPlan plan;
+    if (roots.empty()) return plan;
+    const std::string scene = sceneKey(graph);
+    if (preview && !preview->previewRoots.empty()) planFromPreview(graph, roots, *preview, scene, plan);
+    else planPerNode(graph, registry, roots, scene, plan);
+    return plan;
+}
+
+}  // namespace editor

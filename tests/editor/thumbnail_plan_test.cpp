@@ -1,0 +1,95 @@
+// Thumbnail keys and plans: what a thumbnail depends on, and which program draws it.
+#include <gtest/gtest.h>
+
+#include "codegen/codegen.h"
+#include "editor/thumbnail_plan.h"
+#include "graph/json_io.h"
+
+namespace {
+
+using namespace graph;
+
+Graph parsed(const std::string& nodes) {
+    LoadResult r = parseGraph(R"({"format": "shadegraph", "version": 2, "name": "t", "nodes": [)" + nodes + "]}");
+    EXPECT_TRUE(r.ok()) << (r.diagnostics.empty() ? "" : r.diagnostics[0].format());
+    return r.graph;
+}
+
+// Bump's height is a function input; "alone" feeds nothing.
+const char* kGraph = R"(
+    {"id": "h", "type": "noise", "inputs": {"scale": 8}},
+    {"id": "b", "type": "bump", "inputs": {"height": {"link": "h.value"}, "strength": 0.5}},
+    {"id": "s", "type": "blinn_phong", "inputs": {"normal": {"link": "b.normal"}}},
+    {"id": "alone", "type": "checker", "inputs": {"scale": 4}},
+    {"id": "out", "type": "output", "inputs": {"color": {"link": "s.color"}}})";
+
+size_t at(const Graph& g, const std::string& id) {
+    for (size_t i = 0; i < g.nodes.size(); ++i)
+        if (g.nodes[i].id == id) return i;
+    ADD_FAILURE() << "no node " << id;
+    return 0;
+}
+
+TEST(UpstreamHashes, AValueChangesItsNodeAndWhatIsDownstreamOnly) {
+    Graph g = parsed(kGraph);
+    const auto before = editor::upstreamHashes(g);
+    g.find("h")->setInput("scale", Value::scalar(9));
+    const auto after = editor::upstreamHashes(g);
+    for (const char* id : {"h", "b", "s", "out"}) EXPECT_NE(before[at(g, id)], after[at(g, id)]) << id << " (through bump's height function)";
+    EXPECT_EQ(before[at(g, "alone")], after[at(g, "alone")]);
+}
+
+TEST(UpstreamHashes, PositionsFramesAndIdsElsewhereChangeNothing) {
+    Graph g = parsed(kGraph);
+    const auto before = editor::upstreamHashes(g);
+    g.find("s")->pos = {400, 300};
+    g.find("h")->frame = "f";
+    EXPECT_EQ(before, editor::upstreamHashes(g));
+}
+
+TEST(UpstreamHashes, MuteAndSettingsCount) {
+    Graph g = parsed(kGraph);
+    const auto before = editor::upstreamHashes(g);
+    g.find("b")->mute = true;
+    EXPECT_NE(before[at(g, "s")], editor::upstreamHashes(g)[at(g, "s")]);
+    g.find("b")->mute = false;
+    g.find("alone")->setSetting("anything", Json(1));
+    const auto after = editor::upstreamHashes(g);
+    EXPECT_EQ(before[at(g, "s")], after[at(g, "s")]);
+    EXPECT_NE(before[at(g, "alone")], after[at(g, "alone")]);
+}
+
+TEST(UpstreamHashes, ACycleEnds) {
+    Graph g = parsed(R"({"id": "a", "type": "add", "inputs": {"a": {"link": "b.value"}}},
+                        {"id": "b", "type": "add", "inputs": {"a": {"link": "a.value"}}})");
+    EXPECT_EQ(editor::upstreamHashes(g).size(), 2u);
+}
+
+TEST(ThumbnailPlan, FromThePreviewsProgramEveryRootIsATileOfIt) {
+    const Graph g = parsed(kGraph);
+    codegen::Options options;
+    options.roots = editor::thumbnailRoots(g, NodeRegistry::builtin());
+    ASSERT_EQ(options.roots.size(), 4u) << "every node with an output; the output node has none";
+    const codegen::Result preview = codegen::generate(g, NodeRegistry::builtin(), options);
+    ASSERT_TRUE(preview.ok());
+    const editor::ThumbnailPlan plan = editor::planThumbnails(g, NodeRegistry::builtin(), {"s", "alone", "out"}, &preview.program);
+    EXPECT_TRUE(plan.shared);
+    ASSERT_EQ(plan.programs.size(), 1u);
+    ASSERT_EQ(plan.items.size(), 2u) << "the output node has no thumbnail";
+    EXPECT_EQ(plan.items[0].node, "s");
+    EXPECT_EQ(plan.items[0].root, 2);
+    EXPECT_EQ(plan.items[1].root, 3);
+    EXPECT_NE(plan.items[0].key, plan.items[1].key);
+}
+
+TEST(ThumbnailPlan, WithoutItEachNodeHasItsCutGraphAndABrokenOneFails) {
+    const Graph g = parsed(std::string(kGraph) + R"(, {"id": "broken", "type": "multiply", "inputs": {"a": {"link": "nowhere.value"}}})");
+    const editor::ThumbnailPlan plan = editor::planThumbnails(g, NodeRegistry::builtin(), {"h", "alone", "broken"}, nullptr);
+    EXPECT_FALSE(plan.shared);
+    ASSERT_EQ(plan.items.size(), 2u);
+    EXPECT_EQ(plan.programs.size(), 2u);
+    EXPECT_EQ(plan.items[1].program, 1u);
+    EXPECT_EQ(plan.failed, std::vector<std::string>{"broken"});
+}
+
+}  // namespace
