@@ -49,6 +49,12 @@ void PreviewPanel::update(const Document& document, const graph::NodeRegistry& r
     codegen::Options options;
     if (m_thumbnailRoots) options.roots = thumbnailRoots(document.graph(), registry);
     m_lastChange = m_live.update(document.graph(), registry, options);
+    // With the roots the program is the whole graph's (its problems are the same), but a node that
+    // feeds nothing can still take it past a limit, the texture units say: the preview goes on
+    // without them.
+    if (!m_live.ok() && !options.roots.empty())
+        if (const LiveProgram::Change plain = m_live.update(document.graph(), registry); plain != LiveProgram::Change::None)
+            m_lastChange = plain;
     if (m_lastChange == LiveProgram::Change::Shaders) {
         m_programChanged = true;
         // A couple of ms in-process (glslang is laxer than Mesa: the driver's verdict still comes).

@@ -641,11 +641,16 @@ TEST_F(EditorWindow, BrokenCustomCodeThatFeedsNothingStillGetsItsBadge) {
     ASSERT_TRUE(ui.settle());
     EXPECT_TRUE(app.preview().compileMessages().empty()) << "the program itself does not contain the node";
     EXPECT_TRUE(app.preview().renderError().empty()) << app.preview().renderError();
+    EXPECT_EQ(app.preview().thumbnailProgram(), nullptr)
+        << "the preview's program leaves out the thumbnails' roots, which would bring the broken code in";
 
-    // Fixed code: the badge goes.
+    // Fixed code: the badge goes, and the thumbnails are drawn with the preview's program again.
     app.document().execute(graph::setSetting("loose", "code", graph::Json("void loose(float a, out float b) {\n    b = a * 2.0;\n}\n")));
     ui.frames(1);
     EXPECT_FALSE(app.preview().nodeErrors().count("loose"));
+    ASSERT_NE(app.preview().thumbnailProgram(), nullptr);
+    const std::vector<std::string>& roots = app.preview().thumbnailProgram()->previewRoots;
+    EXPECT_NE(std::find(roots.begin(), roots.end(), "loose"), roots.end());
 }
 
 // Edit > Arrange nodes on a pile of nodes: laid out without overlaps in one undo step.
