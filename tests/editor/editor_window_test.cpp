@@ -561,6 +561,56 @@ graph::Node customNode(const std::string& id, std::array<double, 2> pos, const s
     return node;
 }
 
+// Issue 10's end-to-end check: a link dragged with the real mouse (xdotool) changes the preview's
+// pixels within a second of the button's release, for a shader no cache has seen (the time covers
+// the event, codegen, the worker's compile, JIT and draw, and the frame that shows it), even with
+// the other tests' load beside it.
+TEST_F(EditorWindow, ARealLinkDragReachesThePreviewWithinASecond) {
+    ASSERT_TRUE(RealInput::available()) << "xdotool is not installed (Debian package xdotool; run scripts/setup.sh)";
+    editor::App app(*m_window, options());
+    RealInput x(app, *m_window);
+    const unsigned unique = static_cast<unsigned>(
+        std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::steady_clock::now().time_since_epoch()).count() % 1000000);
+    app.document().execute(graph::addNode(customNode(
+        "pink", {0, 200},
+        "void pink(vec3 a, out vec3 result) {\n    result = vec3(0.8, 0.2, 0.6) * (1.0 + 1e-9 * " + std::to_string(unique) +
+            ".0) + a * 0.0;\n}\n")));
+    ASSERT_TRUE(x.settle());
+    const graph::Graph& g = app.document().graph();
+    const ImVec2 centre = editor::probe::find("preview/image")->center();
+    auto blue = [&](const editor::Screenshot& shot) {
+        const size_t i = static_cast<size_t>(centre.y) * static_cast<size_t>(shot.width) + static_cast<size_t>(centre.x);
+        return static_cast<int>(shot.rgba[i * 4 + 2]);
+    };
+    editor::Screenshot shot;
+    app.frame(nullptr, &shot);
+    const int before = blue(shot);
+
+    std::optional<ImVec2> from = app.canvas().pinScreenPos(app.canvasContext(), "pink", "result", true);
+    std::optional<ImVec2> to = app.canvas().pinScreenPos(app.canvasContext(), "shade", "kd", false);
+    ASSERT_TRUE(from && to);
+    ASSERT_TRUE(x.run(x.moveTo(*from) + std::vector<std::string>{"mousedown", "1"}));
+    for (int i = 1; i <= 6; ++i) {
+        const float t = static_cast<float>(i) / 6.0f;
+        ASSERT_TRUE(x.run(x.moveTo(ImVec2(from->x + (to->x - from->x) * t, from->y + (to->y - from->y) * t)), 1));
+    }
+    const auto released = std::chrono::steady_clock::now();
+    ASSERT_TRUE(x.run({"mouseup", "1"}, 0));
+    double seconds = 0.0;
+    int now = before;
+    while (seconds < 20.0) {
+        app.frame(nullptr, &shot);
+        now = blue(shot);
+        seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - released).count();
+        if (now > before + 60) break;
+    }
+    ASSERT_TRUE(linkOf(g, "shade", "kd"));
+    EXPECT_EQ(linkOf(g, "shade", "kd")->node, "pink");
+    std::printf("link drag -> new preview pixels: %.0f ms (blue %d -> %d)\n", seconds * 1000.0, before, now);
+    EXPECT_GT(now, before + 60) << "the preview never showed the pink shader";
+    EXPECT_LT(seconds, 1.0) << "mouse-up to the new picture on screen";
+}
+
 // A custom node whose code does not compile: glslang's error is on the node (a red badge, the
 // message on hover) and in the Problems tab with the line in the node's code from the frame after
 // the edit, before the driver's compile on the worker has said anything; then the driver agrees.
