@@ -121,7 +121,9 @@ bool App::frame(SyntheticInput* input, Screenshot* capture) {
     }
     if (m_thumbnailsOn)
         m_thumbnails.update(
-            m_document, m_registry, [this](const std::string& id) { return m_canvas.thumbnailShown(id); },
+            m_document, m_registry,
+            // Only what is on screen: a large graph's thumbnails come as the view reaches them.
+            [this](const std::string& id) { return m_canvas.thumbnailShown(id) && m_canvas.onScreen(id); },
             m_preview->thumbnailProgram());
 
     const ImGuiViewport* viewport = ImGui::GetMainViewport();

@@ -193,10 +193,14 @@ std::vector<CanvasEdit> Canvas::draw(const CanvasContext& context, ImVec2 size) 
 
     ImDrawList* draw = ImGui::GetWindowDrawList();
     draw->PushClipRect(m_view.origin, add(m_view.origin, size), true);
+    m_clipMin = m_view.origin;
+    m_clipMax = add(m_view.origin, size);
     drawGrid(draw, size);
     drawFrames(context, draw);
     drawLinks(context, layouts, draw);
-    for (size_t i = 0; i < context.graph.nodes.size(); ++i) drawNode(context, layouts, i, draw);
+    m_drawn.clear();
+    for (size_t i = 0; i < context.graph.nodes.size(); ++i)
+        if (drawNode(context, layouts, i, draw)) m_drawn.insert(context.graph.nodes[i].id);
     drawDragFeedback(context, layouts, draw);
     draw->PopClipRect();
 
@@ -521,15 +525,21 @@ void Canvas::drawLinks(const CanvasContext& context, const Layouts& layouts, ImD
             const ImVec2 p3 = m_view.gridToScreen(pin.pos);
             ImVec2 p1, p2;
             linkCurve(p0, p3, m_view.zoom, &p1, &p2);
+            // The curve lies inside its control points' box: off screen, it is not drawn.
+            const ImVec2 lo(std::min({p0.x, p1.x, p2.x, p3.x}) - 4, std::min({p0.y, p1.y, p2.y, p3.y}) - 4);
+            const ImVec2 hi(std::max({p0.x, p1.x, p2.x, p3.x}) + 4, std::max({p0.y, p1.y, p2.y, p3.y}) + 4);
+            if (!onScreen(lo, hi)) continue;
             const std::optional<graph::ValueType> type = outputType(context, link->node, out);
             const bool selected = m_selectedLink && m_selectedLink->node == node.id && m_selectedLink->input == pin.name;
             const ImU32 colour = selected ? IM_COL32(255, 160, 60, 255) : type ? typeColor(*type) : IM_COL32(200, 60, 60, 255);
-            draw->AddBezierCubic(p0, p1, p2, p3, colour, (selected ? 4.0f : 2.5f) * std::max(0.6f, m_view.zoom));
+            // An overview draws a link as a straight line: a curve's segments are most of its cost.
+            if (m_view.zoom < kOverviewZoom) draw->AddLine(p0, p3, colour, selected ? 2.5f : 1.5f);
+            else draw->AddBezierCubic(p0, p1, p2, p3, colour, (selected ? 4.0f : 2.5f) * std::max(0.6f, m_view.zoom));
         }
     }
 }
 
-void Canvas::drawNode(const CanvasContext& context, const Layouts& layouts, size_t index, ImDrawList* draw) const {
+bool Canvas::drawNode(const CanvasContext& context, const Layouts& layouts, size_t index, ImDrawList* draw) const {
     const graph::Node& node = context.graph.nodes[index];
     const NodeLayout& layout = layouts.nodes[index];
     const graph::NodeDefinition* def = layouts.defs[index];
@@ -540,6 +550,12 @@ void Canvas::drawNode(const CanvasContext& context, const Layouts& layouts, size
     const float fontSize = ImGui::GetFontSize() * std::clamp(z, 0.5f, 1.6f);
     ImFont* font = ImGui::GetFont();
     const bool selected = m_selection.count(node.id) > 0;
+    // Off screen (with room for the shadow and the error badge): nothing to draw.
+    if (!onScreen(add(min, ImVec2(-12, -12)), add(max, ImVec2(12, 12)))) return false;
+    // Zoomed far out, text is too small to read and most of a node's vertices: the pins' labels
+    // go below half size, the title below a third.
+    const bool pinLabels = z >= 0.45f, title = z >= 0.3f;
+    if (z < kOverviewZoom) return drawNodeOverview(context, layouts, index, draw), true;
 
     draw->AddRectFilled(add(min, ImVec2(3, 4)), add(max, ImVec2(3, 4)), IM_COL32(0, 0, 0, 70), rounding);
     // A muted node, as in Blender: a red header on a dimmed body.
@@ -548,11 +564,13 @@ void Canvas::drawNode(const CanvasContext& context, const Layouts& layouts, size
     const ImU32 header = node.mute ? IM_COL32(150, 40, 40, 255) : def ? categoryColor(def->category) : IM_COL32(160, 30, 30, 255);
     draw->AddRectFilled(min, headerMax, header, rounding, ImDrawFlags_RoundCornersTop);
     if (node.mute) probe::record("canvas/muted/" + node.id, min, max);
-    draw->PushClipRect(min, ImVec2(headerMax.x - 22.0f * z, headerMax.y), true);
-    std::string title = node.id == node.type || node.type.empty() ? node.id : node.id + "  " + node.type;
-    if (node.mute) title += "  (muted)";
-    draw->AddText(font, fontSize, ImVec2(min.x + 8 * z, min.y + (kHeaderHeight * z - fontSize) * 0.5f), IM_COL32_WHITE, title.c_str());
-    draw->PopClipRect();
+    if (title) {
+        draw->PushClipRect(min, ImVec2(headerMax.x - 22.0f * z, headerMax.y), true);
+        std::string text = node.id == node.type || node.type.empty() ? node.id : node.id + "  " + node.type;
+        if (node.mute) text += "  (muted)";
+        draw->AddText(font, fontSize, ImVec2(min.x + 8 * z, min.y + (kHeaderHeight * z - fontSize) * 0.5f), IM_COL32_WHITE, text.c_str());
+        draw->PopClipRect();
+    }
     draw->AddRect(min, max, selected ? IM_COL32(255, 170, 60, 255) : IM_COL32(20, 20, 20, 255), rounding, 0, selected ? 2.5f : 1.0f);
 
     if (def && !def->outputs.empty()) {
@@ -573,6 +591,7 @@ void Canvas::drawNode(const CanvasContext& context, const Layouts& layouts, size
         const ImVec2 p = m_view.gridToScreen(pin.pos);
         const bool typed = typing && pin.index < static_cast<int>(typing->outputs.size());
         draw->AddCircleFilled(p, kPinRadius * z, typed ? typeColor(typing->outputs[static_cast<size_t>(pin.index)]) : IM_COL32(200, 60, 60, 255));
+        if (!pinLabels) continue;
         const ImVec2 text = font->CalcTextSizeA(fontSize, FLT_MAX, 0.0f, pin.name.c_str());
         draw->AddText(font, fontSize, ImVec2(p.x - text.x - 10 * z, p.y - kRowHeight * z * 0.5f + labelOffset), IM_COL32(220, 220, 220, 255), pin.name.c_str());
     }
@@ -582,6 +601,7 @@ void Canvas::drawNode(const CanvasContext& context, const Layouts& layouts, size
         ImU32 colour = typed ? typeColor(typing->inputs[static_cast<size_t>(pin.index)]) : IM_COL32(200, 60, 60, 255);
         if (m_interaction == Interaction::DraggingLink && !accepts(context, PinRef{node.id, pin.index, false})) colour = withAlpha(colour, 50);
         draw->AddCircleFilled(p, kPinRadius * z, colour);
+        if (!pinLabels) continue;
         const graph::InputValue* value = node.input(pin.name);
         std::string label = pin.name;
         const graph::InputDef& input = def->inputs[static_cast<size_t>(pin.index)];
@@ -610,6 +630,28 @@ void Canvas::drawNode(const CanvasContext& context, const Layouts& layouts, size
             ImGui::EndTooltip();
         }
     }
+    return true;
+}
+
+// Zoomed far out (an overview of a large graph), a node is its box, header and thumbnail: plain
+// rectangles of four vertices each, where the full drawing's rounded corners, outlines, pins and
+// anti-aliased edges take some 150, too small to see at this size and most of a frame on llvmpipe.
+void Canvas::drawNodeOverview(const CanvasContext& context, const Layouts& layouts, size_t index, ImDrawList* draw) const {
+    const graph::Node& node = context.graph.nodes[index];
+    const NodeLayout& layout = layouts.nodes[index];
+    const graph::NodeDefinition* def = layouts.defs[index];
+    const ImVec2 min = m_view.gridToScreen(layout.min), max = m_view.gridToScreen(layout.max);
+    draw->AddRectFilled(min, max, node.mute ? IM_COL32(40, 34, 36, 255) : IM_COL32(48, 48, 52, 255));
+    const ImVec2 headerMax = m_view.gridToScreen(ImVec2(layout.max.x, layout.min.y + kHeaderHeight));
+    draw->AddRectFilled(min, headerMax, node.mute ? IM_COL32(150, 40, 40, 255) : def ? categoryColor(def->category) : IM_COL32(160, 30, 30, 255));
+    if (node.mute) probe::record("canvas/muted/" + node.id, min, max);
+    if (m_selection.count(node.id)) draw->AddRect(min, max, IM_COL32(255, 170, 60, 255), 0.0f, 0, 2.0f);
+    if (layout.hasThumbnail()) {
+        const ImVec2 tmin = m_view.gridToScreen(layout.thumbnailMin), tmax = m_view.gridToScreen(layout.thumbnailMax);
+        if (const ImTextureID texture = context.thumbnail ? context.thumbnail(node.id) : nullptr)
+            draw->AddImage(texture, tmin, tmax, ImVec2(0, 1), ImVec2(1, 0));
+    }
+    if (context.errors.count(node.id)) draw->AddRectFilled(ImVec2(max.x - 8, min.y), ImVec2(max.x, min.y + 8), IM_COL32(220, 40, 40, 255));
 }
 
 void Canvas::drawDragFeedback(const CanvasContext& context, const Layouts& layouts, ImDrawList* draw) const {

@@ -14,6 +14,7 @@
 #include <optional>
 #include <set>
 #include <string>
+#include <unordered_set>
 #include <vector>
 
 #include <imgui.h>
@@ -66,6 +67,8 @@ public:
     void frameAll() { m_frameRequest = Frame::All; }
     const CanvasView& view() const { return m_view; }
     bool thumbnailShown(const std::string& id) const { return !m_hiddenThumbnails.count(id); }
+    // Whether the node was on screen in the last frame drawn (thumbnails are drawn for those only).
+    bool onScreen(const std::string& id) const { return m_drawn.count(id) > 0; }
 
     // Screen positions of a pin and of a node's header, for scripted tests that aim the mouse.
     std::optional<ImVec2> pinScreenPos(const CanvasContext& context, const std::string& node, const std::string& pin,
@@ -110,10 +113,20 @@ private:
     void drawGrid(ImDrawList* draw, ImVec2 size) const;
     void drawFrames(const CanvasContext& context, ImDrawList* draw) const;
     void drawLinks(const CanvasContext& context, const Layouts& layouts, ImDrawList* draw) const;
-    void drawNode(const CanvasContext& context, const Layouts& layouts, size_t index, ImDrawList* draw) const;
+    void drawNodeOverview(const CanvasContext& context, const Layouts& layouts, size_t index, ImDrawList* draw) const;
+    // Below this zoom, nodes and links are drawn plainly (drawNodeOverview).
+    static constexpr float kOverviewZoom = 0.35f;
+    // False when the node is off screen, and nothing was drawn.
+    bool drawNode(const CanvasContext& context, const Layouts& layouts, size_t index, ImDrawList* draw) const;
     void drawDragFeedback(const CanvasContext& context, const Layouts& layouts, ImDrawList* draw) const;
 
     CanvasView m_view;
+    // The canvas's screen rectangle this frame: what lies outside it is not drawn.
+    ImVec2 m_clipMin, m_clipMax;
+    std::unordered_set<std::string> m_drawn;  // the nodes on screen in the last frame
+    bool onScreen(ImVec2 min, ImVec2 max) const {
+        return max.x >= m_clipMin.x && min.x <= m_clipMax.x && max.y >= m_clipMin.y && min.y <= m_clipMax.y;
+    }
     Interaction m_interaction = Interaction::Idle;
     Frame m_frameRequest = Frame::All;
     std::set<std::string> m_selection;

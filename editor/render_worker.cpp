@@ -263,3 +263,4 @@ void RenderWorker::run() {
 }
 
 }  // namespace editor
+

@@ -140,6 +140,7 @@ std::vector<graph::Link> thumbnailRoots(const graph::Graph& graph, const graph::
     for (const graph::Node& node : graph.nodes)
         if (const graph::NodeDefinition* def = registry.resolve(node); def && !def->outputs.empty())
             roots.push_back(graph::Link{node.id, def->outputs.front().name});
+    if (roots.size() > kMaxThumbnailRoots) roots.clear();
     return roots;
 }
 

@@ -33,8 +33,13 @@ struct ThumbnailPlan {
 };
 
 // The nodes a preview program generated with them as roots gives thumbnails for: every node with
-// an output, in the graph's order, each showing its first output.
+// an output, in the graph's order, each showing its first output; none past kMaxThumbnailRoots.
 std::vector<graph::Link> thumbnailRoots(const graph::Graph& graph, const graph::NodeRegistry& registry);
+
+// Past this many nodes the preview's program would compute every node of a large graph, most of
+// which may feed nothing (a 10,000-node program takes llvmpipe minutes): such a graph's preview
+// is its output's program alone, and its thumbnails (of the nodes on screen) a program each.
+constexpr size_t kMaxThumbnailRoots = 256;
 
 // The thumbnails of `nodes` (each shows its first output); nodes with no outputs or no definition
 // get neither an item nor a failure. From `preview`, the preview's current program, when it was

@@ -11,3 +11,7 @@ build-release/tests/bench/render_bench "$@"
 build-release/tests/bench/cache_bench "$@"  # sets up its own Mesa cache folder
 build-release/tests/editor/edit_latency_bench "$@"
 bash tests/bench/idle_cpu.sh build-release/editor/shadegraph-editor  # a real window under Xvfb
+build-release/tests/editor/editor_bench "$@"
+# The canvas drawn for real needs a window: under Xvfb when there is no display.
+if [ -n "${DISPLAY:-}" ]; then build-release/tests/editor/canvas_gl_bench "$@"
+else xvfb-run -a -s "-screen 0 1600x1000x24" build-release/tests/editor/canvas_gl_bench "$@"; fi

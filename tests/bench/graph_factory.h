@@ -64,4 +64,28 @@ inline graph::Graph wideGraph(int n, unsigned seed = 1) {
     return g;
 }
 
+// A grid of n nodes, 20 a row, for the canvas: chains of noise -> multiply -> mix -> one_minus,
+// each chain feeding the next, the last into an output.
+inline graph::Graph gridGraph(int count) {
+    graph::Graph g;
+    g.name = "grid of " + std::to_string(count);
+    const char* types[] = {"noise", "multiply", "mix", "one_minus"};
+    for (int i = 0; i < count; ++i) {
+        graph::Node node;
+        node.id = "n" + std::to_string(i);
+        node.type = types[i % 4];
+        node.pos = {static_cast<double>((i % 20) * 200), static_cast<double>((i / 20) * 160)};
+        if (i > 0 && node.type != "noise")
+            node.setInput(node.type == "one_minus" ? "x" : "a", graph::Link{"n" + std::to_string(i - 1), "value"});
+        g.nodes.push_back(std::move(node));
+    }
+    graph::Node out;
+    out.id = "out";
+    out.type = "output";
+    out.pos = {4200, 0};
+    out.setInput("color", graph::Link{"n" + std::to_string(count - 1), "value"});
+    g.nodes.push_back(std::move(out));
+    return g;
+}
+
 }  // namespace bench

@@ -93,3 +93,22 @@ TEST(ThumbnailPlan, WithoutItEachNodeHasItsCutGraphAndABrokenOneFails) {
 }
 
 }  // namespace
+
+namespace {
+
+using namespace graph;
+
+TEST(ThumbnailPlan, ALargeGraphHasNoSharedRoots) {
+    Graph g;
+    for (size_t i = 0; i <= editor::kMaxThumbnailRoots; ++i) {
+        Node n;
+        n.id = "c" + std::to_string(i);
+        n.type = "color";
+        g.nodes.push_back(n);
+    }
+    EXPECT_TRUE(editor::thumbnailRoots(g, NodeRegistry::builtin()).empty()) << "one past the limit";
+    g.nodes.pop_back();
+    EXPECT_EQ(editor::thumbnailRoots(g, NodeRegistry::builtin()).size(), editor::kMaxThumbnailRoots);
+}
+
+}  // namespace
