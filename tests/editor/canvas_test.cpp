@@ -202,6 +202,24 @@ TEST_F(CanvasTest, UndoInAReopenedSearchFieldDoesNotReplayTheOldText) {
     EXPECT_TRUE(graph.find("noise")) << "the field held exactly what was typed after it reopened";
 }
 
+// What is off screen is not drawn (its thumbnail is not asked for either); what comes into view is.
+TEST_F(CanvasTest, OnlyNodesOnScreenAreDrawn) {
+    graph::Node far;
+    far.id = "far";
+    far.type = "noise";
+    far.pos = {40000, 0};
+    graph.nodes.push_back(far);
+    canvas.select("shade");
+    frames(2);
+    EXPECT_TRUE(canvas.onScreen("shade"));
+    EXPECT_TRUE(canvas.onScreen("base"));
+    EXPECT_FALSE(canvas.onScreen("far"));
+    canvas.select("far");
+    frames(2);
+    EXPECT_TRUE(canvas.onScreen("far"));
+    EXPECT_FALSE(canvas.onScreen("shade"));
+}
+
 TEST(NodeSearch, PendingLinkFiltersToNodesThatAcceptIt) {
     const graph::NodeRegistry& registry = graph::NodeRegistry::builtin();
     const editor::PendingLink vec3Link{"n", "color", graph::ValueType::Vec3};
