@@ -8,6 +8,7 @@
 
 #include "codegen/glsl_check.h"
 #include "editor/imgui_values.h"
+#include "editor/mesh_detail.h"
 #include "editor/probe.h"
 #include "editor/thumbnail_plan.h"
 #include "editor/wake.h"
@@ -21,7 +22,7 @@ render::RenderSettings settingsFor(const graph::Graph& graph, int size, int samp
     render::RenderSettings settings;
     settings.width = settings.height = size;
     settings.samples = samples;
-    settings.detail = graph.preview.detail == "coarse" ? render::MeshDetail::Coarse : render::MeshDetail::Fine;
+    settings.detail = previewDetail(graph, size);
     return settings;
 }
 
@@ -337,6 +338,7 @@ bool PreviewPanel::exportImage(const Document& document, const std::string& path
     job.program = m_live.program();
     job.preview = graph.preview;
     job.settings = settingsFor(graph, size, 4);
+    job.settings.detail = namedDetail(graph);  // a file to keep: the mesh `shadegraph render` draws
     job.exportPath = path;
     m_worker.post(std::move(job));
     return true;

@@ -130,11 +130,6 @@ void planPerNode(const graph::Graph& graph, const graph::NodeRegistry& registry,
 
 }  // namespace
 
-render::MeshDetail thumbnailDetail(const graph::Graph& graph) {
-    if (graph.shading != graph::Shading::Vertex) return render::MeshDetail::Thumbnail;
-    return graph.preview.detail == "coarse" ? render::MeshDetail::Coarse : render::MeshDetail::Fine;
-}
-
 std::vector<graph::Link> thumbnailRoots(const graph::Graph& graph, const graph::NodeRegistry& registry) {
     std::vector<graph::Link> roots;
     for (const graph::Node& node : graph.nodes)

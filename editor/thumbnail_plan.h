@@ -12,7 +12,6 @@
 #include <vector>
 
 #include "codegen/program.h"
-#include "render/renderer.h"
 #include "graph/graph.h"
 #include "graph/node_registry.h"
 
@@ -47,10 +46,6 @@ constexpr size_t kMaxThumbnailRoots = 256;
 // there (what a thumbnail of a graph with errors elsewhere needs), with shape-only sources.
 ThumbnailPlan planThumbnails(const graph::Graph& graph, const graph::NodeRegistry& registry,
                              const std::vector<std::string>& nodes, const codegen::Program* preview);
-
-// The mesh thumbnails are drawn on: a lighter one, unless the graph shades per vertex (then the
-// mesh is part of the look, and the preview's is used).
-render::MeshDetail thumbnailDetail(const graph::Graph& graph);
 
 // Per node of `graph`, a hash of what its value depends on: its type, mute, settings and constants
 // and those of every node upstream of it (function inputs too), never positions or frames.

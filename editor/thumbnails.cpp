@@ -1,6 +1,7 @@
 // Thumbnail generation, requests and results.
 #include "editor/thumbnails.h"
 
+#include "editor/mesh_detail.h"
 #include "editor/node_layout.h"
 #include "editor/thumbnail_plan.h"
 

@@ -31,6 +31,9 @@ constexpr int kCoarseResolution = 16;
 // For pictures of about 64 px: the sphere's silhouette within 0.2 px of a circle, at a tenth of
 // the fine mesh's triangle setup, which is most of a small MSAA draw's cost on llvmpipe.
 constexpr int kThumbnailResolution = 32;
+// For pictures up to about 600 px (the editor's preview): the silhouette within 0.4 px, a quarter
+// of the fine mesh's triangles, whose setup is half of a 512 px MSAA draw on llvmpipe.
+constexpr int kMediumResolution = 64;
 
 // Radius 1. s runs once around the equator (the seam at -Z, s = 0.5 facing +Z), t from the
 // south pole (t = 0, y = -1) to the north pole. resolution x resolution/2 quads. At the poles

@@ -102,9 +102,10 @@ const GpuMesh* Renderer::mesh(const std::string& name, MeshDetail detail, std::s
     auto key = std::make_pair(name, detail);
     auto found = m_meshes.find(key);
     if (found != m_meshes.end()) return found->second.get();
-    const int resolution = detail == MeshDetail::Fine     ? kFineResolution
-                           : detail == MeshDetail::Coarse ? kCoarseResolution
-                                                          : kThumbnailResolution;
+    const int resolution = detail == MeshDetail::Fine        ? kFineResolution
+                           : detail == MeshDetail::Coarse    ? kCoarseResolution
+                           : detail == MeshDetail::Thumbnail ? kThumbnailResolution
+                                                             : kMediumResolution;
     std::optional<Mesh> cpu = makeMesh(name, resolution, error);
     if (!cpu) return nullptr;
     auto gpu = std::make_unique<GpuMesh>(*cpu);

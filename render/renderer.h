@@ -19,8 +19,8 @@
 
 namespace render {
 
-// kFineResolution / kCoarseResolution / kThumbnailResolution
-enum class MeshDetail { Fine, Coarse, Thumbnail };
+// kFineResolution / kCoarseResolution / kThumbnailResolution / kMediumResolution
+enum class MeshDetail { Fine, Coarse, Thumbnail, Medium };
 
 struct RenderSettings {
     int width = 512;

@@ -20,6 +20,7 @@
 #include <benchmark/benchmark.h>
 
 #include "editor/live_program.h"
+#include "editor/mesh_detail.h"
 #include "editor/node_layout.h"
 #include "editor/render_worker.h"
 #include "editor/thumbnail_plan.h"
@@ -63,6 +64,7 @@ public:
         job.preview = graph.preview;
         job.settings.width = job.settings.height = 512;
         job.settings.samples = 4;
+        job.settings.detail = editor::previewDetail(graph, 512);
         const unsigned long long ticket = m_worker.post(std::move(job));
         while (true) {
             for (const editor::RenderResult& r : m_worker.take(editor::RenderKind::Preview))
@@ -86,6 +88,7 @@ public:
         job.preview = graph.preview;
         job.settings.width = job.settings.height = 512;
         job.settings.samples = editor::kPreviewSamples;
+        job.settings.detail = editor::previewDetail(graph, 512);
         const unsigned long long ticket = m_worker.post(std::move(job));
         std::vector<std::string> ids;
         for (const graph::Node& n : graph.nodes) ids.push_back(n.id);
