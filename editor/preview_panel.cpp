@@ -47,34 +47,47 @@ void PreviewPanel::update(const Document& document, const graph::NodeRegistry& r
     if (document.revision() == m_programRevision && m_thumbnailRoots == m_programThumbnailRoots) return;
     m_programRevision = document.revision();
     m_programThumbnailRoots = m_thumbnailRoots;
+    const graph::Graph& graph = document.graph();
+    // Two programs, each compared with its own last version (so that a value edit stays a value
+    // edit): the graph's own, and the one with every node as a root that the thumbnails share.
+    const LiveProgram::Change plain = m_plain.update(graph, registry);
+    LiveProgram::Change shared = LiveProgram::Change::None;
     codegen::Options options;
-    if (m_thumbnailRoots) options.roots = thumbnailRoots(document.graph(), registry);
-    m_lastChange = m_live.update(document.graph(), registry, options);
-    // With the roots the program is the whole graph's (its problems are the same), but a node that
-    // feeds nothing can still take it past a limit, the texture units say: the preview goes on
-    // without them.
-    if (!m_live.ok() && !options.roots.empty())
-        if (const LiveProgram::Change plain = m_live.update(document.graph(), registry); plain != LiveProgram::Change::None)
-            m_lastChange = plain;
+    if (m_thumbnailRoots) options.roots = thumbnailRoots(graph, registry);
+    if (!options.roots.empty()) {
+        shared = m_shared.update(graph, registry, options);
+        if (shared == LiveProgram::Change::Shaders) m_sharedRejected = false;  // new code: worth a try
+    }
+    bool useShared = !options.roots.empty() && m_shared.ok() && !m_sharedRejected;
+    std::vector<graph::Diagnostic> sharedGlslang;
+    if (useShared && (shared == LiveProgram::Change::Shaders || !m_usingShared)) {
+        // A couple of ms in-process (glslang is laxer than Mesa: the driver's verdict still comes).
+        sharedGlslang = codegen::checkWithGlslang(m_shared.program(), graph);
+        dropTrailers(sharedGlslang);
+        // The roots bring in code that does not feed the output (a broken custom node on its own):
+        // the preview goes on without them, and the thumbnails make programs of their own.
+        if (!sharedGlslang.empty()) {
+            m_sharedRejected = true;
+            useShared = false;
+        }
+    }
+    m_lastChange = useShared != m_usingShared ? LiveProgram::Change::Shaders : useShared ? shared : plain;
+    m_usingShared = useShared;
     if (m_lastChange == LiveProgram::Change::Shaders) {
         m_programChanged = true;
-        // A couple of ms in-process (glslang is laxer than Mesa: the driver's verdict still comes).
-        m_programGlslang = m_live.ok() ? codegen::checkWithGlslang(m_live.program(), document.graph()) : std::vector<graph::Diagnostic>();
-        dropTrailers(m_programGlslang);
-        if (!m_programGlslang.empty() && !options.roots.empty()) {
-            // The roots bring in code that does not feed the output (a broken custom node on its
-            // own): the preview goes on without them, and the thumbnails make programs of their own.
-            m_live.update(document.graph(), registry);
-            m_programGlslang = m_live.ok() ? codegen::checkWithGlslang(m_live.program(), document.graph()) : std::vector<graph::Diagnostic>();
+        if (useShared) {
+            m_programGlslang = std::move(sharedGlslang);
+        } else {
+            m_programGlslang = m_plain.ok() ? codegen::checkWithGlslang(m_plain.program(), graph) : std::vector<graph::Diagnostic>();
             dropTrailers(m_programGlslang);
         }
     }
     m_glslang = m_programGlslang;
-    if (m_live.ok()) {
+    if (live().ok()) {
         const std::vector<graph::Diagnostic> detached = checkDetachedCustomCode(document.graph(), registry);
         m_glslang.insert(m_glslang.end(), detached.begin(), detached.end());
     }
-    if (!m_live.ok()) {
+    if (!live().ok()) {
         // Nothing to render: the fallback shows at once, and renders still on their way are dropped.
         m_shownTicket = m_postedTicket;
         m_shownOk = false;
@@ -92,7 +105,7 @@ std::vector<graph::Diagnostic> PreviewPanel::checkDetachedCustomCode(const graph
                                                                      const graph::NodeRegistry& registry) {
     std::vector<graph::Diagnostic> out;
     std::map<std::string, std::vector<graph::Diagnostic>> verdicts;
-    const std::vector<std::string>& inProgram = m_live.program().sourceMap.nodes;  // every node it contains
+    const std::vector<std::string>& inProgram = live().program().sourceMap.nodes;  // every node it contains
     for (const graph::Node& n : graph.nodes) {
         const graph::NodeDefinition* d = registry.resolve(n);
         if (!d || !d->portsFromCode || d->outputs.empty()) continue;
@@ -133,7 +146,7 @@ void PreviewPanel::rebuildNodeErrors() {
     for (const graph::Diagnostic& d : m_glslang)
         if (d.severity == graph::Severity::Error && !d.node.empty()) add(d.node, d.message);
     // The generator's refusals of a custom node's code (arrays the driver could not afford).
-    for (const graph::Diagnostic& d : m_live.diagnostics())
+    for (const graph::Diagnostic& d : live().diagnostics())
         if (d.severity == graph::Severity::Error && d.field == "code" && !d.node.empty()) add(d.node, d.message);
     // The driver usually says again what glslang said, in other words: a node glslang has
     // flagged keeps glslang's message (it has the line in the node's code), and a message on no
@@ -148,6 +161,13 @@ void PreviewPanel::rebuildNodeErrors() {
 
 void PreviewPanel::receive(const RenderResult& result) {
     if (result.ticket <= m_shownTicket) return;
+    if (!result.ok && !result.compileError.messages.empty() && m_usingShared && result.ticket >= m_shaderTicket) {
+        // The driver rejects what glslang let through, in code the roots brought in: the preview
+        // goes on with the graph's own program (update() regenerates now).
+        m_sharedRejected = true;
+        m_programRevision = ~0ull;
+        return;
+    }
     m_shownTicket = result.ticket;
     m_shownOk = result.ok;
     m_shownSeconds = result.seconds;
@@ -162,9 +182,9 @@ void PreviewPanel::receive(const RenderResult& result) {
 }
 
 void PreviewPanel::render(const Document& document, int size) {
-    // Keyed on the revision m_live was made from: an edit made later in this frame (the canvas
+    // Keyed on the revision live() was made from: an edit made later in this frame (the canvas
     // draws before the preview) is posted next frame, with its program.
-    if (!m_live.ok()) return;
+    if (!live().ok()) return;
     const double now = ImGui::GetTime();
     const bool changed = m_programChanged || m_programRevision != m_postedRevision || size != m_postedSize;
     bool draft = false;
@@ -183,7 +203,7 @@ void PreviewPanel::render(const Document& document, int size) {
     const graph::Graph& graph = document.graph();
     RenderJob job;
     job.kind = RenderKind::Preview;
-    job.program = m_live.program();
+    job.program = live().program();
     job.preview = graph.preview;
     // Half the size in each direction: a quarter of the fragments. The multisampling stays, since
     // llvmpipe JIT-compiles a shader again for another sample count.
@@ -207,20 +227,20 @@ void PreviewPanel::drawImage(Document& document, float size) {
     probe::recordItem("preview/image");
     ImDrawList* draw = ImGui::GetWindowDrawList();
     const ImU32 white = IM_COL32(255, 255, 255, 255);
-    if (m_live.ok() && m_shownOk) {
+    if (live().ok() && m_shownOk) {
         draw->AddImage(m_display.imguiId(), min, max, flippedUvMin(), flippedUvMax());
-    } else if (m_live.ok() && m_shownTicket == 0) {
+    } else if (live().ok() && m_shownTicket == 0) {
         draw->AddRectFilled(min, max, IM_COL32(24, 24, 28, 255));  // the first render is on its way
     } else {
         if (!m_checker.valid()) m_checker.makeChecker();
         draw->AddImage(m_checker.imguiId(), min, max, ImVec2(0, 0), ImVec2(size / 64.0f, size / 64.0f));
-        const char* why = !m_live.ok() ? "graph has errors (see Problems)"
+        const char* why = !live().ok() ? "graph has errors (see Problems)"
                           : !m_compileMessages.empty() ? "shader does not compile (see Problems)"
                                                        : m_renderError.c_str();
         draw->AddText(ImVec2(min.x + 8, min.y + 8), white, why);
     }
     // The previous picture stays until the new program is compiled and drawn on the worker.
-    if (m_live.ok() && m_shownTicket < m_shaderTicket) {
+    if (live().ok() && m_shownTicket < m_shaderTicket) {
         const char* note = "compiling shader...";
         const ImVec2 at(min.x + 8, max.y - ImGui::GetTextLineHeight() - 8);
         const ImVec2 text = ImGui::CalcTextSize(note);
@@ -328,14 +348,14 @@ void PreviewPanel::drawControls(Document& document) {
 }
 
 bool PreviewPanel::exportImage(const Document& document, const std::string& path, int size, std::string* error) {
-    if (!m_live.ok()) {
+    if (!live().ok()) {
         if (error) *error = "the graph has errors; see the Problems panel";
         return false;
     }
     const graph::Graph& graph = document.graph();
     RenderJob job;
     job.kind = RenderKind::Export;
-    job.program = m_live.program();
+    job.program = live().program();
     job.preview = graph.preview;
     job.settings = settingsFor(graph, size, 4);
     job.settings.detail = namedDetail(graph);  // a file to keep: the mesh `shadegraph render` draws

@@ -28,13 +28,14 @@ public:
     // Draws the image (dragging orbits, the wheel zooms) and the scene controls.
     void draw(Document& document);
 
-    const LiveProgram& live() const { return m_live; }
+    // The program the preview draws: the graph's own, or the one with the thumbnails' roots.
+    const LiveProgram& live() const { return m_usingShared ? m_shared : m_plain; }
     // Whether the program is generated with every node as a root too (thumbnail_plan.h), so that
     // thumbnails are drawn with it.
     void setThumbnailRoots(bool on) { m_thumbnailRoots = on; }
     // The program the preview draws, when it has the thumbnails' roots; else null.
     const codegen::Program* thumbnailProgram() const {
-        return m_live.ok() && !m_live.program().previewRoots.empty() ? &m_live.program() : nullptr;
+        return m_usingShared && m_shared.ok() ? &m_shared.program() : nullptr;
     }
     // glslang's errors in the current program, each on its node (with the line in a custom node's
     // code), and in custom nodes that do not feed the output yet: known as soon as the graph
@@ -76,9 +77,12 @@ private:
     std::vector<graph::Diagnostic> checkDetachedCustomCode(const graph::Graph& graph, const graph::NodeRegistry& registry);
 
     RenderWorker& m_worker;
-    LiveProgram m_live;
+    LiveProgram m_plain;   // the graph's own program
+    LiveProgram m_shared;  // with every node a root too (thumbnail_plan.h)
     bool m_thumbnailRoots = false;
-    bool m_programThumbnailRoots = false;  // m_thumbnailRoots when m_live was made
+    bool m_programThumbnailRoots = false;  // m_thumbnailRoots when the programs were made
+    bool m_usingShared = false;            // live() is m_shared
+    bool m_sharedRejected = false;         // glslang or the driver refused m_shared's current code
     LiveProgram::Change m_lastChange = LiveProgram::Change::None;
     DisplayTexture m_display;
     DisplayTexture m_checker;

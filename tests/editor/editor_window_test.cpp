@@ -693,6 +693,10 @@ TEST_F(EditorWindow, BrokenCustomCodeThatFeedsNothingStillGetsItsBadge) {
     EXPECT_TRUE(app.preview().renderError().empty()) << app.preview().renderError();
     EXPECT_EQ(app.preview().thumbnailProgram(), nullptr)
         << "the preview's program leaves out the thumbnails' roots, which would bring the broken code in";
+    app.document().execute(graph::setInput("shade", "shininess", graph::Value::scalar(12)));
+    ui.frames(1);
+    EXPECT_EQ(app.preview().lastChange(), editor::LiveProgram::Change::Uniforms)
+        << "with the roots refused, a value edit is still only a value edit";
 
     // Fixed code: the badge goes, and the thumbnails are drawn with the preview's program again.
     app.document().execute(graph::setSetting("loose", "code", graph::Json("void loose(float a, out float b) {\n    b = a * 2.0;\n}\n")));
