@@ -552,10 +552,12 @@ bool Canvas::drawNode(const CanvasContext& context, const Layouts& layouts, size
     const bool selected = m_selection.count(node.id) > 0;
     // Off screen (with room for the shadow and the error badge): nothing to draw.
     if (!onScreen(add(min, ImVec2(-12, -12)), add(max, ImVec2(12, 12)))) return false;
-    // Zoomed far out, text is too small to read and most of a node's vertices: the pins' labels
-    // go below half size, the title below a third.
-    const bool pinLabels = z >= 0.45f, title = z >= 0.3f;
-    if (z < kOverviewZoom) return drawNodeOverview(context, layouts, index, draw), true;
+    if (z < kOverviewZoom) {
+        drawNodeOverview(context, layouts, index, draw);
+        return true;
+    }
+    // Zoomed out, the pins' labels are too small to read and most of a node's vertices.
+    const bool pinLabels = z >= 0.45f;
 
     draw->AddRectFilled(add(min, ImVec2(3, 4)), add(max, ImVec2(3, 4)), IM_COL32(0, 0, 0, 70), rounding);
     // A muted node, as in Blender: a red header on a dimmed body.
@@ -564,13 +566,11 @@ bool Canvas::drawNode(const CanvasContext& context, const Layouts& layouts, size
     const ImU32 header = node.mute ? IM_COL32(150, 40, 40, 255) : def ? categoryColor(def->category) : IM_COL32(160, 30, 30, 255);
     draw->AddRectFilled(min, headerMax, header, rounding, ImDrawFlags_RoundCornersTop);
     if (node.mute) probe::record("canvas/muted/" + node.id, min, max);
-    if (title) {
-        draw->PushClipRect(min, ImVec2(headerMax.x - 22.0f * z, headerMax.y), true);
-        std::string text = node.id == node.type || node.type.empty() ? node.id : node.id + "  " + node.type;
-        if (node.mute) text += "  (muted)";
-        draw->AddText(font, fontSize, ImVec2(min.x + 8 * z, min.y + (kHeaderHeight * z - fontSize) * 0.5f), IM_COL32_WHITE, text.c_str());
-        draw->PopClipRect();
-    }
+    draw->PushClipRect(min, ImVec2(headerMax.x - 22.0f * z, headerMax.y), true);
+    std::string title = node.id == node.type || node.type.empty() ? node.id : node.id + "  " + node.type;
+    if (node.mute) title += "  (muted)";
+    draw->AddText(font, fontSize, ImVec2(min.x + 8 * z, min.y + (kHeaderHeight * z - fontSize) * 0.5f), IM_COL32_WHITE, title.c_str());
+    draw->PopClipRect();
     draw->AddRect(min, max, selected ? IM_COL32(255, 170, 60, 255) : IM_COL32(20, 20, 20, 255), rounding, 0, selected ? 2.5f : 1.0f);
 
     if (def && !def->outputs.empty()) {

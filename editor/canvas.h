@@ -116,6 +116,10 @@ private:
     void drawNodeOverview(const CanvasContext& context, const Layouts& layouts, size_t index, ImDrawList* draw) const;
     // Below this zoom, nodes and links are drawn plainly (drawNodeOverview).
     static constexpr float kOverviewZoom = 0.35f;
+    // Whether a screen rectangle meets the canvas's.
+    bool onScreen(ImVec2 min, ImVec2 max) const {
+        return max.x >= m_clipMin.x && min.x <= m_clipMax.x && max.y >= m_clipMin.y && min.y <= m_clipMax.y;
+    }
     // False when the node is off screen, and nothing was drawn.
     bool drawNode(const CanvasContext& context, const Layouts& layouts, size_t index, ImDrawList* draw) const;
     void drawDragFeedback(const CanvasContext& context, const Layouts& layouts, ImDrawList* draw) const;
@@ -124,9 +128,6 @@ private:
     // The canvas's screen rectangle this frame: what lies outside it is not drawn.
     ImVec2 m_clipMin, m_clipMax;
     std::unordered_set<std::string> m_drawn;  // the nodes on screen in the last frame
-    bool onScreen(ImVec2 min, ImVec2 max) const {
-        return max.x >= m_clipMin.x && min.x <= m_clipMax.x && max.y >= m_clipMin.y && min.y <= m_clipMax.y;
-    }
     Interaction m_interaction = Interaction::Idle;
     Frame m_frameRequest = Frame::All;
     std::set<std::string> m_selection;

@@ -16,8 +16,8 @@ namespace editor {
 
 namespace {
 
-// Thumbnails drawn in one atlas at a time: 16 of 64x64 make a 256x256 draw (~10-30 ms on llvmpipe),
-// which is as long as a preview posted meanwhile waits.
+// Thumbnails drawn in one atlas at a time: 16 of 96x96 (kThumbnailSize) make a 384x384 draw, some
+// 30-60 ms on llvmpipe, which is as long as a preview posted meanwhile waits.
 constexpr size_t kTilesPerDraw = 16;
 
 // Linear light -> the sRGB byte render/srgb.h gives (toByte(linearToSrgb(v)); checked on 150M
@@ -245,6 +245,7 @@ void RenderWorker::run() {
                 k += count;
                 lock.lock();
                 for (RenderResult& result : results) finish(std::move(result));
+                if (haveContext) m_previewPrograms = preview->programs().size();
                 if (m_stop || k == batch.thumbnails.size() || m_pending.count(slot)) break;  // done, or a newer batch waits
                 const bool urgent = std::any_of(m_pending.begin(), m_pending.end(),
                                                 [](const auto& p) { return p.first.first != RenderKind::Thumbnail; });
@@ -263,4 +264,3 @@ void RenderWorker::run() {
 }
 
 }  // namespace editor
-

@@ -6,7 +6,6 @@
 #include <utility>
 
 #include "codegen/codegen.h"
-#include "editor/live_program.h"
 #include "graph/fnv1a.h"
 #include "graph/json_io.h"
 
@@ -82,52 +81,6 @@ std::string hex(unsigned long long x) {
     return text;
 }
 
-void planFromPreview(const graph::Graph& graph, const std::vector<std::pair<std::string, graph::Link>>& roots,
-                     const codegen::Program& preview, const std::string& scene, ThumbnailPlan& plan) {
-    std::unordered_map<std::string, int> rootIndex;
-    for (size_t k = 0; k < preview.previewRoots.size(); ++k) rootIndex.emplace(preview.previewRoots[k], static_cast<int>(k));
-    std::vector<unsigned long long> hashes = upstreamHashes(graph);
-    std::unordered_map<std::string, size_t> index;
-    for (size_t i = 0; i < graph.nodes.size(); ++i) index.emplace(graph.nodes[i].id, i);
-    // The sampler bindings are the program's, shared by all: a texture change redraws them all.
-    std::string common = scene;
-    for (const codegen::SamplerInfo& s : preview.samplers) common += s.resolvedFile + '\n';
-    for (const auto& [node, link] : roots) {
-        auto root = rootIndex.find(node);
-        if (root == rootIndex.end()) continue;  // not a root of this program: no thumbnail from it
-        ThumbnailItem item;
-        item.node = node;
-        item.program = 0;
-        item.root = root->second;
-        item.key = hex(hashes[index.at(node)]) + common;
-        plan.items.push_back(std::move(item));
-    }
-    plan.programs.push_back(preview);
-    plan.shared = true;
-}
-
-void planPerNode(const graph::Graph& graph, const graph::NodeRegistry& registry,
-                 const std::vector<std::pair<std::string, graph::Link>>& roots, const std::string& scene,
-                 ThumbnailPlan& plan) {
-    for (const auto& [node, link] : roots) {
-        codegen::Options options;
-        options.root = link;
-        options.initializeUniforms = false;
-        codegen::Result result = codegen::generate(graph, registry, options);
-        if (!result.ok()) {
-            plan.failed.push_back(node);
-            continue;
-        }
-        ThumbnailItem item;
-        item.node = node;
-        item.program = plan.programs.size();
-        item.key =
-            result.program.vertexSource + result.program.fragmentSource + bindingsKey(result.program) + scene;
-        plan.items.push_back(std::move(item));
-        plan.programs.push_back(std::move(result.program));
-    }
-}
-
 }  // namespace
 
 std::vector<graph::Link> thumbnailRoots(const graph::Graph& graph, const graph::NodeRegistry& registry) {
@@ -139,20 +92,61 @@ std::vector<graph::Link> thumbnailRoots(const graph::Graph& graph, const graph::
     return roots;
 }
 
-ThumbnailPlan planThumbnails(const graph::Graph& graph, const graph::NodeRegistry& registry,
-                             const std::vector<std::string>& nodes, const codegen::Program* preview) {
-    std::vector<std::pair<std::string, graph::Link>> roots;
-    for (const std::string& id : nodes) {
-        const graph::Node* node = graph.find(id);
-        const graph::NodeDefinition* def = node ? registry.resolve(*node) : nullptr;
-        if (!def || def->outputs.empty()) continue;
-        roots.emplace_back(id, graph::Link{id, def->outputs.front().name});
-    }
-    ThumbnailPlan plan;
-    if (roots.empty()) return plan;
+std::vector<ThumbnailItem> thumbnailKeys(const graph::Graph& graph, const graph::NodeRegistry& registry,
+                                         const std::vector<std::string>& nodes) {
+    const std::vector<unsigned long long> hashes = upstreamHashes(graph);
+    std::unordered_map<std::string, size_t> index;
+    for (size_t i = 0; i < graph.nodes.size(); ++i) index.emplace(graph.nodes[i].id, i);
     const std::string scene = sceneKey(graph);
-    if (preview && !preview->previewRoots.empty()) planFromPreview(graph, roots, *preview, scene, plan);
-    else planPerNode(graph, registry, roots, scene, plan);
+    std::vector<ThumbnailItem> items;
+    for (const std::string& id : nodes) {
+        auto at = index.find(id);
+        if (at == index.end()) continue;
+        const graph::NodeDefinition* def = registry.resolve(graph.nodes[at->second]);
+        if (!def || def->outputs.empty()) continue;
+        ThumbnailItem item;
+        item.node = id;
+        item.key = hex(hashes[at->second]) + scene;
+        items.push_back(std::move(item));
+    }
+    return items;
+}
+
+ThumbnailPlan planThumbnails(const graph::Graph& graph, const graph::NodeRegistry& registry,
+                             std::vector<ThumbnailItem> items, const codegen::Program* preview) {
+    ThumbnailPlan plan;
+    if (preview && !preview->previewRoots.empty()) {
+        std::unordered_map<std::string, int> rootIndex;
+        for (size_t k = 0; k < preview->previewRoots.size(); ++k) rootIndex.emplace(preview->previewRoots[k], static_cast<int>(k));
+        for (ThumbnailItem& item : items) {
+            auto root = rootIndex.find(item.node);
+            if (root == rootIndex.end()) {  // not a root of this program (not a node with an output)
+                plan.failed.push_back(item.node);
+                continue;
+            }
+            item.program = 0;
+            item.root = root->second;
+            plan.items.push_back(std::move(item));
+        }
+        plan.programs.push_back(*preview);
+        plan.shared = true;
+        return plan;
+    }
+    for (ThumbnailItem& item : items) {
+        const graph::Node* node = graph.find(item.node);
+        const graph::NodeDefinition* def = node ? registry.resolve(*node) : nullptr;
+        codegen::Options options;
+        if (def && !def->outputs.empty()) options.root = graph::Link{item.node, def->outputs.front().name};
+        options.initializeUniforms = false;
+        codegen::Result result = options.root ? codegen::generate(graph, registry, options) : codegen::Result{};
+        if (!options.root || !result.ok()) {
+            plan.failed.push_back(item.node);
+            continue;
+        }
+        item.program = plan.programs.size();
+        plan.programs.push_back(std::move(result.program));
+        plan.items.push_back(std::move(item));
+    }
     return plan;
 }
 

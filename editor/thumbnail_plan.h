@@ -1,11 +1,10 @@
 // What the node thumbnails of a graph need the render worker to draw, and a key per thumbnail that
 // changes exactly when its picture would. No GL and no ImGui: the editor and the benchmarks share it.
 //
-// Why the preview's program: on llvmpipe each new program costs 50-300 ms of compile and JIT
-// (and another JIT per sample count), so a program per thumbnail made a topology edit cost
-// seconds of thumbnails, and the next edit's preview waited behind them. The preview's program
-// is generated with every thumbnail's node as a root (codegen's Options::roots): the worker has
-// built it for the preview already, and draws the thumbnails with it as tiles of one atlas.
+// The thumbnails are drawn with the preview's program, generated with every node as a root
+// (codegen's Options::roots): the worker has built it for the preview already, and draws them as
+// tiles of one atlas, where a program per thumbnail would cost each a compile and an llvmpipe JIT.
+// A graph with an error somewhere, or a large one (kMaxThumbnailRoots), has a program per node.
 #pragma once
 
 #include <string>
@@ -19,14 +18,14 @@ namespace editor {
 
 struct ThumbnailItem {
     std::string node;
+    std::string key;     // what its picture depends on (upstreamHashes, scene), whichever program draws it
     size_t program = 0;  // index into ThumbnailPlan::programs
-    int root = 0;        // the renderer's previewRoot for it (Shared programs)
-    std::string key;     // sources, values and scene as far as its picture depends on them
+    int root = 0;        // the renderer's previewRoot for it (a shared program)
 };
 
 struct ThumbnailPlan {
     std::vector<codegen::Program> programs;
-    std::vector<ThumbnailItem> items;  // in the order of `nodes` given
+    std::vector<ThumbnailItem> items;  // to draw, in the order given
     std::vector<std::string> failed;   // nodes whose part of the graph does not generate
     bool shared = false;               // the preview's program, for all items
 };
@@ -40,12 +39,15 @@ std::vector<graph::Link> thumbnailRoots(const graph::Graph& graph, const graph::
 // is its output's program alone, and its thumbnails (of the nodes on screen) a program each.
 constexpr size_t kMaxThumbnailRoots = 256;
 
-// The thumbnails of `nodes` (each shows its first output); nodes with no outputs or no definition
-// get neither an item nor a failure. From `preview`, the preview's current program, when it was
-// generated with thumbnailRoots (the nodes among its roots); else a program per node, the graph cut
-// there (what a thumbnail of a graph with errors elsewhere needs), with shape-only sources.
+// The thumbnails of `nodes` that exist and have an output, with their keys: cheap (no codegen),
+// so that only those whose key changed are planned.
+std::vector<ThumbnailItem> thumbnailKeys(const graph::Graph& graph, const graph::NodeRegistry& registry,
+                                         const std::vector<std::string>& nodes);
+
+// Programs for `items`: the preview's current program when it was generated with thumbnailRoots,
+// else the graph cut at each node (its first output), with shape-only sources.
 ThumbnailPlan planThumbnails(const graph::Graph& graph, const graph::NodeRegistry& registry,
-                             const std::vector<std::string>& nodes, const codegen::Program* preview);
+                             std::vector<ThumbnailItem> items, const codegen::Program* preview);
 
 // Per node of `graph`, a hash of what its value depends on: its type, mute, settings and constants
 // and those of every node upstream of it (function inputs too), never positions or frames.

@@ -1,6 +1,8 @@
 // Thumbnail generation, requests and results.
 #include "editor/thumbnails.h"
 
+#include <set>
+
 #include "editor/mesh_detail.h"
 #include "editor/node_layout.h"
 #include "editor/thumbnail_plan.h"
@@ -8,7 +10,7 @@
 namespace editor {
 
 bool Thumbnails::orphaned(const Entry& entry) {
-    return !entry.key.empty() && entry.shownKey != entry.key && entry.postedTicket <= entry.shownTicket;
+    return entry.wanted && entry.shownKey != entry.key && entry.postedTicket <= entry.shownTicket;
 }
 
 void Thumbnails::update(const Document& document, const graph::NodeRegistry& registry,
@@ -51,32 +53,35 @@ void Thumbnails::update(const Document& document, const graph::NodeRegistry& reg
     if (document.revision() == m_revision && shown == m_shown) return;
     m_revision = document.revision();
     m_shown = std::move(shown);
-    ThumbnailPlan plan = planThumbnails(graph, registry, ids, preview);
-    std::map<std::string, Entry> next;
-    auto keep = [&](const std::string& id) -> Entry& {
-        Entry& entry = next[id];
-        if (auto old = m_entries.find(id); old != m_entries.end()) entry = std::move(old->second);
-        return entry;
-    };
-    for (const std::string& id : plan.failed) {
-        Entry& entry = keep(id);
-        entry.ok = false;
-        entry.key.clear();
-        entry.postedKey.clear();
-        entry.shownKey.clear();
-        entry.postedTicket = entry.shownTicket;  // nothing on its way
-    }
-    // Something new to draw: a batch of every thumbnail not on show yet, the in-flight ones too (a
-    // newer batch drops what is left of the one in hand).
+    // Entries stay while their node exists, on screen or not: a node scrolled back into view shows
+    // its picture at once, and is redrawn only if its key changed meanwhile.
+    std::set<std::string> existing;
+    for (const graph::Node& node : graph.nodes) existing.insert(node.id);
+    for (auto it = m_entries.begin(); it != m_entries.end();) it = existing.count(it->first) ? std::next(it) : m_entries.erase(it);
+    std::vector<ThumbnailItem> items = thumbnailKeys(graph, registry, ids);
+    std::set<std::string> wantedNow;
+    for (auto& [id, entry] : m_entries) entry.wanted = false;
     bool changed = false;
-    for (const ThumbnailItem& item : plan.items) {
-        Entry& entry = keep(item.node);
+    for (const ThumbnailItem& item : items) {
+        Entry& entry = m_entries[item.node];
         entry.key = item.key;
+        entry.wanted = true;
+        wantedNow.insert(item.node);
         changed = changed || entry.key != entry.postedKey || orphaned(entry);
     }
-    m_entries = std::move(next);
     if (!changed) return;
 
+    // A batch of every thumbnail on screen not on show yet, the in-flight ones too (a newer batch
+    // drops what is left of the one in hand), each generated only now.
+    std::vector<ThumbnailItem> toDraw;
+    for (ThumbnailItem& item : items)
+        if (m_entries[item.node].shownKey != item.key) toDraw.push_back(std::move(item));
+    ThumbnailPlan plan = planThumbnails(graph, registry, std::move(toDraw), preview);
+    for (const std::string& id : plan.failed) {
+        Entry& entry = m_entries[id];
+        entry.ok = false;
+        entry.shownKey = entry.key;  // nothing to try again until what it depends on changes
+    }
     RenderJob job;
     job.kind = RenderKind::Thumbnail;
     job.preview = graph.preview;
@@ -86,17 +91,17 @@ void Thumbnails::update(const Document& document, const graph::NodeRegistry& reg
     // program again for another one.
     job.settings.samples = plan.shared ? kPreviewSamples : 1;
     job.sharedProgram = plan.shared;
-    for (ThumbnailItem& item : plan.items)
-        if (m_entries[item.node].shownKey != item.key) job.thumbnails.push_back(std::move(item));
+    std::set<std::string> inBatch;
+    for (const ThumbnailItem& item : plan.items) inBatch.insert(item.node);
+    job.thumbnails = std::move(plan.items);
     job.programs = std::move(plan.programs);
     // Even with nothing in it: it drops what is left of the batch in hand, stale now.
     const unsigned long long ticket = m_worker.post(std::move(job));
     m_lastPosted = ticket;
     for (auto& [id, entry] : m_entries) {
-        entry.postedKey = entry.key;
-        // On show already (an edit and its undo), or nothing to show: nothing is on its way.
-        const bool inBatch = !entry.key.empty() && entry.shownKey != entry.key;
-        entry.postedTicket = inBatch ? ticket : entry.shownTicket;
+        // Off screen, nothing is on its way for it (the batch in hand goes): asked for again when back.
+        entry.postedKey = wantedNow.count(id) ? entry.key : std::string();
+        entry.postedTicket = inBatch.count(id) ? ticket : entry.shownTicket;
     }
 }
 

@@ -23,7 +23,7 @@ public:
     explicit Thumbnails(RenderWorker& worker) : m_worker(worker) {}
 
     // Takes finished thumbnails, and asks for those of the nodes `wanted` says yes to that are
-    // out of date (the worker renders them after the preview, newest request per node). `preview`:
+    // out of date (the worker renders them after the preview, in one batch). `preview`:
     // the preview's program for this revision of the document, if it has one (see thumbnail_plan.h).
     void update(const Document& document, const graph::NodeRegistry& registry,
                 const std::function<bool(const std::string&)>& wanted, const codegen::Program* preview);
@@ -40,7 +40,8 @@ private:
         unsigned long long postedTicket = 0;
         unsigned long long shownTicket = 0;
         std::unique_ptr<DisplayTexture> texture;
-        bool ok = false;  // the cut graph generates and its last render succeeded
+        bool ok = false;       // the cut graph generates and its last render succeeded
+        bool wanted = false;   // on screen with its thumbnail on, at the last plan
     };
     // Its picture is not its key's, and no batch on its way has it.
     static bool orphaned(const Entry& entry);

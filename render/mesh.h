@@ -28,8 +28,8 @@ struct Mesh {
 // silhouette smooth at 1024 px; kCoarseResolution shows Gouraud shading's facets and highlights.
 constexpr int kFineResolution = 128;
 constexpr int kCoarseResolution = 16;
-// For pictures of about 64 px: the sphere's silhouette within 0.2 px of a circle, at a tenth of
-// the fine mesh's triangle setup, which is most of a small MSAA draw's cost on llvmpipe.
+// For pictures of about 100 px (thumbnails): the sphere's silhouette within 0.2 px of a circle, at
+// a sixteenth of the fine mesh's triangles, whose setup is most of a small MSAA draw on llvmpipe.
 constexpr int kThumbnailResolution = 32;
 // For pictures up to about 600 px (the editor's preview): the silhouette within 0.4 px, a quarter
 // of the fine mesh's triangles, whose setup is half of a 512 px MSAA draw on llvmpipe.

@@ -92,8 +92,11 @@ public:
         const unsigned long long ticket = m_worker.post(std::move(job));
         std::vector<std::string> ids;
         for (const graph::Node& n : graph.nodes) ids.push_back(n.id);
-        editor::ThumbnailPlan plan = editor::planThumbnails(
-            graph, graph::NodeRegistry::builtin(), ids, mode == ThumbnailPrograms::Shared ? &m_live.program() : nullptr);
+        std::vector<editor::ThumbnailItem> changed;
+        for (editor::ThumbnailItem& item : editor::thumbnailKeys(graph, graph::NodeRegistry::builtin(), ids))
+            if (m_shownKeys[item.node] != item.key) changed.push_back(std::move(item));
+        editor::ThumbnailPlan plan = editor::planThumbnails(graph, graph::NodeRegistry::builtin(), std::move(changed),
+                                                            mode == ThumbnailPrograms::Shared ? &m_live.program() : nullptr);
         editor::RenderJob batch;
         batch.kind = editor::RenderKind::Thumbnail;
         batch.preview = graph.preview;
@@ -101,8 +104,7 @@ public:
         batch.settings.samples = plan.shared ? editor::kPreviewSamples : 1;
         batch.settings.detail = editor::thumbnailDetail(graph);
         batch.sharedProgram = plan.shared;
-        for (editor::ThumbnailItem& item : plan.items)
-            if (m_shownKeys[item.node] != item.key) batch.thumbnails.push_back(std::move(item));
+        batch.thumbnails = std::move(plan.items);
         size_t waiting = batch.thumbnails.size();
         batch.programs = std::move(plan.programs);
         const unsigned long long batchTicket = m_worker.post(std::move(batch));

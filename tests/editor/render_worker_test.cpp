@@ -68,8 +68,8 @@ protected:
         job.sharedProgram = true;
         job.programs.push_back(live.program());
         for (size_t k = 0; k < count; ++k)
-            job.thumbnails.push_back({prefix + std::to_string(k), 0, static_cast<int>(k % options.roots.size()),
-                                      "key " + std::to_string(k)});
+            job.thumbnails.push_back(
+                {prefix + std::to_string(k), "key " + std::to_string(k), 0, static_cast<int>(k % options.roots.size())});
         return job;
     }
     static editor::RenderJob previewJob(const graph::Graph& graph) {
@@ -232,7 +232,7 @@ TEST_F(RenderWorkerTest, ShutsDownWithWorkPending) {
     editor::RenderJob job = previewJob(editor::starterGraph());
     job.kind = editor::RenderKind::Thumbnail;
     job.programs.push_back(job.program);
-    for (int i = 0; i < 20; ++i) job.thumbnails.push_back({"n" + std::to_string(i), 0, 0, "key"});
+    for (int i = 0; i < 20; ++i) job.thumbnails.push_back({"n" + std::to_string(i), "key", 0, 0});
     worker->post(std::move(job));
     const auto start = std::chrono::steady_clock::now();
     worker.reset();  // finishes at most the job in hand

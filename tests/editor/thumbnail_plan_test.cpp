@@ -72,19 +72,33 @@ TEST(ThumbnailPlan, FromThePreviewsProgramEveryRootIsATileOfIt) {
     ASSERT_EQ(options.roots.size(), 4u) << "every node with an output; the output node has none";
     const codegen::Result preview = codegen::generate(g, NodeRegistry::builtin(), options);
     ASSERT_TRUE(preview.ok());
-    const editor::ThumbnailPlan plan = editor::planThumbnails(g, NodeRegistry::builtin(), {"s", "alone", "out"}, &preview.program);
+    std::vector<editor::ThumbnailItem> items = editor::thumbnailKeys(g, NodeRegistry::builtin(), {"s", "alone", "out"});
+    ASSERT_EQ(items.size(), 2u) << "the output node has no thumbnail";
+    EXPECT_NE(items[0].key, items[1].key);
+    const std::string keyOfS = items[0].key;
+    const editor::ThumbnailPlan plan = editor::planThumbnails(g, NodeRegistry::builtin(), std::move(items), &preview.program);
     EXPECT_TRUE(plan.shared);
     ASSERT_EQ(plan.programs.size(), 1u);
-    ASSERT_EQ(plan.items.size(), 2u) << "the output node has no thumbnail";
+    ASSERT_EQ(plan.items.size(), 2u);
     EXPECT_EQ(plan.items[0].node, "s");
+    EXPECT_EQ(plan.items[0].key, keyOfS);
     EXPECT_EQ(plan.items[0].root, 2);
     EXPECT_EQ(plan.items[1].root, 3);
-    EXPECT_NE(plan.items[0].key, plan.items[1].key);
+}
+
+TEST(ThumbnailPlan, KeysAreTheSameWhicheverProgramDrawsThem) {
+    Graph g = parsed(kGraph);
+    const auto before = editor::thumbnailKeys(g, NodeRegistry::builtin(), {"s"});
+    g.find("s")->pos = {900, 900};
+    EXPECT_EQ(before[0].key, editor::thumbnailKeys(g, NodeRegistry::builtin(), {"s"})[0].key) << "a move is no change";
+    g.preview.background = {1, 0, 0};
+    EXPECT_NE(before[0].key, editor::thumbnailKeys(g, NodeRegistry::builtin(), {"s"})[0].key) << "the scene is";
 }
 
 TEST(ThumbnailPlan, WithoutItEachNodeHasItsCutGraphAndABrokenOneFails) {
     const Graph g = parsed(std::string(kGraph) + R"(, {"id": "broken", "type": "multiply", "inputs": {"a": {"link": "nowhere.value"}}})");
-    const editor::ThumbnailPlan plan = editor::planThumbnails(g, NodeRegistry::builtin(), {"h", "alone", "broken"}, nullptr);
+    const editor::ThumbnailPlan plan =
+        editor::planThumbnails(g, NodeRegistry::builtin(), editor::thumbnailKeys(g, NodeRegistry::builtin(), {"h", "alone", "broken"}), nullptr);
     EXPECT_FALSE(plan.shared);
     ASSERT_EQ(plan.items.size(), 2u);
     EXPECT_EQ(plan.programs.size(), 2u);
