@@ -81,6 +81,8 @@ int main(int argc, char** argv) {
                         "leave images that exist already (a killed batch resumes; images are only ever written whole)");
     renderCmd->add_option("--variations", render.variations,
                           "N images of each graph, its unconnected numeric inputs random within their UI ranges (name_v0000.png, ...)");
+    renderCmd->add_option("--vary", render.vary,
+                          "vary only this input, in its UI range or in min:max: node.input[=min:max] (repeatable; with --variations)");
     renderCmd->add_option("--seed", render.seed, "the variations' seed: the same seed gives the same values (default 0)");
     renderCmd->add_option("--sweep", render.sweep,
                           "a sweep file: lists or ranges per input, as a grid or zipped (an image per point: name_s0000.png, ...)");

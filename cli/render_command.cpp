@@ -196,7 +196,8 @@ nlohmann::ordered_json manifestLine(const Job& job, const RenderArgs& args, cons
 }
 
 int renderOne(const Job& job, const RenderArgs& args, const std::vector<graph::Override>& commandLine,
-              const graph::Sweep& sweep, render::Renderer& renderer, std::vector<graph::SampledValue>* sampled) {
+              const std::vector<graph::VaryInput>& vary, const graph::Sweep& sweep, render::Renderer& renderer,
+              std::vector<graph::SampledValue>* sampled) {
     std::vector<graph::Override> overrides = commandLine;
     if (job.sweep >= 0) {
         const auto& point = sweep.points[static_cast<size_t>(job.sweep)];
@@ -209,7 +210,7 @@ int renderOne(const Job& job, const RenderArgs& args, const std::vector<graph::O
     if (loaded.ok() && job.variation >= 0) {
         // Sampled first, so that --set (applied next) fixes what it names; those are not sampled.
         *sampled = graph::sampleVariation(loaded.graph, graph::NodeRegistry::builtin(), args.seed,
-                                          static_cast<unsigned long long>(job.variation));
+                                          static_cast<unsigned long long>(job.variation), vary, &problems);
         sampled->erase(std::remove_if(sampled->begin(), sampled->end(),
                                       [&](const graph::SampledValue& v) {
                                           return std::any_of(overrides.begin(), overrides.end(), [&](const graph::Override& o) {
@@ -219,7 +220,10 @@ int renderOne(const Job& job, const RenderArgs& args, const std::vector<graph::O
                        sampled->end());
         graph::applySamples(loaded.graph, *sampled);
     }
-    if (loaded.ok() && !overrides.empty()) problems = graph::applyOverrides(loaded.graph, graph::NodeRegistry::builtin(), overrides);
+    if (loaded.ok() && !overrides.empty() && !graph::hasErrors(problems)) {
+        const std::vector<graph::Diagnostic> set = graph::applyOverrides(loaded.graph, graph::NodeRegistry::builtin(), overrides);
+        problems.insert(problems.end(), set.begin(), set.end());
+    }
     if (loaded.ok() && !graph::hasErrors(problems)) problems = graph::validateGraph(loaded.graph, graph::NodeRegistry::builtin());
     if (loaded.ok() && args.confine) {
         const std::vector<graph::Diagnostic> outside = graph::checkConfinement(loaded.graph, graph::NodeRegistry::builtin());
@@ -373,6 +377,20 @@ int runRender(const RenderArgs& args) {
         std::fprintf(stderr, "error: --size must be between 1 and 8192\n");
         return kUsage;
     }
+    if (!args.vary.empty() && args.variations <= 0) {
+        std::fprintf(stderr, "error: --vary names inputs for --variations N, which is not given\n");
+        return kUsage;
+    }
+    std::vector<graph::VaryInput> vary;
+    for (const std::string& text : args.vary) {
+        std::string error;
+        std::optional<graph::VaryInput> parsed = graph::parseVaryInput(text, &error);
+        if (!parsed) {
+            std::fprintf(stderr, "error: %s\n", error.c_str());
+            return kUsage;
+        }
+        vary.push_back(std::move(*parsed));
+    }
     std::vector<graph::Override> overrides;
     for (const std::string& text : args.overrides) {
         std::string error;
@@ -500,7 +518,7 @@ int runRender(const RenderArgs& args) {
         watchdog.start(i, failed, worst);
         // One graph's failure of the system kind (memory) fails that graph, not the batch.
         try {
-            code = renderOne(job, args, overrides, sweep, renderer, &sampled);
+            code = renderOne(job, args, overrides, vary, sweep, renderer, &sampled);
         } catch (const std::exception& e) {
             std::fprintf(stderr, "%s%s: error: %s\n", progress ? "\r\033[K" : "", file.c_str(), e.what());
         }

@@ -22,6 +22,7 @@ struct RenderArgs {
     bool skipExisting = false;  // an image already there is a job done (images are written atomically)
     std::string manifest;       // the manifest file; "" beside the images (cli/manifest.h), "none" for none
     int variations = 0;         // > 0: that many images of each graph, its inputs sampled (graph/variations.h)
+    std::vector<std::string> vary;  // --vary node.input[=min:max]: only these inputs vary (graph/variations.h)
     std::string sweep;          // a sweep file (graph/sweep.h): an image per point of it ("" for none)
     std::string frames;         // "A:B": frames A to B, both included, at time frame / fps ("" for one image)
     double fps = 24.0;

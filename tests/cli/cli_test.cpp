@@ -494,6 +494,50 @@ TEST(Cli, RenderVariationsAreReproducibleFromTheSeedAndStayInTheirRanges) {
     std::filesystem::remove_all(dir);
 }
 
+// --vary names what varies: only those inputs, each in the range given or its UI range, the same
+// value for an input as without --vary when the range is the same; a bad --vary is an error naming it.
+TEST(Cli, RenderVaryVariesOnlyTheNamedInputsInTheirRanges) {
+    const auto dir = std::filesystem::temp_directory_path() / ("sg_cli_vary_" + std::to_string(::getpid()));
+    std::filesystem::remove_all(dir);
+    const std::string graph = example("bumpy_orange.json");
+    const std::string common = " --size 16 --samples 1 -q --variations 3 --seed 5";
+    auto valuesIn = [](const std::filesystem::path& folder) {
+        std::map<long, nlohmann::json> values;
+        std::ifstream in(folder / "manifest.jsonl");
+        for (std::string line; std::getline(in, line);) {
+            const nlohmann::json entry = nlohmann::json::parse(line);
+            values[entry["variation"].get<long>()] = entry["values"];
+        }
+        return values;
+    };
+    ASSERT_EQ(run("render " + graph + " -o " + (dir / "all").string() + common).code, 0);
+    const CliRun some = run("render " + graph + " -o " + (dir / "some").string() + common +
+                            " --vary bump.strength=0.1:0.2 --vary shade.shininess");
+    ASSERT_EQ(some.code, 0) << some.output;
+    const auto all = valuesIn(dir / "all"), named = valuesIn(dir / "some");
+    ASSERT_EQ(named.size(), 3u);
+    for (const auto& [variation, values] : named) {
+        EXPECT_EQ(values.size(), 2u) << values.dump();
+        const double strength = values.at("bump.strength").get<double>();
+        EXPECT_GE(strength, 0.1);
+        EXPECT_LE(strength, 0.2);
+        EXPECT_EQ(values.at("shade.shininess"), all.at(variation).at("shade.shininess")) << "its UI range: the same value";
+    }
+    for (const char* bad : {"bump", "bump.strength=1", "bump.strength=2:1", "bump.strength=a:b"}) {
+        const CliRun r = run("render " + graph + " -o " + (dir / "bad").string() + common + " --vary " + bad);
+        EXPECT_EQ(r.code, 2) << bad << ": " << r.output;
+        EXPECT_NE(r.output.find(std::string("--vary ") + bad), std::string::npos) << r.output;
+    }
+    for (const char* wrong : {"ghost.value", "bump.nothing", "bump.height"}) {
+        const CliRun r = run("render " + graph + " -o " + (dir / "wrong").string() + common + " --vary " + wrong);
+        EXPECT_EQ(r.code, 1) << wrong << ": " << r.output;
+        EXPECT_NE(r.output.find(std::string("--vary ") + wrong), std::string::npos) << r.output;
+        EXPECT_FALSE(std::filesystem::exists(dir / "wrong" / "bumpy_orange_v0000.png")) << "no image for a graph in error";
+    }
+    EXPECT_EQ(run("render " + graph + " -o " + (dir / "x").string() + " --vary bump.strength").code, 2) << "--vary without --variations";
+    std::filesystem::remove_all(dir);
+}
+
 // --frames A:B --fps F renders frame k at time k / F: frame 3 at 4 fps of a graph showing `time`
 // is, byte for byte, the same graph showing the constant 0.75.
 TEST(Cli, RenderFramesDrawTheGraphAtTimeFrameOverFps) {
