@@ -151,6 +151,7 @@ unsigned long long RenderWorker::post(RenderJob job) {
 void RenderWorker::cancel(RenderKind kind, const std::string& node) {
     std::lock_guard<std::mutex> lock(m_mutex);
     m_pending.erase(Slot(kind, node));
+    if (m_inHand == Slot(kind, node)) m_inHandCancelled = true;  // a batch stops at its next draw
 }
 
 std::vector<RenderResult> RenderWorker::take(RenderKind kind) {
@@ -217,6 +218,8 @@ void RenderWorker::run() {
             Pending job = std::move(next->second);
             m_pending.erase(next);
             m_busy = true;
+            m_inHand = slot;
+            m_inHandCancelled = false;
             lock.unlock();
 
             if (job.job.kind != RenderKind::Thumbnail) {
@@ -246,7 +249,8 @@ void RenderWorker::run() {
                 lock.lock();
                 for (RenderResult& result : results) finish(std::move(result));
                 if (haveContext) m_previewPrograms = preview->programs().size();
-                if (m_stop || k == batch.thumbnails.size() || m_pending.count(slot)) break;  // done, or a newer batch waits
+                // Done, cancelled, or a newer batch waits.
+                if (m_stop || k == batch.thumbnails.size() || m_inHandCancelled || m_pending.count(slot)) break;
                 const bool urgent = std::any_of(m_pending.begin(), m_pending.end(),
                                                 [](const auto& p) { return p.first.first != RenderKind::Thumbnail; });
                 if (urgent) {

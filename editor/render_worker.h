@@ -89,7 +89,7 @@ public:
     // Queues `job` in place of any pending job of the same kind and node; returns its ticket
     // (increasing across all jobs).
     unsigned long long post(RenderJob job);
-    // Drops the pending job of this kind and node, if there is one.
+    // Drops the pending job of this kind and node, if there is one, and the rest of a batch in hand.
     void cancel(RenderKind kind, const std::string& node = "");
     // Finished results of `kind` not taken yet, oldest first; of each (kind, node) only the newest
     // is kept.
@@ -122,6 +122,8 @@ private:
     size_t m_previewPrograms = 0;
     size_t m_rendered = 0;
     bool m_busy = false;
+    Slot m_inHand;                   // the slot of the job in hand
+    bool m_inHandCancelled = false;  // cancel() named it: a batch stops at its next draw
     bool m_stop = false;
     std::thread m_thread;  // last: it starts once everything above exists
 };

@@ -227,6 +227,24 @@ TEST_F(RenderWorkerTest, APreviewGoesBeforeTheRestOfABatch) {
     EXPECT_EQ(thumbnails, count) << "and the batch resumed after it";
 }
 
+// A cancelled batch (a document closed) stops at its next atlas, even the one in hand.
+TEST_F(RenderWorkerTest, CancellingABatchStopsTheOneInHand) {
+    std::unique_ptr<editor::RenderWorker> worker = makeWorker();
+    const size_t count = 800;
+    worker->post(thumbnailBatch(count, "n"));
+    size_t thumbnails = 0;
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+    while (thumbnails == 0 && std::chrono::steady_clock::now() < deadline) {
+        thumbnails += worker->take(editor::RenderKind::Thumbnail).size();
+        std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
+    ASSERT_GT(thumbnails, 0u) << "the batch has begun";
+    worker->cancel(editor::RenderKind::Thumbnail);
+    ASSERT_TRUE(waitIdle(*worker));
+    thumbnails += worker->take(editor::RenderKind::Thumbnail).size();
+    EXPECT_LT(thumbnails, count / 2) << "the rest of the batch was dropped";
+}
+
 TEST_F(RenderWorkerTest, ShutsDownWithWorkPending) {
     std::unique_ptr<editor::RenderWorker> worker = makeWorker();
     editor::RenderJob job = previewJob(editor::starterGraph());
