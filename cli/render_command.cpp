@@ -360,6 +360,23 @@ private:
     std::chrono::steady_clock::time_point m_deadline;
 };
 
+// Each of `texts` through `parse` (which says why it refuses one) into `out`; false, having said
+// why, at the first it refuses.
+template <typename T>
+bool parseEach(const std::vector<std::string>& texts, std::optional<T> (*parse)(const std::string&, std::string*),
+               std::vector<T>& out) {
+    for (const std::string& text : texts) {
+        std::string error;
+        std::optional<T> parsed = parse(text, &error);
+        if (!parsed) {
+            std::fprintf(stderr, "error: %s\n", error.c_str());
+            return false;
+        }
+        out.push_back(std::move(*parsed));
+    }
+    return true;
+}
+
 }  // namespace
 
 int runRender(const RenderArgs& args) {
@@ -382,25 +399,9 @@ int runRender(const RenderArgs& args) {
         return kUsage;
     }
     std::vector<graph::VaryInput> vary;
-    for (const std::string& text : args.vary) {
-        std::string error;
-        std::optional<graph::VaryInput> parsed = graph::parseVaryInput(text, &error);
-        if (!parsed) {
-            std::fprintf(stderr, "error: %s\n", error.c_str());
-            return kUsage;
-        }
-        vary.push_back(std::move(*parsed));
-    }
     std::vector<graph::Override> overrides;
-    for (const std::string& text : args.overrides) {
-        std::string error;
-        std::optional<graph::Override> parsed = graph::parseOverride(text, &error);
-        if (!parsed) {
-            std::fprintf(stderr, "error: %s\n", error.c_str());
-            return kUsage;
-        }
-        overrides.push_back(std::move(*parsed));
-    }
+    if (!parseEach(args.vary, graph::parseVaryInput, vary) || !parseEach(args.overrides, graph::parseOverride, overrides))
+        return kUsage;
     std::optional<std::pair<long, long>> frames;
     if (!args.frames.empty()) {
         frames = parseFrames(args.frames);

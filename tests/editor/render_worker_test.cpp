@@ -72,6 +72,16 @@ protected:
                 {prefix + std::to_string(k), "key " + std::to_string(k), 0, static_cast<int>(k % options.roots.size())});
         return job;
     }
+    // Waits (up to a minute) for the first thumbnails of a batch; how many came.
+    static size_t firstThumbnails(editor::RenderWorker& worker) {
+        size_t thumbnails = 0;
+        const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+        while (thumbnails == 0 && std::chrono::steady_clock::now() < deadline) {
+            thumbnails += worker.take(editor::RenderKind::Thumbnail).size();
+            std::this_thread::sleep_for(std::chrono::milliseconds(1));
+        }
+        return thumbnails;
+    }
     static editor::RenderJob previewJob(const graph::Graph& graph) {
         editor::LiveProgram live;
         live.update(graph, graph::NodeRegistry::builtin());
@@ -206,15 +216,11 @@ TEST_F(RenderWorkerTest, APreviewGoesBeforeTheRestOfABatch) {
     std::unique_ptr<editor::RenderWorker> worker = makeWorker();
     const size_t count = 800;  // 50 atlases
     worker->post(thumbnailBatch(count, "n"));
-    size_t thumbnails = 0;
-    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
-    while (thumbnails == 0 && std::chrono::steady_clock::now() < deadline) {
-        thumbnails += worker->take(editor::RenderKind::Thumbnail).size();
-        std::this_thread::sleep_for(std::chrono::milliseconds(1));
-    }
+    size_t thumbnails = firstThumbnails(*worker);
     ASSERT_GT(thumbnails, 0u) << "the batch has begun";
     worker->post(previewJob(editor::starterGraph()));
     bool preview = false;
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
     while (!preview && std::chrono::steady_clock::now() < deadline) {
         preview = !worker->take(editor::RenderKind::Preview).empty();
         std::this_thread::sleep_for(std::chrono::milliseconds(1));
@@ -232,12 +238,7 @@ TEST_F(RenderWorkerTest, CancellingABatchStopsTheOneInHand) {
     std::unique_ptr<editor::RenderWorker> worker = makeWorker();
     const size_t count = 800;
     worker->post(thumbnailBatch(count, "n"));
-    size_t thumbnails = 0;
-    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
-    while (thumbnails == 0 && std::chrono::steady_clock::now() < deadline) {
-        thumbnails += worker->take(editor::RenderKind::Thumbnail).size();
-        std::this_thread::sleep_for(std::chrono::milliseconds(1));
-    }
+    size_t thumbnails = firstThumbnails(*worker);
     ASSERT_GT(thumbnails, 0u) << "the batch has begun";
     worker->cancel(editor::RenderKind::Thumbnail);
     ASSERT_TRUE(waitIdle(*worker));

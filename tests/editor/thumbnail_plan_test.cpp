@@ -39,7 +39,7 @@ TEST(UpstreamHashes, AValueChangesItsNodeAndWhatIsDownstreamOnly) {
     EXPECT_EQ(before[at(g, "alone")], after[at(g, "alone")]);
 }
 
-TEST(UpstreamHashes, PositionsFramesAndIdsElsewhereChangeNothing) {
+TEST(UpstreamHashes, PositionsAndFramesChangeNothing) {
     Graph g = parsed(kGraph);
     const auto before = editor::upstreamHashes(g);
     g.find("s")->pos = {400, 300};
