@@ -5,11 +5,13 @@
 #include <cassert>
 #include <charconv>
 #include <cmath>
+#include <memory>
 #include <unordered_map>
 #include <unordered_set>
 
 #include "codegen/code_cost.h"
 #include "codegen/text.h"
+#include "graph/groups.h"
 #include "graph/string_table.h"
 #include "graph/validate.h"
 #include "shaders/embedded.h"
@@ -142,6 +144,12 @@ public:
         m_text.reserve(bytes);
         m_nodes.reserve(lines);
     }
+    // Another emitter's whole lines, with their source-map entries (the current line must be empty).
+    void append(const Emitter& other) {
+        m_text += other.source();
+        m_nodes.insert(m_nodes.end(), other.m_nodes.begin(), other.m_nodes.end());
+        m_lineStart = m_text.size();
+    }
     std::string_view source() const { return m_text.view(); }
     const std::vector<int>& nodes() const { return m_nodes; }
 
@@ -231,13 +239,42 @@ struct FunctionInput {
 constexpr size_t kPlainUniformLimit = 512;
 constexpr const char* kPackedArray = "u_params";
 
+// What one program's generators share: the main graph's and each group's write one set of names,
+// uniforms, samplers, source-map entries, node code and functions.
+struct Shared {
+    const graph::Graph* file = nullptr;  // the whole graph: its groups
+    std::shared_ptr<const graph::NodeRegistry> types;  // the graph's node types, its groups' included
+    std::vector<Diagnostic> diagnostics;
+    NameTable names;
+    std::vector<UniformInfo> uniforms;
+    std::vector<int> uniformEntries;  // per uniform: its node's source-map entry
+    std::vector<SamplerInfo> samplers;
+    std::vector<int> samplerEntries;  // per sampler: its node's source-map entry
+    std::vector<std::string> mapIds;  // the source map's table of node ids
+    std::unordered_map<const std::string*, Template> templates;  // by the template text's address
+    // The node code the program needs: shared modules, each definition's GLSL once (with the
+    // source-map entry of its first node), and the GLSL version all of it needs.
+    std::vector<std::string> libs;
+    std::vector<const NodeDefinition*> defs;
+    std::vector<int> defEntries;
+    int version = 330;
+    // Functions outside main(): every prototype first, so that any function may call any other.
+    Emitter prototypes;
+    Emitter functions;
+    std::unordered_map<std::string, std::string> groupFunctions;  // group name -> its GLSL function
+};
+
 class Generator {
 public:
-    Generator(const graph::Graph& g, const graph::NodeRegistry& r, const Options& o) : m_graph(g), m_registry(r), m_options(o) {}
+    // The main graph's generator.
+    Generator(const graph::Graph& g, const graph::NodeRegistry& r, const Options& o, Shared& shared)
+        : Generator(g, r, o, shared, nullptr, "") {}
 
     Result run() {
         Result result;
         m_diagnostics = graph::validateGraph(m_graph, m_registry, &m_typing, /*checkFiles=*/false);
+        m_shared.file = &m_graph;
+        m_shared.types = m_typing.types;
         m_used.assign(m_typing.outputTypes.size(), false);
         m_uniformFor.assign(m_typing.links.size(), -1);
         m_mapEntries.assign(m_graph.nodes.size(), kNoNode);
@@ -257,8 +294,8 @@ public:
         p.graphStage = m_graph.shading == graph::Shading::Vertex ? Stage::Vertex : Stage::Fragment;
         reserve();
         nameEverything();
-        p.glslVersion = version();
-        StageCode graphStage = emitGraphStage(p.graphStage, p.glslVersion);
+        StageCode graphStage = emitGraphStage(p.graphStage);
+        p.glslVersion = m_shared.version;
         StageCode fixedStage = emitFixedStage(p.graphStage);
         for (const graph::Link& root : m_options.roots) p.previewRoots.push_back(root.node);
         if (m_packedSlots > 0) {
@@ -279,6 +316,103 @@ public:
     }
 
 private:
+    // A group's generator: `g` is its nodes as a graph, `r` their types (graph/groups.h).
+    Generator(const graph::Graph& g, const graph::NodeRegistry& r, const Options& o, Shared& shared,
+              const graph::Group* group, std::string pathPrefix)
+        : m_graph(g), m_registry(r), m_options(o), m_shared(shared), m_group(group), m_pathPrefix(std::move(pathPrefix)),
+          m_diagnostics(shared.diagnostics), m_names(shared.names), m_uniforms(shared.uniforms),
+          m_uniformEntries(shared.uniformEntries), m_samplers(shared.samplers), m_samplerEntries(shared.samplerEntries),
+          m_mapIds(shared.mapIds), m_templates(shared.templates) {
+        if (group) {
+            Text prefix;
+            appendIdentifierPart(prefix, group->name);
+            m_namePrefix = prefix.str() + "_";
+        }
+    }
+
+    using GroupRole = NodeDefinition::GroupRole;
+    GroupRole role(size_t i) const { return def(i) ? def(i)->groupRole : GroupRole::None; }
+
+    // The GLSL parameter of a group's input k (`input`) or output k: "gi0_scale", "go0_normal".
+    std::string groupParameter(bool input, size_t k) const {
+        const graph::GroupPort& port = input ? m_group->inputs[k] : m_group->outputs[k];
+        Text name;
+        name += input ? "gi" : "go";
+        appendInt(name, k);
+        name += '_';
+        appendIdentifierPart(name, port.name);
+        return name.str();
+    }
+
+    // The group's nodes as `void name(vec2 st, inputs, out outputs)` (with the prototype), and
+    // the functions of their function inputs, into the shared functions. Its problems were
+    // reported by the graph's validation.
+    void emitGroupFunction(const std::string& name) {
+        graph::validateGraph(m_graph, m_registry, &m_typing, /*checkFiles=*/false);
+        m_used.assign(m_typing.outputTypes.size(), false);
+        m_uniformFor.assign(m_typing.links.size(), -1);
+        m_mapEntries.assign(m_graph.nodes.size(), kNoNode);
+        findPassThroughs();
+        if (!findRoot()) return;
+        order();
+        nameEverything();
+        Text params;
+        params += "vec2 st";
+        for (size_t k = 0; k < m_group->inputs.size(); ++k) {
+            const std::string parameter = groupParameter(true, k);
+            m_extraParams += ", " + std::string(graph::typeName(m_group->inputs[k].type)) + " " + parameter;
+            m_extraArgs += ", " + parameter;
+        }
+        params += m_extraParams;
+        for (size_t k = 0; k < m_group->outputs.size(); ++k) {
+            params += ", out ";
+            params += graph::typeName(m_group->outputs[k].type);
+            params += ' ';
+            params += groupParameter(false, k);
+        }
+        const int owner = mapEntry(m_roots.front());
+        m_shared.prototypes << "void " << name << "(" << params.view() << ");";
+        m_shared.prototypes.endLine(owner);
+        Emitter body;
+        body << "void " << name << "(" << params.view() << ") {  // group ";
+        appendQuoted(body.text(), m_group->name);
+        body.endLine(owner);
+        const Scope scope{"st"};
+        for (size_t i : m_order) emitNode(body, i, scope);
+        body.line("}", owner);
+        emitFunctionInputs();
+        m_shared.functions.append(body);
+        collectCode();
+    }
+
+    // The GLSL function of group `group` (generated on first use), called by node `instance`.
+    std::string groupFunction(const std::string& group, size_t instance) {
+        auto it = m_shared.groupFunctions.find(group);
+        if (it != m_shared.groupFunctions.end()) return it->second;
+        m_base.clear();
+        m_base += "g_";
+        appendIdentifierPart(m_base, group);
+        const std::string name = claimName(m_base.view());
+        m_shared.groupFunctions.emplace(group, name);  // before its nodes: validation refused cycles
+        const graph::Group* g = m_shared.file->findGroup(group);
+        const graph::Graph body = graph::groupBody(*m_shared.file, *g);
+        const graph::NodeRegistry types = graph::bodyRegistry(*g, *m_shared.types);
+        Generator(body, types, m_options, m_shared, g, m_pathPrefix + m_graph.nodes[instance].id + "/").emitGroupFunction(name);
+        return name;
+    }
+
+    // group_output's inputs, assigned to the group function's out parameters.
+    void emitGroupOutput(Emitter& body, size_t i, const Scope& scope) {
+        const NodeDefinition* d = def(i);
+        const int node = mapEntry(i);
+        for (size_t k = 0; k < d->inputs.size(); ++k) {
+            Text value;
+            appendArgument(value, i, k, scope);
+            body << "    " << groupParameter(false, k) << " = " << value.view() << ";";
+            body.endLine(node);
+        }
+    }
+
     void fail(const std::string& message, const std::string& node = "", const std::string& field = "") {
         Diagnostic d;
         d.message = message;
@@ -301,7 +435,7 @@ private:
         int& entry = m_mapEntries[i];
         if (entry == kNoNode) {
             entry = static_cast<int>(m_mapIds.size());
-            m_mapIds.push_back(m_graph.nodes[i].id);
+            m_mapIds.push_back(m_pathPrefix + m_graph.nodes[i].id);
         }
         return entry;
     }
@@ -318,6 +452,12 @@ private:
         for (size_t i = 0; i < m_graph.nodes.size(); ++i) {
             const NodeDefinition* d = def(i);
             if (!d || !m_typing.typed[i] || d->outputs.empty()) continue;
+            if (d->groupRole == GroupRole::Input) {  // its outputs are the group function's parameters
+                m_passThrough[i] = true;
+                for (size_t k = 0; k < d->outputs.size(); ++k)
+                    m_aliases[m_typing.firstOutput[i] + k] = groupParameter(true, k);
+                continue;
+            }
             const bool muted = m_graph.nodes[i].mute && !d->isOutput;
             bool passes = true;
             for (size_t k = 0; k < d->outputs.size(); ++k) {
@@ -354,8 +494,8 @@ private:
     // The node outputs the program previews (Options::root, or each of Options::roots), or else
     // the graph's output node: m_roots, what main() starts from.
     bool findRoot() {
-        std::vector<graph::Link> previews = m_options.roots;
-        if (previews.empty() && m_options.root) previews.push_back(*m_options.root);
+        std::vector<graph::Link> previews = m_group ? std::vector<graph::Link>() : m_options.roots;
+        if (previews.empty() && m_options.root && !m_group) previews.push_back(*m_options.root);
         for (const graph::Link& link : previews) {
             const int root = m_typing.indexOf(link.node);
             const NodeDefinition* d = root < 0 ? nullptr : def(static_cast<size_t>(root));
@@ -366,7 +506,7 @@ private:
             m_roots.push_back(static_cast<size_t>(root));
             m_previews.push_back(link);
         }
-        if (m_options.roots.empty() && m_options.root) return true;
+        if (!m_group && m_options.roots.empty() && m_options.root) return true;
         // The graph's output node: main() computes it first (with several roots, the default).
         for (size_t i = 0; i < m_graph.nodes.size(); ++i)
             if (const NodeDefinition* d = def(i); d && d->isOutput) {
@@ -448,7 +588,10 @@ private:
         std::unordered_set<std::string> relevant;
         for (size_t i : m_allNodes) relevant.insert(m_graph.nodes[i].id);
         m_diagnostics.erase(std::remove_if(m_diagnostics.begin(), m_diagnostics.end(),
-                                           [&](const Diagnostic& d) { return !relevant.count(d.node); }),
+                                           [&](const Diagnostic& d) {
+                                               // "skin/n": inside the group that instance "skin" uses
+                                               return !relevant.count(d.node) && !relevant.count(d.node.substr(0, d.node.find('/')));
+                                           }),
                             m_diagnostics.end());
     }
 
@@ -478,6 +621,7 @@ private:
         for (size_t i : m_allNodes) {
             m_base.clear();
             m_base += "n_";
+            m_base += m_namePrefix;
             appendIdentifierPart(m_base, m_graph.nodes[i].id);
             m_idents[i] = m_names.claim(m_base.view());
         }
@@ -494,16 +638,29 @@ private:
     // A unique name for a uniform, sampler or function (names that leave the generator as strings).
     std::string claimName(std::string_view base) { return std::string(m_names[m_names.claim(base)]); }
 
-    int version() const {
-        int v = 330;
+    // The node code this graph's nodes need, into the shared lists: modules, each definition's
+    // GLSL once, the GLSL version. After the nodes are emitted, so that source-map entries are
+    // numbered as lines appear.
+    void collectCode() {
+        auto addLib = [&](const std::string& lib) {
+            if (std::find(m_shared.libs.begin(), m_shared.libs.end(), lib) == m_shared.libs.end()) m_shared.libs.push_back(lib);
+        };
         for (size_t i : m_allNodes) {
-            if (m_passThrough[i]) continue;
+            // No call, or no code of its own (a group's code is its function; its nodes collect theirs).
+            if (m_passThrough[i] || role(i) != GroupRole::None) continue;
             const NodeDefinition* d = def(i);
-            v = std::max(v, d->glslVersion);
+            m_shared.version = std::max(m_shared.version, d->glslVersion);
+            for (const auto& lib : d->uses) addLib(lib);
             for (size_t k = 0; k < d->outputs.size(); ++k)
-                if (outputUsed(i, k)) v = std::max(v, d->outputs[k].glslVersion);
+                if (outputUsed(i, k)) {
+                    m_shared.version = std::max(m_shared.version, d->outputs[k].glslVersion);
+                    for (const auto& lib : d->outputs[k].uses) addLib(lib);
+                }
+            if (std::find(m_shared.defs.begin(), m_shared.defs.end(), d) == m_shared.defs.end()) {
+                m_shared.defs.push_back(d);
+                m_shared.defEntries.push_back(mapEntry(i));
+            }
         }
-        return v;
     }
 
     void appendOutputVar(Text& out, size_t node, const std::string& output) const {
@@ -564,7 +721,7 @@ private:
         u.name = claimName(prefixedName(n, in.name));
         u.type = shape;
         for (int c = 0; c < value.size; ++c) u.value[c] = static_cast<float>(value.v[c]);
-        u.node = n.id;
+        u.node = m_pathPrefix + n.id;
         u.input = in.name;
         slot = static_cast<int>(m_uniforms.size());
         m_uniforms.push_back(std::move(u));
@@ -576,6 +733,7 @@ private:
     std::string_view prefixedName(const Node& n, const std::string& name) {
         m_base.clear();
         m_base += "u_";
+        m_base += m_namePrefix;
         appendIdentifierPart(m_base, n.id);
         m_base += '_';
         m_base += name;
@@ -594,7 +752,7 @@ private:
         const NodeDefinition* d = def(i);
         SamplerInfo s;
         s.name = claimName(prefixedName(n, sampler));
-        s.node = n.id;
+        s.node = m_pathPrefix + n.id;
         auto setting = [&](const char* name, std::string& into) {
             if (const graph::SettingDef* sd = d->findSetting(name)) into = graph::settingValue(n, *sd);
         };
@@ -662,6 +820,7 @@ private:
             out += function;
             out += '(';
             appendExpanded(out, sample, i, args, scope);
+            out += m_extraArgs;
             out += ')';
         }
     }
@@ -670,6 +829,7 @@ private:
     // subgraph has its own texture coordinate); no code, only a comment for a muted node.
     void emitPassThrough(Emitter& body, size_t i, const Scope& scope) {
         const NodeDefinition* d = def(i);
+        if (d->groupRole == GroupRole::Input) return;  // names its parameters, in every scope
         if (m_graph.nodes[i].mute) {
             body << "    // node ";
             appendQuoted(body.text(), m_graph.nodes[i].id);
@@ -692,6 +852,7 @@ private:
 
     void emitNode(Emitter& body, size_t i, const Scope& scope) {
         if (m_passThrough[i]) return emitPassThrough(body, i, scope);
+        if (role(i) == GroupRole::Output) return emitGroupOutput(body, i, scope);
         const Node& n = m_graph.nodes[i];
         const NodeDefinition* d = def(i);
         const int node = mapEntry(i);
@@ -709,7 +870,7 @@ private:
                                         graph::asLink(*n.input(d->inputs[k].name));
             if (!linkedFunction) appendArgument(args[k], i, k, scope);
         }
-        if (!d->function.empty()) emitCall(body, i, scope);
+        if (!d->function.empty() || d->groupRole == GroupRole::Instance) emitCall(body, i, scope);
         for (size_t k = 0; k < d->outputs.size(); ++k) {
             const OutputDef& out = d->outputs[k];
             if (out.expr.empty() || !outputUsed(i, k)) continue;
@@ -736,8 +897,14 @@ private:
             body << ";";
             body.endLine(node);
         }
-        body << "    " << d->function << "(";
         const char* separator = "";
+        if (d->groupRole == GroupRole::Instance) {  // a group's function takes the texture coordinate first
+            const std::string function = groupFunction(d->type, i);
+            body << "    " << function << "(" << scope.texcoord;
+            separator = ", ";
+        } else {
+            body << "    " << d->function << "(";
+        }
         auto separate = [&] {
             body << separator;
             separator = ", ";
@@ -764,7 +931,39 @@ private:
         body.endLine(node);
     }
 
-    StageCode emitGraphStage(Stage stage, int glslVersion) {
+    // Each function input's subgraph as a function of the texture coordinate (and in a group, of
+    // the group's inputs), into the shared functions.
+    void emitFunctionInputs() {
+        for (const auto& f : m_functions) {
+            m_shared.prototypes << graph::typeName(def(f.node)->inputs[f.input].type.fixed) << " " << f.name << "(vec2 st"
+                                << m_extraParams << ");";
+            m_shared.prototypes.endLine(mapEntry(f.node));
+        }
+        const Scope functionScope{"st"};
+        for (const auto& f : m_functions) {
+            Emitter functions;  // whole: a group called in it appends its own function meanwhile
+            const InputDef& in = def(f.node)->inputs[f.input];
+            const int owner = mapEntry(f.node);
+            functions << graph::typeName(in.type.fixed) << " " << f.name << "(vec2 st" << m_extraParams << ") {  // input ";
+            appendQuoted(functions.text(), in.name);
+            functions << " of node ";
+            appendQuoted(functions.text(), m_pathPrefix + m_graph.nodes[f.node].id);
+            functions << " as a function of (s, t)";
+            functions.endLine(owner);
+            for (size_t i : f.order) emitNode(functions, i, functionScope);
+            const graph::LinkTarget& t = m_typing.link(f.node, f.input);
+            const size_t src = static_cast<size_t>(t.node);
+            const graph::Coercion c = graph::coercion(outputType(t), in.type.fixed);
+            functions << "    return " << c.prefix;
+            appendOutputVar(functions.text(), src, def(src)->outputs[static_cast<size_t>(t.output)].name);
+            functions << c.suffix << ";";
+            functions.endLine(owner);
+            functions.line("}", owner);
+            m_shared.functions.append(functions);
+        }
+    }
+
+    StageCode emitGraphStage(Stage stage) {
         // Body first: it decides which uniforms and samplers exist.
         Emitter body;
         // About what a math node takes (two lines, 100 bytes): an estimate against growth by
@@ -794,63 +993,22 @@ private:
             body.endLine(mapEntry(root));
         }
         if (selector) body.line("    }");
-        // Each function input's subgraph, with the texture coordinate as its parameter.
-        Emitter functions;
-        for (const auto& f : m_functions) {  // prototypes: a function's subgraph may call another's
-            functions << graph::typeName(def(f.node)->inputs[f.input].type.fixed) << " " << f.name << "(vec2 st);";
-            functions.endLine(mapEntry(f.node));
-        }
-        const Scope functionScope{"st"};
-        for (const auto& f : m_functions) {
-            const InputDef& in = def(f.node)->inputs[f.input];
-            const int owner = mapEntry(f.node);
-            functions << graph::typeName(in.type.fixed) << " " << f.name << "(vec2 st) {  // input ";
-            appendQuoted(functions.text(), in.name);
-            functions << " of node ";
-            appendQuoted(functions.text(), m_graph.nodes[f.node].id);
-            functions << " as a function of (s, t)";
-            functions.endLine(owner);
-            for (size_t i : f.order) emitNode(functions, i, functionScope);
-            const graph::LinkTarget& t = m_typing.link(f.node, f.input);
-            const size_t src = static_cast<size_t>(t.node);
-            const graph::Coercion c = graph::coercion(outputType(t), in.type.fixed);
-            functions << "    return " << c.prefix;
-            appendOutputVar(functions.text(), src, def(src)->outputs[static_cast<size_t>(t.output)].name);
-            functions << c.suffix << ";";
-            functions.endLine(owner);
-            functions.line("}", owner);
-        }
+        emitFunctionInputs();
+        collectCode();
 
         Emitter e;  // the header
         e.reserve(64 * 1024 + 96 * m_uniforms.size(), 1024 + m_uniforms.size());  // shared code, a line per uniform
-        e.line("#version " + std::to_string(glslVersion) + " core");
+        e.line("#version " + std::to_string(m_shared.version) + " core");
         e.line("// generated by shadegraph from " + quoted(m_graph.name) + " - do not edit");
         e.block(*shaders::findEmbedded("lib/scene.glsl"));
         e.block(*libText("context", stage));
 
-        std::vector<std::string> libs;
-        std::vector<const NodeDefinition*> defs;
-        std::vector<size_t> firstUse;
-        for (size_t i : m_allNodes) {
-            if (m_passThrough[i]) continue;  // no call: neither its GLSL nor its modules
-            const NodeDefinition* d = def(i);
-            for (const auto& lib : d->uses)
-                if (std::find(libs.begin(), libs.end(), lib) == libs.end()) libs.push_back(lib);
-            for (size_t k = 0; k < d->outputs.size(); ++k)
-                if (outputUsed(i, k))
-                    for (const auto& lib : d->outputs[k].uses)
-                        if (std::find(libs.begin(), libs.end(), lib) == libs.end()) libs.push_back(lib);
-            if (std::find(defs.begin(), defs.end(), d) == defs.end()) {
-                defs.push_back(d);
-                firstUse.push_back(i);
-            }
-        }
-        for (const auto& lib : libs) {
+        for (const auto& lib : m_shared.libs) {
             if (auto t = libText(lib, stage)) e.block(*t);
             else fail("node definitions use missing shader module \"" + lib + "\" (shaders/lib/" + lib + ".glsl)");
         }
-        for (size_t k = 0; k < defs.size(); ++k)
-            if (!defs[k]->glsl.empty()) e.block(defs[k]->glsl, mapEntry(firstUse[k]));
+        for (size_t k = 0; k < m_shared.defs.size(); ++k)
+            if (!m_shared.defs[k]->glsl.empty()) e.block(m_shared.defs[k]->glsl, m_shared.defEntries[k]);
 
         if (m_uniforms.size() > kPlainUniformLimit) declarePackedUniforms(e);
         else declarePlainUniforms(e);
@@ -864,7 +1022,7 @@ private:
         mainBegin.line("void main() {");
         mainBegin.line("    sg_init_context();");
         mainEnd.line("}");
-        return join({&e, &functions, &mainBegin, &body, &mainEnd});
+        return join({&e, &m_shared.prototypes, &m_shared.functions, &mainBegin, &body, &mainEnd});
     }
 
     static void appendLiteral(Text& out, const UniformInfo& u) {
@@ -956,7 +1114,13 @@ private:
     const graph::Graph& m_graph;
     const graph::NodeRegistry& m_registry;
     const Options& m_options;
-    std::vector<Diagnostic> m_diagnostics;
+    Shared& m_shared;
+    const graph::Group* m_group;  // the group whose nodes these are; null for the main graph
+    std::string m_pathPrefix;     // "skin/" inside the group reached through instance "skin"
+    std::string m_namePrefix;     // a group's identifier and "_", before its nodes' GLSL names
+    std::string m_extraParams;    // in a group: its inputs, which function inputs' functions take too
+    std::string m_extraArgs;      // and pass on
+    std::vector<Diagnostic>& m_diagnostics;
     graph::GraphTyping m_typing;  // also the id index, definitions and resolved links
     std::vector<size_t> m_roots;         // main()'s starting nodes: the previewed ones, or the output node
     std::vector<graph::Link> m_previews;  // per previewed root: its output (empty: the graph's output node)
@@ -971,22 +1135,23 @@ private:
     std::vector<size_t> m_idents;       // per node: its GLSL name ("n_<id>"), a number in m_names
     std::vector<Text> m_args;           // the current node's argument expressions
     Text m_base;                        // the name being built for a claim
-    NameTable m_names;
-    std::vector<UniformInfo> m_uniforms;
-    std::vector<int> m_uniformEntries;  // per uniform: its node's source-map entry
+    NameTable& m_names;
+    std::vector<UniformInfo>& m_uniforms;
+    std::vector<int>& m_uniformEntries;
     int m_packedSlots = 0;
-    std::vector<SamplerInfo> m_samplers;
-    std::vector<int> m_samplerEntries;  // per sampler: its node's source-map entry
+    std::vector<SamplerInfo>& m_samplers;
+    std::vector<int>& m_samplerEntries;
     std::vector<int> m_mapEntries;       // per node: its source-map entry, or kNoNode before its first line
-    std::vector<std::string> m_mapIds;   // the source map's table of node ids
+    std::vector<std::string>& m_mapIds;
     std::unordered_map<std::string, std::string> m_samplerNames;
-    std::unordered_map<const std::string*, Template> m_templates;  // by the template text's address
+    std::unordered_map<const std::string*, Template>& m_templates;
 };
 
 }  // namespace
 
 Result generate(const graph::Graph& graph, const graph::NodeRegistry& registry, const Options& options) {
-    Result result = Generator(graph, registry, options).run();
+    Shared shared;
+    Result result = Generator(graph, registry, options, shared).run();
     if (!result.ok()) return result;
     if (result.program.samplers.size() > kMaxTextureUnits) {
         graph::Diagnostic d;

@@ -35,7 +35,8 @@ std::vector<const graph::NodeDefinition*> searchNodes(const graph::NodeRegistry&
                                                       const std::optional<PendingLink>& pending) {
     const std::string needle = lower(filter);
     std::vector<const graph::NodeDefinition*> out;
-    for (const graph::NodeDefinition& def : registry.all()) {
+    for (const graph::NodeDefinition* each : registry.everyDefinition()) {
+        const graph::NodeDefinition& def = *each;
         if (pending && acceptingInput(def, pending->type) < 0) continue;
         if (!needle.empty() && lower(def.type).find(needle) == std::string::npos &&
             lower(def.category).find(needle) == std::string::npos)

@@ -3,6 +3,7 @@ add_library(shadegraph_graph STATIC
   commands.cpp
   diagnostic.cpp
   graph.cpp
+  groups.cpp
   json_io.cpp
   json_locate.cpp
   node_definition.cpp

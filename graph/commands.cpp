@@ -383,9 +383,9 @@ private:
     T m_value, m_old;
 };
 
-class Group : public Command {
+class Compound : public Command {
 public:
-    Group(std::string label, std::vector<CommandPtr> commands) : m_label(std::move(label)), m_commands(std::move(commands)) {}
+    Compound(std::string label, std::vector<CommandPtr> commands) : m_label(std::move(label)), m_commands(std::move(commands)) {}
     void apply(Graph& g) override {
         for (auto& c : m_commands) c->apply(g);
     }
@@ -454,7 +454,7 @@ CommandPtr setShading(Shading shading) {
 }
 
 CommandPtr group(std::string label, std::vector<CommandPtr> commands) {
-    return std::make_unique<Group>(std::move(label), std::move(commands));
+    return std::make_unique<Compound>(std::move(label), std::move(commands));
 }
 
 void History::execute(Graph& graph, CommandPtr command, bool merge) {

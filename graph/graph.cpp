@@ -93,11 +93,22 @@ const Frame* Graph::findFrame(const std::string& id) const {
     return nullptr;
 }
 
+const Group* Graph::findGroup(const std::string& name) const {
+    for (const Group& g : groups)
+        if (g.name == name) return &g;
+    return nullptr;
+}
+
+Group* Graph::findGroup(const std::string& name) {
+    return const_cast<Group*>(static_cast<const Graph&>(*this).findGroup(name));
+}
+
 int formatVersionNeeded(const Graph& graph, std::string* feature) {
     auto needs = [&](std::string what) {
         if (feature) *feature = std::move(what);
         return 2;
     };
+    if (!graph.groups.empty()) return needs("groups");
     if (!graph.frames.empty()) return needs("frames");
     for (const Node& n : graph.nodes) {
         if (n.mute) return needs("node \"" + n.id + "\" is muted");

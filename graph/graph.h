@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "graph/preview.h"
+#include "graph/value_type.h"
 
 namespace graph {
 
@@ -79,12 +80,44 @@ struct Frame {
 // The node type that only routes a link: one input "in", one output "out" of its type (version 2).
 constexpr const char* kRerouteType = "reroute";
 
+// One socket of a group's interface: an input of its instances (with the default and UI range an
+// unconnected one takes) or an output. Interface types are fixed: a group is a function of them.
+struct GroupPort {
+    std::string name;
+    ValueType type = ValueType::Float;
+    Value defaultValue;  // inputs: the value of an instance's unconnected input
+    std::optional<double> min, max;  // UI range for sliders
+    bool isColor = false;
+    std::string doc;
+    bool operator==(const GroupPort& o) const {
+        return name == o.name && type == o.type && defaultValue == o.defaultValue && min == o.min && max == o.max &&
+               isColor == o.isColor && doc == o.doc;
+    }
+};
+
+// The node types of a group's boundary, inside its nodes: group_input's outputs are the
+// interface's inputs, group_output's inputs its outputs (format version 2).
+constexpr const char* kGroupInputType = "group_input";
+constexpr const char* kGroupOutputType = "group_output";
+
+// A node group (format version 2): an interface and the nodes behind it. An instance is a node
+// whose type is the group's name; every instance shares this one definition.
+struct Group {
+    std::string name;
+    std::string category;
+    std::string doc;
+    std::vector<GroupPort> inputs;
+    std::vector<GroupPort> outputs;
+    std::vector<Node> nodes;
+};
+
 struct Graph {
     std::string name;
     Shading shading = Shading::Fragment;
     Preview preview;
     std::vector<Node> nodes;
     std::vector<Frame> frames;
+    std::vector<Group> groups;  // in file order
     std::filesystem::path baseDir;  // folder that relative file paths are resolved against
 
     Node* find(const std::string& id);
@@ -93,10 +126,12 @@ struct Graph {
     // An id not used yet, "base", "base_2", "base_3", ...
     std::string uniqueId(const std::string& base) const;
     const Frame* findFrame(const std::string& id) const;
+    const Group* findGroup(const std::string& name) const;
+    Group* findGroup(const std::string& name);
 };
 
 // The oldest file format version that can hold the graph: 1 unless it uses a version 2 feature
-// (a frame, a muted node, a reroute), so that untouched version 1 files stay version 1. What the
+// (a group, a frame, a muted node, a reroute), so that untouched version 1 files stay version 1. What the
 // first such feature is goes to *feature.
 int formatVersionNeeded(const Graph& graph, std::string* feature = nullptr);
 

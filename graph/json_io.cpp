@@ -3,6 +3,7 @@
 
 #include "graph/json_locate.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -244,8 +245,9 @@ public:
         }
     }
 
-    void node(const Json& j, size_t index) {
-        const std::string path = "/nodes/" + std::to_string(index);
+    // Node `index` of the array at `arrayPath` ("/nodes", or a group's), appended to `into`.
+    void node(const Json& j, size_t index, const std::string& arrayPath, std::vector<Node>& into) {
+        const std::string path = arrayPath + "/" + std::to_string(index);
         if (!j.is_object()) return error(path, "node " + std::to_string(index) + " must be an object");
         Node n;
         auto id = j.find("id");
@@ -294,7 +296,124 @@ public:
                 }
             }
         }
-        m_result.graph.nodes.push_back(std::move(n));
+        into.push_back(std::move(n));
+    }
+
+    // A group's interface socket; `input` also reads the default and UI range.
+    std::optional<GroupPort> groupPort(const Json& j, const std::string& path, const std::string& what, bool input) {
+        if (!j.is_object()) {
+            error(path, what + " must be an object");
+            return std::nullopt;
+        }
+        GroupPort port;
+        auto name = j.find("name");
+        if (name == j.end() || !name->is_string() || name->get<std::string>().empty()) {
+            error(path + "/name", what + ": \"name\" must be a non-empty string", "", "name");
+            return std::nullopt;
+        }
+        port.name = name->get<std::string>();
+        const std::string label = what + " \"" + port.name + "\"";
+        if (input) checkKeys(j, {"name", "type", "default", "ui", "doc"}, path, label);
+        else checkKeys(j, {"name", "type", "doc"}, path, label);
+        auto type = j.find("type");
+        const std::optional<ValueType> t =
+            type != j.end() && type->is_string() ? parseTypeName(type->get<std::string>()) : std::nullopt;
+        if (!t) {
+            error(path + "/type", label + ": \"type\" must be one of float, vec2, vec3, vec4", "", "type");
+            return std::nullopt;
+        }
+        port.type = *t;
+        port.defaultValue.size = componentCount(port.type);
+        if (auto doc = j.find("doc"); doc != j.end()) {
+            if (doc->is_string()) port.doc = doc->get<std::string>();
+            else error(path + "/doc", label + ": \"doc\" must be a string", "", "doc");
+        }
+        if (!input) return port;
+        if (auto def = j.find("default"); def != j.end()) {
+            const bool scalar = def->is_number() && std::isfinite(def->get<double>());
+            bool good = scalar ? port.type == ValueType::Float
+                               : def->is_array() && def->size() == static_cast<size_t>(componentCount(port.type));
+            for (size_t c = 0; good && !scalar && c < def->size(); ++c) good = (*def)[c].is_number() && std::isfinite((*def)[c].get<double>());
+            if (!good) {
+                error(path + "/default", label + ": \"default\" must be " +
+                                             (port.type == ValueType::Float ? std::string("a number")
+                                                                            : "an array of " + std::to_string(componentCount(port.type)) + " numbers"),
+                      "", "default");
+            } else if (scalar) {
+                port.defaultValue = Value::scalar(def->get<double>());
+            } else {
+                for (size_t c = 0; c < def->size(); ++c) port.defaultValue.v[c] = (*def)[c].get<double>();
+            }
+        }
+        if (auto ui = j.find("ui"); ui != j.end()) {
+            if (!ui->is_object()) return error(path + "/ui", label + ": \"ui\" must be an object", "", "ui"), port;
+            checkKeys(*ui, {"min", "max", "color"}, path + "/ui", label + ": \"ui\"");
+            for (const char* bound : {"min", "max"}) {
+                auto b = ui->find(bound);
+                if (b == ui->end()) continue;
+                if (!b->is_number() || !std::isfinite(b->get<double>())) {
+                    error(path + "/ui/" + bound, label + ": \"" + bound + "\" must be a number", "", bound);
+                    continue;
+                }
+                (std::string(bound) == "min" ? port.min : port.max) = b->get<double>();
+            }
+            if (auto color = ui->find("color"); color != ui->end()) {
+                if (color->is_boolean()) port.isColor = color->get<bool>();
+                else error(path + "/ui/color", label + ": \"color\" must be true or false", "", "color");
+            }
+        }
+        return port;
+    }
+
+    void groups(const Json& j) {
+        needsVersion2("/groups", "\"groups\"", "", "groups");
+        if (!j.is_object()) return error("/groups", "\"groups\" must be an object that maps a group's name to its definition", "", "groups");
+        for (const auto& [name, body] : j.items()) {
+            const std::string path = "/groups/" + name;
+            const std::string what = "group \"" + name + "\"";
+            if (name.empty() || name.find_first_of("./") != std::string::npos) {
+                error(path, "group name \"" + name + "\" must be non-empty, without \".\" or \"/\"", "", "groups");
+                continue;
+            }
+            if (!body.is_object()) {
+                error(path, what + " must be an object");
+                continue;
+            }
+            checkKeys(body, {"category", "doc", "inputs", "outputs", "nodes"}, path, what);
+            Group group;
+            group.name = name;
+            for (auto [key, into] : {std::pair<const char*, std::string*>{"category", &group.category}, {"doc", &group.doc}}) {
+                auto it = body.find(key);
+                if (it == body.end()) continue;
+                if (it->is_string()) *into = it->get<std::string>();
+                else error(path + "/" + key, what + ": \"" + key + "\" must be a string", "", key);
+            }
+            for (const bool input : {true, false}) {
+                const char* key = input ? "inputs" : "outputs";
+                auto ports = body.find(key);
+                if (ports == body.end()) continue;
+                if (!ports->is_array()) {
+                    error(path + "/" + key, what + ": \"" + key + "\" must be an array", "", key);
+                    continue;
+                }
+                std::vector<GroupPort>& into = input ? group.inputs : group.outputs;
+                for (size_t k = 0; k < ports->size(); ++k) {
+                    const std::string portPath = path + "/" + key + "/" + std::to_string(k);
+                    auto port = groupPort((*ports)[k], portPath, what + ": " + (input ? "input" : "output"), input);
+                    if (!port) continue;
+                    const bool taken = std::any_of(into.begin(), into.end(), [&](const GroupPort& p) { return p.name == port->name; });
+                    if (taken) error(portPath + "/name", what + ": two " + key + " are named \"" + port->name + "\"", "", "name");
+                    else into.push_back(std::move(*port));
+                }
+            }
+            auto nodes = body.find("nodes");
+            if (nodes == body.end() || !nodes->is_array()) {
+                error(path + "/nodes", what + ": \"nodes\" must be an array", "", "nodes");
+                continue;
+            }
+            for (size_t i = 0; i < nodes->size(); ++i) node((*nodes)[i], i, path + "/nodes", group.nodes);
+            m_result.graph.groups.push_back(std::move(group));
+        }
     }
 
     void document(const Json& j) {
@@ -309,7 +428,7 @@ public:
             return error("/version", "this file is version " + version->dump() + ", newer than this shadegraph reads (" +
                                          std::to_string(kFormatVersion) + "); update shadegraph to open it", "", "version");
         m_version = static_cast<int>(version->get<long long>());
-        checkKeys(j, {"format", "version", "name", "shading", "preview", "frames", "nodes"}, "", "graph");
+        checkKeys(j, {"format", "version", "name", "shading", "preview", "groups", "frames", "nodes"}, "", "graph");
         Graph& g = m_result.graph;
         if (auto name = j.find("name"); name != j.end()) {
             if (name->is_string()) g.name = name->get<std::string>();
@@ -321,10 +440,11 @@ public:
             else error("/shading", "unknown shading " + shown(*shading) + " (expected one of: fragment, vertex)", "", "shading");
         }
         if (auto preview = j.find("preview"); preview != j.end()) this->preview(*preview, g.preview);
+        if (auto groups = j.find("groups"); groups != j.end()) this->groups(*groups);
         if (auto frames = j.find("frames"); frames != j.end()) this->frames(*frames);
         auto nodes = j.find("nodes");
         if (nodes == j.end() || !nodes->is_array()) return error("/nodes", "\"nodes\" must be an array", "", "nodes");
-        for (size_t i = 0; i < nodes->size(); ++i) node((*nodes)[i], i);
+        for (size_t i = 0; i < nodes->size(); ++i) node((*nodes)[i], i, "/nodes", g.nodes);
         for (size_t i = 0; i < g.nodes.size(); ++i)
             if (!g.nodes[i].frame.empty() && !g.findFrame(g.nodes[i].frame))
                 error("/nodes/" + std::to_string(i) + "/frame",
@@ -510,33 +630,11 @@ LoadResult loadGraphFile(const std::filesystem::path& path) {
     return parseGraph(ss.str(), path.string(), base);
 }
 
-std::string serializeGraph(const Graph& g) {
-    Json j;
-    j["format"] = "shadegraph";
-    j["version"] = formatVersionNeeded(g);
-    j["name"] = g.name;
-    j["shading"] = g.shading == Shading::Vertex ? "vertex" : "fragment";
-    Json p;
-    p["mesh"] = g.preview.mesh;
-    if (g.preview.detail != "fine") p["detail"] = g.preview.detail;
-    p["camera"] = {{"yaw", g.preview.camera.yaw},
-                   {"pitch", g.preview.camera.pitch},
-                   {"distance", g.preview.camera.distance},
-                   {"fov", g.preview.camera.fov}};
-    p["lights"] = Json::array();
-    for (const auto& l : g.preview.lights) p["lights"].push_back(toJson(l));
-    p["background"] = toJson(g.preview.background);
-    if (g.preview.model.scale != Vec3d{1, 1, 1} || g.preview.model.rotation != Vec3d{0, 0, 0})
-        p["model"] = {{"scale", toJson(g.preview.model.scale)}, {"rotation", toJson(g.preview.model.rotation)}};
-    j["preview"] = p;
-    if (!g.frames.empty()) {
-        j["frames"] = Json::array();
-        for (const Frame& f : g.frames)
-            j["frames"].push_back({{"id", f.id}, {"label", f.label}, {"color", toJson(f.color)},
-                                   {"pos", Json::array({f.pos[0], f.pos[1]})}, {"size", Json::array({f.size[0], f.size[1]})}});
-    }
-    j["nodes"] = Json::array();
-    for (const auto& n : g.nodes) {
+namespace {
+
+Json nodesToJson(const std::vector<Node>& nodes) {
+    Json out = Json::array();
+    for (const auto& n : nodes) {
         Json node;
         node["id"] = n.id;
         node["type"] = n.type;
@@ -556,8 +654,67 @@ std::string serializeGraph(const Graph& g) {
             for (const auto& [name, value] : n.settings) settings[name] = value;
             node["settings"] = settings;
         }
-        j["nodes"].push_back(node);
+        out.push_back(node);
     }
+    return out;
+}
+
+}  // namespace
+
+std::string serializeGraph(const Graph& g) {
+    Json j;
+    j["format"] = "shadegraph";
+    j["version"] = formatVersionNeeded(g);
+    j["name"] = g.name;
+    j["shading"] = g.shading == Shading::Vertex ? "vertex" : "fragment";
+    Json p;
+    p["mesh"] = g.preview.mesh;
+    if (g.preview.detail != "fine") p["detail"] = g.preview.detail;
+    p["camera"] = {{"yaw", g.preview.camera.yaw},
+                   {"pitch", g.preview.camera.pitch},
+                   {"distance", g.preview.camera.distance},
+                   {"fov", g.preview.camera.fov}};
+    p["lights"] = Json::array();
+    for (const auto& l : g.preview.lights) p["lights"].push_back(toJson(l));
+    p["background"] = toJson(g.preview.background);
+    if (g.preview.model.scale != Vec3d{1, 1, 1} || g.preview.model.rotation != Vec3d{0, 0, 0})
+        p["model"] = {{"scale", toJson(g.preview.model.scale)}, {"rotation", toJson(g.preview.model.rotation)}};
+    j["preview"] = p;
+    if (!g.groups.empty()) {
+        Json groups = Json::object();
+        for (const Group& group : g.groups) {
+            Json body = Json::object();
+            if (!group.category.empty()) body["category"] = group.category;
+            if (!group.doc.empty()) body["doc"] = group.doc;
+            for (const bool input : {true, false}) {
+                Json ports = Json::array();
+                for (const GroupPort& port : input ? group.inputs : group.outputs) {
+                    Json p;
+                    p["name"] = port.name;
+                    p["type"] = std::string(typeName(port.type));
+                    if (input) p["default"] = toJson(port.defaultValue);
+                    Json ui = Json::object();
+                    if (port.min) ui["min"] = *port.min;
+                    if (port.max) ui["max"] = *port.max;
+                    if (port.isColor) ui["color"] = true;
+                    if (input && !ui.empty()) p["ui"] = ui;
+                    if (!port.doc.empty()) p["doc"] = port.doc;
+                    ports.push_back(p);
+                }
+                body[input ? "inputs" : "outputs"] = ports;
+            }
+            body["nodes"] = nodesToJson(group.nodes);
+            groups[group.name] = body;
+        }
+        j["groups"] = groups;
+    }
+    if (!g.frames.empty()) {
+        j["frames"] = Json::array();
+        for (const Frame& f : g.frames)
+            j["frames"].push_back({{"id", f.id}, {"label", f.label}, {"color", toJson(f.color)},
+                                   {"pos", Json::array({f.pos[0], f.pos[1]})}, {"size", Json::array({f.size[0], f.size[1]})}});
+    }
+    j["nodes"] = nodesToJson(g.nodes);
     std::string out;
     write(j, out, 0);
     out += "\n";

@@ -84,6 +84,9 @@ struct NodeDefinition {
     // The ports come from the GLSL function in the node's `code` setting (the custom node):
     // in-parameters are inputs, out-parameters outputs. NodeRegistry::resolve() builds them.
     bool portsFromCode = false;
+    // A node group's type (graph/groups.h): an instance of the group named `type`, or inside a
+    // group the boundary nodes group_input and group_output.
+    enum class GroupRole { None, Instance, Input, Output } groupRole = GroupRole::None;
 
     const InputDef* findInput(const std::string& name) const;
     const OutputDef* findOutput(const std::string& name) const;

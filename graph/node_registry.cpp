@@ -32,11 +32,23 @@ NodeRegistry NodeRegistry::fromFiles(const std::vector<std::pair<std::string, st
         }
         registry.m_definitions.push_back(std::move(*def));
     }
-    std::sort(registry.m_definitions.begin(), registry.m_definitions.end(),
-              [](const NodeDefinition& a, const NodeDefinition& b) {
-                  return std::tie(a.category, a.type) < std::tie(b.category, b.type);
-              });
-    for (size_t i = 0; i < registry.m_definitions.size(); ++i) registry.m_byType[registry.m_definitions[i].type] = i;
+    registry.index();
+    return registry;
+}
+
+void NodeRegistry::index() {
+    std::sort(m_definitions.begin(), m_definitions.end(), [](const NodeDefinition& a, const NodeDefinition& b) {
+        return std::tie(a.category, a.type) < std::tie(b.category, b.type);
+    });
+    m_byType.clear();
+    for (size_t i = 0; i < m_definitions.size(); ++i) m_byType[m_definitions[i].type] = i;
+}
+
+NodeRegistry NodeRegistry::layered(const NodeRegistry& base, std::vector<NodeDefinition> definitions) {
+    NodeRegistry registry;
+    registry.m_base = &base;
+    registry.m_definitions = std::move(definitions);
+    registry.index();
     return registry;
 }
 
@@ -59,13 +71,16 @@ const NodeRegistry& NodeRegistry::builtin() {
 
 const NodeDefinition* NodeRegistry::find(std::string_view type) const {
     auto it = m_byType.find(std::string(type));
-    return it == m_byType.end() ? nullptr : &m_definitions[it->second];
+    if (it != m_byType.end()) return &m_definitions[it->second];
+    return m_base ? m_base->find(type) : nullptr;
 }
 
 NodeRegistry::NodeRegistry(NodeRegistry&& other) noexcept
-    : m_definitions(std::move(other.m_definitions)), m_byType(std::move(other.m_byType)), m_fromCode(std::move(other.m_fromCode)) {}
+    : m_base(other.m_base),
+      m_definitions(std::move(other.m_definitions)), m_byType(std::move(other.m_byType)), m_fromCode(std::move(other.m_fromCode)) {}
 
 NodeRegistry& NodeRegistry::operator=(NodeRegistry&& other) noexcept {
+    m_base = other.m_base;
     m_definitions = std::move(other.m_definitions);
     m_byType = std::move(other.m_byType);
     m_fromCode = std::move(other.m_fromCode);
@@ -74,6 +89,7 @@ NodeRegistry& NodeRegistry::operator=(NodeRegistry&& other) noexcept {
 
 const NodeDefinition* NodeRegistry::resolve(const Node& node, std::string* error) const {
     auto byType = m_byType.find(node.type);  // not find(): its string_view would be copied into a key
+    if (byType == m_byType.end() && m_base) return m_base->resolve(node, error);
     const NodeDefinition* base = byType == m_byType.end() ? nullptr : &m_definitions[byType->second];
     if (!base || !base->portsFromCode) return base;
     const Json* code = node.setting("code");
@@ -102,10 +118,23 @@ const NodeDefinition* NodeRegistry::resolve(const Node& node, std::string* error
     return it->second.get();
 }
 
+std::vector<const NodeDefinition*> NodeRegistry::everyDefinition() const {
+    std::vector<const NodeDefinition*> out;
+    for (const NodeRegistry* layer = this; layer; layer = layer->m_base)
+        for (const auto& d : layer->m_definitions)
+            if (find(d.type) == &d) out.push_back(&d);  // not one a layer above hides
+    std::sort(out.begin(), out.end(), [](const NodeDefinition* a, const NodeDefinition* b) {
+        return std::tie(a->category, a->type) < std::tie(b->category, b->type);
+    });
+    return out;
+}
+
 std::vector<std::string> NodeRegistry::typeNames() const {
     std::vector<std::string> names;
-    for (const auto& d : m_definitions) names.push_back(d.type);
+    for (const NodeRegistry* layer = this; layer; layer = layer->m_base)
+        for (const auto& d : layer->m_definitions) names.push_back(d.type);
     std::sort(names.begin(), names.end());
+    names.erase(std::unique(names.begin(), names.end()), names.end());
     return names;
 }
 

@@ -22,20 +22,31 @@ public:
     static NodeRegistry fromFiles(const std::vector<std::pair<std::string, std::string>>& files,
                                   std::vector<Diagnostic>& diagnostics);
 
+    // `definitions` over `base` (which must outlive the result): a type is looked up here first,
+    // then in `base`. How a graph's groups become node types (graph/groups.h).
+    static NodeRegistry layered(const NodeRegistry& base, std::vector<NodeDefinition> definitions);
+
     const NodeDefinition* find(std::string_view type) const;
+    const NodeRegistry* base() const { return m_base; }  // the layer below; null for the bottom one
+    // Every layer's definitions, sorted by category, type (what the palette and `nodes` list).
+    std::vector<const NodeDefinition*> everyDefinition() const;
 
     // The definition that applies to `node`: its type's, or for a type whose ports come from
     // code (custom) one built from the node's `code` setting, cached by code. If that code cannot
     // be read, the type's definition (no ports) and the reason in *error.
     const NodeDefinition* resolve(const Node& node, std::string* error = nullptr) const;
-    const std::vector<NodeDefinition>& all() const { return m_definitions; }  // sorted by category, type
-    std::vector<std::string> typeNames() const;
+    // This layer's definitions, sorted by category, type (a layered registry's base has its own).
+    const std::vector<NodeDefinition>& all() const { return m_definitions; }
+    std::vector<std::string> typeNames() const;  // every layer's, sorted
 
     NodeRegistry() = default;
     NodeRegistry(NodeRegistry&& other) noexcept;
     NodeRegistry& operator=(NodeRegistry&& other) noexcept;
 
 private:
+    void index();  // sorts the definitions and maps their types
+
+    const NodeRegistry* m_base = nullptr;
     std::vector<NodeDefinition> m_definitions;
     std::unordered_map<std::string, size_t> m_byType;
     mutable std::mutex m_codeMutex;

@@ -7,6 +7,8 @@
 #include <unordered_map>
 #include <unordered_set>
 
+#include "graph/groups.h"
+
 namespace graph {
 
 std::optional<NodeTyping> GraphTyping::at(size_t node) const {
@@ -94,8 +96,9 @@ std::string shapeName(int size) {
 
 class Validator {
 public:
-    Validator(const Graph& g, const NodeRegistry& r, bool checkFiles, GraphTyping& typing)
-        : m_graph(g), m_registry(r), m_checkFiles(checkFiles), m_typing(typing) {}
+    // `body`: the graph is that group's nodes (its root is a group_output, not an output).
+    Validator(const Graph& g, const NodeRegistry& r, bool checkFiles, GraphTyping& typing, const Group* body = nullptr)
+        : m_graph(g), m_registry(r), m_checkFiles(checkFiles), m_typing(typing), m_body(body) {}
 
     std::vector<Diagnostic> run() {
         indexNodes();
@@ -148,7 +151,10 @@ private:
             if (!codeError.empty())
                 error(nodePath(i) + "/settings/code", "node \"" + n.id + "\" (" + n.type + "): setting \"code\": " + codeError,
                       n.id, "code");
-            if (!def && !n.type.empty())
+            if (!def && (n.type == kGroupInputType || n.type == kGroupOutputType))
+                error(nodePath(i) + "/type", "node \"" + n.id + "\": a " + n.type + " belongs inside a group's nodes (\"groups\")",
+                      n.id, "type");
+            else if (!def && !n.type.empty())
                 error(nodePath(i) + "/type", "node \"" + n.id + "\": unknown node type \"" + n.type + "\"" +
                                                  suggestion(n.type, m_registry.typeNames()) +
                                                  "; `shadegraph nodes` lists the types", n.id, "type");
@@ -245,6 +251,7 @@ private:
     }
 
     void checkOutputs() {
+        if (m_body) return checkGroupOutputs();
         std::vector<size_t> outputs;
         for (size_t i = 0; i < m_graph.nodes.size(); ++i)
             if (def(i) && def(i)->isOutput) outputs.push_back(i);
@@ -259,6 +266,26 @@ private:
             const Node& n = m_graph.nodes[outputs[k]];
             error(nodePath(outputs[k]), "node \"" + n.id + "\": a second output node (the first is \"" +
                                             m_graph.nodes[outputs[0]].id + "\"); a graph has exactly one", n.id, "type");
+        }
+    }
+
+    // A group's nodes end in exactly one group_output; the graph's output node is not among them.
+    void checkGroupOutputs() {
+        std::vector<size_t> outputs;
+        for (size_t i = 0; i < m_graph.nodes.size(); ++i) {
+            const NodeDefinition* d = def(i);
+            if (!d || !d->isOutput) continue;
+            const Node& n = m_graph.nodes[i];
+            if (d->groupRole == NodeDefinition::GroupRole::Output) outputs.push_back(i);
+            else error(nodePath(i) + "/type", "node \"" + n.id + "\": the output node belongs to the graph, not inside a group (use group_output)", n.id, "type");
+            if (n.mute) error(nodePath(i) + "/mute", "node \"" + n.id + "\": a group_output cannot be muted", n.id, "mute");
+        }
+        if (outputs.empty())
+            error("/nodes", "the group has no group_output node; add one: its inputs are the group's outputs", "", "nodes");
+        for (size_t k = 1; k < outputs.size(); ++k) {
+            const Node& n = m_graph.nodes[outputs[k]];
+            error(nodePath(outputs[k]), "node \"" + n.id + "\": a second group_output node (the first is \"" +
+                                            m_graph.nodes[outputs[0]].id + "\"); a group has exactly one", n.id, "type");
         }
     }
 
@@ -410,6 +437,7 @@ private:
     const NodeRegistry& m_registry;
     bool m_checkFiles;
     GraphTyping& m_typing;
+    const Group* m_body;
     std::vector<bool> m_duplicate;  // per node: a later node with an id taken before
     std::vector<const InputValue*> m_values;  // per definition input, laid out like m_typing.links
     std::vector<Diagnostic> m_diagnostics;
@@ -458,10 +486,93 @@ std::string storedPath(const Graph& graph, const std::filesystem::path& file) {
     return (under ? relative : absolute).generic_string();
 }
 
+namespace {
+
+// Groups that use themselves, directly or through others: an error per cycle naming the chain.
+void checkGroupCycles(const Graph& graph, std::vector<Diagnostic>& out) {
+    enum class Mark { Unvisited, OnPath, Done };
+    std::unordered_map<std::string, Mark> marks;
+    for (const Group& g : graph.groups) marks[g.name] = Mark::Unvisited;
+    auto usedGroups = [&](const Group& g) {
+        std::vector<const Group*> used;
+        for (const Node& n : g.nodes)
+            if (const Group* u = graph.findGroup(n.type); u && std::find(used.begin(), used.end(), u) == used.end())
+                used.push_back(u);
+        return used;
+    };
+    for (const Group& start : graph.groups) {
+        if (marks[start.name] != Mark::Unvisited) continue;
+        // Depth first, iteratively: (group, the groups it uses, the next of them to visit).
+        struct Frame {
+            const Group* group;
+            std::vector<const Group*> used;
+            size_t next = 0;
+        };
+        std::vector<Frame> path{{&start, usedGroups(start)}};
+        marks[start.name] = Mark::OnPath;
+        while (!path.empty()) {
+            Frame& top = path.back();
+            if (top.next == top.used.size()) {
+                marks[top.group->name] = Mark::Done;
+                path.pop_back();
+                continue;
+            }
+            const Group* next = top.used[top.next++];
+            if (marks[next->name] == Mark::OnPath) {
+                std::string chain;
+                bool inCycle = false;
+                for (const Frame& f : path) {
+                    inCycle = inCycle || f.group == next;
+                    if (inCycle) chain += "\"" + f.group->name + "\" -> ";
+                }
+                chain += "\"" + next->name + "\"";
+                out.push_back({Severity::Error, "group \"" + next->name + "\" uses itself: " + chain +
+                                                    "; a group cannot contain an instance of itself",
+                               next->name, "nodes", "/groups/" + next->name + "/nodes", ""});
+            } else if (marks[next->name] == Mark::Unvisited) {
+                marks[next->name] = Mark::OnPath;
+                path.push_back({next, usedGroups(*next)});
+            }
+        }
+    }
+}
+
+// Every problem of the graph's groups: names, cycles, and each group's nodes validated as a graph
+// of their own, each problem named by the instance path through which the group is reached.
+void checkGroups(const Graph& graph, const NodeRegistry& builtins, const NodeRegistry& types, bool checkFiles,
+                 std::vector<Diagnostic>& out) {
+    for (const Group& g : graph.groups)
+        if (builtins.find(g.name) || g.name == kGroupInputType || g.name == kGroupOutputType)
+            out.push_back({Severity::Error, "group \"" + g.name + "\" has the name of a built-in node type; rename the group",
+                           g.name, "groups", "/groups/" + g.name, ""});
+    checkGroupCycles(graph, out);
+    const auto paths = groupPaths(graph);
+    for (const Group& g : graph.groups) {
+        const Graph body = groupBody(graph, g);
+        const NodeRegistry bodyTypes = bodyRegistry(g, types);
+        GraphTyping typing;
+        const std::string& at = paths.at(g.name);
+        for (Diagnostic& d : Validator(body, bodyTypes, checkFiles, typing, &g).run()) {
+            d.message = "in group \"" + g.name + "\"" + (at == g.name ? "" : " (at \"" + at + "\")") + ": " + d.message;
+            d.node = d.node.empty() ? at : at + "/" + d.node;
+            d.path = "/groups/" + g.name + d.path;
+            out.push_back(std::move(d));
+        }
+    }
+}
+
+}  // namespace
+
 std::vector<Diagnostic> validateGraph(const Graph& graph, const NodeRegistry& registry, GraphTyping* typing,
                                       bool checkFiles) {
     GraphTyping local;
-    return Validator(graph, registry, checkFiles, typing ? *typing : local).run();
+    GraphTyping& result = typing ? *typing : local;
+    if (graph.groups.empty()) return Validator(graph, withoutGroups(registry), checkFiles, result).run();
+    std::shared_ptr<const NodeRegistry> types = registryWithGroups(graph, registry);
+    std::vector<Diagnostic> diagnostics = Validator(graph, *types, checkFiles, result).run();
+    result.types = types;  // the instances' definitions live there
+    checkGroups(graph, withoutGroups(registry), *types, checkFiles, diagnostics);
+    return diagnostics;
 }
 
 }  // namespace graph

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -46,6 +47,9 @@ struct LinkTarget {
 // and the editor never look a node, a definition or a link up by name again. Per-port facts of all
 // nodes share flat arrays (a 10,000-node graph would otherwise make some 20,000 small vectors).
 struct GraphTyping {
+    // The node types of a graph with groups (its instance types over the registry validated
+    // against): `definitions` point into it. Null for a graph without groups.
+    std::shared_ptr<const NodeRegistry> types;
     StringTable ids;                                 // the distinct node ids, numbered in file order
     std::vector<size_t> firstWithId;                 // per id (by number): the first node with it
     std::vector<const NodeDefinition*> definitions;  // NodeRegistry::resolve() of each node; nullptr if unknown
@@ -69,7 +73,10 @@ struct GraphTyping {
 };
 
 // Every problem in the graph: duplicate ids, unknown types, inputs, outputs and settings, dangling
-// links, wrong value shapes, cycles, type mismatches, not exactly one output node. Never throws.
+// links, wrong value shapes, cycles, type mismatches, not exactly one output node; and of groups:
+// a group named like a built-in type, a group that uses itself, and every problem of each
+// group's nodes (as a graph of their own, ending in one group_output), named through instances
+// ("skin/n"). Never throws.
 // If `typing` is given it is overwritten with what validation resolved (see GraphTyping).
 // With `checkFiles`, file settings (textures) must name files that exist, relative to graph.baseDir.
 std::vector<Diagnostic> validateGraph(const Graph& graph, const NodeRegistry& registry,

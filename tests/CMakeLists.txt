@@ -18,6 +18,7 @@ shadegraph_test(graph_tests graph
   graph/overrides_test.cpp
   graph/json_io_test.cpp
   graph/format_v2_test.cpp
+  graph/groups_test.cpp
   graph/sweep_test.cpp
   graph/validate_test.cpp
   graph/commands_test.cpp
@@ -29,7 +30,8 @@ shadegraph_test(codegen_tests codegen
   codegen/codegen_test.cpp
   codegen/glslang_test.cpp
   codegen/pass_through_test.cpp
-  codegen/preview_roots_test.cpp)
+  codegen/preview_roots_test.cpp
+  codegen/groups_test.cpp)
 
 add_subdirectory(bench)
 

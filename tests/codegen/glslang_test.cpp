@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "codegen/codegen.h"
+#include "graph/groups.h"
 #include "graph/json_io.h"
 #include "graph/node_registry.h"
 #include "tests/support/glslang_check.h"
@@ -73,9 +74,11 @@ TEST_P(ExampleShaders, GlslangAccepts) {
     codegen::Result r = codegen::generate(loaded.graph, NodeRegistry::builtin());
     ASSERT_TRUE(r.ok()) << r.diagnostics[0].format();
     EXPECT_EQ(testing_support::glslangErrors(r.program), "") << r.program.fragmentSource;
-    // Every node's preview program too.
+    // Every node's preview program too (a group instance's type is the graph's own).
+    const auto types = graph::registryWithGroups(loaded.graph, NodeRegistry::builtin());
     for (const auto& n : loaded.graph.nodes) {
-        const NodeDefinition* def = NodeRegistry::builtin().find(n.type);
+        const NodeDefinition* def = types->find(n.type);
+        ASSERT_TRUE(def) << n.id;
         if (def->outputs.empty()) continue;
         codegen::Options options;
         options.root = Link{n.id, def->outputs[0].name};

@@ -1,0 +1,40 @@
+// Node groups as node types: the definitions that instances and a group's boundary nodes take, a
+// registry with a graph's groups over the built-in types, and a group's nodes as a graph of their own.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <unordered_map>
+
+#include "graph/graph.h"
+#include "graph/node_definition.h"
+#include "graph/node_registry.h"
+
+namespace graph {
+
+// The type of `group`'s instances: the interface's inputs and outputs, no code of its own.
+NodeDefinition instanceDefinition(const Group& group);
+
+// The node types of a graph: an instance type per group over `base` (which must outlive it). A
+// group named like a type of `base` is left out (validation reports it), so it never shadows one.
+// A `base` that is itself some graph's registry (from an earlier revision, say) is looked through:
+// the groups layer over what it was made over, never over stale instance types.
+std::shared_ptr<const NodeRegistry> registryWithGroups(const Graph& graph, const NodeRegistry& base);
+
+// `registry` without the group layers registryWithGroups() put over it.
+const NodeRegistry& withoutGroups(const NodeRegistry& registry);
+
+// The node types inside `group`: `graphTypes` (which must outlive it) plus the group's
+// group_input (an output per interface input) and group_output (an input per interface output,
+// the body's root as `output` is a graph's).
+NodeRegistry bodyRegistry(const Group& group, const NodeRegistry& graphTypes);
+
+// `group`'s nodes as a graph of their own: the graph's name, shading and folder, no groups.
+Graph groupBody(const Graph& graph, const Group& group);
+
+// Where each group of `graph` is first reached from the graph's nodes: an instance path such as
+// "skin" or "skin/inner" (instance ids, outer first), by which problems and generated lines inside
+// it are named. A group that no instance reaches is named by its own name.
+std::unordered_map<std::string, std::string> groupPaths(const Graph& graph);
+
+}  // namespace graph
