@@ -7,6 +7,7 @@
 #include "cli/commands.h"
 #include "codegen/codegen.h"
 #include "codegen/glsl_check.h"
+#include "graph/groups.h"
 #include "graph/json_io.h"
 #include "graph/json_locate.h"
 #include "graph/node_registry.h"
@@ -37,7 +38,8 @@ int runCompile(const CompileArgs& args) {
         graph::Node* n = loaded.graph.find(args.node);
         auto link = graph::parseLinkText(args.node);
         if (n) {
-            const graph::NodeDefinition* def = registry.resolve(*n);
+            const auto types = graph::registryWithGroups(loaded.graph, registry);  // the instances' types
+            const graph::NodeDefinition* def = types->resolve(*n);
             if (!def || def->outputs.empty()) {
                 std::fprintf(stderr, "%s: error: node \"%s\" has no output to compile\n", args.graph.c_str(), args.node.c_str());
                 return kInvalid;

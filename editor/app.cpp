@@ -17,6 +17,8 @@
 #include "editor/splitter.h"
 #include "editor/starter_graph.h"
 #include "editor/wake.h"
+#include "graph/group_edit.h"
+#include "graph/groups.h"
 #include "graph/json_io.h"
 #include "graph/validate.h"
 
@@ -46,7 +48,7 @@ bool ctrlKey(int glfwKey, bool shift = false) {
 }
 
 constexpr const char* kShortcuts[][2] = {
-    {"Shift+A, Tab", "add a node (search at the cursor)"},
+    {"Shift+A, Tab", "add a node (search at the cursor); Tab on a group instance enters it"},
     {"drag output -> input", "link; drop on empty canvas to add a node taking it"},
     {"drag from a linked input", "move or detach the link"},
     {"click, Shift/Ctrl+click, drag on empty", "select, add/toggle, box select"},
@@ -55,6 +57,8 @@ constexpr const char* kShortcuts[][2] = {
     {"Ctrl+C, Ctrl+V", "copy, paste (as graph JSON text)"},
     {"M", "mute the selection (it passes its inputs on), or unmute it"},
     {"Ctrl+J", "put the selection in a new frame (drag a frame to move it with its nodes)"},
+    {"Ctrl+G, Alt+G", "group the selection (crossing links become its inputs and outputs), ungroup"},
+    {"Tab (in a group)", "back out of the group (edits inside change every instance)"},
     {"F, Home", "frame the selection, frame all"},
     {"middle drag, Alt+drag, wheel", "pan, zoom about the cursor"},
     {"Ctrl+Z, Ctrl+Shift+Z or Ctrl+Y", "undo, redo"},
@@ -64,12 +68,19 @@ constexpr const char* kShortcuts[][2] = {
     {"F1", "this help"},
 };
 
+std::string nodesText(size_t n) { return std::to_string(n) + (n == 1 ? " node" : " nodes"); }
+
+// The built-in registry as a shared pointer that owns nothing (it lives as long as the program).
+std::shared_ptr<const graph::NodeRegistry> builtinTypes() {
+    return std::shared_ptr<const graph::NodeRegistry>(std::shared_ptr<const graph::NodeRegistry>(), &graph::NodeRegistry::builtin());
+}
+
 }  // namespace
 
 App::App(Window& window, AppOptions options)
     : m_window(window),
       m_options(std::move(options)),
-      m_registry(graph::NodeRegistry::builtin()),
+      m_types(builtinTypes()),
       m_document(starterGraph()),
       m_recent(m_options.configDir),
       m_recovery(m_options.configDir, m_options.autosaveSeconds),
@@ -96,7 +107,10 @@ App::~App() {
 bool App::rendering() const { return m_preview->rendering() || (m_thumbnailsOn && m_thumbnails.rendering()); }
 
 CanvasContext App::canvasContext() const {
-    return CanvasContext{m_document.graph(), m_registry, m_typing, m_preview->nodeErrors(), m_thumbnailsOn,
+    if (inGroup())  // no thumbnails or badges yet: those are of the graph's nodes, by id
+        return CanvasContext{m_scopeGraph, *m_scopeTypes, m_scopeTyping, m_noErrors, false,
+                             [](const std::string&) { return ImTextureID(); }, true};
+    return CanvasContext{m_document.graph(), types(), m_typing, m_preview->nodeErrors(), m_thumbnailsOn,
                          [this](const std::string& id) { return m_thumbnails.get(id); }};
 }
 
@@ -104,7 +118,9 @@ void App::refreshAnalysis() {
     if (m_analysedRevision == m_document.revision()) return;
     m_analysedRevision = m_document.revision();
     m_typing = {};
-    m_diagnostics = graph::validateGraph(m_document.graph(), m_registry, &m_typing, true);
+    m_diagnostics = graph::validateGraph(m_document.graph(), graph::NodeRegistry::builtin(), &m_typing, true);
+    m_types = m_typing.types ? m_typing.types : builtinTypes();
+    refreshScope();
 }
 
 bool App::frame(SyntheticInput* input, Screenshot* capture) {
@@ -114,14 +130,14 @@ bool App::frame(SyntheticInput* input, Screenshot* capture) {
     checkDisk(dt);
     refreshAnalysis();
     m_preview->setThumbnailRoots(m_thumbnailsOn);
-    m_preview->update(m_document, m_registry);
+    m_preview->update(m_document, types());
     for (const auto& [path, error] : m_preview->takeExported()) {
         if (error.empty()) m_status = "exported " + path;
         else m_error = "cannot export " + path + ":\n" + error;
     }
     if (m_thumbnailsOn)
         m_thumbnails.update(
-            m_document, m_registry,
+            m_document, types(),
             // Only what is on screen: a large graph's thumbnails come as the view reaches them.
             [this](const std::string& id) { return m_canvas.thumbnailShown(id) && m_canvas.onScreen(id); },
             m_preview->thumbnailProgram());
@@ -191,7 +207,7 @@ void App::drawPalette() {
     ImGui::InputTextWithHint("##palette_filter", "filter", &m_paletteFilter);
     std::string category;
     bool open = false;
-    for (const graph::NodeDefinition* def : searchNodes(m_registry, m_paletteFilter, std::nullopt)) {
+    for (const graph::NodeDefinition* def : searchNodes(scopeTypes(), m_paletteFilter, std::nullopt)) {
         if (def->category != category) {
             category = def->category;
             ImGui::PushStyleColor(ImGuiCol_Header, categoryColor(category));
@@ -214,7 +230,9 @@ void App::drawCentre() {
                       ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse | ImGuiWindowFlags_NoMove);
     const ImVec2 size = ImGui::GetContentRegionAvail();
     const CanvasContext context = canvasContext();
-    for (CanvasEdit& edit : m_canvas.draw(context, size)) m_document.execute(std::move(edit.command), edit.merge);
+    for (CanvasEdit& edit : m_canvas.draw(context, size)) executeInScope(std::move(edit.command), edit.merge);
+    handleGroupAction(m_canvas.takeGroupAction());
+    drawBreadcrumb();
     m_canvasCentre = m_canvas.view().screenToGrid(ImVec2(m_canvas.view().origin.x + size.x * 0.5f, m_canvas.view().origin.y + size.y * 0.5f));
     ImGui::EndChild();
     ImGui::PushID("bottom");
@@ -258,7 +276,9 @@ void App::drawSidePanel() {
     const std::set<std::string>& selection = m_canvas.selection();
     if (selection.size() > 1) ImGui::TextDisabled("%d nodes selected", int(selection.size()));
     else if (selection.empty() && !m_canvas.selectedFrame().empty()) m_inspector.drawFrame(m_document, m_canvas.selectedFrame());
-    else m_inspector.draw(m_document, m_registry, selection.empty() ? std::string() : *selection.begin());
+    else
+        m_inspector.draw(EditScope{scopeGraph(), [this](graph::CommandPtr c, bool merge) { executeInScope(std::move(c), merge); }},
+                         scopeTypes(), selection.empty() ? std::string() : *selection.begin());
     ImGui::EndChild();
 }
 
@@ -281,6 +301,100 @@ void App::drawHelp() {
     ImGui::End();
 }
 
+// [SECTION] Groups
+
+void App::executeInScope(graph::CommandPtr command, bool merge) {
+    if (inGroup()) command = graph::inGroup(m_entered.back().group, std::move(command));
+    m_document.execute(std::move(command), merge);
+}
+
+void App::refreshScope() {
+    // An undo or a reload may take the group away: back out to what still exists.
+    while (inGroup() && !m_document.graph().findGroup(m_entered.back().group)) m_entered.pop_back();
+    if (!inGroup()) return;
+    const graph::Group& group = *m_document.graph().findGroup(m_entered.back().group);
+    m_scopeGraph = graph::groupBody(m_document.graph(), group);
+    m_scopeTypes = std::make_unique<graph::NodeRegistry>(graph::bodyRegistry(group, types()));
+    m_scopeTyping = {};
+    graph::validateGraph(m_scopeGraph, *m_scopeTypes, &m_scopeTyping, false);  // its problems are listed with the graph's
+}
+
+void App::handleGroupAction(GroupAction action) {
+    const std::set<std::string>& selection = m_canvas.selection();
+    const std::vector<std::string> selected(selection.begin(), selection.end());
+    switch (action) {
+        case GroupAction::None: return;
+        case GroupAction::Group: {
+            if (inGroup()) {
+                m_status = "groups inside a group are not made here yet: leave the group (Tab) to group nodes";
+                return;
+            }
+            std::string name, instance, error;
+            std::vector<std::string> grouped;
+            graph::CommandPtr command = graph::groupNodes(m_document.graph(), types(), selected, &name, &instance, &error, &grouped);
+            if (!command) {
+                m_status = "cannot group: " + error;
+                return;
+            }
+            m_document.execute(std::move(command));
+            m_canvas.select(instance);
+            m_status = "grouped " + nodesText(grouped.size()) + " into \"" + name + "\" (Tab enters it, Alt+G ungroups)";
+            if (grouped.size() > selected.size()) m_status += "; the nodes a function input reads joined it";
+            return;
+        }
+        case GroupAction::Ungroup: {
+            if (inGroup() || selected.size() != 1) {
+                m_status = inGroup() ? "leave the group (Tab) to ungroup an instance" : "select one group instance to ungroup it";
+                return;
+            }
+            std::vector<std::string> added;
+            std::string error;
+            graph::CommandPtr command = graph::ungroupNode(m_document.graph(), selected.front(), &added, &error);
+            if (!command) {
+                m_status = "cannot ungroup: " + error;
+                return;
+            }
+            m_document.execute(std::move(command));
+            m_canvas.clearSelection();
+            m_status = "ungrouped \"" + selected.front() + "\" into " + nodesText(added.size());
+            return;
+        }
+        case GroupAction::Enter: {
+            const graph::Node* node = selected.size() == 1 ? scopeGraph().find(selected.front()) : nullptr;
+            if (!node || !m_document.graph().findGroup(node->type)) return;
+            m_entered.push_back({node->type, node->id});
+            m_canvas.clearSelection();
+            refreshScope();
+            m_canvas.frameAll();
+            m_status = "editing group \"" + node->type + "\": every instance changes (Tab leaves)";
+            return;
+        }
+        case GroupAction::Leave: {
+            if (!inGroup()) return;
+            const std::string instance = m_entered.back().instance;
+            m_entered.pop_back();
+            refreshScope();
+            if (scopeGraph().find(instance)) m_canvas.select(instance);
+            m_canvas.frameAll();
+            m_status.clear();
+            return;
+        }
+    }
+}
+
+void App::drawBreadcrumb() {
+    if (!inGroup()) return;
+    // Over the canvas's top left corner: where the canvas shows, as a path of groups.
+    std::string path = m_document.hasPath() ? m_document.path().filename().string() : std::string("graph");
+    for (const EnteredGroup& g : m_entered) path += "  >  " + g.group + " (" + g.instance + ")";
+    path += "      Tab: back out";
+    ImDrawList* draw = ImGui::GetWindowDrawList();
+    const ImVec2 at(m_canvas.view().origin.x + 8.0f, m_canvas.view().origin.y + 6.0f);
+    const ImVec2 textSize = ImGui::CalcTextSize(path.c_str());
+    draw->AddRectFilled(ImVec2(at.x - 4, at.y - 2), ImVec2(at.x + textSize.x + 4, at.y + textSize.y + 2), IM_COL32(60, 40, 90, 230), 3.0f);
+    draw->AddText(at, IM_COL32(235, 225, 255, 255), path.c_str());
+}
+
 // [SECTION] Arrange
 
 void App::arrange() {
@@ -288,12 +402,12 @@ void App::arrange() {
         return m_thumbnailsOn && m_canvas.thumbnailShown(node.id);
     };
     std::vector<graph::CommandPtr> moves;
-    for (const auto& [id, pos] : arrangeNodes(m_document.graph(), m_registry, shown)) {
-        const graph::Node* node = m_document.graph().find(id);
+    for (const auto& [id, pos] : arrangeNodes(scopeGraph(), scopeTypes(), shown)) {
+        const graph::Node* node = scopeGraph().find(id);
         const std::array<double, 2> delta{pos[0] - node->pos[0], pos[1] - node->pos[1]};
         if (delta[0] != 0.0 || delta[1] != 0.0) moves.push_back(graph::moveNodes({id}, delta));
     }
-    if (!moves.empty()) m_document.execute(graph::group("arrange nodes", std::move(moves)));
+    if (!moves.empty()) executeInScope(graph::group("arrange nodes", std::move(moves)));
     m_canvas.frameAll();
 }
 
@@ -454,18 +568,18 @@ void App::exportGlsl(const std::string& path) {
 
 void App::addNodeAtCentre(const graph::NodeDefinition& def) {
     std::string id;
-    m_document.execute(placeNode(m_document.graph(), def, {m_canvasCentre.x - kNodeWidth * 0.5, m_canvasCentre.y - 40.0}, std::nullopt, &id));
+    executeInScope(placeNode(scopeGraph(), def, {m_canvasCentre.x - kNodeWidth * 0.5, m_canvasCentre.y - 40.0}, std::nullopt, &id));
     m_canvas.select(id);
 }
 
 void App::addTextureNode(const std::string& path) {
-    const graph::NodeDefinition* def = m_registry.find("texture");
+    const graph::NodeDefinition* def = types().find("texture");
     if (!def) return;
     std::string id;
     std::vector<graph::CommandPtr> steps;
-    steps.push_back(placeNode(m_document.graph(), *def, {m_canvasCentre.x, m_canvasCentre.y}, std::nullopt, &id));
-    steps.push_back(graph::setSetting(id, "file", graph::Json(graph::storedPath(m_document.graph(), path))));
-    m_document.execute(graph::group("add texture", std::move(steps)));
+    steps.push_back(placeNode(scopeGraph(), *def, {m_canvasCentre.x, m_canvasCentre.y}, std::nullopt, &id));
+    steps.push_back(graph::setSetting(id, "file", graph::Json(graph::storedPath(scopeGraph(), path))));
+    executeInScope(graph::group("add texture", std::move(steps)));
     m_canvas.select(id);
 }
 

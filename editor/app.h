@@ -88,7 +88,32 @@ private:
 
     Window& m_window;
     AppOptions m_options;
-    const graph::NodeRegistry& m_registry;
+    // The node types of the document: the built-in ones and its groups' (refreshAnalysis() keeps it
+    // with the validation that made it; GraphTyping's definitions point into it).
+    std::shared_ptr<const graph::NodeRegistry> m_types;
+    const graph::NodeRegistry& types() const { return *m_types; }
+
+    // Inside a group (Tab): the groups entered, outer first, each with the instance entered
+    // through. The canvas, inspector and palette then show and edit the innermost group's nodes
+    // (m_scope*, refreshed with the analysis); the preview keeps showing the whole material.
+    struct EnteredGroup {
+        std::string group;
+        std::string instance;
+    };
+    std::vector<EnteredGroup> m_entered;
+    graph::Graph m_scopeGraph;
+    std::unique_ptr<graph::NodeRegistry> m_scopeTypes;
+    graph::GraphTyping m_scopeTyping;
+    const std::map<std::string, std::string> m_noErrors;
+    bool inGroup() const { return !m_entered.empty(); }
+    // What the canvas, inspector and palette show and edit: the document's graph or the group's nodes.
+    const graph::Graph& scopeGraph() const { return inGroup() ? m_scopeGraph : m_document.graph(); }
+    const graph::NodeRegistry& scopeTypes() const { return inGroup() ? *m_scopeTypes : types(); }
+    // Runs an edit of the scope: inside a group, on the group's nodes (every instance changes).
+    void executeInScope(graph::CommandPtr command, bool merge = false);
+    void refreshScope();
+    void handleGroupAction(GroupAction action);
+    void drawBreadcrumb();
     Document m_document;
     RecentFiles m_recent;
     Recovery m_recovery;

@@ -380,7 +380,9 @@ void Canvas::handleKeys(const CanvasContext& context, const Layouts& layouts, st
             m_selectedFrame.clear();
         }
     }
-    if (io.KeyCtrl && letterPressed(GLFW_KEY_J) && !selected.empty())
+    if (io.KeyCtrl && !io.KeyAlt && letterPressed(GLFW_KEY_G)) m_groupAction = GroupAction::Group;
+    if (io.KeyAlt && !io.KeyCtrl && letterPressed(GLFW_KEY_G)) m_groupAction = GroupAction::Ungroup;
+    if (io.KeyCtrl && letterPressed(GLFW_KEY_J) && !selected.empty() && !context.inGroup)
         if (graph::CommandPtr command = frameSelection(context, layouts)) edits.push_back({std::move(command), false});
     if (io.KeyCtrl && letterPressed(GLFW_KEY_C) && !selected.empty()) ImGui::SetClipboardText(copyNodes(context.graph, selected).c_str());
     const bool duplicate = io.KeyCtrl && letterPressed(GLFW_KEY_D) && !selected.empty();
@@ -414,7 +416,14 @@ void Canvas::handleKeys(const CanvasContext& context, const Layouts& layouts, st
     }
     if (letterPressed(GLFW_KEY_F) && !io.KeyCtrl) m_frameRequest = m_selection.empty() ? Frame::All : Frame::Selection;
     if (keyPressed(ImGuiKey_Home)) m_frameRequest = Frame::All;
-    if (hovered && ((io.KeyShift && letterPressed(GLFW_KEY_A)) || keyPressed(ImGuiKey_Tab))) m_search.open(mouseGrid);
+    // Tab, as in Blender: into the selected group instance, or out of the group shown; else the
+    // node search (Shift+A too).
+    const bool tab = keyPressed(ImGuiKey_Tab);
+    const graph::Node* single = selected.size() == 1 ? context.graph.find(selected.front()) : nullptr;
+    const graph::NodeDefinition* singleDef = single ? context.registry.resolve(*single) : nullptr;
+    if (tab && singleDef && singleDef->groupRole == graph::NodeDefinition::GroupRole::Instance) m_groupAction = GroupAction::Enter;
+    else if (tab && context.inGroup) m_groupAction = GroupAction::Leave;
+    else if (hovered && ((io.KeyShift && letterPressed(GLFW_KEY_A)) || tab)) m_search.open(mouseGrid);
 }
 
 std::string Canvas::frameAt(const CanvasContext& context, ImVec2 grid) const {

@@ -15,6 +15,7 @@
 #include <set>
 #include <string>
 #include <unordered_set>
+#include <utility>
 #include <vector>
 
 #include <imgui.h>
@@ -53,7 +54,13 @@ struct CanvasContext {
     bool thumbnails = true;                             // global switch
     // The thumbnail of a node, or null while it is not ready.
     std::function<ImTextureID(const std::string& node)> thumbnail;
+    // The graph is a group's nodes (the editor entered the group): no frames there.
+    bool inGroup = false;
 };
+
+// What the user asked of groups in a frame; the app carries it out, since it changes what the
+// canvas shows (Tab) or needs the graph's types (Ctrl+G, Alt+G).
+enum class GroupAction { None, Group, Ungroup, Enter, Leave };
 
 class Canvas {
 public:
@@ -61,6 +68,10 @@ public:
     std::vector<CanvasEdit> draw(const CanvasContext& context, ImVec2 size);
 
     const std::set<std::string>& selection() const { return m_selection; }
+    // Ctrl+G groups the selection, Alt+G ungroups the selected instance, Tab enters it or leaves
+    // the group shown; None when nothing was asked since the last call.
+    GroupAction takeGroupAction() { return std::exchange(m_groupAction, GroupAction::None); }
+    void clearSelection() { m_selection.clear(); }
     // The selected frame's id ("" for none): a click on a frame's empty part selects it.
     const std::string& selectedFrame() const { return m_selectedFrame; }
     void select(const std::string& id);  // selects only this node and frames it
@@ -130,6 +141,7 @@ private:
     std::unordered_set<std::string> m_drawn;  // the nodes on screen in the last frame
     Interaction m_interaction = Interaction::Idle;
     Frame m_frameRequest = Frame::All;
+    GroupAction m_groupAction = GroupAction::None;
     std::set<std::string> m_selection;
     std::optional<LinkRef> m_selectedLink;
     std::string m_selectedFrame;

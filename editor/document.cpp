@@ -17,7 +17,12 @@ void rebaseFiles(graph::Graph& g, const std::filesystem::path& folder) {
         return;
     }
     const graph::NodeRegistry& registry = graph::NodeRegistry::builtin();
-    for (graph::Node& node : g.nodes) {
+    std::vector<graph::Node*> nodes;  // the graph's and its groups' (a group instance names no file itself)
+    for (graph::Node& node : g.nodes) nodes.push_back(&node);
+    for (graph::Group& group : g.groups)
+        for (graph::Node& node : group.nodes) nodes.push_back(&node);
+    for (graph::Node* each : nodes) {
+        graph::Node& node = *each;
         const graph::NodeDefinition* def = registry.find(node.type);
         if (!def) continue;
         for (const graph::SettingDef& setting : def->settings) {

@@ -29,8 +29,8 @@ int constantSize(const graph::Node& node, const graph::NodeDefinition& def, cons
 
 }  // namespace
 
-void Inspector::draw(Document& document, const graph::NodeRegistry& registry, const std::string& id) {
-    const graph::Node* node = document.graph().find(id);
+void Inspector::draw(const EditScope& scope, const graph::NodeRegistry& registry, const std::string& id) {
+    const graph::Node* node = scope.graph.find(id);
     if (!node) {
         ImGui::TextDisabled("select a node to edit it");
         return;
@@ -49,15 +49,15 @@ void Inspector::draw(Document& document, const graph::NodeRegistry& registry, co
     const graph::Node current = *node;
     const graph::NodeDefinition definition = *def;
     ImGui::PushItemWidth(-90.0f);
-    for (const graph::InputDef& input : definition.inputs) drawInput(document, current, definition, input);
+    for (const graph::InputDef& input : definition.inputs) drawInput(scope, current, definition, input);
     if (!definition.settings.empty()) ImGui::Separator();
-    for (const graph::SettingDef& setting : definition.settings) drawSetting(document, current, setting);
+    for (const graph::SettingDef& setting : definition.settings) drawSetting(scope, current, setting);
     ImGui::PopItemWidth();
 
     if (std::optional<std::string> chosen = m_fileDialog.draw()) {
         const size_t slash = m_fileDialogTarget.find('/');
         const std::string nodeId = m_fileDialogTarget.substr(0, slash), name = m_fileDialogTarget.substr(slash + 1);
-        document.execute(graph::setSetting(nodeId, name, graph::Json(graph::storedPath(document.graph(), *chosen))));
+        scope.execute(graph::setSetting(nodeId, name, graph::Json(graph::storedPath(scope.graph, *chosen))), false);
     }
 }
 
@@ -93,7 +93,7 @@ void Inspector::drawFrame(Document& document, const std::string& id) {
     probe::recordItem("inspector/frame/" + frame.id);
 }
 
-void Inspector::drawInput(Document& document, const graph::Node& node, const graph::NodeDefinition& def,
+void Inspector::drawInput(const EditScope& scope, const graph::Node& node, const graph::NodeDefinition& def,
                           const graph::InputDef& input) {
     ImGui::PushID(input.name.c_str());
     const graph::InputValue* value = node.input(input.name);
@@ -102,7 +102,7 @@ void Inspector::drawInput(Document& document, const graph::Node& node, const gra
         ImGui::SameLine(ImGui::GetContentRegionAvail().x * 0.35f);
         ImGui::TextDisabled("<- %s.%s", link->node.c_str(), link->output.c_str());
         ImGui::SameLine();
-        if (ImGui::SmallButton("unlink")) document.execute(graph::disconnect(node.id, input.name));
+        if (ImGui::SmallButton("unlink")) scope.execute(graph::disconnect(node.id, input.name), false);
         ImGui::PopID();
         return;
     }
@@ -114,7 +114,7 @@ void Inspector::drawInput(Document& document, const graph::Node& node, const gra
         if (ImGui::SmallButton("set")) {
             graph::Value v = input.defaultValue;
             v.size = constantSize(node, def, input, nullptr);
-            document.execute(graph::setInput(node.id, input.name, graph::InputValue(v)));
+            scope.execute(graph::setInput(node.id, input.name, graph::InputValue(v)), false);
         }
         ImGui::PopID();
         return;
@@ -136,12 +136,12 @@ void Inspector::drawInput(Document& document, const graph::Node& node, const gra
     bool merge = false;
     if (m_edits.changed(changed, &merge)) {
         for (int i = 0; i < shown.size; ++i) shown.v[static_cast<size_t>(i)] = fromWidget(f[i]);
-        document.execute(graph::setInput(node.id, input.name, graph::InputValue(shown)), merge);
+        scope.execute(graph::setInput(node.id, input.name, graph::InputValue(shown)), merge);
     }
     ImGui::PopID();
 }
 
-void Inspector::drawSetting(Document& document, const graph::Node& node, const graph::SettingDef& setting) {
+void Inspector::drawSetting(const EditScope& scope, const graph::Node& node, const graph::SettingDef& setting) {
     ImGui::PushID(setting.name.c_str());
     const graph::Json* stored = node.setting(setting.name);
     const std::string value = stored && stored->is_string() ? stored->get<std::string>() : setting.defaultValue;
@@ -150,7 +150,7 @@ void Inspector::drawSetting(Document& document, const graph::Node& node, const g
         if (ImGui::BeginCombo(setting.name.c_str(), value.c_str())) {
             for (const std::string& option : setting.values)
                 if (ImGui::Selectable(option.c_str(), option == value) && option != value)
-                    document.execute(graph::setSetting(node.id, setting.name, graph::Json(option)));
+                    scope.execute(graph::setSetting(node.id, setting.name, graph::Json(option)), false);
             ImGui::EndCombo();
         }
         break;
@@ -158,11 +158,11 @@ void Inspector::drawSetting(Document& document, const graph::Node& node, const g
         std::string text = value;
         ImGui::SetNextItemWidth(ImGui::CalcItemWidth() - 30.0f);
         if (ImGui::InputText("##file", &text, ImGuiInputTextFlags_EnterReturnsTrue))
-            document.execute(graph::setSetting(node.id, setting.name, graph::Json(text)));
+            scope.execute(graph::setSetting(node.id, setting.name, graph::Json(text)), false);
         ImGui::SameLine();
         if (ImGui::Button("...")) {
             m_fileDialogTarget = node.id + "/" + setting.name;
-            const std::filesystem::path current = graph::resolvePath(document.graph(), value);
+            const std::filesystem::path current = graph::resolvePath(scope.graph, value);
             m_fileDialog.open("Choose texture", current.has_parent_path() ? current.parent_path() : std::filesystem::current_path(),
                               {".png", ".jpg", ".jpeg", ".tif", ".tiff", ".exr", ".hdr", ".tga", ".bmp"}, false);
         }
@@ -170,7 +170,7 @@ void Inspector::drawSetting(Document& document, const graph::Node& node, const g
         ImGui::Text("%s", setting.name.c_str());
         if (!value.empty()) {
             const graph::Json* colorspace = node.setting("colorspace");
-            drawTextureThumbnail(graph::resolvePath(document.graph(), value).string(),
+            drawTextureThumbnail(graph::resolvePath(scope.graph, value).string(),
                                  colorspace && colorspace->is_string() ? colorspace->get<std::string>() : "srgb");
         }
         break;
@@ -180,7 +180,7 @@ void Inspector::drawSetting(Document& document, const graph::Node& node, const g
         std::string text = value;
         ImGui::TextUnformatted(setting.name.c_str());
         ImGui::InputTextMultiline("##text", &text, ImVec2(-1.0f, ImGui::GetTextLineHeight() * 8));
-        if (ImGui::IsItemDeactivatedAfterEdit()) document.execute(graph::setSetting(node.id, setting.name, graph::Json(text)));
+        if (ImGui::IsItemDeactivatedAfterEdit()) scope.execute(graph::setSetting(node.id, setting.name, graph::Json(text)), false);
         break;
     }
     }

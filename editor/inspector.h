@@ -2,6 +2,7 @@
 // the definition's ranges, colour pickers, enum combos, texture file with a thumbnail).
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -14,16 +15,23 @@
 
 namespace editor {
 
+// Where the inspector's edits go: the document's graph, or inside a group the group's nodes (the
+// graph it reads, and commands wrapped to apply there).
+struct EditScope {
+    const graph::Graph& graph;
+    std::function<void(graph::CommandPtr, bool merge)> execute;
+};
+
 class Inspector {
 public:
-    // Draws the inspector for node `id` ("" for none); every edit goes to `document`.
-    void draw(Document& document, const graph::NodeRegistry& registry, const std::string& id);
+    // Draws the inspector for node `id` ("" for none) of `scope`'s graph; every edit goes there.
+    void draw(const EditScope& scope, const graph::NodeRegistry& registry, const std::string& id);
     // A frame's label and colour (one undo step per edit, a colour drag as one).
     void drawFrame(Document& document, const std::string& id);
 
 private:
-    void drawInput(Document& document, const graph::Node& node, const graph::NodeDefinition& def, const graph::InputDef& input);
-    void drawSetting(Document& document, const graph::Node& node, const graph::SettingDef& setting);
+    void drawInput(const EditScope& scope, const graph::Node& node, const graph::NodeDefinition& def, const graph::InputDef& input);
+    void drawSetting(const EditScope& scope, const graph::Node& node, const graph::SettingDef& setting);
     void drawTextureThumbnail(const std::string& path, const std::string& colorspace);
 
     EditTracker m_edits;

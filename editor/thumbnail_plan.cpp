@@ -27,6 +27,14 @@ std::vector<unsigned long long> upstreamHashes(const graph::Graph& graph) {
         auto found = index.find(link->node);
         return found == index.end() ? nullptr : &found->second;
     };
+    // An instance's picture depends on its group's nodes too: on every group's text, for simplicity
+    // (a group edit redraws the instances of all groups).
+    unsigned long long groups = 0;
+    if (!graph.groups.empty()) {
+        graph::Graph definitions;
+        definitions.groups = graph.groups;
+        groups = graph::Fnv1a().add(graph::serializeGraph(definitions)).value();
+    }
     std::vector<size_t> stack;
     for (size_t start = 0; start < n; ++start) {
         if (state[start] != Unseen) continue;
@@ -45,6 +53,7 @@ std::vector<unsigned long long> upstreamHashes(const graph::Graph& graph) {
             state[i] = Done;
             graph::Fnv1a h;
             h.add(node.type).add("\n").addBytesOf(node.mute);
+            if (graph.findGroup(node.type)) h.addBytesOf(groups);
             for (const auto& [name, value] : node.inputs) {
                 h.add("\n").add(name).add("=");
                 if (const graph::Value* constant = graph::asConstant(value)) {

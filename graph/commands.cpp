@@ -399,6 +399,34 @@ private:
     std::vector<CommandPtr> m_commands;
 };
 
+class InGroup : public Command {
+public:
+    InGroup(std::string group, CommandPtr command) : m_group(std::move(group)), m_command(std::move(command)) {}
+    void apply(Graph& g) override { onBody(g, [&](Graph& body) { m_command->apply(body); }); }
+    void revert(Graph& g) override { onBody(g, [&](Graph& body) { m_command->revert(body); }); }
+    std::string label() const override { return m_command->label() + " in " + m_group; }
+    bool mergeWith(const Command& next) override {
+        auto* other = dynamic_cast<const InGroup*>(&next);
+        return other && other->m_group == m_group && m_command->mergeWith(*other->m_command);
+    }
+
+private:
+    // The group's nodes lent to a graph of their own for `edit`, then given back.
+    template <typename Edit>
+    void onBody(Graph& g, Edit edit) {
+        Group* group = g.findGroup(m_group);
+        assert(group && "inGroup: the group vanished between edits");
+        Graph body;
+        body.baseDir = g.baseDir;
+        body.nodes = std::move(group->nodes);
+        edit(body);
+        group->nodes = std::move(body.nodes);
+    }
+
+    std::string m_group;
+    CommandPtr m_command;
+};
+
 const InputValue* getInput(const Node& n, const std::string& name) { return n.input(name); }
 void putInput(Node& n, const std::string& name, const InputValue& v) { n.setInput(name, v); }
 void dropInput(Node& n, const std::string& name) { n.clearInput(name); }
@@ -451,6 +479,17 @@ CommandPtr setPreview(Preview preview) {
 
 CommandPtr setShading(Shading shading) {
     return std::make_unique<SetGraphField<Shading>>("Shading mode", &Graph::shading, shading);
+}
+
+CommandPtr setNodesAndGroups(std::string label, std::vector<Node> nodes, std::vector<Group> groups) {
+    std::vector<CommandPtr> both;
+    both.push_back(std::make_unique<SetGraphField<std::vector<Node>>>(label, &Graph::nodes, std::move(nodes)));
+    both.push_back(std::make_unique<SetGraphField<std::vector<Group>>>(label, &Graph::groups, std::move(groups)));
+    return std::make_unique<Compound>(std::move(label), std::move(both));
+}
+
+CommandPtr inGroup(std::string group, CommandPtr command) {
+    return std::make_unique<InGroup>(std::move(group), std::move(command));
 }
 
 CommandPtr group(std::string label, std::vector<CommandPtr> commands) {

@@ -45,6 +45,11 @@ CommandPtr moveFrame(std::string id, std::array<double, 2> delta);
 CommandPtr setNodeFrame(std::vector<std::string> ids, std::string frame);
 CommandPtr setPreview(Preview preview);
 CommandPtr setShading(Shading shading);
+// The graph's nodes and groups replaced at once (grouping and ungrouping, graph/group_edit.h).
+CommandPtr setNodesAndGroups(std::string label, std::vector<Node> nodes, std::vector<Group> groups);
+// `command` applied to the nodes of group `group` (as a graph of their own) instead of the
+// graph's: how the editor edits inside a group. Every instance shows the change.
+CommandPtr inGroup(std::string group, CommandPtr command);
 // Several commands as one undo step (paste, duplicate).
 CommandPtr group(std::string label, std::vector<CommandPtr> commands);
 

@@ -110,4 +110,32 @@ std::unordered_map<std::string, std::string> groupPaths(const Graph& graph) {
     return paths;
 }
 
+Node* findNodeAtPath(Graph& graph, const std::string& path, std::string* problem) {
+    std::vector<Node>* nodes = &graph.nodes;
+    std::string where = "this graph";
+    size_t start = 0;
+    while (true) {
+        const size_t slash = path.find('/', start);
+        const std::string id = path.substr(start, slash == std::string::npos ? std::string::npos : slash - start);
+        Node* node = nullptr;
+        for (Node& n : *nodes)
+            if (n.id == id) node = &n;
+        if (!node) {
+            std::string ids;
+            for (const Node& n : *nodes) ids += (ids.empty() ? "" : ", ") + n.id;
+            if (problem) *problem = "no node \"" + id + "\" in " + where + " (nodes: " + (ids.empty() ? "none" : ids) + ")";
+            return nullptr;
+        }
+        if (slash == std::string::npos) return node;
+        Group* group = graph.findGroup(node->type);
+        if (!group) {
+            if (problem) *problem = "node \"" + path.substr(0, slash) + "\" (" + node->type + ") is not a group instance";
+            return nullptr;
+        }
+        nodes = &group->nodes;
+        where = "group \"" + group->name + "\"";
+        start = slash + 1;
+    }
+}
+
 }  // namespace graph

@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <limits>
 
+#include "graph/groups.h"
 #include "graph/validate.h"
 
 namespace graph {
@@ -61,15 +62,17 @@ std::vector<Diagnostic> applyOverrides(Graph& graph, const NodeRegistry& registr
         d.message = "--set " + o.text + ": " + why;
         out.push_back(std::move(d));
     };
+    const auto types = registryWithGroups(graph, registry);  // overrides change values, never a group's interface
     for (const Override& o : overrides) {
+        std::string missing;
+        // An id first, as written (ids may hold '/'), then a path into groups.
         Node* node = graph.find(o.node);
+        if (!node) node = findNodeAtPath(graph, o.node, &missing);
         if (!node) {
-            std::vector<std::string> ids;
-            for (const Node& n : graph.nodes) ids.push_back(n.id);
-            fail(o, "no node \"" + o.node + "\" in this graph (nodes: " + joinedNames(ids) + ")");
+            fail(o, missing);
             continue;
         }
-        const NodeDefinition* def = registry.resolve(*node);
+        const NodeDefinition* def = types->resolve(*node);
         if (!def) {
             fail(o, "node \"" + o.node + "\" has an unknown type \"" + node->type + "\"");
             continue;

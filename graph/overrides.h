@@ -14,7 +14,8 @@
 namespace graph {
 
 struct Override {
-    std::string node;   // node id (may itself hold dots: the input is after the last one)
+    std::string node;   // node id (may itself hold dots: the input is after the last one), or a
+                        // path into groups, "skin/n" (graph/groups.h: it changes every instance)
     std::string name;   // input or setting
     std::string value;  // as written: "0.5", "1,0.5,0", "nearest"
     std::string text;   // the whole argument, for messages

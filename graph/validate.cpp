@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <unordered_map>
+#include <set>
 #include <unordered_set>
 
 #include "graph/groups.h"
@@ -537,6 +538,66 @@ void checkGroupCycles(const Graph& graph, std::vector<Diagnostic>& out) {
     }
 }
 
+// The interface inputs of `group` that its function inputs sample (bump's height reads them).
+std::set<std::string> sampledInterfaceInputs(const Group& group, const NodeRegistry& types) {
+    std::set<std::string> sampled;
+    auto find = [&](const std::string& id) -> const Node* {
+        for (const Node& n : group.nodes)
+            if (n.id == id) return &n;
+        return nullptr;
+    };
+    for (const Node& n : group.nodes) {
+        const NodeDefinition* def = types.resolve(n);
+        if (!def) continue;
+        for (const InputDef& in : def->inputs) {
+            const InputValue* v = in.isFunction() ? n.input(in.name) : nullptr;
+            const Link* link = v ? asLink(*v) : nullptr;
+            if (!link) continue;
+            std::vector<Link> upstream{*link};
+            std::set<std::string> walked;
+            while (!upstream.empty()) {
+                const Link l = upstream.back();
+                upstream.pop_back();
+                const Node* u = find(l.node);
+                if (!u) continue;
+                if (u->type == kGroupInputType) sampled.insert(l.output);
+                if (!walked.insert(l.node).second) continue;
+                for (const auto& [name, value] : u->inputs)
+                    if (const Link* next = asLink(value)) upstream.push_back(*next);
+            }
+        }
+    }
+    return sampled;
+}
+
+// A link into an instance's input that the group's function input samples: the value comes
+// from outside, evaluated once at the fragment's own coordinates, not at the samples' offsets
+// (a bump of it is flat). Said as a warning on the instance's input.
+void checkSampledInterfaces(const Graph& graph, const NodeRegistry& types,
+                            const std::unordered_map<std::string, std::string>& paths, std::vector<Diagnostic>& out) {
+    std::unordered_map<std::string, std::set<std::string>> sampled;
+    for (const Group& g : graph.groups) sampled[g.name] = sampledInterfaceInputs(g, types);
+    auto check = [&](const std::vector<Node>& nodes, const std::string& prefix, const std::string& pathPrefix) {
+        for (size_t i = 0; i < nodes.size(); ++i) {
+            auto it = sampled.find(nodes[i].type);
+            if (it == sampled.end()) continue;
+            for (const auto& [name, value] : nodes[i].inputs)
+                if (asLink(value) && it->second.count(name))
+                    out.push_back({Severity::Warning,
+                                   "node \"" + prefix + nodes[i].id + "\" (" + nodes[i].type + "): input \"" + name +
+                                       "\" is sampled by a function input inside the group, but a value linked from outside "
+                                       "is the fragment's own, not the samples' (a bump of it is flat); move the nodes "
+                                       "that compute it into the group",
+                                   prefix + nodes[i].id, name, pathPrefix + "/nodes/" + std::to_string(i) + "/inputs/" + name, ""});
+        }
+    };
+    check(graph.nodes, "", "");
+    for (const Group& g : graph.groups) {
+        const std::string& at = paths.at(g.name);
+        check(g.nodes, at + "/", "/groups/" + g.name);
+    }
+}
+
 // Every problem of the graph's groups: names, cycles, and each group's nodes validated as a graph
 // of their own, each problem named by the instance path through which the group is reached.
 void checkGroups(const Graph& graph, const NodeRegistry& builtins, const NodeRegistry& types, bool checkFiles,
@@ -547,6 +608,7 @@ void checkGroups(const Graph& graph, const NodeRegistry& builtins, const NodeReg
                            g.name, "groups", "/groups/" + g.name, ""});
     checkGroupCycles(graph, out);
     const auto paths = groupPaths(graph);
+    checkSampledInterfaces(graph, types, paths, out);
     for (const Group& g : graph.groups) {
         const Graph body = groupBody(graph, g);
         const NodeRegistry bodyTypes = bodyRegistry(g, types);

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "graph/fnv1a.h"
+#include "graph/groups.h"
 
 namespace graph {
 
@@ -78,9 +79,10 @@ std::vector<SampledValue> sampleVariation(const Graph& graph, const NodeRegistry
                                           unsigned long long variation, const std::vector<VaryInput>& only,
                                           std::vector<Diagnostic>* problems) {
     std::vector<SampledValue> samples;
+    const auto types = registryWithGroups(graph, registry);  // instances' inputs vary like any node's
     if (only.empty()) {
         for (const Node& node : graph.nodes) {
-            const NodeDefinition* def = registry.resolve(node);
+            const NodeDefinition* def = types->resolve(node);
             if (!def || node.mute) continue;
             for (const InputDef& in : def->inputs) {
                 const InputValue* current = node.input(in.name);
@@ -100,7 +102,7 @@ std::vector<SampledValue> sampleVariation(const Graph& graph, const NodeRegistry
     };
     for (const VaryInput& vary : only) {
         const Node* node = graph.find(vary.node);
-        const NodeDefinition* def = node ? registry.resolve(*node) : nullptr;
+        const NodeDefinition* def = node ? types->resolve(*node) : nullptr;
         const InputDef* in = def ? def->findInput(vary.input) : nullptr;
         const InputValue* current = node ? node->input(vary.input) : nullptr;
         if (!node) problem(vary, "the graph has no node \"" + vary.node + "\"");

@@ -321,6 +321,34 @@ TEST(Cli, RenderSetOverridesValuesOfEveryGraphAndChecksThem) {
     fs::remove(out);
 }
 
+// A group's instances take --set and --variations like any node; a path reaches inside a group.
+TEST(Cli, RenderSetAndVariationsReachGroupInstancesAndInsideGroups) {
+    namespace fs = std::filesystem;
+    const fs::path dir = fs::temp_directory_path() / ("sg_cli_groups_" + std::to_string(::getpid()));
+    fs::create_directories(dir);
+    auto bytes = [](const fs::path& file) {
+        std::ifstream in(file, std::ios::binary);
+        return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    };
+    const std::string graph = example("grouped_orange.json");
+    ASSERT_EQ(run("render " + graph + " --size 32 --manifest none -o " + (dir / "plain.png").string()).code, 0);
+    CliRun inside = run("render " + graph + " --size 32 --manifest none --set coarse.scale=3 --set fine/uv.scale=1,1 -o " +
+                        (dir / "set.png").string());
+    ASSERT_EQ(inside.code, 0) << inside.output;
+    EXPECT_NE(bytes(dir / "set.png"), bytes(dir / "plain.png"));
+    CliRun missing = run("render " + graph + " --size 32 --set coarse/nope.scale=3 -o " + (dir / "x.png").string());
+    EXPECT_EQ(missing.code, 1);
+    EXPECT_NE(missing.output.find("no node \"nope\" in group \"orange_skin\""), std::string::npos) << missing.output;
+    EXPECT_FALSE(fs::exists(dir / "x.png"));
+    CliRun varied = run("render " + graph + " --size 16 --variations 2 --seed 5 --vary coarse.strength -o " + dir.string());
+    ASSERT_EQ(varied.code, 0) << varied.output;
+    EXPECT_NE(bytes(dir / "manifest.jsonl").find("\"coarse.strength\""), std::string::npos) << bytes(dir / "manifest.jsonl");
+    CliRun cut = run("compile " + graph + " --node coarse");
+    EXPECT_EQ(cut.code, 0) << cut.output;
+    EXPECT_NE(cut.output.find("preview of \"coarse.normal\""), std::string::npos);
+    fs::remove_all(dir);
+}
+
 TEST(Cli, CompiledExamplesPassGlslangValidator) {
     // The Khronos reference compiler as a separate program, on what `compile` prints for each stage.
     const auto dir = std::filesystem::temp_directory_path() / "sg_cli_glslang";

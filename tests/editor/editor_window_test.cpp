@@ -841,3 +841,57 @@ TEST_F(EditorWindow, CtrlJFramesTheSelectionAndAFrameMovesItsNodes) {
 }
 
 }  // namespace
+
+// Ctrl+G groups the selection, Tab enters the group (an edit there is the group's, one undo
+// step), Tab leaves it, Alt+G ungroups; the save holds the group while it exists. Real keys.
+TEST_F(EditorWindow, CtrlGGroupsTabEntersAndLeavesAltGUngroupsWithRealKeys) {
+    ASSERT_TRUE(RealInput::available()) << "xdotool is not installed (Debian package xdotool; run scripts/setup.sh)";
+    std::filesystem::copy_file(std::filesystem::path(SHADEGRAPH_SOURCE_DIR) / "examples" / "bumpy_orange.json", m_file,
+                               std::filesystem::copy_options::overwrite_existing);
+    editor::App app(*m_window, options());
+    RealInput x(app, *m_window);
+    ASSERT_TRUE(x.settle());
+    const graph::Graph& g = app.document().graph();
+    ASSERT_TRUE(x.run(x.moveTo(*app.canvas().headerScreenPos(app.canvasContext(), "bump")) + std::vector<std::string>{"click", "1"}));
+    ASSERT_TRUE(x.run({"keydown", "shift"}));
+    ASSERT_TRUE(x.run(x.moveTo(*app.canvas().headerScreenPos(app.canvasContext(), "n")) + std::vector<std::string>{"click", "1"}));
+    ASSERT_TRUE(x.run({"keyup", "shift"}));
+    ASSERT_TRUE(x.run({"key", "ctrl+g"}));
+    ASSERT_EQ(g.groups.size(), 1u) << "Ctrl+G made a group";
+    EXPECT_FALSE(g.find("n")) << "its nodes left the graph";
+    EXPECT_TRUE(g.findGroup("group"));
+    ASSERT_TRUE(g.find("group"));
+    EXPECT_EQ(app.canvas().selection(), std::set<std::string>{"group"}) << "the instance is selected";
+    ASSERT_TRUE(x.settle());
+    ASSERT_TRUE(x.run(x.moveTo(*app.canvas().headerScreenPos(app.canvasContext(), "group")) + std::vector<std::string>{"click", "1"}));
+    ASSERT_TRUE(x.run({"key", "Tab"}));
+    ASSERT_TRUE(x.settle());
+    ASSERT_TRUE(app.canvasContext().inGroup) << "Tab on an instance enters its group";
+    ASSERT_TRUE(app.canvasContext().graph.find("group_input")) << "the canvas shows the group's nodes";
+    editor::Screenshot shot;
+    app.frame(nullptr, &shot);
+    std::string error;
+    ASSERT_TRUE(editor::writeScreenshotPng(std::string(EDITOR_TEST_OUTPUT_DIR) + "/inside_group.png", shot, &error)) << error;
+    ASSERT_TRUE(x.run(x.moveTo(*app.canvas().headerScreenPos(app.canvasContext(), "n")) + std::vector<std::string>{"click", "1"}));
+    ASSERT_TRUE(x.run({"key", "m"}));
+    auto inner = [&](const std::string& id) -> const graph::Node* {
+        for (const graph::Node& n : g.findGroup("group")->nodes)
+            if (n.id == id) return &n;
+        return nullptr;
+    };
+    ASSERT_TRUE(inner("n"));
+    EXPECT_TRUE(inner("n")->mute) << "M inside the group mutes the group's node";
+    ASSERT_TRUE(x.run({"key", "ctrl+z"}));
+    EXPECT_FALSE(inner("n")->mute) << "one undo step";
+    ASSERT_TRUE(x.run({"key", "Tab"}));
+    ASSERT_TRUE(x.settle());
+    EXPECT_FALSE(app.canvasContext().inGroup) << "Tab leaves the group";
+    EXPECT_EQ(app.canvas().selection(), std::set<std::string>{"group"}) << "with the instance selected";
+    ASSERT_TRUE(x.run({"key", "ctrl+s"}));
+    EXPECT_EQ(readFile(m_file), graph::serializeGraph(g));
+    EXPECT_NE(readFile(m_file).find("\"groups\""), std::string::npos);
+    ASSERT_TRUE(x.run({"key", "alt+g"}));
+    EXPECT_TRUE(g.groups.empty()) << "Alt+G ungrouped the only instance";
+    EXPECT_TRUE(g.find("n") && g.find("bump") && g.find("uv"));
+    EXPECT_EQ(graph::formatVersionNeeded(g), 1);
+}

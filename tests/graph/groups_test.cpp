@@ -208,6 +208,27 @@ TEST(Groups, BoundaryProblemsAreClearErrors) {
     }
 }
 
+TEST(Groups, ALinkIntoAnInputThatAFunctionInputSamplesIsAWarning) {
+    const std::string groups = R"("bumpy": {
+        "inputs": [{"name": "uv", "type": "vec2"}, {"name": "k", "type": "float"}],
+        "outputs": [{"name": "normal", "type": "vec3"}],
+        "nodes": [{"id": "in", "type": "group_input"},
+                  {"id": "n", "type": "noise", "inputs": {"uv": {"link": "in.uv"}, "scale": {"link": "in.k"}}},
+                  {"id": "b", "type": "bump", "inputs": {"height": {"link": "n.value"}}},
+                  {"id": "o", "type": "group_output", "inputs": {"normal": {"link": "b.normal"}}}]})";
+    const auto ds = problems(grouped(groups, R"({"id": "t", "type": "uv_transform"}, {"id": "c", "type": "constant"},
+        {"id": "g", "type": "bumpy", "inputs": {"uv": {"link": "t.uv"}, "k": {"link": "c.value"}}},
+        {"id": "out", "type": "output", "inputs": {"color": {"link": "g.normal"}}})"));
+    const Diagnostic* d = findMessage(ds, "is sampled by a function input");
+    ASSERT_TRUE(d) << all(ds);
+    EXPECT_EQ(d->severity, Severity::Warning);
+    EXPECT_EQ(d->node, "g");
+    EXPECT_EQ(d->path, "/nodes/2/inputs/uv");
+    const auto constants = problems(grouped(groups, R"({"id": "g", "type": "bumpy", "inputs": {"uv": [1, 2], "k": 3}},
+        {"id": "out", "type": "output", "inputs": {"color": {"link": "g.normal"}}})"));
+    EXPECT_FALSE(findMessage(constants, "is sampled")) << "a constant is the same at every sample";
+}
+
 TEST(Groups, BadInterfacesAreLoadErrorsAtTheirPath) {
     struct Case {
         std::string groups, path;

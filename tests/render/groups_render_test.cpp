@@ -2,6 +2,7 @@
 // instance by hand, independently of the code generator's functions.
 #include <gtest/gtest.h>
 
+#include "graph/group_edit.h"
 #include "graph/json_io.h"
 #include "tests/render/gl_fixture.h"
 #include "tests/render/graph_render.h"
@@ -70,6 +71,34 @@ TEST_F(Groups, OneSkinInstanceRendersAsTheBumpyOrange) {
         ASSERT_TRUE(a && b);
         expectSameImage(*a, *b, 1.0f / 512.0f);
     }
+}
+
+// Ctrl+G and Alt+G change no pixel: the bumpy orange with its skin grouped, the grouped orange
+// with both instances ungrouped.
+TEST_F(Groups, GroupingAndUngroupingChangeNoPixel) {
+    const graph::Graph plain = loadExample("bumpy_orange.json");
+    graph::Graph grouped = plain;
+    std::string error;
+    graph::CommandPtr group = graph::groupNodes(grouped, graph::NodeRegistry::builtin(), {"n", "bump"}, nullptr, nullptr, &error);
+    ASSERT_TRUE(group) << error;
+    group->apply(grouped);
+    const auto a = rendertest::renderGraph(plain, 128);
+    const auto b = rendertest::renderGraph(grouped, 128);
+    ASSERT_TRUE(a && b);
+    expectSameImage(*a, *b, 1.0f / 512.0f);
+
+    const graph::Graph orange = loadExample("grouped_orange.json");
+    graph::Graph flat = orange;
+    for (const char* instance : {"coarse", "fine"}) {
+        graph::CommandPtr ungroup = graph::ungroupNode(flat, instance, nullptr, &error);
+        ASSERT_TRUE(ungroup) << error;
+        ungroup->apply(flat);
+    }
+    ASSERT_TRUE(flat.groups.empty());
+    const auto c = rendertest::renderGraph(orange, 128);
+    const auto d = rendertest::renderGraph(flat, 128);
+    ASSERT_TRUE(c && d);
+    expectSameImage(*c, *d, 1.0f / 512.0f);
 }
 
 }  // namespace

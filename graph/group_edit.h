@@ -1,0 +1,34 @@
+// Making and dissolving groups, as single undo steps: Ctrl+G groups a selection (the links that
+// cross its boundary become the interface), Alt+G ungroups an instance (its group's nodes back in
+// its place, linked as the instance was).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "graph/commands.h"
+#include "graph/graph.h"
+#include "graph/node_registry.h"
+
+namespace graph {
+
+// Groups nodes `ids` into a new group (named "group", "group_2", ...: *groupName) and puts an
+// instance of it (*instanceId) where they were. A link into the selection becomes an interface
+// input (one per source output, named after the first input it feeds), a link out of it an
+// interface output (one per node output read outside, named after that output); the types are
+// the ones validation infers. The nodes upstream of a selected function input (bump's height)
+// join the selection, since only inside the group are they evaluated at the offset coordinates the
+// function input samples; *grouped gets every node grouped. Null, with the reason in *error, if
+// the selection is empty, holds the output node, or names a node the graph lacks.
+CommandPtr groupNodes(const Graph& graph, const NodeRegistry& registry, const std::vector<std::string>& ids,
+                      std::string* groupName, std::string* instanceId, std::string* error,
+                      std::vector<std::string>* grouped = nullptr);
+
+// Replaces instance `id` by its group's nodes (ids kept where free, else made unique), each link
+// through the boundary reconnected: what fed the instance's input feeds the inner nodes that read
+// it (a constant or default becomes their constant), what read its output reads what fed the
+// group_output. A group no instance uses any more is removed. Null with *error if `id` is not an
+// instance. *added gets the ids of the nodes put in the graph.
+CommandPtr ungroupNode(const Graph& graph, const std::string& id, std::vector<std::string>* added, std::string* error);
+
+}  // namespace graph

@@ -1,0 +1,139 @@
+// Ctrl+G and Alt+G as commands: grouping a selection makes the interface from the links that cross
+// it, ungrouping puts the nodes back linked as the instance was; each is one undo step.
+#include <gtest/gtest.h>
+
+#include "graph/group_edit.h"
+#include "graph/json_io.h"
+#include "graph/validate.h"
+#include "tests/support/test_paths.h"
+
+namespace {
+
+using namespace graph;
+
+Graph example(const std::string& name) {
+    LoadResult r = loadGraphFile(testing_support::examplesDir() / name);
+    EXPECT_TRUE(r.ok());
+    return r.graph;
+}
+
+std::string problems(const Graph& g) {
+    std::string out;
+    for (const Diagnostic& d : validateGraph(g, NodeRegistry::builtin(), nullptr, false)) out += d.format() + "\n";
+    return out;
+}
+
+TEST(GroupEdit, GroupingASelectionMakesTheInterfaceFromTheLinksThatCrossIt) {
+    Graph g = example("bumpy_orange.json");
+    const std::string before = serializeGraph(g);
+    std::string name, instance, error;
+    std::vector<std::string> grouped;
+    CommandPtr command = groupNodes(g, NodeRegistry::builtin(), {"bump", "n"}, &name, &instance, &error, &grouped);
+    ASSERT_TRUE(command) << error;
+    // uv feeds bump's height (through n): it is evaluated at the height's offset coordinates only
+    // inside the group, so it joins.
+    EXPECT_EQ(grouped, (std::vector<std::string>{"bump", "n", "uv"}));
+    EXPECT_EQ(name, "group");
+    EXPECT_EQ(instance, "group");
+    History history;
+    history.execute(g, std::move(command));
+    EXPECT_EQ(problems(g), "");
+    ASSERT_EQ(g.groups.size(), 1u);
+    const Group& group = g.groups[0];
+    EXPECT_TRUE(group.inputs.empty()) << "no link comes in";
+    ASSERT_EQ(group.outputs.size(), 1u);
+    EXPECT_EQ(group.outputs[0].name, "normal");
+    EXPECT_EQ(group.outputs[0].type, ValueType::Vec3);
+    const Node* inst = g.find(instance);
+    ASSERT_TRUE(inst);
+    EXPECT_EQ(inst->type, "group");
+    EXPECT_EQ(*asLink(*g.find("shade")->input("normal")), (Link{"group", "normal"}));
+    EXPECT_FALSE(g.find("n")) << "the selection moved into the group";
+    // Inside: the selection, its constants kept, its outside links through group_input.
+    const auto inner = [&](const std::string& id) -> const Node* {
+        for (const Node& n : group.nodes)
+            if (n.id == id) return &n;
+        return nullptr;
+    };
+    ASSERT_TRUE(inner("uv") && inner("n") && inner("bump") && inner("group_input") && inner("group_output"));
+    EXPECT_EQ(*asConstant(*inner("n")->input("scale")), Value::scalar(40));
+    EXPECT_EQ(*asLink(*inner("n")->input("uv")), (Link{"uv", "uv"}));
+    EXPECT_EQ(*asLink(*inner("group_output")->input("normal")), (Link{"bump", "normal"}));
+    EXPECT_EQ(formatVersionNeeded(g), 2);
+    ASSERT_TRUE(history.undo(g));
+    EXPECT_EQ(serializeGraph(g), before) << "one undo step puts it all back";
+    ASSERT_TRUE(history.redo(g));
+    EXPECT_EQ(problems(g), "");
+}
+
+TEST(GroupEdit, ALinkIntoTheSelectionBecomesAnInterfaceInputOfItsSourcesType) {
+    Graph g = example("bumpy_orange.json");
+    std::string error;
+    CommandPtr command = groupNodes(g, NodeRegistry::builtin(), {"shade"}, nullptr, nullptr, &error);
+    ASSERT_TRUE(command) << error;
+    command->apply(g);
+    EXPECT_EQ(problems(g), "");
+    ASSERT_EQ(g.groups[0].inputs.size(), 1u);
+    EXPECT_EQ(g.groups[0].inputs[0].name, "normal");
+    EXPECT_EQ(g.groups[0].inputs[0].type, ValueType::Vec3);
+    EXPECT_EQ(*asLink(*g.find("group")->input("normal")), (Link{"bump", "normal"}));
+    EXPECT_EQ(g.groups[0].outputs[0].name, "color");
+}
+
+TEST(GroupEdit, OneSourceFeedingTwoInputsIsOneInterfaceInput) {
+    LoadResult r = parseGraph(R"({"format": "shadegraph", "version": 1, "nodes": [
+        {"id": "c", "type": "constant", "inputs": {"value": 0.5}},
+        {"id": "a", "type": "add", "inputs": {"a": {"link": "c.value"}, "b": {"link": "c.value"}}},
+        {"id": "m", "type": "multiply", "inputs": {"a": {"link": "a.value"}, "b": {"link": "c.value"}}},
+        {"id": "out", "type": "output", "inputs": {"color": {"link": "m.value"}, "alpha": {"link": "a.value"}}}]})");
+    ASSERT_TRUE(r.ok());
+    Graph g = r.graph;
+    std::string error;
+    CommandPtr command = groupNodes(g, NodeRegistry::builtin(), {"a", "m"}, nullptr, nullptr, &error);
+    ASSERT_TRUE(command) << error;
+    command->apply(g);
+    EXPECT_EQ(problems(g), "");
+    ASSERT_EQ(g.groups[0].inputs.size(), 1u) << "c.value crosses once";
+    ASSERT_EQ(g.groups[0].outputs.size(), 2u) << "m.value and a.value are both read outside";
+    EXPECT_EQ(g.groups[0].outputs[0].name, "value");
+    EXPECT_EQ(g.groups[0].outputs[1].name, "value_2");
+}
+
+TEST(GroupEdit, UngroupingPutsTheNodesBackAndDropsAGroupNoLongerUsed) {
+    Graph g = example("grouped_orange.json");
+    std::vector<std::string> added;
+    std::string error;
+    CommandPtr first = ungroupNode(g, "coarse", &added, &error);
+    ASSERT_TRUE(first) << error;
+    first->apply(g);
+    EXPECT_EQ(problems(g), "");
+    EXPECT_EQ(added, (std::vector<std::string>{"uv", "n", "b"}));
+    EXPECT_FALSE(g.find("coarse"));
+    EXPECT_EQ(*asConstant(*g.find("n")->input("scale")), Value::scalar(8)) << "the instance's value";
+    EXPECT_EQ(*asConstant(*g.find("b")->input("strength")), Value::scalar(0.02));
+    EXPECT_EQ(*asLink(*g.find("both")->input("a")), (Link{"b", "normal"}));
+    EXPECT_EQ(g.groups.size(), 1u) << "\"fine\" still uses it";
+    added.clear();
+    CommandPtr second = ungroupNode(g, "fine", &added, &error);
+    ASSERT_TRUE(second) << error;
+    second->apply(g);
+    EXPECT_EQ(problems(g), "");
+    EXPECT_EQ(added, (std::vector<std::string>{"uv_2", "n_2", "b_2"})) << "ids made unique";
+    EXPECT_EQ(*asLink(*g.find("n_2")->input("uv")), (Link{"uv_2", "uv"}));
+    EXPECT_TRUE(g.groups.empty());
+    EXPECT_EQ(formatVersionNeeded(g), 1) << "no group left: a version 1 file again";
+}
+
+TEST(GroupEdit, WhatCannotBeGroupedOrUngroupedSaysWhy) {
+    const Graph g = example("bumpy_orange.json");
+    std::string error;
+    EXPECT_FALSE(groupNodes(g, NodeRegistry::builtin(), {}, nullptr, nullptr, &error));
+    EXPECT_NE(error.find("select"), std::string::npos);
+    EXPECT_FALSE(groupNodes(g, NodeRegistry::builtin(), {"shade", "out"}, nullptr, nullptr, &error));
+    EXPECT_NE(error.find("output node"), std::string::npos) << error;
+    EXPECT_FALSE(groupNodes(g, NodeRegistry::builtin(), {"ghost"}, nullptr, nullptr, &error));
+    EXPECT_FALSE(ungroupNode(g, "shade", nullptr, &error));
+    EXPECT_NE(error.find("not a group instance"), std::string::npos) << error;
+}
+
+}  // namespace
