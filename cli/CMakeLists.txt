@@ -1,4 +1,4 @@
-add_library(shadegraph_cli_commands STATIC compile_commands.cpp)
+add_library(shadegraph_cli_commands STATIC compile_commands.cpp libraries.cpp)
 target_include_directories(shadegraph_cli_commands PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(shadegraph_cli_commands PUBLIC shadegraph_codegen PRIVATE shadegraph_warnings)
 

@@ -5,9 +5,11 @@
 #include <iostream>
 
 #include "cli/commands.h"
+#include "cli/libraries.h"
 #include "codegen/codegen.h"
 #include "codegen/glsl_check.h"
 #include "graph/groups.h"
+#include "graph/library.h"
 #include "graph/json_io.h"
 #include "graph/json_locate.h"
 #include "graph/node_registry.h"
@@ -27,8 +29,8 @@ void printDiagnostics(const std::vector<graph::Diagnostic>& diagnostics, const s
 }  // namespace
 
 int runCompile(const CompileArgs& args) {
-    const graph::NodeRegistry& registry = graph::NodeRegistry::builtin();
-    graph::LoadResult loaded = graph::loadGraphFile(args.graph);
+    const graph::NodeRegistry& registry = libraries().types();
+    graph::LoadResult loaded = loadGraph(args.graph);
     if (!loaded.ok()) {
         printDiagnostics(loaded.diagnostics, args.graph);
         return kInvalid;
@@ -76,13 +78,16 @@ int runCompile(const CompileArgs& args) {
 }
 
 int runValidate(const std::vector<std::string>& graphs) {
-    const graph::NodeRegistry& registry = graph::NodeRegistry::builtin();
+    const graph::NodeRegistry& registry = libraries().types();
     int invalid = 0;
     for (const auto& file : graphs) {
-        graph::LoadResult loaded = graph::loadGraphFile(file);
+        graph::LoadResult loaded = loadGraph(file);
         std::vector<graph::Diagnostic> diagnostics = loaded.diagnostics;
         if (loaded.ok()) {
-            diagnostics = graph::validateGraph(loaded.graph, registry);
+            diagnostics.clear();
+            for (const graph::Diagnostic& d : loaded.diagnostics)  // the library's notes
+                if (d.severity == graph::Severity::Warning) diagnostics.push_back(d);
+            for (graph::Diagnostic& d : validateWithLibraries(loaded.graph)) diagnostics.push_back(std::move(d));
             std::ifstream in(file, std::ios::binary);
             graph::addLineNumbers(diagnostics, std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>()));
         }
@@ -139,20 +144,37 @@ int runFormat(const std::vector<std::string>& graphs, bool check) {
 }
 
 int runNodes(bool json) {
-    const graph::NodeRegistry& registry = graph::NodeRegistry::builtin();
+    // The built-in types, the libraries' node definitions and their groups, each with its source.
+    graph::Graph withGroups;
+    graph::addLibraryGroups(withGroups, libraries());
+    const auto types = graph::registryWithGroups(withGroups, libraries().types());
+    auto source = [&](const graph::NodeDefinition& def) -> std::string {
+        if (const graph::Group* g = withGroups.findGroup(def.type); g && def.groupRole == graph::NodeDefinition::GroupRole::Instance)
+            return g->library;
+        for (const auto& [type, file] : libraries().nodeFiles)
+            if (type == def.type) return file;
+        return "";
+    };
     if (json) {
         graph::Json all = graph::Json::array();
-        for (const auto& def : registry.all()) all.push_back(graph::definitionToJson(def));
+        for (const graph::NodeDefinition* def : types->everyDefinition()) {
+            graph::Json entry = graph::definitionToJson(*def);
+            if (const std::string from = source(*def); !from.empty()) entry["library"] = from;
+            if (def->groupRole == graph::NodeDefinition::GroupRole::Instance) entry["group"] = true;
+            all.push_back(entry);
+        }
         std::cout << graph::Json{{"format", "shadegraph-nodes"}, {"version", 1}, {"nodes", all}}.dump(2) << "\n";
         return kOk;
     }
     std::string category;
-    for (const auto& def : registry.all()) {
+    for (const graph::NodeDefinition* each : types->everyDefinition()) {
+        const graph::NodeDefinition& def = *each;
         if (def.category != category) {
             category = def.category;
             std::cout << (category.empty() ? "" : "\n") << category << "\n";
         }
-        std::cout << "  " << def.type << " - " << def.doc << "\n";
+        const std::string from = source(def);
+        std::cout << "  " << def.type << " - " << def.doc << (from.empty() ? "" : "  [" + std::string(def.groupRole == graph::NodeDefinition::GroupRole::Instance ? "group" : "node") + " from " + from + "]") << "\n";
         for (const auto& in : def.inputs) {
             std::cout << "      in  " << in.name << ": " << in.type.describe() << " = ";
             if (!in.contextDefault.empty()) {

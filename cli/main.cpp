@@ -10,6 +10,7 @@
 #include <CLI/CLI.hpp>
 
 #include "cli/commands.h"
+#include "cli/libraries.h"
 #include "cli/render_command.h"
 #ifdef SHADEGRAPH_HAS_RENDER
 #include "render/normal_bake.h"
@@ -32,6 +33,14 @@ int main(int argc, char** argv) {
     app.require_subcommand(1);
     app.set_version_flag("--version", "shadegraph 0.1.0");
 
+    // Node libraries: folders of groups and node definitions (before SHADEGRAPH_LIBRARY_PATH's).
+    std::vector<std::string> libraryFolders;
+    auto libraryOption = [&](CLI::App* command) {
+        command->add_option("--library", libraryFolders,
+                            "a node library folder (repeatable; searched first, then SHADEGRAPH_LIBRARY_PATH)")
+            ->allow_extra_args(false);  // one folder per --library: the graphs after it stay graphs
+    };
+
     cli::CompileArgs compile;
     auto* compileCmd = app.add_subcommand("compile", "Print (or write) the GLSL a graph compiles to");
     compileCmd->add_option("graph", compile.graph, "graph JSON file")->required();
@@ -39,14 +48,17 @@ int main(int argc, char** argv) {
     compileCmd->add_option("--node", compile.node, "compile the graph cut at a node (\"id\" or \"id.output\")");
     compileCmd->add_option("--stage", compile.stage, "which stage to print: auto (the one evaluating the graph), vertex, fragment")
         ->check(CLI::IsMember({"auto", "vertex", "fragment"}));
+    libraryOption(compileCmd);
 
     std::vector<std::string> validateFiles;
     auto* validateCmd = app.add_subcommand("validate", "Check graphs; list every problem with node and field");
     validateCmd->add_option("graphs", validateFiles, "graph JSON files")->required();
+    libraryOption(validateCmd);
 
     bool nodesJson = false;
     auto* nodesCmd = app.add_subcommand("nodes", "List the node catalogue: ports, types, defaults, settings, docs");
     nodesCmd->add_flag("--json", nodesJson, "machine-readable JSON");
+    libraryOption(nodesCmd);
 
     std::vector<std::string> formatFiles;
     bool formatCheck = false;
@@ -58,6 +70,7 @@ int main(int argc, char** argv) {
     std::string mesh;
     auto* renderCmd = app.add_subcommand("render", "Render graphs headlessly to PNG, JPEG or EXR images");
     renderCmd->add_option("graphs", render.graphs, "graph JSON files")->required();
+    libraryOption(renderCmd);
     renderCmd->add_option("-o,--output", render.output, "output folder, or an image file (.png, .jpg, .exr) for one graph")
         ->required();
     renderCmd->add_option("--format", render.format, "image type written into a folder")
@@ -67,7 +80,8 @@ int main(int argc, char** argv) {
     renderCmd->add_option("--samples", render.samples, "MSAA samples (default 4; 1 for none)");
     renderCmd->add_flag("-q,--quiet", render.quiet, "print only errors");
     renderCmd->add_option("--set", render.overrides,
-                          "override an input or setting of every graph: node.input=value (repeatable; e.g. shade.kd=1,0.5,0)");
+                          "override an input or setting of every graph: node.input=value (repeatable; e.g. shade.kd=1,0.5,0)")
+        ->allow_extra_args(false);
     renderCmd->add_option("--timeout", render.timeout,
                           "seconds one graph may take before it fails and the batch goes on (default 600; 0: no limit)")
         ->check(CLI::NonNegativeNumber);
@@ -82,7 +96,8 @@ int main(int argc, char** argv) {
     renderCmd->add_option("--variations", render.variations,
                           "N images of each graph, its unconnected numeric inputs random within their UI ranges (name_v0000.png, ...)");
     renderCmd->add_option("--vary", render.vary,
-                          "vary only this input, in its UI range or in min:max: node.input[=min:max] (repeatable; with --variations)");
+                          "vary only this input, in its UI range or in min:max: node.input[=min:max] (repeatable; with --variations)")
+        ->allow_extra_args(false);
     renderCmd->add_option("--seed", render.seed, "the variations' seed: the same seed gives the same values (default 0)");
     renderCmd->add_option("--sweep", render.sweep,
                           "a sweep file: lists or ranges per input, as a grid or zipped (an image per point: name_s0000.png, ...)");
@@ -109,6 +124,8 @@ int main(int argc, char** argv) {
         const int code = app.exit(e);
         return code == 0 ? cli::kOk : cli::kUsage;
     }
+    // In the process that runs the command (render runs in shadegraph-gl): problems said once.
+    if (*compileCmd || *validateCmd || *nodesCmd) cli::useLibraries(libraryFolders);
     if (*compileCmd) return cli::runCompile(compile);
     if (*validateCmd) return cli::runValidate(validateFiles);
     if (*nodesCmd) return cli::runNodes(nodesJson);
@@ -117,6 +134,7 @@ int main(int argc, char** argv) {
     if (*renderCmd || *bakeCmd) return delegateToGl(argv);
 #else
     if (*renderCmd) {
+        cli::useLibraries(libraryFolders);
         if (!mesh.empty()) render.mesh = mesh;
         render.commandLine.assign(argv, argv + argc);
         return cli::runRender(render);

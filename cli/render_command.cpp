@@ -18,6 +18,7 @@
 #include <unistd.h>
 
 #include "cli/commands.h"
+#include "cli/libraries.h"
 #include "cli/manifest.h"
 #include "codegen/codegen.h"
 #include "graph/json_io.h"
@@ -205,11 +206,12 @@ int renderOne(const Job& job, const RenderArgs& args, const std::vector<graph::O
     }
     const std::string& file = job.file;
     const fs::path& target = job.target;
-    graph::LoadResult loaded = graph::loadGraphFile(file);
+    graph::LoadResult loaded = loadGraph(file);
     std::vector<graph::Diagnostic> problems = loaded.diagnostics;
+    const graph::NodeRegistry& types = libraries().types();
     if (loaded.ok() && job.variation >= 0) {
         // Sampled first, so that --set (applied next) fixes what it names; those are not sampled.
-        *sampled = graph::sampleVariation(loaded.graph, graph::NodeRegistry::builtin(), args.seed,
+        *sampled = graph::sampleVariation(loaded.graph, types, args.seed,
                                           static_cast<unsigned long long>(job.variation), vary, &problems);
         sampled->erase(std::remove_if(sampled->begin(), sampled->end(),
                                       [&](const graph::SampledValue& v) {
@@ -221,12 +223,15 @@ int renderOne(const Job& job, const RenderArgs& args, const std::vector<graph::O
         graph::applySamples(loaded.graph, *sampled);
     }
     if (loaded.ok() && !overrides.empty() && !graph::hasErrors(problems)) {
-        const std::vector<graph::Diagnostic> set = graph::applyOverrides(loaded.graph, graph::NodeRegistry::builtin(), overrides);
+        const std::vector<graph::Diagnostic> set = graph::applyOverrides(loaded.graph, types, overrides);
         problems.insert(problems.end(), set.begin(), set.end());
     }
-    if (loaded.ok() && !graph::hasErrors(problems)) problems = graph::validateGraph(loaded.graph, graph::NodeRegistry::builtin());
+    if (loaded.ok() && !graph::hasErrors(problems)) {
+        std::vector<graph::Diagnostic> valid = validateWithLibraries(loaded.graph);
+        problems.insert(problems.end(), valid.begin(), valid.end());
+    }
     if (loaded.ok() && args.confine) {
-        const std::vector<graph::Diagnostic> outside = graph::checkConfinement(loaded.graph, graph::NodeRegistry::builtin());
+        const std::vector<graph::Diagnostic> outside = graph::checkConfinement(loaded.graph, types);
         problems.insert(problems.end(), outside.begin(), outside.end());
     }
     if (args.mesh) {
@@ -239,7 +244,7 @@ int renderOne(const Job& job, const RenderArgs& args, const std::vector<graph::O
     }
     codegen::Result generated;
     if (!graph::hasErrors(problems)) {
-        generated = codegen::generate(loaded.graph, graph::NodeRegistry::builtin());
+        generated = codegen::generate(loaded.graph, types);
         problems.insert(problems.end(), generated.diagnostics.begin(), generated.diagnostics.end());
     }
     for (auto d : problems) {

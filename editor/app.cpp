@@ -2,6 +2,8 @@
 #include "editor/app.h"
 
 #include <algorithm>
+#include <cstdio>
+#include <cstdlib>
 #include <fstream>
 
 #define GLFW_INCLUDE_NONE  // GL comes from libepoxy
@@ -77,10 +79,15 @@ std::shared_ptr<const graph::NodeRegistry> builtinTypes() {
 
 }  // namespace
 
+std::shared_ptr<const graph::NodeRegistry> App::libraryTypes() const {
+    return std::shared_ptr<const graph::NodeRegistry>(std::shared_ptr<const graph::NodeRegistry>(), &m_library.types());
+}
+
 App::App(Window& window, AppOptions options)
     : m_window(window),
       m_options(std::move(options)),
       m_types(builtinTypes()),
+      m_library(graph::loadLibrary(graph::librarySearchPath(m_options.libraries, std::getenv("SHADEGRAPH_LIBRARY_PATH")))),
       m_document(starterGraph()),
       m_recent(m_options.configDir),
       m_recovery(m_options.configDir, m_options.autosaveSeconds),
@@ -94,12 +101,21 @@ App::App(Window& window, AppOptions options)
       }),
       m_preview(std::make_unique<PreviewPanel>(m_worker)),
       m_thumbnails(m_worker) {
+    // Every document gets the libraries' groups; the starter graph made above did not yet.
+    Document::useLibrary(&m_library);
+    m_document = Document(starterGraph());
+    m_types = libraryTypes();
+    for (const graph::Diagnostic& d : m_library.problems) {
+        std::fprintf(stderr, "shadegraph-editor: %s\n", d.format().c_str());
+        if (d.severity == graph::Severity::Error) m_error += d.format() + "\n";
+    }
     m_recoverable = m_recovery.pending();
     installCrashRecovery(m_recovery.file());
     if (!m_options.file.empty()) openFile(m_options.file);
 }
 
 App::~App() {
+    Document::useLibrary(nullptr);
     // A clean exit: nothing to recover next time (unsaved changes were confirmed away).
     discardRecovery();
 }
@@ -118,8 +134,9 @@ void App::refreshAnalysis() {
     if (m_analysedRevision == m_document.revision()) return;
     m_analysedRevision = m_document.revision();
     m_typing = {};
-    m_diagnostics = graph::validateGraph(m_document.graph(), graph::NodeRegistry::builtin(), &m_typing, true);
-    m_types = m_typing.types ? m_typing.types : builtinTypes();
+    m_diagnostics = graph::validateGraph(m_document.graph(), m_library.types(), &m_typing, true);
+    graph::noteLibrarySearchPath(m_diagnostics, m_library);
+    m_types = m_typing.types ? m_typing.types : libraryTypes();
     refreshScope();
 }
 

@@ -31,6 +31,8 @@ struct AppOptions {
     std::string file;  // opened at start; "" for the starter graph
     std::filesystem::path configDir = defaultConfigDir();
     double autosaveSeconds = 30.0;
+    // Node library folders (--library), searched before SHADEGRAPH_LIBRARY_PATH's.
+    std::vector<std::string> libraries;
 };
 
 class App {
@@ -91,7 +93,10 @@ private:
     // The node types of the document: the built-in ones and its groups' (refreshAnalysis() keeps it
     // with the validation that made it; GraphTyping's definitions point into it).
     std::shared_ptr<const graph::NodeRegistry> m_types;
+    graph::Library m_library;  // the node libraries: their groups and node definitions
     const graph::NodeRegistry& types() const { return *m_types; }
+    // The libraries' node types (the built-in ones and their node definitions), owning nothing.
+    std::shared_ptr<const graph::NodeRegistry> libraryTypes() const;
 
     // Inside a group (Tab): the groups entered, outer first, each with the instance entered
     // through. The canvas, inspector and palette then show and edit the innermost group's nodes

@@ -38,10 +38,17 @@ void rebaseFiles(graph::Graph& g, const std::filesystem::path& folder) {
 
 }  // namespace
 
+namespace {
+const graph::Library* g_library = nullptr;
+}
+
+void Document::useLibrary(const graph::Library* library) { g_library = library; }
+
 Document::Document(graph::Graph graph) { replace(std::move(graph), {}); }
 
 void Document::replace(graph::Graph graph, const std::filesystem::path& path) {
     m_graph = std::move(graph);
+    if (g_library) graph::addLibraryGroups(m_graph, *g_library);
     m_history.clear();
     m_path = path;
     // Unique across documents too (File > New makes a new one): what a generation showed never

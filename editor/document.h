@@ -6,6 +6,7 @@
 
 #include "graph/atomic_file.h"
 #include "graph/commands.h"
+#include "graph/library.h"
 #include "graph/graph.h"
 
 namespace editor {
@@ -14,6 +15,10 @@ class Document {
 public:
     // A new untitled document holding `graph` (e.g. the starter graph), not dirty.
     explicit Document(graph::Graph graph);
+
+    // The node libraries every document's graph gets its groups from (graph/library.h; they are
+    // not saved with it); null for none. Set once at start-up, before the first document.
+    static void useLibrary(const graph::Library* library);
 
     // Replaces the document with the file's graph; on failure keeps the current one and says why.
     bool open(const std::filesystem::path& path, std::string* error);

@@ -7,6 +7,7 @@ add_library(shadegraph_graph STATIC
   group_edit.cpp
   json_io.cpp
   json_locate.cpp
+  library.cpp
   node_definition.cpp
   node_registry.cpp
   overrides.cpp

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cassert>
+#include <utility>
 
 namespace graph {
 
@@ -402,8 +403,15 @@ private:
 class InGroup : public Command {
 public:
     InGroup(std::string group, CommandPtr command) : m_group(std::move(group)), m_command(std::move(command)) {}
-    void apply(Graph& g) override { onBody(g, [&](Graph& body) { m_command->apply(body); }); }
-    void revert(Graph& g) override { onBody(g, [&](Graph& body) { m_command->revert(body); }); }
+    // An edit makes a library group the file's own (saved with it, over the library's).
+    void apply(Graph& g) override {
+        onBody(g, [&](Graph& body) { m_command->apply(body); });
+        m_library = std::exchange(g.findGroup(m_group)->library, std::string());
+    }
+    void revert(Graph& g) override {
+        onBody(g, [&](Graph& body) { m_command->revert(body); });
+        g.findGroup(m_group)->library = m_library;
+    }
     std::string label() const override { return m_command->label() + " in " + m_group; }
     bool mergeWith(const Command& next) override {
         auto* other = dynamic_cast<const InGroup*>(&next);
@@ -425,6 +433,7 @@ private:
 
     std::string m_group;
     CommandPtr m_command;
+    std::string m_library;  // the group's library file before the edit
 };
 
 const InputValue* getInput(const Node& n, const std::string& name) { return n.input(name); }

@@ -108,12 +108,14 @@ int formatVersionNeeded(const Graph& graph, std::string* feature) {
         if (feature) *feature = std::move(what);
         return 2;
     };
-    if (!graph.groups.empty()) return needs("groups");
+    for (const Group& g : graph.groups)
+        if (g.library.empty()) return needs("groups");
     if (!graph.frames.empty()) return needs("frames");
     for (const Node& n : graph.nodes) {
         if (n.mute) return needs("node \"" + n.id + "\" is muted");
         if (!n.frame.empty()) return needs("node \"" + n.id + "\" is in a frame");
         if (n.type == kRerouteType) return needs("node \"" + n.id + "\" is a reroute");
+        if (graph.findGroup(n.type)) return needs("node \"" + n.id + "\" is an instance of group \"" + n.type + "\"");
     }
     return 1;
 }

@@ -109,6 +109,9 @@ struct Group {
     std::vector<GroupPort> inputs;
     std::vector<GroupPort> outputs;
     std::vector<Node> nodes;
+    // The library file it came from (graph/library.h), "" for the graph's own: a library group is
+    // the graph's to use but not to save.
+    std::string library;
 };
 
 struct Graph {

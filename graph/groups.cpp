@@ -86,7 +86,8 @@ Graph groupBody(const Graph& graph, const Group& group) {
     body.shading = graph.shading;
     body.preview = graph.preview;
     body.nodes = group.nodes;
-    body.baseDir = graph.baseDir;
+    // A library group's files lie beside its library file.
+    body.baseDir = group.library.empty() ? graph.baseDir : std::filesystem::path(group.library).parent_path();
     return body;
 }
 

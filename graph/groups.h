@@ -29,7 +29,8 @@ const NodeRegistry& withoutGroups(const NodeRegistry& registry);
 // the body's root as `output` is a graph's).
 NodeRegistry bodyRegistry(const Group& group, const NodeRegistry& graphTypes);
 
-// `group`'s nodes as a graph of their own: the graph's name, shading and folder, no groups.
+// `group`'s nodes as a graph of their own: the graph's name, shading and folder (a library
+// group's: its file's), no groups.
 Graph groupBody(const Graph& graph, const Group& group);
 
 // Where each group of `graph` is first reached from the graph's nodes: an instance path such as

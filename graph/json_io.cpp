@@ -680,9 +680,10 @@ std::string serializeGraph(const Graph& g) {
     if (g.preview.model.scale != Vec3d{1, 1, 1} || g.preview.model.rotation != Vec3d{0, 0, 0})
         p["model"] = {{"scale", toJson(g.preview.model.scale)}, {"rotation", toJson(g.preview.model.rotation)}};
     j["preview"] = p;
-    if (!g.groups.empty()) {
+    if (std::any_of(g.groups.begin(), g.groups.end(), [](const Group& group) { return group.library.empty(); })) {
         Json groups = Json::object();
         for (const Group& group : g.groups) {
+            if (!group.library.empty()) continue;  // the library's to save
             Json body = Json::object();
             if (!group.category.empty()) body["category"] = group.category;
             if (!group.doc.empty()) body["doc"] = group.doc;

@@ -15,9 +15,10 @@ static bool endsWith(const std::string& s, const std::string& suffix) {
 }
 
 NodeRegistry NodeRegistry::fromFiles(const std::vector<std::pair<std::string, std::string>>& files,
-                                     std::vector<Diagnostic>& diagnostics) {
+                                     std::vector<Diagnostic>& diagnostics, const NodeRegistry* below) {
     std::map<std::string, std::string> texts(files.begin(), files.end());
     NodeRegistry registry;
+    registry.m_base = below;
     for (const auto& [path, text] : texts) {
         if (!endsWith(path, ".json")) continue;
         const std::string stem = path.substr(0, path.size() - 5);
@@ -30,7 +31,18 @@ NodeRegistry NodeRegistry::fromFiles(const std::vector<std::pair<std::string, st
                                                         def->type + ".json", "", "name", "/name", path});
             continue;
         }
+        if (below && below->find(def->type)) {
+            diagnostics.push_back({Severity::Error, "node definition \"" + def->type + "\" has the name of a built-in node type; rename it",
+                                   "", "name", "/name", path});
+            continue;
+        }
+        if (registry.findOwn(def->type)) {
+            diagnostics.push_back({Severity::Error, "node definition \"" + def->type + "\" is defined twice; this one is ignored",
+                                   "", "name", "/name", path});
+            continue;
+        }
         registry.m_definitions.push_back(std::move(*def));
+        registry.m_byType[registry.m_definitions.back().type] = registry.m_definitions.size() - 1;
     }
     registry.index();
     return registry;
@@ -67,6 +79,11 @@ const NodeRegistry& NodeRegistry::builtin() {
         return r;
     }();
     return registry;
+}
+
+const NodeDefinition* NodeRegistry::findOwn(const std::string& type) const {
+    auto it = m_byType.find(type);
+    return it == m_byType.end() ? nullptr : &m_definitions[it->second];
 }
 
 const NodeDefinition* NodeRegistry::find(std::string_view type) const {

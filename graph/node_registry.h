@@ -19,8 +19,9 @@ public:
     static const NodeRegistry& builtin();
 
     // Builds a registry from (path, text) pairs of *.json and *.glsl files; problems go to `diagnostics`.
+    // With `base`, the result is layered over it (see layered()) and refuses a type `base` has.
     static NodeRegistry fromFiles(const std::vector<std::pair<std::string, std::string>>& files,
-                                  std::vector<Diagnostic>& diagnostics);
+                                  std::vector<Diagnostic>& diagnostics, const NodeRegistry* base = nullptr);
 
     // `definitions` over `base` (which must outlive the result): a type is looked up here first,
     // then in `base`. How a graph's groups become node types (graph/groups.h).
@@ -45,6 +46,7 @@ public:
 
 private:
     void index();  // sorts the definitions and maps their types
+    const NodeDefinition* findOwn(const std::string& type) const;  // this layer's only
 
     const NodeRegistry* m_base = nullptr;
     std::vector<NodeDefinition> m_definitions;

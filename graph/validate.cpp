@@ -6,6 +6,7 @@
 #include <limits>
 #include <unordered_map>
 #include <set>
+#include <tuple>
 #include <unordered_set>
 
 #include "graph/groups.h"
@@ -455,8 +456,16 @@ std::vector<Diagnostic> checkConfinement(const Graph& graph, const NodeRegistry&
     std::vector<Diagnostic> out;
     std::error_code ec;
     const std::filesystem::path folder = std::filesystem::weakly_canonical(std::filesystem::absolute(graph.baseDir, ec), ec);
-    for (size_t i = 0; i < graph.nodes.size(); ++i) {
-        const Node& n = graph.nodes[i];
+    // The graph's nodes and its own groups' (a library is the user's own, not from elsewhere).
+    std::vector<std::tuple<const Node*, std::string, std::string>> nodes;  // node, its path, its JSON path
+    for (size_t i = 0; i < graph.nodes.size(); ++i) nodes.emplace_back(&graph.nodes[i], graph.nodes[i].id, "/nodes/" + std::to_string(i));
+    const auto paths = groupPaths(graph);
+    for (const Group& g : graph.groups)
+        if (g.library.empty())
+            for (size_t i = 0; i < g.nodes.size(); ++i)
+                nodes.emplace_back(&g.nodes[i], paths.at(g.name) + "/" + g.nodes[i].id, "/groups/" + g.name + "/nodes/" + std::to_string(i));
+    for (const auto& [node, id, at] : nodes) {
+        const Node& n = *node;
         const NodeDefinition* def = registry.resolve(n);
         if (!def) continue;
         for (const SettingDef& s : def->settings) {
@@ -466,9 +475,9 @@ std::vector<Diagnostic> checkConfinement(const Graph& graph, const NodeRegistry&
             const std::filesystem::path inside = real.lexically_relative(folder);
             if (!ec && !inside.empty() && *inside.begin() != "..") continue;
             Diagnostic d;
-            d.node = n.id;
+            d.node = id;
             d.field = s.name;
-            d.path = "/nodes/" + std::to_string(i) + "/settings/" + s.name;
+            d.path = at + "/settings/" + s.name;
             d.message = "node \"" + n.id + "\" (" + n.type + "): setting \"" + s.name + "\": \"" + file +
                         "\" is outside the graph's folder " + folder.string() + " (refused by --confine)";
             out.push_back(std::move(d));

@@ -349,6 +349,51 @@ TEST(Cli, RenderSetAndVariationsReachGroupInstancesAndInsideGroups) {
     fs::remove_all(dir);
 }
 
+// A library folder on --library or SHADEGRAPH_LIBRARY_PATH: its groups and node definitions are
+// types like the built-in ones, listed with their files; a broken file is named and the rest load.
+TEST(Cli, RenderFindsGroupsAndNodesInLibrariesOnTheSearchPath) {
+    namespace fs = std::filesystem;
+    const fs::path dir = fs::temp_directory_path() / ("sg_cli_library_" + std::to_string(::getpid()));
+    const fs::path lib = dir / "lib";
+    fs::create_directories(lib);
+    fs::copy_file(testing_support::examplesDir() / "library" / "patterns.json", lib / "patterns.json");
+    auto write = [](const fs::path& file, const std::string& text) { std::ofstream(file, std::ios::binary) << text; };
+    write(lib / "warm.json", R"({"name": "warm", "category": "Studio", "doc": "A colour pushed towards orange.",
+        "function": "nd_warm", "inputs": [{"name": "c", "type": "vec3", "default": [0.5, 0.5, 0.5]}],
+        "outputs": [{"name": "value", "type": "vec3"}]})");
+    write(lib / "warm.glsl", "void nd_warm(vec3 c, out vec3 value) { value = c * vec3(1.0, 0.7, 0.4); }\n");
+    write(lib / "broken.json", "{\"groups\": ");
+    const fs::path graph = dir / "uses_library.json";
+    write(graph, R"({"format": "shadegraph", "version": 2, "nodes": [
+        {"id": "wood", "type": "wobbly_stripes", "inputs": {"scale": 14}},
+        {"id": "w", "type": "warm", "inputs": {"c": {"link": "wood.color"}}},
+        {"id": "out", "type": "output", "inputs": {"color": {"link": "w.value"}}}]})");
+
+    CliRun listed = run("nodes --library " + lib.string());
+    EXPECT_EQ(listed.code, 0) << listed.output;
+    EXPECT_NE(listed.output.find("wobbly_stripes - "), std::string::npos) << listed.output;
+    EXPECT_NE(listed.output.find("[group from " + (lib / "patterns.json").string() + "]"), std::string::npos) << listed.output;
+    EXPECT_NE(listed.output.find("[node from " + (lib / "warm.json").string() + "]"), std::string::npos) << listed.output;
+    EXPECT_NE(listed.output.find((lib / "broken.json").string() + ": error: malformed JSON"), std::string::npos) << listed.output;
+    EXPECT_NE(listed.output.find("  noise - "), std::string::npos) << "the built-in types are still there";
+
+    CliRun rendered = run("render --library " + lib.string() + " " + graph.string() + " --size 16 -o " + (dir / "a.png").string());
+    EXPECT_EQ(rendered.code, 0) << rendered.output;
+    EXPECT_TRUE(fs::exists(dir / "a.png"));
+    CliRun fromEnvironment = run("render " + graph.string() + " --size 16 -o " + (dir / "b.png").string());
+    EXPECT_EQ(fromEnvironment.code, 1) << "no library, no such types";
+    EXPECT_NE(fromEnvironment.output.find("unknown node type \"wobbly_stripes\""), std::string::npos) << fromEnvironment.output;
+    EXPECT_NE(fromEnvironment.output.find("library search path"), std::string::npos) << fromEnvironment.output;
+    CliRun withPath = run("validate " + graph.string() + " 2>&1; SHADEGRAPH_LIBRARY_PATH=/nowhere:" + lib.string() + " " +
+                          std::string(SHADEGRAPH_CLI) + " validate " + graph.string());
+    EXPECT_NE(withPath.output.find(graph.string() + ": ok"), std::string::npos) << withPath.output;
+    EXPECT_NE(withPath.output.find("/nowhere: warning: library folder not found"), std::string::npos) << withPath.output;
+    CliRun compiled = run("compile --library " + lib.string() + " " + graph.string());
+    EXPECT_EQ(compiled.code, 0) << compiled.output;
+    EXPECT_NE(compiled.output.find("void g_wobbly_stripes("), std::string::npos);
+    fs::remove_all(dir);
+}
+
 TEST(Cli, CompiledExamplesPassGlslangValidator) {
     // The Khronos reference compiler as a separate program, on what `compile` prints for each stage.
     const auto dir = std::filesystem::temp_directory_path() / "sg_cli_glslang";

@@ -1,0 +1,179 @@
+// Node libraries (see library.h).
+#include "graph/library.h"
+
+#include <algorithm>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "graph/json_io.h"
+
+namespace graph {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+Diagnostic problem(Severity severity, const std::string& message, const std::string& file, const std::string& path = "") {
+    Diagnostic d;
+    d.severity = severity;
+    d.message = message;
+    d.file = file;
+    d.path = path;
+    return d;
+}
+
+std::optional<std::string> readText(const fs::path& file) {
+    std::ifstream in(file, std::ios::binary);
+    if (!in) return std::nullopt;
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+}
+
+// The groups of a library group file: {"groups": {...}} (a "format"/"version" header allowed).
+std::vector<Group> readGroupFile(const std::string& text, const fs::path& file, std::vector<Diagnostic>& problems) {
+    Json j = Json::parse(text, nullptr, false);
+    const std::string name = file.string();
+    if (!j.is_object() || !j.contains("groups")) {
+        problems.push_back(problem(Severity::Error, "not a library file: a JSON object with \"groups\" (or a node definition beside its .glsl)", name));
+        return {};
+    }
+    for (const auto& [key, value] : j.items())
+        if (key != "groups" && key != "format" && key != "version")
+            problems.push_back(problem(Severity::Error, "a library file holds only \"groups\"; \"" + key + "\" is ignored", name, "/" + key));
+    // Read as a graph that holds only these groups, so that they are checked as a file's are.
+    const Json graph = {{"format", "shadegraph"}, {"version", 2}, {"groups", j["groups"]}, {"nodes", Json::array()}};
+    LoadResult loaded = parseGraph(graph.dump(), name, file.parent_path());
+    bool broken = false;
+    for (Diagnostic& d : loaded.diagnostics) {
+        broken = broken || d.severity == Severity::Error;
+        d.line = d.column = 0;  // of the rewritten text, not the file
+        problems.push_back(std::move(d));
+    }
+    if (broken) return {};
+    for (Group& g : loaded.graph.groups) g.library = name;
+    return std::move(loaded.graph.groups);
+}
+
+}  // namespace
+
+std::string Library::describeSearchPath() const {
+    if (searchPath.empty()) return "empty: give --library DIR or set SHADEGRAPH_LIBRARY_PATH";
+    std::string out;
+    for (const fs::path& p : searchPath) out += (out.empty() ? "" : ":") + p.string();
+    return out;
+}
+
+std::vector<fs::path> librarySearchPath(const std::vector<std::string>& folders, const char* environment) {
+    std::vector<fs::path> path(folders.begin(), folders.end());
+    if (environment) {
+        std::string rest = environment;
+        for (size_t start = 0; start <= rest.size();) {
+            const size_t colon = rest.find(':', start);
+            const std::string part = rest.substr(start, colon == std::string::npos ? std::string::npos : colon - start);
+            if (!part.empty()) path.emplace_back(part);
+            if (colon == std::string::npos) break;
+            start = colon + 1;
+        }
+    }
+    return path;
+}
+
+Library loadLibrary(const std::vector<fs::path>& searchPath) {
+    Library library;
+    library.searchPath = searchPath;
+    std::vector<NodeDefinition> definitions;
+    for (const fs::path& folder : searchPath) {
+        std::error_code ec;
+        if (!fs::is_directory(folder, ec)) {
+            library.problems.push_back(problem(Severity::Warning, "library folder not found", folder.string()));
+            continue;
+        }
+        std::vector<fs::path> files;
+        for (const auto& entry : fs::directory_iterator(folder, ec))
+            if (entry.is_regular_file(ec) && (entry.path().extension() == ".json" || entry.path().extension() == ".glsl"))
+                files.push_back(entry.path());
+        std::sort(files.begin(), files.end());
+        std::vector<std::pair<std::string, std::string>> nodeFiles;  // (path, text) of node definitions
+        for (const fs::path& file : files) {
+            const std::optional<std::string> text = readText(file);
+            if (!text) {
+                library.problems.push_back(problem(Severity::Error, "cannot read the library file", file.string()));
+                continue;
+            }
+            if (file.extension() == ".glsl") {
+                nodeFiles.emplace_back(file.string(), *text);
+                continue;
+            }
+            const Json j = Json::parse(*text, nullptr, false);
+            if (j.is_discarded()) {
+                library.problems.push_back(problem(Severity::Error, "malformed JSON in a library file", file.string()));
+                continue;
+            }
+            if (j.is_object() && j.contains("groups")) {
+                for (Group& g : readGroupFile(*text, file, library.problems)) {
+                    auto same = std::find_if(library.groups.begin(), library.groups.end(), [&](const Group& o) { return o.name == g.name; });
+                    if (same != library.groups.end()) {
+                        library.problems.push_back(problem(Severity::Warning, "group \"" + g.name + "\" is also in " + same->library +
+                                                                                  ", earlier on the search path, which wins", file.string()));
+                        continue;
+                    }
+                    if (NodeRegistry::builtin().find(g.name)) {
+                        library.problems.push_back(problem(Severity::Error, "group \"" + g.name + "\" has the name of a built-in node type; it is ignored",
+                                                           file.string(), "/groups/" + g.name));
+                        continue;
+                    }
+                    library.groups.push_back(std::move(g));
+                }
+            } else {
+                nodeFiles.emplace_back(file.string(), *text);
+            }
+        }
+        if (nodeFiles.empty()) continue;
+        const NodeRegistry folderTypes = NodeRegistry::fromFiles(nodeFiles, library.problems, &NodeRegistry::builtin());
+        for (const NodeDefinition& def : folderTypes.all()) {
+            auto same = std::find_if(library.nodeFiles.begin(), library.nodeFiles.end(), [&](const auto& p) { return p.first == def.type; });
+            if (same != library.nodeFiles.end()) {
+                library.problems.push_back(problem(Severity::Warning, "node type \"" + def.type + "\" is also in " + same->second +
+                                                                          ", earlier on the search path, which wins",
+                                                   (folder / (def.type + ".json")).string()));
+                continue;
+            }
+            definitions.push_back(def);
+            library.nodeFiles.emplace_back(def.type, (folder / (def.type + ".json")).string());
+        }
+    }
+    for (const Group& g : library.groups)
+        if (std::any_of(definitions.begin(), definitions.end(), [&](const NodeDefinition& d) { return d.type == g.name; }))
+            library.problems.push_back(problem(Severity::Warning, "group \"" + g.name + "\" has the name of a library node type, which wins", g.library));
+    if (!definitions.empty())
+        library.nodes = std::make_unique<NodeRegistry>(NodeRegistry::layered(NodeRegistry::builtin(), std::move(definitions)));
+    return library;
+}
+
+std::vector<Diagnostic> addLibraryGroups(Graph& graph, const Library& library) {
+    std::vector<Diagnostic> notes;
+    graph.groups.erase(std::remove_if(graph.groups.begin(), graph.groups.end(), [](const Group& g) { return !g.library.empty(); }),
+                       graph.groups.end());
+    for (const Group& g : library.groups) {
+        if (library.nodes && library.nodes->find(g.name)) continue;
+        if (graph.findGroup(g.name)) {
+            Diagnostic d = problem(Severity::Warning, "group \"" + g.name + "\" is defined in the file and in the library (" + g.library +
+                                                          "); the file's wins", "", "/groups/" + g.name);
+            d.field = "groups";
+            notes.push_back(std::move(d));
+            continue;
+        }
+        graph.groups.push_back(g);
+    }
+    return notes;
+}
+
+void noteLibrarySearchPath(std::vector<Diagnostic>& diagnostics, const Library& library) {
+    for (Diagnostic& d : diagnostics)
+        if (d.field == "type" && d.message.find("unknown node type") != std::string::npos)
+            d.message += " (library search path: " + library.describeSearchPath() + ")";
+}
+
+}  // namespace graph

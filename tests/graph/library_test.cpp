@@ -1,0 +1,78 @@
+// Node libraries: reading folders on a search path, and a graph using their groups without
+// saving them.
+#include <fstream>
+
+#include <gtest/gtest.h>
+
+#include "graph/json_io.h"
+#include "graph/library.h"
+#include "graph/validate.h"
+#include "tests/support/test_paths.h"
+
+namespace {
+
+using namespace graph;
+namespace fs = std::filesystem;
+
+const char* kUser = R"({"format": "shadegraph", "version": 2, "nodes": [
+    {"id": "t", "type": "cell_tiles"},
+    {"id": "out", "type": "output", "inputs": {"color": {"link": "t.color"}}}]})";
+
+TEST(Library, TheSearchPathIsTheFoldersThenTheEnvironmentsInOrder) {
+    const auto path = librarySearchPath({"a", "b"}, "c::d:");
+    EXPECT_EQ(path, (std::vector<fs::path>{"a", "b", "c", "d"}));
+    EXPECT_EQ(librarySearchPath({}, nullptr), std::vector<fs::path>{});
+}
+
+TEST(Library, AGraphUsesLibraryGroupsWithoutSavingThem) {
+    const Library library = loadLibrary({testing_support::examplesDir() / "library"});
+    for (const Diagnostic& d : library.problems) ADD_FAILURE() << d.format();
+    ASSERT_EQ(library.groups.size(), 2u);
+    LoadResult r = parseGraph(kUser);
+    ASSERT_TRUE(r.ok());
+    EXPECT_TRUE(addLibraryGroups(r.graph, library).empty());
+    for (const Diagnostic& d : validateGraph(r.graph, library.types())) ADD_FAILURE() << d.format();
+    const std::string saved = serializeGraph(r.graph);
+    EXPECT_EQ(saved.find("\"groups\""), std::string::npos) << "the library's groups stay in the library";
+    EXPECT_NE(saved.find("\"version\": 2"), std::string::npos) << "an instance of a group needs version 2";
+    // Given again (a reload), the groups are not doubled.
+    addLibraryGroups(r.graph, library);
+    EXPECT_EQ(r.graph.groups.size(), 2u);
+}
+
+TEST(Library, TheFilesOwnGroupWinsWithAWarning) {
+    const Library library = loadLibrary({testing_support::examplesDir() / "library"});
+    LoadResult r = parseGraph(R"({"format": "shadegraph", "version": 2, "groups": {"cell_tiles": {
+        "outputs": [{"name": "color", "type": "vec3"}],
+        "nodes": [{"id": "o", "type": "group_output", "inputs": {"color": [1, 0, 0]}}]}}, "nodes": [
+        {"id": "t", "type": "cell_tiles"}, {"id": "out", "type": "output", "inputs": {"color": {"link": "t.color"}}}]})");
+    ASSERT_TRUE(r.ok());
+    const std::vector<Diagnostic> notes = addLibraryGroups(r.graph, library);
+    ASSERT_EQ(notes.size(), 1u);
+    EXPECT_EQ(notes[0].severity, Severity::Warning);
+    EXPECT_NE(notes[0].message.find("the file's wins"), std::string::npos) << notes[0].message;
+    EXPECT_TRUE(r.graph.findGroup("cell_tiles")->library.empty());
+    EXPECT_TRUE(r.graph.findGroup("wobbly_stripes"));
+}
+
+TEST(Library, ABrokenFileIsNamedAndTheRestLoad) {
+    const fs::path dir = fs::temp_directory_path() / ("sg_library_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()));
+    fs::create_directories(dir);
+    fs::copy_file(testing_support::examplesDir() / "library" / "patterns.json", dir / "patterns.json", fs::copy_options::overwrite_existing);
+    std::ofstream(dir / "bad_group.json") << R"({"groups": {"g": {"inputs": [{"name": "a", "type": "T"}], "nodes": []}}})";
+    std::ofstream(dir / "noise.json") << R"({"name": "noise", "category": "X", "doc": "d", "outputs": [{"name": "v", "type": "float", "expr": "1.0", "doc": "d"}]})";
+    const Library library = loadLibrary({dir, dir / "missing"});
+    EXPECT_EQ(library.groups.size(), 2u) << "patterns.json still loads";
+    auto named = [&](const std::string& file, const std::string& text) {
+        for (const Diagnostic& d : library.problems)
+            if (d.file == (dir / file).string() && d.message.find(text) != std::string::npos) return true;
+        return false;
+    };
+    EXPECT_TRUE(named("bad_group.json", "unknown port type") || named("bad_group.json", "must be one of float"));
+    EXPECT_TRUE(named("noise.json", "name of a built-in node type"));
+    EXPECT_TRUE(named("missing", "library folder not found"));
+    EXPECT_EQ(&library.types(), &NodeRegistry::builtin()) << "no node definition loaded";
+    fs::remove_all(dir);
+}
+
+}  // namespace
