@@ -589,8 +589,9 @@ private:
         for (size_t i : m_allNodes) relevant.insert(m_graph.nodes[i].id);
         m_diagnostics.erase(std::remove_if(m_diagnostics.begin(), m_diagnostics.end(),
                                            [&](const Diagnostic& d) {
-                                               // "skin/n": inside the group that instance "skin" uses
-                                               return !relevant.count(d.node) && !relevant.count(d.node.substr(0, d.node.find('/')));
+                                               // A group's problem always counts: any instance may reach it.
+                                               if (d.path.rfind("/groups/", 0) == 0) return false;
+                                               return !relevant.count(d.node);
                                            }),
                             m_diagnostics.end());
     }

@@ -18,6 +18,7 @@ add_library(shadegraph_editor_lib STATIC
   file_dialog.cpp
   file_watch.cpp
   inspector.cpp
+  group_interface.cpp
   live_program.cpp
   node_layout.cpp
   node_search.cpp

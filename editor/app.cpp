@@ -293,6 +293,11 @@ void App::drawSidePanel() {
     const std::set<std::string>& selection = m_canvas.selection();
     if (selection.size() > 1) ImGui::TextDisabled("%d nodes selected", int(selection.size()));
     else if (selection.empty() && !m_canvas.selectedFrame().empty()) m_inspector.drawFrame(m_document, m_canvas.selectedFrame());
+    else if (selection.empty() && inGroup()) {
+        // Inside a group with nothing selected: its interface.
+        if (graph::CommandPtr edit = m_groupInterface.draw(m_document.graph(), *m_document.graph().findGroup(m_entered.back().group)))
+            m_document.execute(std::move(edit));
+    }
     else
         m_inspector.draw(EditScope{scopeGraph(), [this](graph::CommandPtr c, bool merge) { executeInScope(std::move(c), merge); }},
                          scopeTypes(), selection.empty() ? std::string() : *selection.begin());

@@ -16,6 +16,7 @@
 #include "editor/document.h"
 #include "editor/file_dialog.h"
 #include "editor/file_watch.h"
+#include "editor/group_interface.h"
 #include "editor/inspector.h"
 #include "editor/preview_panel.h"
 #include "editor/problems_panel.h"
@@ -109,6 +110,7 @@ private:
     graph::Graph m_scopeGraph;
     std::unique_ptr<graph::NodeRegistry> m_scopeTypes;
     graph::GraphTyping m_scopeTyping;
+    GroupInterfaceEditor m_groupInterface;
     const std::map<std::string, std::string> m_noErrors;
     bool inGroup() const { return !m_entered.empty(); }
     // What the canvas, inspector and palette show and edit: the document's graph or the group's nodes.

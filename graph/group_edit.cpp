@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <limits>
+#include <map>
 #include <set>
 
 #include "graph/validate.h"
@@ -305,6 +306,89 @@ CommandPtr ungroupNode(const Graph& graph, const std::string& id, std::vector<st
     if (!stillUsed)
         groups.erase(std::remove_if(groups.begin(), groups.end(), [&](const Group& g) { return g.name == group->name; }), groups.end());
     return setNodesAndGroups("Ungroup", std::move(nodes), std::move(groups));
+}
+
+CommandPtr editGroupInterface(const Graph& graph, const std::string& name, std::vector<GroupPort> inputs,
+                              std::vector<GroupPort> outputs, const std::vector<std::string>& inputFrom,
+                              const std::vector<std::string>& outputFrom, std::string* error) {
+    auto fail = [&](const std::string& why) {
+        if (error) *error = why;
+        return CommandPtr();
+    };
+    if (!graph.findGroup(name)) return fail("no group \"" + name + "\"");
+    for (const std::vector<GroupPort>* ports : {&inputs, &outputs}) {
+        std::set<std::string> names;
+        for (const GroupPort& p : *ports) {
+            if (p.name.empty()) return fail("a socket needs a name");
+            if (!names.insert(p.name).second) return fail("two sockets are named \"" + p.name + "\"");
+        }
+    }
+    // Old name -> (new name, new type); absent: removed.
+    auto renames = [](const std::vector<GroupPort>& ports, const std::vector<std::string>& from) {
+        std::map<std::string, std::pair<std::string, ValueType>> out;
+        for (size_t k = 0; k < ports.size() && k < from.size(); ++k)
+            if (!from[k].empty()) out[from[k]] = {ports[k].name, ports[k].type};
+        return out;
+    };
+    const auto inputTo = renames(inputs, inputFrom), outputTo = renames(outputs, outputFrom);
+    std::vector<Group> groups = graph.groups;
+    std::vector<Node> nodes = graph.nodes;
+    Group& group = *std::find_if(groups.begin(), groups.end(), [&](const Group& g) { return g.name == name; });
+    group.inputs = std::move(inputs);
+    group.outputs = std::move(outputs);
+    group.library.clear();  // an edited library group is the file's own
+    // Inside: group_input's links and group_output's inputs follow their sockets.
+    std::set<std::string> boundaryInputs;
+    for (const Node& n : group.nodes)
+        if (n.type == kGroupInputType) boundaryInputs.insert(n.id);
+    for (Node& n : group.nodes) {
+        std::vector<std::pair<std::string, InputValue>> kept;
+        for (auto& [input, value] : n.inputs) {
+            if (n.type == kGroupOutputType) {
+                auto to = outputTo.find(input);
+                if (to != outputTo.end()) kept.emplace_back(to->second.first, value);
+                continue;
+            }
+            const Link* link = asLink(value);
+            if (link && boundaryInputs.count(link->node)) {
+                auto to = inputTo.find(link->output);
+                if (to != inputTo.end()) kept.emplace_back(input, Link{link->node, to->second.first});
+                continue;
+            }
+            kept.emplace_back(input, value);
+        }
+        n.inputs = std::move(kept);
+    }
+    // Outside, in the graph and in every group: instances' inputs, and the links that read them.
+    auto follow = [&](std::vector<Node>& list) {
+        std::set<std::string> instances;
+        for (const Node& n : list)
+            if (n.type == name) instances.insert(n.id);
+        for (Node& n : list) {
+            std::vector<std::pair<std::string, InputValue>> kept;
+            for (auto& [input, value] : n.inputs) {
+                if (n.type == name) {
+                    auto to = inputTo.find(input);
+                    if (to == inputTo.end()) continue;
+                    const Value* constant = asConstant(value);
+                    if (constant && constant->size != componentCount(to->second.second)) continue;
+                    kept.emplace_back(to->second.first, value);
+                    continue;
+                }
+                const Link* link = asLink(value);
+                if (link && instances.count(link->node)) {
+                    auto to = outputTo.find(link->output);
+                    if (to != outputTo.end()) kept.emplace_back(input, Link{link->node, to->second.first});
+                    continue;
+                }
+                kept.emplace_back(input, value);
+            }
+            n.inputs = std::move(kept);
+        }
+    };
+    follow(nodes);
+    for (Group& g : groups) follow(g.nodes);
+    return setNodesAndGroups("Edit group interface", std::move(nodes), std::move(groups));
 }
 
 }  // namespace graph

@@ -31,4 +31,14 @@ CommandPtr groupNodes(const Graph& graph, const NodeRegistry& registry, const st
 // instance. *added gets the ids of the nodes put in the graph.
 CommandPtr ungroupNode(const Graph& graph, const std::string& id, std::vector<std::string>* added, std::string* error);
 
+// A group's interface replaced: `inputs` and `outputs` in their new order, `inputFrom[k]` and
+// `outputFrom[k]` the name port k had before ("" for a new port). Everything that named a port
+// follows: the group's group_input links and group_output inputs, every instance's inputs and the
+// links that read its outputs; what named a removed port is dropped (an input takes its default),
+// and an instance's constant of the wrong shape for a port's new type too. Null with *error if
+// the group is missing or two ports of a side share a name.
+CommandPtr editGroupInterface(const Graph& graph, const std::string& group, std::vector<GroupPort> inputs,
+                              std::vector<GroupPort> outputs, const std::vector<std::string>& inputFrom,
+                              const std::vector<std::string>& outputFrom, std::string* error);
+
 }  // namespace graph

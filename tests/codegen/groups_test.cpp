@@ -155,7 +155,8 @@ TEST(GroupCode, AProblemInAGroupStopsThePrograms) {
     EXPECT_FALSE(codegen::generate(g, NodeRegistry::builtin(), atInstance).ok()) << "the cut reaches the group";
     codegen::Options elsewhere;
     elsewhere.root = Link{"c", "color"};
-    EXPECT_TRUE(codegen::generate(g, NodeRegistry::builtin(), elsewhere).ok()) << "a cut that does not reach it is fine";
+    EXPECT_FALSE(codegen::generate(g, NodeRegistry::builtin(), elsewhere).ok())
+        << "a group's problem counts for every cut: another instance may reach it";
 }
 
 }  // namespace

@@ -124,6 +124,54 @@ TEST(GroupEdit, UngroupingPutsTheNodesBackAndDropsAGroupNoLongerUsed) {
     EXPECT_EQ(formatVersionNeeded(g), 1) << "no group left: a version 1 file again";
 }
 
+TEST(GroupEdit, AnInterfaceEditIsFollowedByInstancesLinksAndTheGroupsNodes) {
+    Graph g = example("grouped_orange.json");
+    const Group& before = *g.findGroup("orange_skin");
+    // Rename "scale" to "size", drop "strength", add "tint" (vec3); rename output "normal" to "n".
+    std::vector<GroupPort> inputs = {before.inputs[0], GroupPort{}};
+    inputs[0].name = "size";
+    inputs[1].name = "tint";
+    inputs[1].type = ValueType::Vec3;
+    inputs[1].defaultValue = Value::vec({1, 1, 1});
+    std::vector<GroupPort> outputs = before.outputs;
+    outputs[0].name = "n";
+    std::string error;
+    CommandPtr edit = editGroupInterface(g, "orange_skin", inputs, outputs, {"scale", ""}, {"normal"}, &error);
+    ASSERT_TRUE(edit) << error;
+    const std::string text = serializeGraph(g);
+    History history;
+    history.execute(g, std::move(edit));
+    EXPECT_EQ(problems(g), "");
+    const Node& coarse = *g.find("coarse");
+    EXPECT_EQ(*asConstant(*coarse.input("size")), Value::scalar(8)) << "the instance's value follows the rename";
+    EXPECT_FALSE(coarse.input("strength")) << "a removed socket's value goes";
+    EXPECT_EQ(*asLink(*g.find("both")->input("a")), (Link{"coarse", "n"}));
+    const Group& after = *g.findGroup("orange_skin");
+    for (const Node& n : after.nodes) {
+        if (n.id == "n") {
+            EXPECT_EQ(*asLink(*n.input("scale")), (Link{"in", "size"}));
+        } else if (n.id == "b") {
+            EXPECT_FALSE(n.input("strength")) << "the removed socket's link inside goes";
+        } else if (n.id == "out") {
+            EXPECT_TRUE(n.input("n") && !n.input("normal"));
+        }
+    }
+    ASSERT_TRUE(history.undo(g));
+    EXPECT_EQ(serializeGraph(g), text);
+    // A type change drops an instance constant of the old shape; two sockets of one name are refused.
+    std::vector<GroupPort> vec2 = before.inputs;
+    vec2[0].type = ValueType::Vec2;
+    vec2[0].defaultValue = Value::vec({1, 1});
+    CommandPtr retype = editGroupInterface(g, "orange_skin", vec2, before.outputs, {"scale", "strength"}, {"normal"}, &error);
+    ASSERT_TRUE(retype) << error;
+    retype->apply(g);
+    EXPECT_FALSE(g.find("coarse")->input("scale"));
+    EXPECT_NE(problems(g).find("expects float, got vec2"), std::string::npos) << "inside, the type mismatch is said";
+    std::vector<GroupPort> twice = {before.inputs[0], before.inputs[0]};
+    EXPECT_FALSE(editGroupInterface(g, "orange_skin", twice, before.outputs, {"scale", ""}, {"normal"}, &error));
+    EXPECT_NE(error.find("two sockets"), std::string::npos);
+}
+
 TEST(GroupEdit, WhatCannotBeGroupedOrUngroupedSaysWhy) {
     const Graph g = example("bumpy_orange.json");
     std::string error;
