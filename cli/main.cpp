@@ -9,6 +9,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "cli/bake_command.h"
 #include "cli/commands.h"
 #include "cli/libraries.h"
 #include "cli/render_command.h"
@@ -118,6 +119,19 @@ int main(int argc, char** argv) {
     bakeCmd->add_option("--extent", bakeExtent, "surface length the image spans along s and t (the preview plane: 2)")
         ->check(CLI::PositiveNumber);
 
+    cli::BakeArgs bake;
+    auto* bakeNodeCmd = app.add_subcommand("bake", "Render a node's output over texture space (s, t in [0, 1]) to an image");
+    bakeNodeCmd->add_option("graph", bake.graph, "graph JSON file")->required();
+    bakeNodeCmd->add_option("--node", bake.node, "the node (its first output) or node.output to bake")->required();
+    bakeNodeCmd->add_option("--size", bake.size, "width and height in texels (default 1024)");
+    bakeNodeCmd->add_option("-o,--output", bake.output, "image file (.png 8-bit sRGB, .exr linear float), or a folder with --variations")
+        ->required();
+    bakeNodeCmd->add_option("--set", bake.overrides, "override an input or setting: node.input=value (repeatable)")
+        ->allow_extra_args(false);
+    bakeNodeCmd->add_option("--variations", bake.variations, "bake N images of random values, as render's --variations");
+    bakeNodeCmd->add_option("--seed", bake.seed, "the variations' seed (default 0)");
+    libraryOption(bakeNodeCmd);
+
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -131,8 +145,12 @@ int main(int argc, char** argv) {
     if (*nodesCmd) return cli::runNodes(nodesJson);
     if (*formatCmd) return cli::runFormat(formatFiles, formatCheck);
 #ifndef SHADEGRAPH_HAS_RENDER
-    if (*renderCmd || *bakeCmd) return delegateToGl(argv);
+    if (*renderCmd || *bakeCmd || *bakeNodeCmd) return delegateToGl(argv);
 #else
+    if (*bakeNodeCmd) {
+        cli::useLibraries(libraryFolders);
+        return cli::runBake(bake);
+    }
     if (*renderCmd) {
         cli::useLibraries(libraryFolders);
         if (!mesh.empty()) render.mesh = mesh;

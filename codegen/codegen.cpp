@@ -291,7 +291,7 @@ public:
             return result;
         }
         Program& p = result.program;
-        p.graphStage = m_graph.shading == graph::Shading::Vertex ? Stage::Vertex : Stage::Fragment;
+        p.graphStage = m_graph.shading == graph::Shading::Vertex && !m_options.bake ? Stage::Vertex : Stage::Fragment;
         reserve();
         nameEverything();
         StageCode graphStage = emitGraphStage(p.graphStage);
@@ -1105,7 +1105,7 @@ private:
         e.line("#version 330 core");
         if (graphStage == Stage::Fragment) {
             e.block(*shaders::findEmbedded("lib/scene.glsl"));
-            e.block(*shaders::findEmbedded("stages/standard.vert"));
+            e.block(*shaders::findEmbedded(m_options.bake ? "stages/bake.vert" : "stages/standard.vert"));
         } else {
             e.block(*shaders::findEmbedded("stages/gouraud.frag"));
         }

@@ -27,6 +27,9 @@ struct Options {
     // `shadegraph compile` prints). Off, a value edit leaves the source byte-identical, so a
     // program cache keyed by source never recompiles for it: the renderer sets the values.
     bool initializeUniforms = true;
+    // For `shadegraph bake`: the vertex stage spreads the mesh's texture coordinates over the
+    // image (stages/bake.vert), and the graph is evaluated per fragment whatever its shading.
+    bool bake = false;
 };
 
 struct Result {

@@ -394,6 +394,39 @@ TEST(Cli, RenderFindsGroupsAndNodesInLibrariesOnTheSearchPath) {
     fs::remove_all(dir);
 }
 
+// `bake` writes a node's output over texture space; its pixels are checked against closed forms in
+// tests/render/bake_test.cpp. Here: the files, --set, --variations and the refusals.
+TEST(Cli, RenderBakeWritesANodeOverTextureSpace) {
+    namespace fs = std::filesystem;
+    const fs::path dir = fs::temp_directory_path() / ("sg_cli_bake_" + std::to_string(::getpid()));
+    fs::create_directories(dir);
+    auto bytes = [](const fs::path& file) {
+        std::ifstream in(file, std::ios::binary);
+        return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    };
+    const std::string graph = example("marble.json");
+    CliRun png = run("bake " + graph + " --node color --size 32 -o " + (dir / "marble.png").string());
+    ASSERT_EQ(png.code, 0) << png.output;
+    CliRun exr = run("bake " + graph + " --node color.value --size 32 -o " + (dir / "marble.exr").string());
+    ASSERT_EQ(exr.code, 0) << exr.output;
+    EXPECT_EQ(bytes(dir / "marble.exr").substr(0, 4), std::string("\x76\x2f\x31\x01")) << "an OpenEXR file";
+    CliRun set = run("bake " + graph + " --node color --size 32 --set turb.scale=9 -o " + (dir / "set.png").string());
+    ASSERT_EQ(set.code, 0) << set.output;
+    EXPECT_NE(bytes(dir / "set.png"), bytes(dir / "marble.png"));
+    CliRun varied = run("bake " + graph + " --node color --size 16 --variations 3 --seed 2 -o " + (dir / "many").string());
+    ASSERT_EQ(varied.code, 0) << varied.output;
+    EXPECT_TRUE(fs::exists(dir / "many" / "marble_v0002.png"));
+    CliRun missing = run("bake " + graph + " --node nothing --size 16 -o " + (dir / "x.png").string());
+    EXPECT_EQ(missing.code, 1);
+    EXPECT_NE(missing.output.find("--node nothing"), std::string::npos) << missing.output;
+    CliRun badSize = run("bake " + graph + " --node color --size 0 -o " + (dir / "x.png").string());
+    EXPECT_EQ(badSize.code, 2) << badSize.output;
+    CliRun oneFile = run("bake " + graph + " --node color --variations 2 -o " + (dir / "x.png").string());
+    EXPECT_EQ(oneFile.code, 2) << oneFile.output;
+    EXPECT_FALSE(fs::exists(dir / "x.png"));
+    fs::remove_all(dir);
+}
+
 TEST(Cli, CompiledExamplesPassGlslangValidator) {
     // The Khronos reference compiler as a separate program, on what `compile` prints for each stage.
     const auto dir = std::filesystem::temp_directory_path() / "sg_cli_glslang";

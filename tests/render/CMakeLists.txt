@@ -27,5 +27,5 @@ shadegraph_render_test(render_tests render
   renderer_test.cpp
   texture_test.cpp)
 shadegraph_render_test(pipeline_tests render pipeline_test.cpp nodes_render_test.cpp filter_reference_test.cpp
-  preview_roots_test.cpp groups_render_test.cpp)
+  preview_roots_test.cpp groups_render_test.cpp bake_test.cpp)
 shadegraph_render_test(golden_tests golden golden_test.cpp)
