@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <fstream>
 #include <optional>
 #include <sstream>
@@ -330,14 +331,19 @@ public:
         }
         if (!input) return port;
         if (auto def = j.find("default"); def != j.end()) {
-            const bool scalar = def->is_number() && std::isfinite(def->get<double>());
+            // Shaders compute in 32-bit floats: a larger default would be infinite (and not GLSL).
+            auto representable = [](const Json& x) {
+                return x.is_number() && std::fabs(x.get<double>()) <= std::numeric_limits<float>::max();
+            };
+            const bool scalar = representable(*def);
             bool good = scalar ? port.type == ValueType::Float
                                : def->is_array() && def->size() == static_cast<size_t>(componentCount(port.type));
-            for (size_t c = 0; good && !scalar && c < def->size(); ++c) good = (*def)[c].is_number() && std::isfinite((*def)[c].get<double>());
+            for (size_t c = 0; good && !scalar && c < def->size(); ++c) good = representable((*def)[c]);
             if (!good) {
                 error(path + "/default", label + ": \"default\" must be " +
                                              (port.type == ValueType::Float ? std::string("a number")
-                                                                            : "an array of " + std::to_string(componentCount(port.type)) + " numbers"),
+                                                                            : "an array of " + std::to_string(componentCount(port.type)) + " numbers") +
+                                             " within a 32-bit float's range",
                       "", "default");
             } else if (scalar) {
                 port.defaultValue = Value::scalar(def->get<double>());

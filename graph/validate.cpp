@@ -498,6 +498,8 @@ std::string storedPath(const Graph& graph, const std::filesystem::path& file) {
 
 namespace {
 
+constexpr size_t kMaxGroupDepth = 64;  // groups inside groups, as deep as a graph may nest them
+
 // Groups that use themselves, directly or through others: an error per cycle naming the chain.
 void checkGroupCycles(const Graph& graph, std::vector<Diagnostic>& out) {
     enum class Mark { Unvisited, OnPath, Done };
@@ -543,6 +545,36 @@ void checkGroupCycles(const Graph& graph, std::vector<Diagnostic>& out) {
                 marks[next->name] = Mark::OnPath;
                 path.push_back({next, usedGroups(*next)});
             }
+        }
+    }
+}
+
+// Groups nested deeper than kMaxGroupDepth (code generation follows nesting by recursion: a bound
+// keeps it off the stack's end). For graphs without cycles among their groups (those are errors).
+void checkGroupDepth(const Graph& graph, std::vector<Diagnostic>& out) {
+    std::unordered_map<std::string, size_t> depth;  // 1 for a group that uses none
+    for (const Group& start : graph.groups) {
+        std::vector<std::pair<const Group*, bool>> stack{{&start, false}};  // (group, its users done)
+        while (!stack.empty()) {
+            auto [g, expanded] = stack.back();
+            stack.pop_back();
+            if (depth.count(g->name)) continue;
+            std::vector<const Group*> used;
+            for (const Node& n : g->nodes)
+                if (const Group* u = graph.findGroup(n.type)) used.push_back(u);
+            if (!expanded) {
+                stack.push_back({g, true});
+                for (const Group* u : used)
+                    if (!depth.count(u->name)) stack.push_back({u, false});
+                continue;
+            }
+            size_t d = 1;
+            for (const Group* u : used) d = std::max(d, 1 + depth[u->name]);
+            depth[g->name] = d;
+            if (d == kMaxGroupDepth + 1)
+                out.push_back({Severity::Error, "group \"" + g->name + "\" nests groups more than " + std::to_string(kMaxGroupDepth) +
+                                                    " deep; flatten some of them",
+                               g->name, "nodes", "/groups/" + g->name + "/nodes", ""});
         }
     }
 }
@@ -615,7 +647,9 @@ void checkGroups(const Graph& graph, const NodeRegistry& builtins, const NodeReg
         if (builtins.find(g.name) || g.name == kGroupInputType || g.name == kGroupOutputType)
             out.push_back({Severity::Error, "group \"" + g.name + "\" has the name of a built-in node type; rename the group",
                            g.name, "groups", "/groups/" + g.name, ""});
+    const size_t before = out.size();
     checkGroupCycles(graph, out);
+    if (out.size() == before) checkGroupDepth(graph, out);  // a cycle has no depth
     const auto paths = groupPaths(graph);
     checkSampledInterfaces(graph, types, paths, out);
     for (const Group& g : graph.groups) {

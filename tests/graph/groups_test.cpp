@@ -229,6 +229,20 @@ TEST(Groups, ALinkIntoAnInputThatAFunctionInputSamplesIsAWarning) {
     EXPECT_FALSE(findMessage(constants, "is sampled")) << "a constant is the same at every sample";
 }
 
+TEST(Groups, NestingDeeperThan64IsAnErrorNotADeepRecursion) {
+    // g0 uses g1 uses ... g69, in an order that a search from the first group would not see whole.
+    std::string groups;
+    for (int k = 69; k >= 0; --k) {
+        const std::string inner = k == 69 ? R"({"id": "o", "type": "group_output"})"
+                                          : R"({"id": "x", "type": "g)" + std::to_string(k + 1) + R"("}, {"id": "o", "type": "group_output"})";
+        groups += (groups.empty() ? "" : ", ") + std::string("\"g") + std::to_string(k) + R"(": {"nodes": [)" + inner + "]}";
+    }
+    const auto ds = problems(grouped(groups, R"({"id": "top", "type": "g0"}, {"id": "out", "type": "output"})"));
+    const Diagnostic* d = findMessage(ds, "more than 64 deep");
+    ASSERT_TRUE(d) << all(ds);
+    EXPECT_EQ(std::count_if(ds.begin(), ds.end(), [](const Diagnostic& x) { return x.message.find("deep") != std::string::npos; }), 1);
+}
+
 TEST(Groups, BadInterfacesAreLoadErrorsAtTheirPath) {
     struct Case {
         std::string groups, path;
@@ -243,6 +257,7 @@ TEST(Groups, BadInterfacesAreLoadErrorsAtTheirPath) {
         {R"("g": {"nodes": {}})", "/groups/g/nodes"},
         {R"("g": {"nodes": [], "colour": 1})", "/groups/g/colour"},
         {R"("a.b": {"nodes": []})", "/groups/a.b"},
+        {R"("g": {"inputs": [{"name": "a", "type": "float", "default": 1e39}], "nodes": []})", "/groups/g/inputs/0/default"},
     };
     for (const Case& c : cases) {
         const LoadResult r = grouped(c.groups, R"({"id": "out", "type": "output"})");
