@@ -293,10 +293,10 @@ void App::drawSidePanel() {
     const std::set<std::string>& selection = m_canvas.selection();
     if (selection.size() > 1) ImGui::TextDisabled("%d nodes selected", int(selection.size()));
     else if (selection.empty() && !m_canvas.selectedFrame().empty()) m_inspector.drawFrame(m_document, m_canvas.selectedFrame());
-    else if (selection.empty() && inGroup()) {
-        // Inside a group with nothing selected: its interface.
-        if (graph::CommandPtr edit = m_groupInterface.draw(m_document.graph(), *m_document.graph().findGroup(m_entered.back().group)))
-            m_document.execute(std::move(edit));
+    else if (const graph::Group* group = inGroup() && selection.empty() ? m_document.graph().findGroup(m_entered.back().group) : nullptr) {
+        // Inside a group with nothing selected: its interface. (The group may have gone this very
+        // frame, by an undo from the menu: refreshScope() backs out next frame.)
+        if (graph::CommandPtr edit = m_groupInterface.draw(m_document.graph(), *group)) m_document.execute(std::move(edit));
     }
     else
         m_inspector.draw(EditScope{scopeGraph(), [this](graph::CommandPtr c, bool merge) { executeInScope(std::move(c), merge); }},
@@ -326,6 +326,7 @@ void App::drawHelp() {
 // [SECTION] Groups
 
 void App::executeInScope(graph::CommandPtr command, bool merge) {
+    if (inGroup() && !m_document.graph().findGroup(m_entered.back().group)) return;  // gone this frame (an undo)
     if (inGroup()) command = graph::inGroup(m_entered.back().group, std::move(command));
     m_document.execute(std::move(command), merge);
 }
@@ -384,17 +385,19 @@ void App::handleGroupAction(GroupAction action) {
         case GroupAction::Enter: {
             const graph::Node* node = selected.size() == 1 ? scopeGraph().find(selected.front()) : nullptr;
             if (!node || !m_document.graph().findGroup(node->type)) return;
-            m_entered.push_back({node->type, node->id});
+            const EnteredGroup entered{node->type, node->id};  // copies: refreshScope() replaces the scope's nodes
+            m_entered.push_back(entered);
             m_canvas.clearSelection();
             refreshScope();
             m_canvas.frameAll();
-            m_status = "editing group \"" + node->type + "\": every instance changes (Tab leaves)";
+            m_status = "editing group \"" + entered.group + "\": every instance changes (Tab leaves)";
             return;
         }
         case GroupAction::Leave: {
             if (!inGroup()) return;
             const std::string instance = m_entered.back().instance;
             m_entered.pop_back();
+            m_canvas.clearSelection();
             refreshScope();
             if (scopeGraph().find(instance)) m_canvas.select(instance);
             m_canvas.frameAll();

@@ -339,7 +339,9 @@ void Canvas::handleMouse(const CanvasContext& context, const Layouts& layouts, s
 
 void Canvas::finishLinkDrag(const CanvasContext& context, const Layouts& layouts, std::vector<CanvasEdit>& edits) {
     const ImVec2 grid = m_view.screenToGrid(ImGui::GetIO().MousePos);
-    const graph::NodeDefinition* fromDef = layouts.defs[layouts.index.at(m_linkFrom.node)];
+    const auto from = layouts.index.find(m_linkFrom.node);
+    if (from == layouts.index.end()) return;  // the node went meanwhile (an undo, leaving a group)
+    const graph::NodeDefinition* fromDef = layouts.defs[from->second];
     const std::string output = fromDef->outputs[static_cast<size_t>(m_linkFrom.index)].name;
     std::optional<PinRef> target = hitPin(layouts, grid);
     if (target && !target->output && accepts(context, *target)) {
@@ -665,8 +667,9 @@ void Canvas::drawNodeOverview(const CanvasContext& context, const Layouts& layou
 
 void Canvas::drawDragFeedback(const CanvasContext& context, const Layouts& layouts, ImDrawList* draw) const {
     const ImVec2 mouse = ImGui::GetIO().MousePos;
-    if (m_interaction == Interaction::DraggingLink) {
-        const NodeLayout& from = layouts.nodes[layouts.index.at(m_linkFrom.node)];
+    const auto dragged = m_interaction == Interaction::DraggingLink ? layouts.index.find(m_linkFrom.node) : layouts.index.end();
+    if (dragged != layouts.index.end()) {  // the node may have gone meanwhile (an undo)
+        const NodeLayout& from = layouts.nodes[dragged->second];
         const ImVec2 p0 = m_view.gridToScreen(from.outputs[static_cast<size_t>(m_linkFrom.index)].pos);
         ImVec2 p1, p2;
         linkCurve(p0, mouse, m_view.zoom, &p1, &p2);

@@ -71,7 +71,12 @@ public:
     // Ctrl+G groups the selection, Alt+G ungroups the selected instance, Tab enters it or leaves
     // the group shown; None when nothing was asked since the last call.
     GroupAction takeGroupAction() { return std::exchange(m_groupAction, GroupAction::None); }
-    void clearSelection() { m_selection.clear(); }
+    // Nothing selected and no drag going on: the canvas is about to show another graph (Tab).
+    void clearSelection() {
+        m_selection.clear();
+        m_selectedFrame.clear();
+        m_interaction = Interaction::Idle;
+    }
     // The selected frame's id ("" for none): a click on a frame's empty part selects it.
     const std::string& selectedFrame() const { return m_selectedFrame; }
     void select(const std::string& id);  // selects only this node and frames it

@@ -20,7 +20,8 @@ void rebaseFiles(graph::Graph& g, const std::filesystem::path& folder) {
     std::vector<graph::Node*> nodes;  // the graph's and its groups' (a group instance names no file itself)
     for (graph::Node& node : g.nodes) nodes.push_back(&node);
     for (graph::Group& group : g.groups)
-        for (graph::Node& node : group.nodes) nodes.push_back(&node);
+        if (group.library.empty())  // a library group's files lie beside its library file
+            for (graph::Node& node : group.nodes) nodes.push_back(&node);
     for (graph::Node* each : nodes) {
         graph::Node& node = *each;
         const graph::NodeDefinition* def = registry.find(node.type);

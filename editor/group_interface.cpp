@@ -53,7 +53,8 @@ graph::CommandPtr GroupInterfaceEditor::drawSide(const graph::Graph& graph, cons
         ImGui::PushID(static_cast<int>(k));
         std::string name = port.name;
         ImGui::SetNextItemWidth(110);
-        if (ImGui::InputText("##name", &name, ImGuiInputTextFlags_EnterReturnsTrue) && !name.empty() && name != port.name) {
+        if (ImGui::InputText("##name", &name, ImGuiInputTextFlags_EnterReturnsTrue) && !name.empty() && name != port.name &&
+            name.find('.') == std::string::npos) {
             port.name = name;
             changed = true;
         }

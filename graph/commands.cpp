@@ -5,6 +5,8 @@
 #include <cassert>
 #include <utility>
 
+#include "graph/groups.h"
+
 namespace graph {
 
 namespace {
@@ -405,12 +407,18 @@ public:
     InGroup(std::string group, CommandPtr command) : m_group(std::move(group)), m_command(std::move(command)) {}
     // An edit makes a library group the file's own (saved with it, over the library's).
     void apply(Graph& g) override {
+        Group* group = g.findGroup(m_group);
+        m_applied = group != nullptr;  // a group gone before the edit arrived: nothing to do
+        if (!m_applied) return;
+        m_before = *group;
+        makeGroupLocal(*group, g);
         onBody(g, [&](Graph& body) { m_command->apply(body); });
-        m_library = std::exchange(g.findGroup(m_group)->library, std::string());
     }
     void revert(Graph& g) override {
+        Group* group = g.findGroup(m_group);
+        if (!m_applied || !group) return;
         onBody(g, [&](Graph& body) { m_command->revert(body); });
-        g.findGroup(m_group)->library = m_library;
+        *group = m_before;  // its library and file settings too (makeGroupLocal() may have changed them)
     }
     std::string label() const override { return m_command->label() + " in " + m_group; }
     bool mergeWith(const Command& next) override {
@@ -423,7 +431,6 @@ private:
     template <typename Edit>
     void onBody(Graph& g, Edit edit) {
         Group* group = g.findGroup(m_group);
-        assert(group && "inGroup: the group vanished between edits");
         Graph body;
         body.baseDir = g.baseDir;
         body.nodes = std::move(group->nodes);
@@ -433,7 +440,8 @@ private:
 
     std::string m_group;
     CommandPtr m_command;
-    std::string m_library;  // the group's library file before the edit
+    bool m_applied = false;
+    Group m_before;  // the group before the edit: its library and file settings
 };
 
 const InputValue* getInput(const Node& n, const std::string& name) { return n.input(name); }

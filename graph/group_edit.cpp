@@ -6,6 +6,7 @@
 #include <map>
 #include <set>
 
+#include "graph/groups.h"
 #include "graph/validate.h"
 
 namespace graph {
@@ -320,6 +321,7 @@ CommandPtr editGroupInterface(const Graph& graph, const std::string& name, std::
         std::set<std::string> names;
         for (const GroupPort& p : *ports) {
             if (p.name.empty()) return fail("a socket needs a name");
+            if (p.name.find('.') != std::string::npos) return fail("a socket's name cannot hold \".\" (links are node.socket)");
             if (!names.insert(p.name).second) return fail("two sockets are named \"" + p.name + "\"");
         }
     }
@@ -336,7 +338,7 @@ CommandPtr editGroupInterface(const Graph& graph, const std::string& name, std::
     Group& group = *std::find_if(groups.begin(), groups.end(), [&](const Group& g) { return g.name == name; });
     group.inputs = std::move(inputs);
     group.outputs = std::move(outputs);
-    group.library.clear();  // an edited library group is the file's own
+    makeGroupLocal(group, graph);  // an edited library group is the file's own
     // Inside: group_input's links and group_output's inputs follow their sockets.
     std::set<std::string> boundaryInputs;
     for (const Node& n : group.nodes)
@@ -344,12 +346,18 @@ CommandPtr editGroupInterface(const Graph& graph, const std::string& name, std::
     for (Node& n : group.nodes) {
         std::vector<std::pair<std::string, InputValue>> kept;
         for (auto& [input, value] : n.inputs) {
+            const Link* link = asLink(value);
             if (n.type == kGroupOutputType) {
                 auto to = outputTo.find(input);
-                if (to != outputTo.end()) kept.emplace_back(to->second.first, value);
+                if (to == outputTo.end()) continue;
+                if (link && boundaryInputs.count(link->node)) {  // an input passed straight through
+                    auto from = inputTo.find(link->output);
+                    if (from != inputTo.end()) kept.emplace_back(to->second.first, Link{link->node, from->second.first});
+                    continue;
+                }
+                kept.emplace_back(to->second.first, value);
                 continue;
             }
-            const Link* link = asLink(value);
             if (link && boundaryInputs.count(link->node)) {
                 auto to = inputTo.find(link->output);
                 if (to != inputTo.end()) kept.emplace_back(input, Link{link->node, to->second.first});

@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <deque>
 
+#include "graph/validate.h"
+
 namespace graph {
 
 namespace {
@@ -109,6 +111,22 @@ std::unordered_map<std::string, std::string> groupPaths(const Graph& graph) {
     for (const Group& group : graph.groups)
         if (!paths.count(group.name)) paths[group.name] = group.name;
     return paths;
+}
+
+void makeGroupLocal(Group& group, const Graph& graph) {
+    if (group.library.empty()) return;
+    const Graph body = groupBody(graph, group);  // its files resolve beside the library file
+    for (Node& n : group.nodes) {
+        const NodeDefinition* def = NodeRegistry::builtin().find(n.type);
+        if (!def) continue;
+        for (const SettingDef& s : def->settings) {
+            const Json* value = n.setting(s.name);
+            if (s.kind != SettingDef::Kind::File || !value || !value->is_string() || value->get<std::string>().empty()) continue;
+            std::error_code ec;
+            n.setSetting(s.name, std::filesystem::absolute(resolvePath(body, value->get<std::string>()), ec).lexically_normal().generic_string());
+        }
+    }
+    group.library.clear();
 }
 
 Node* findNodeAtPath(Graph& graph, const std::string& path, std::string* problem) {

@@ -38,6 +38,10 @@ Graph groupBody(const Graph& graph, const Group& group);
 // it are named. A group that no instance reaches is named by its own name.
 std::unordered_map<std::string, std::string> groupPaths(const Graph& graph);
 
+// Makes a library group the file's own (an edit in it, which the file then saves): no library,
+// and its relative file settings (textures beside the library file) made absolute.
+void makeGroupLocal(Group& group, const Graph& graph);
+
 // The node an instance path names: "n" a node of the graph, "skin/n" node "n" inside the group
 // that instance "skin" uses, "skin/inner/n" deeper. Null, with the reason in *problem, if there is
 // none. A node inside a group is the group's: changing it changes every instance.

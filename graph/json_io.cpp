@@ -308,8 +308,9 @@ public:
         }
         GroupPort port;
         auto name = j.find("name");
-        if (name == j.end() || !name->is_string() || name->get<std::string>().empty()) {
-            error(path + "/name", what + ": \"name\" must be a non-empty string", "", "name");
+        if (name == j.end() || !name->is_string() || name->get<std::string>().empty() ||
+            name->get<std::string>().find('.') != std::string::npos) {
+            error(path + "/name", what + ": \"name\" must be a non-empty string without \".\" (links are node.socket)", "", "name");
             return std::nullopt;
         }
         port.name = name->get<std::string>();

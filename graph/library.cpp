@@ -4,9 +4,11 @@
 #include <algorithm>
 #include <fstream>
 #include <map>
+#include <set>
 #include <sstream>
 
 #include "graph/json_io.h"
+#include "graph/validate.h"
 
 namespace graph {
 
@@ -54,6 +56,35 @@ std::vector<Group> readGroupFile(const std::string& text, const fs::path& file, 
     if (broken) return {};
     for (Group& g : loaded.graph.groups) g.library = name;
     return std::move(loaded.graph.groups);
+}
+
+// Each group checked as a file's own would be (its nodes, its interface, groups it uses); a
+// broken one is dropped, named with its file, and then so are the groups that used it.
+void dropBrokenGroups(Library& library) {
+    for (bool dropped = true; dropped;) {
+        dropped = false;
+        Graph all;
+        all.groups = library.groups;
+        for (Group& g : all.groups) g.library.clear();  // checked as if the file's, every one
+        std::set<std::string> broken;
+        for (const Diagnostic& d : validateGraph(all, library.types(), nullptr, /*checkFiles=*/false)) {
+            if (d.severity != Severity::Error || d.path.rfind("/groups/", 0) != 0) continue;
+            const size_t end = d.path.find('/', 8);
+            const std::string name = d.path.substr(8, end == std::string::npos ? std::string::npos : end - 8);
+            auto g = std::find_if(library.groups.begin(), library.groups.end(), [&](const Group& x) { return x.name == name; });
+            if (g == library.groups.end()) continue;
+            Diagnostic p = d;
+            p.file = g->library;
+            p.message += " (the group is not loaded)";
+            library.problems.push_back(std::move(p));
+            broken.insert(name);
+        }
+        const size_t before = library.groups.size();
+        library.groups.erase(std::remove_if(library.groups.begin(), library.groups.end(),
+                                            [&](const Group& g) { return broken.count(g.name) > 0; }),
+                             library.groups.end());
+        dropped = library.groups.size() != before;
+    }
 }
 
 }  // namespace
@@ -144,11 +175,12 @@ Library loadLibrary(const std::vector<fs::path>& searchPath) {
             library.nodeFiles.emplace_back(def.type, (folder / (def.type + ".json")).string());
         }
     }
+    if (!definitions.empty())
+        library.nodes = std::make_unique<NodeRegistry>(NodeRegistry::layered(NodeRegistry::builtin(), definitions));
+    dropBrokenGroups(library);
     for (const Group& g : library.groups)
         if (std::any_of(definitions.begin(), definitions.end(), [&](const NodeDefinition& d) { return d.type == g.name; }))
             library.problems.push_back(problem(Severity::Warning, "group \"" + g.name + "\" has the name of a library node type, which wins", g.library));
-    if (!definitions.empty())
-        library.nodes = std::make_unique<NodeRegistry>(NodeRegistry::layered(NodeRegistry::builtin(), std::move(definitions)));
     return library;
 }
 

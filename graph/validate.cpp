@@ -653,6 +653,8 @@ void checkGroups(const Graph& graph, const NodeRegistry& builtins, const NodeReg
     const auto paths = groupPaths(graph);
     checkSampledInterfaces(graph, types, paths, out);
     for (const Group& g : graph.groups) {
+        // A library's groups were checked when it loaded: only those this graph uses count here.
+        if (!g.library.empty() && paths.at(g.name) == g.name) continue;
         const Graph body = groupBody(graph, g);
         const NodeRegistry bodyTypes = bodyRegistry(g, types);
         GraphTyping typing;

@@ -172,6 +172,25 @@ TEST(GroupEdit, AnInterfaceEditIsFollowedByInstancesLinksAndTheGroupsNodes) {
     EXPECT_NE(error.find("two sockets"), std::string::npos);
 }
 
+TEST(GroupEdit, AnInputPassedStraightToAnOutputFollowsItsRename) {
+    LoadResult r = parseGraph(R"({"format": "shadegraph", "version": 2, "groups": {"pass": {
+        "inputs": [{"name": "x", "type": "float"}], "outputs": [{"name": "y", "type": "float"}],
+        "nodes": [{"id": "in", "type": "group_input"}, {"id": "o", "type": "group_output", "inputs": {"y": {"link": "in.x"}}}]}},
+        "nodes": [{"id": "p", "type": "pass", "inputs": {"x": 0.5}}, {"id": "out", "type": "output", "inputs": {"alpha": {"link": "p.y"}}}]})");
+    ASSERT_TRUE(r.ok());
+    Graph g = r.graph;
+    GroupPort x = g.groups[0].inputs[0];
+    x.name = "z";
+    std::string error;
+    CommandPtr edit = editGroupInterface(g, "pass", {x}, g.groups[0].outputs, {"x"}, {"y"}, &error);
+    ASSERT_TRUE(edit) << error;
+    edit->apply(g);
+    EXPECT_EQ(problems(g), "");
+    EXPECT_EQ(*asLink(*g.groups[0].nodes[1].input("y")), (Link{"in", "z"}));
+    x.name = "a.b";
+    EXPECT_FALSE(editGroupInterface(g, "pass", {x}, g.groups[0].outputs, {"z"}, {"y"}, &error)) << "a dot would split links";
+}
+
 TEST(GroupEdit, WhatCannotBeGroupedOrUngroupedSaysWhy) {
     const Graph g = example("bumpy_orange.json");
     std::string error;

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include "graph/commands.h"
 #include "graph/json_io.h"
 #include "graph/library.h"
 #include "graph/validate.h"
@@ -71,7 +72,49 @@ TEST(Library, ABrokenFileIsNamedAndTheRestLoad) {
     EXPECT_TRUE(named("bad_group.json", "unknown port type") || named("bad_group.json", "must be one of float"));
     EXPECT_TRUE(named("noise.json", "name of a built-in node type"));
     EXPECT_TRUE(named("missing", "library folder not found"));
+    // Groups that parse but are broken are dropped, and so are the groups that use them.
+    std::ofstream(dir / "bad_group.json") << R"({"groups": {"empty": {"nodes": []},
+        "user": {"nodes": [{"id": "e", "type": "empty"}, {"id": "o", "type": "group_output"}]},
+        "cyc": {"nodes": [{"id": "c", "type": "cyc"}, {"id": "o", "type": "group_output"}]}}})";
+    const Library again = loadLibrary({dir});
+    EXPECT_EQ(again.groups.size(), 2u) << "only patterns.json's two";
+    for (const char* text : {"\"empty\": the group has no group_output", "unknown node type \"empty\"", "\"cyc\" uses itself"}) {
+        bool found = false;
+        for (const Diagnostic& d : again.problems) found = found || (d.message.find(text) != std::string::npos && d.file == (dir / "bad_group.json").string());
+        EXPECT_TRUE(found) << text;
+    }
     EXPECT_EQ(&library.types(), &NodeRegistry::builtin()) << "no node definition loaded";
+    fs::remove_all(dir);
+}
+
+TEST(Library, AnEditInsideALibraryGroupMakesItTheFilesOwnWithItsTexturesFound) {
+    const fs::path dir = fs::temp_directory_path() / ("sg_library_tex_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()));
+    fs::create_directories(dir / "lib");
+    std::ofstream(dir / "lib" / "g.json") << R"({"groups": {"tex": {"outputs": [{"name": "c", "type": "vec4"}],
+        "nodes": [{"id": "t", "type": "texture", "settings": {"file": "brick.png"}},
+                  {"id": "o", "type": "group_output", "inputs": {"c": {"link": "t.color"}}}]}}})";
+    const Library library = loadLibrary({dir / "lib"});
+    ASSERT_EQ(library.groups.size(), 1u);
+    LoadResult r = parseGraph(R"({"format": "shadegraph", "version": 2, "nodes": [{"id": "i", "type": "tex"}, {"id": "out", "type": "output"}]})",
+                              "", dir);
+    ASSERT_TRUE(r.ok());
+    addLibraryGroups(r.graph, library);
+    const std::string before = serializeGraph(r.graph);
+    History history;
+    history.execute(r.graph, inGroup("tex", moveNodes({"t"}, {10, 0})));
+    const Group& g = *r.graph.findGroup("tex");
+    EXPECT_TRUE(g.library.empty()) << "the file's own now, saved with it";
+    EXPECT_EQ(g.nodes[0].setting("file")->get<std::string>(), (dir / "lib" / "brick.png").lexically_normal().generic_string())
+        << "its texture is still the library's";
+    EXPECT_NE(serializeGraph(r.graph).find("\"groups\""), std::string::npos);
+    ASSERT_TRUE(history.undo(r.graph));
+    EXPECT_EQ(r.graph.findGroup("tex")->library, (dir / "lib" / "g.json").string()) << "undo gives it back to the library";
+    EXPECT_EQ(serializeGraph(r.graph), before);
+    // An edit for a group that has gone meanwhile does nothing.
+    r.graph.groups.clear();
+    CommandPtr late = inGroup("tex", moveNodes({"t"}, {1, 0}));
+    late->apply(r.graph);
+    late->revert(r.graph);
     fs::remove_all(dir);
 }
 
