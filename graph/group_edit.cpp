@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <limits>
 #include <map>
+#include <optional>
 #include <set>
 
 #include "graph/groups.h"
@@ -309,6 +310,23 @@ CommandPtr ungroupNode(const Graph& graph, const std::string& id, std::vector<st
     return setNodesAndGroups("Ungroup", std::move(nodes), std::move(groups));
 }
 
+namespace {
+
+// A socket's old name -> its new name and type; a socket absent was removed.
+using SocketRenames = std::map<std::string, std::pair<std::string, ValueType>>;
+
+// `value` where it may read a socket of one of `nodes` that was renamed or removed: itself if it
+// reads none, the link to the new name, or nothing for a removed socket.
+std::optional<InputValue> relinked(const InputValue& value, const std::set<std::string>& nodes, const SocketRenames& renames) {
+    const Link* link = asLink(value);
+    if (!link || !nodes.count(link->node)) return value;
+    auto to = renames.find(link->output);
+    if (to == renames.end()) return std::nullopt;
+    return InputValue(Link{link->node, to->second.first});
+}
+
+}  // namespace
+
 CommandPtr editGroupInterface(const Graph& graph, const std::string& name, std::vector<GroupPort> inputs,
                               std::vector<GroupPort> outputs, const std::vector<std::string>& inputFrom,
                               const std::vector<std::string>& outputFrom, std::string* error) {
@@ -325,9 +343,8 @@ CommandPtr editGroupInterface(const Graph& graph, const std::string& name, std::
             if (!names.insert(p.name).second) return fail("two sockets are named \"" + p.name + "\"");
         }
     }
-    // Old name -> (new name, new type); absent: removed.
     auto renames = [](const std::vector<GroupPort>& ports, const std::vector<std::string>& from) {
-        std::map<std::string, std::pair<std::string, ValueType>> out;
+        SocketRenames out;
         for (size_t k = 0; k < ports.size() && k < from.size(); ++k)
             if (!from[k].empty()) out[from[k]] = {ports[k].name, ports[k].type};
         return out;
@@ -346,24 +363,13 @@ CommandPtr editGroupInterface(const Graph& graph, const std::string& name, std::
     for (Node& n : group.nodes) {
         std::vector<std::pair<std::string, InputValue>> kept;
         for (auto& [input, value] : n.inputs) {
-            const Link* link = asLink(value);
-            if (n.type == kGroupOutputType) {
+            std::string key = input;
+            if (n.type == kGroupOutputType) {  // its inputs are the output sockets
                 auto to = outputTo.find(input);
                 if (to == outputTo.end()) continue;
-                if (link && boundaryInputs.count(link->node)) {  // an input passed straight through
-                    auto from = inputTo.find(link->output);
-                    if (from != inputTo.end()) kept.emplace_back(to->second.first, Link{link->node, from->second.first});
-                    continue;
-                }
-                kept.emplace_back(to->second.first, value);
-                continue;
+                key = to->second.first;
             }
-            if (link && boundaryInputs.count(link->node)) {
-                auto to = inputTo.find(link->output);
-                if (to != inputTo.end()) kept.emplace_back(input, Link{link->node, to->second.first});
-                continue;
-            }
-            kept.emplace_back(input, value);
+            if (std::optional<InputValue> v = relinked(value, boundaryInputs, inputTo)) kept.emplace_back(key, *v);
         }
         n.inputs = std::move(kept);
     }
@@ -383,13 +389,7 @@ CommandPtr editGroupInterface(const Graph& graph, const std::string& name, std::
                     kept.emplace_back(to->second.first, value);
                     continue;
                 }
-                const Link* link = asLink(value);
-                if (link && instances.count(link->node)) {
-                    auto to = outputTo.find(link->output);
-                    if (to != outputTo.end()) kept.emplace_back(input, Link{link->node, to->second.first});
-                    continue;
-                }
-                kept.emplace_back(input, value);
+                if (std::optional<InputValue> v = relinked(value, instances, outputTo)) kept.emplace_back(input, *v);
             }
             n.inputs = std::move(kept);
         }
