@@ -2,6 +2,7 @@ add_library(shadegraph_codegen STATIC
   code_cost.cpp
   codegen.cpp
   glsl_check.cpp
+  pass_plan.cpp
   source_map.cpp
   text.cpp
 )

@@ -2,6 +2,7 @@
 // a variable per output, uniforms for unconnected inputs, and a source map back to node ids.
 #pragma once
 
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -30,6 +31,13 @@ struct Options {
     // For `shadegraph bake`: the vertex stage spreads the mesh's texture coordinates over the
     // image (stages/bake.vert), and the graph is evaluated per fragment whatever its shading.
     bool bake = false;
+    // For the live evaluator (codegen/pass_plan.h): one node's full-screen pass. The shading
+    // context comes from the G-buffer's textures at the pixel (shaders/lib/pass/), the texture
+    // coordinate from `sg_pass_texcoord`, and the vertex stage covers the viewport.
+    bool pass = false;
+    // A linked function input's arguments given as GLSL, one per sample, instead of its subgraph's
+    // function ("node.input" -> expressions): the evaluator has drawn each sample's value already.
+    std::map<std::string, std::vector<std::string>> sampleArguments;
 };
 
 struct Result {

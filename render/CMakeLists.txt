@@ -14,6 +14,7 @@ add_library(shadegraph_render STATIC
   normal_bake.cpp
   program_cache.cpp
   renderer.cpp
+  evaluator.cpp
   mip_chain.cpp
   texture_cache.cpp
 )

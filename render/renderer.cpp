@@ -18,7 +18,8 @@ namespace {
 
 GLint location(GLuint program, const char* name) { return glGetUniformLocation(program, name); }
 
-// The uniforms of shaders/lib/scene.glsl. Names the program does not use are skipped (-1).
+}  // namespace
+
 void setSceneUniforms(GLuint program, const graph::Preview& preview, float aspect, double time) {
     const glm::mat4 view = viewMatrix(preview.camera);
     const glm::mat4 modelView = view * modelMatrix(preview.model);
@@ -38,8 +39,6 @@ void setSceneUniforms(GLuint program, const graph::Preview& preview, float aspec
     glUniform3fv(location(program, "u_light_attenuation"), kMaxLights, glm::value_ptr(lights.attenuation[0]));
     glUniform2fv(location(program, "u_light_spot"), kMaxLights, glm::value_ptr(lights.spot[0]));
 }
-
-}  // namespace
 
 Renderer::~Renderer() { releaseTargets(); }
 

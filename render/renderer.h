@@ -32,6 +32,10 @@ struct RenderSettings {
     int previewRoot = -1;
 };
 
+// Sets the uniforms of shaders/lib/scene.glsl in current program `program` (transforms for the
+// preview's camera at `aspect`, lights in eye space, time); names it does not use are skipped.
+void setSceneUniforms(GLuint program, const graph::Preview& preview, float aspect, double time);
+
 // Owns the program and texture caches, the preview meshes and an FBO, so that a batch of
 // renders (or the editor's frames) reuses all of them. Needs a current GL context (3.3 core)
 // for its whole life; not thread-safe.
@@ -65,6 +69,9 @@ public:
     // the editor to show with ImGui::Image; 0 before the first draw.
     GLuint resolvedTexture() const { return m_resolveColor; }
 
+    // The preview mesh `name` at `detail`, uploaded on first use; null with *error if unknown.
+    const GpuMesh* mesh(const std::string& name, MeshDetail detail, std::string* error);
+
     // Seconds fed to u_time.
     void setTime(double seconds) { m_time = seconds; }
     double time() const { return m_time; }
@@ -83,7 +90,6 @@ private:
     bool drawTiles(const codegen::Program& program, const graph::Preview& preview, const RenderSettings& settings,
                    const std::vector<int>& roots, int columns, std::string* error);
     bool ensureTargets(int width, int height, int samples, std::string* error);
-    const GpuMesh* mesh(const std::string& name, MeshDetail detail, std::string* error);
     void releaseTargets();
 
     ProgramCache m_programs;

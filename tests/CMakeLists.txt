@@ -33,7 +33,8 @@ shadegraph_test(codegen_tests codegen
   codegen/glslang_test.cpp
   codegen/pass_through_test.cpp
   codegen/preview_roots_test.cpp
-  codegen/groups_test.cpp)
+  codegen/groups_test.cpp
+  codegen/pass_plan_test.cpp)
 
 add_subdirectory(bench)
 

@@ -4,6 +4,7 @@
 
 #include "tests/property/property_support.h"
 #include "tests/property/random_graph.h"
+#include "tests/render/evaluator_parity.h"
 #include "tests/render/gl_fixture.h"
 #include "tests/render/graph_render.h"
 
@@ -23,6 +24,33 @@ TEST_F(PropertyRender, MesaCompilesLinksAndDrawsRandomGraphs) {
         EXPECT_EQ(image->width, 16);
         EXPECT_EQ(image->height, 16);
     }
+}
+
+// The live evaluator draws what the compiled program draws, on random graphs without the nodes
+// that take screen-space derivatives (checker, stripes, texture: there the two differ by design
+// where triangles are a few pixels wide; evaluator_test.cpp bounds that on the examples).
+TEST_F(PropertyRender, TheEvaluatorDrawsTheCompiledProgramsPixelsOnRandomGraphs) {
+    const int count = proptest::propertyCount();
+    proptest::GeneratorOptions options;
+    options.excludedTypes = {"checker", "stripes", "texture"};
+    int compared = 0;
+    for (int k = 0; k < count; ++k) {
+        const uint64_t seed = proptest::firstSeed() + static_cast<uint64_t>(k);
+        const graph::Graph g = proptest::randomGraph(seed, options);
+        const proptest::KeepOnFailure keep("evaluator_parity", seed, g);
+        SCOPED_TRACE(proptest::rerunHint(seed));
+        const rendertest::Parity parity = rendertest::evaluatorParity(g, 48);
+        if (g.shading == graph::Shading::Vertex) {
+            EXPECT_FALSE(parity.fallback.empty());
+            continue;
+        }
+        ASSERT_TRUE(parity.fallback.empty()) << parity.fallback;
+        ASSERT_FALSE(rendertest::takesDerivatives(g));
+        ++compared;
+        EXPECT_EQ(parity.differing, 0) << parity.differing << " of " << parity.compared << " pixels differ, by up to "
+                                       << parity.worst;
+    }
+    EXPECT_GT(compared, 0) << "some random graphs are compared pixel for pixel";
 }
 
 }  // namespace

@@ -110,7 +110,10 @@ public:
         preview(m_graph.preview);
         std::vector<const NodeDefinition*> types;
         for (const auto& d : m_registry.all())
-            if (!d.isOutput && (m_options.customNodes || !d.portsFromCode)) types.push_back(&d);
+            if (!d.isOutput && (m_options.customNodes || !d.portsFromCode) &&
+                std::find(m_options.excludedTypes.begin(), m_options.excludedTypes.end(), d.type) ==
+                    m_options.excludedTypes.end())
+                types.push_back(&d);
         const size_t count = 1 + m_rng.below(static_cast<size_t>(std::max(1, m_options.maxNodes)));
         for (size_t i = 0; i < count; ++i) {
             const NodeDefinition* def = types[m_rng.below(types.size())];

@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "graph/graph.h"
 
@@ -32,6 +33,7 @@ struct GeneratorOptions {
     int maxLoops = 6;
     bool hostileIds = false;  // ids with newlines, comment markers, quotes, unicode, GLSL-reserved names
     bool customNodes = true;  // custom nodes (ports from their GLSL code)
+    std::vector<std::string> excludedTypes;  // node types never drawn
 };
 
 // A graph that must validate (with files: textures are examples/textures/*.png, relative to

@@ -3,7 +3,7 @@
 pkg_check_modules(OpenImageIO REQUIRED IMPORTED_TARGET OpenImageIO)
 include(GoogleTest)
 
-add_library(render_test_support STATIC gl_fixture.cpp graph_render.cpp reference_filter.cpp)
+add_library(render_test_support STATIC gl_fixture.cpp graph_render.cpp reference_filter.cpp evaluator_parity.cpp)
 target_link_libraries(render_test_support PUBLIC shadegraph_render shadegraph_shaders shadegraph_test_support
   PkgConfig::OpenImageIO GTest::gtest PRIVATE shadegraph_warnings)
 # Mesa's shader cache goes to the build tree rather than the user's home; the fixture sets it
@@ -27,5 +27,5 @@ shadegraph_render_test(render_tests render
   renderer_test.cpp
   texture_test.cpp)
 shadegraph_render_test(pipeline_tests render pipeline_test.cpp nodes_render_test.cpp filter_reference_test.cpp
-  preview_roots_test.cpp groups_render_test.cpp bake_test.cpp)
+  preview_roots_test.cpp groups_render_test.cpp bake_test.cpp evaluator_test.cpp)
 shadegraph_render_test(golden_tests golden golden_test.cpp)

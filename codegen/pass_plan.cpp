@@ -1,0 +1,315 @@
+// Each pass is the code generator's own output for a small graph: the node (as "n"), a source
+// node per linked input that reads its texture, and a sink that writes the chosen output. So a
+// pass computes exactly what the node computes in the compiled program, coercions, mute and
+// custom code included, from the one definition.
+#include "codegen/pass_plan.h"
+
+#include <map>
+#include <tuple>
+
+#include "codegen/codegen.h"
+#include "graph/group_edit.h"
+#include "graph/groups.h"
+#include "graph/validate.h"
+
+namespace codegen {
+
+namespace {
+
+using graph::NodeDefinition;
+using graph::ValueType;
+
+constexpr ValueType kTypes[] = {ValueType::Float, ValueType::Vec2, ValueType::Vec3, ValueType::Vec4};
+
+// How a value texture holds a value of type t.
+std::string swizzle(ValueType t) {
+    switch (t) {
+        case ValueType::Float: return ".x";
+        case ValueType::Vec2: return ".xy";
+        case ValueType::Vec3: return ".xyz";
+        case ValueType::Vec4: return "";
+    }
+    return "";
+}
+
+std::string fetch(size_t slot, ValueType t) {
+    return "texelFetch(sg_pass_in" + std::to_string(slot) + ", sg_pixel, 0)" + swizzle(t);
+}
+
+std::string inputType(ValueType t, size_t slot) {
+    return "sg_pass_in_" + std::string(graph::typeName(t)) + "_" + std::to_string(slot);
+}
+std::string outputType(ValueType t) { return "sg_pass_out_" + std::string(graph::typeName(t)); }
+std::string sampleType(const std::string& type, const std::string& input, size_t sample) {
+    return "sg_pass_sample_" + type + "_" + input + "_" + std::to_string(sample);
+}
+
+// A node with no inputs whose one output reads texture slot `slot`.
+NodeDefinition passInput(ValueType t, size_t slot) {
+    NodeDefinition d;
+    d.type = inputType(t, slot);
+    graph::OutputDef out;
+    out.name = "value";
+    out.type.fixed = t;
+    out.expr = fetch(slot, t);
+    d.outputs.push_back(out);
+    return d;
+}
+
+// The root of a pass: writes its input as the pixel's value.
+NodeDefinition passOutput(ValueType t) {
+    NodeDefinition d;
+    d.type = outputType(t);
+    d.function = "sg_pass_out_" + std::string(graph::typeName(t));
+    d.isOutput = true;
+    graph::InputDef in;
+    in.name = "value";
+    in.type.fixed = t;
+    in.defaultValue.size = graph::componentCount(t);
+    d.inputs.push_back(in);
+    const std::string widened = t == ValueType::Vec4   ? "v"
+                                : t == ValueType::Vec3 ? "vec4(v, 1.0)"
+                                : t == ValueType::Vec2 ? "vec4(v, 0.0, 1.0)"
+                                                       : "vec4(v, 0.0, 0.0, 1.0)";
+    d.glsl = "void " + d.function + "(" + std::string(graph::typeName(t)) + " v) { sg_emit(" + widened + "); }\n";
+    return d;
+}
+
+// Node type `def`'s sample `sample` of function input `input` as a node of its own: the same
+// inputs, one vec2 output, the sample's expression (e.g. bump's "{{@texcoord}} + vec2({{delta}}, 0.0)").
+NodeDefinition sampleCoordinate(const NodeDefinition& def, size_t input, size_t sample) {
+    NodeDefinition d;
+    d.type = sampleType(def.type, def.inputs[input].name, sample);
+    d.inputs = def.inputs;
+    for (graph::InputDef& in : d.inputs) in.samples.clear();
+    d.settings = def.settings;
+    graph::OutputDef out;
+    out.name = "st";
+    out.type.fixed = ValueType::Vec2;
+    out.expr = def.inputs[input].samples[sample];
+    d.outputs.push_back(out);
+    return d;
+}
+
+// Uniforms without initializers: a pass's source is the same whatever the node's values.
+Options passOptions() {
+    Options o;
+    o.pass = true;
+    o.initializeUniforms = false;
+    return o;
+}
+
+// The graph with every group instance replaced by its group's nodes, deepest last.
+bool dissolveGroups(graph::Graph& graph, std::string* error) {
+    for (graph::Group& group : graph.groups)
+        if (!group.library.empty()) graph::makeGroupLocal(group, graph);  // its textures' paths, made absolute
+    for (size_t guard = 0; guard < 100000; ++guard) {
+        const graph::Node* instance = nullptr;
+        for (const graph::Node& n : graph.nodes)
+            if (graph.findGroup(n.type)) instance = &n;
+        if (!instance) return true;
+        graph::CommandPtr ungroup = graph::ungroupNode(graph, instance->id, nullptr, error);
+        if (!ungroup) return false;
+        ungroup->apply(graph);
+    }
+    *error = "groups nest too deep to evaluate";
+    return false;
+}
+
+class Planner {
+public:
+    Planner(const graph::Graph& flat, const graph::GraphTyping& typing, const graph::NodeRegistry& passTypes,
+            PassPlanResult& result)
+        : m_graph(flat), m_typing(typing), m_types(passTypes), m_result(result) {}
+
+    // The value of output `output` of node `node` (-1: the output node's colour) with texture
+    // coordinate `texcoord`; its pass and those it needs are scheduled first.
+    int value(size_t node, int output, int texcoord) {
+        const auto key = std::make_tuple(node, output, texcoord);
+        if (auto it = m_values.find(key); it != m_values.end()) return it->second;
+        const graph::Node& source = m_graph.nodes[node];
+        const NodeDefinition* def = m_typing.definitions[node];
+        Pass pass;
+        pass.texcoord = texcoord;
+        pass.node = source.id;
+        pass.output = output >= 0 ? def->outputs[static_cast<size_t>(output)].name : "";
+
+        graph::Graph g = frame();
+        graph::Node n = source;
+        n.id = "n";
+        Options options = passOptions();
+        for (size_t k = 0; k < def->inputs.size(); ++k) {
+            const graph::InputDef& in = def->inputs[k];
+            const graph::InputValue* v = source.input(in.name);
+            if (!v || !graph::asLink(*v)) continue;
+            const graph::LinkTarget& t = m_typing.link(node, k);
+            const ValueType type = m_typing.outputType(static_cast<size_t>(t.node), static_cast<size_t>(t.output));
+            if (!in.isFunction()) {
+                const size_t slot = bind(pass, value(static_cast<size_t>(t.node), t.output, texcoord));
+                g.nodes.push_back(sourceNode(type, slot));
+                n.setInput(in.name, graph::Link{g.nodes.back().id, "value"});
+                continue;
+            }
+            // A function input: its subgraph drawn once per sample, at the sample's coordinate.
+            std::vector<std::string>& arguments = options.sampleArguments["n." + in.name];
+            for (size_t s = 0; s < in.samples.size(); ++s) {
+                const int at = sampleCoordinate(node, k, s, texcoord);
+                const size_t slot = bind(pass, value(static_cast<size_t>(t.node), t.output, at));
+                const graph::Coercion c = graph::coercion(type, in.type.fixed);
+                arguments.push_back(std::string(c.prefix) + fetch(slot, type) + std::string(c.suffix));
+            }
+            n.clearInput(in.name);
+        }
+        g.nodes.insert(g.nodes.begin(), std::move(n));
+        if (output >= 0) g.nodes.push_back(sinkNode(m_typing.outputType(node, static_cast<size_t>(output)), pass.output));
+        return schedule(std::move(pass), g, options, key);
+    }
+
+private:
+    // Sample `sample` of function input `input` of node `node`: the coordinate its subgraph runs at.
+    int sampleCoordinate(size_t node, size_t input, size_t sample, int texcoord) {
+        const auto key = std::make_tuple(node, -2 - static_cast<int>(input * 64 + sample), texcoord);
+        if (auto it = m_values.find(key); it != m_values.end()) return it->second;
+        const graph::Node& source = m_graph.nodes[node];
+        const NodeDefinition* def = m_typing.definitions[node];
+        Pass pass;
+        pass.texcoord = texcoord;
+        pass.node = source.id;
+        pass.output = def->inputs[input].name + "#" + std::to_string(sample);
+        graph::Graph g = frame();
+        graph::Node n = source;
+        n.id = "n";
+        n.type = sampleType(def->type, def->inputs[input].name, sample);
+        n.mute = false;
+        for (size_t k = 0; k < def->inputs.size(); ++k) {
+            const graph::InputDef& in = def->inputs[k];
+            const graph::InputValue* v = source.input(in.name);
+            if (!v || !graph::asLink(*v)) continue;
+            if (in.isFunction()) {
+                n.clearInput(in.name);
+                continue;
+            }
+            const graph::LinkTarget& t = m_typing.link(node, k);
+            const ValueType type = m_typing.outputType(static_cast<size_t>(t.node), static_cast<size_t>(t.output));
+            const size_t slot = bind(pass, value(static_cast<size_t>(t.node), t.output, texcoord));
+            g.nodes.push_back(sourceNode(type, slot));
+            n.setInput(in.name, graph::Link{g.nodes.back().id, "value"});
+        }
+        g.nodes.insert(g.nodes.begin(), std::move(n));
+        g.nodes.push_back(sinkNode(ValueType::Vec2, "st"));
+        return schedule(std::move(pass), g, passOptions(), key);
+    }
+
+    // A pass's graph before its nodes: the scene and the folder its textures are relative to.
+    graph::Graph frame() const {
+        graph::Graph g;
+        g.name = m_graph.name;
+        g.preview = m_graph.preview;
+        g.baseDir = m_graph.baseDir;
+        return g;
+    }
+
+    size_t bind(Pass& pass, int value) {
+        pass.inputs.push_back(value);
+        return pass.inputs.size() - 1;
+    }
+
+    static graph::Node sourceNode(ValueType type, size_t slot) {
+        graph::Node s;
+        s.id = "in" + std::to_string(slot);
+        s.type = inputType(type, slot);
+        return s;
+    }
+
+    static graph::Node sinkNode(ValueType type, const std::string& output) {
+        graph::Node s;
+        s.id = "out";
+        s.type = outputType(type);
+        s.setInput("value", graph::Link{"n", output});
+        return s;
+    }
+
+    int schedule(Pass pass, const graph::Graph& g, const Options& options, std::tuple<size_t, int, int> key) {
+        if (pass.inputs.size() > kPassInputSlots) {
+            fallback("node \"" + pass.node + "\" reads " + std::to_string(pass.inputs.size()) +
+                     " linked values, more than an evaluator pass's " + std::to_string(kPassInputSlots));
+            return -1;
+        }
+        Result generated = generate(g, m_types, options);
+        if (!generated.ok()) {
+            std::string why;
+            for (const graph::Diagnostic& d : generated.diagnostics)
+                if (d.severity == graph::Severity::Error) why = d.message;
+            fallback("node \"" + pass.node + "\" has no pass: " + why);
+            return -1;
+        }
+        pass.program = std::move(generated.program);
+        pass.target = m_result.plan.valueCount++;
+        m_result.plan.passes.push_back(std::move(pass));
+        return m_values[key] = m_result.plan.passes.back().target;
+    }
+
+    void fallback(const std::string& why) {
+        if (m_result.fallback.empty()) m_result.fallback = why;
+    }
+
+    const graph::Graph& m_graph;
+    const graph::GraphTyping& m_typing;
+    const graph::NodeRegistry& m_types;
+    PassPlanResult& m_result;
+    std::map<std::tuple<size_t, int, int>, int> m_values;
+};
+
+}  // namespace
+
+PassPlanResult planPasses(const graph::Graph& graph, const graph::NodeRegistry& registry) {
+    PassPlanResult result;
+    if (graph.shading == graph::Shading::Vertex) {
+        result.fallback = "per-vertex shading is evaluated by the compiled program only";
+        return result;
+    }
+    graph::Graph flat = graph;
+    std::string error;
+    const auto types = graph::registryWithGroups(graph, registry);
+    if (!dissolveGroups(flat, &error)) {
+        result.fallback = error;
+        return result;
+    }
+    graph::GraphTyping typing;
+    result.diagnostics = graph::validateGraph(flat, *types, &typing, false);
+    if (graph::hasErrors(result.diagnostics)) return result;
+
+    std::vector<NodeDefinition> passDefinitions;
+    for (ValueType t : kTypes) {
+        passDefinitions.push_back(passOutput(t));
+        for (size_t slot = 0; slot < kPassInputSlots; ++slot) passDefinitions.push_back(passInput(t, slot));
+    }
+    std::map<std::string, bool> sampled;
+    for (const NodeDefinition* def : typing.definitions) {
+        if (!def || sampled[def->type]) continue;
+        sampled[def->type] = true;
+        for (size_t k = 0; k < def->inputs.size(); ++k)
+            for (size_t s = 0; s < def->inputs[k].samples.size(); ++s)
+                passDefinitions.push_back(sampleCoordinate(*def, k, s));
+    }
+    const graph::NodeRegistry passTypes = graph::NodeRegistry::layered(*types, std::move(passDefinitions));
+
+    size_t output = flat.nodes.size();
+    for (size_t i = 0; i < flat.nodes.size(); ++i)
+        if (typing.definitions[i] && typing.definitions[i]->isOutput) output = i;
+    if (output == flat.nodes.size()) {
+        result.fallback = "the graph has no output node";
+        return result;
+    }
+    Planner planner(flat, typing, passTypes, result);
+    result.plan.result = planner.value(output, -1, -1);
+    if (!result.fallback.empty()) return result;
+    result.plan.lastRead.assign(static_cast<size_t>(result.plan.valueCount), -1);
+    for (size_t p = 0; p < result.plan.passes.size(); ++p) {
+        for (int v : result.plan.passes[p].inputs) result.plan.lastRead[static_cast<size_t>(v)] = static_cast<int>(p);
+        if (int v = result.plan.passes[p].texcoord; v >= 0) result.plan.lastRead[static_cast<size_t>(v)] = static_cast<int>(p);
+    }
+    return result;
+}
+
+}  // namespace codegen

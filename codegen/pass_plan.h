@@ -1,0 +1,54 @@
+// The live evaluator's schedule (DESIGN.md, "Live preview"): a graph as full-screen passes, one
+// per node output, each a program generated from the node's own definition with its linked inputs
+// read from the textures earlier passes wrote. A program depends on the node's kind (type, input
+// types, which inputs are linked, settings that change code), not on the graph, so a topology
+// edit needs no new program: a renderer keyed by source (render/program_cache.h) has them all.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "codegen/program.h"
+#include "graph/diagnostic.h"
+#include "graph/graph.h"
+#include "graph/node_registry.h"
+
+namespace codegen {
+
+// Textures a pass may read for its node's linked inputs (sg_pass_in0..15 in shaders/lib/pass/).
+constexpr size_t kPassInputSlots = 16;
+
+// One full-screen pass: `program` draws one value (a node's output, or a texture coordinate a
+// function input samples at) into the texture of value `target`. Values are RGBA float textures
+// holding a float in .x, a vec2 in .xy, a vec3 in .xyz.
+struct Pass {
+    Program program;          // generated with Options::pass; its uniforms hold the node's values
+    std::vector<int> inputs;  // the value bound to sg_pass_in<k>
+    int texcoord = -1;        // the value bound to sg_pass_texcoord; -1 for the G-buffer's own
+    int target = -1;
+    std::string node;         // the node (id in the graph with its groups dissolved) it draws
+    std::string output;       // its output, or "" for the output node's colour and alpha
+};
+
+struct PassPlan {
+    std::vector<Pass> passes;   // in dependency order
+    int valueCount = 0;
+    int result = -1;            // the value holding the output node's vec4(colour, alpha)
+    std::vector<int> lastRead;  // per value: the last pass reading it (its texture is free after), -1 if none
+};
+
+struct PassPlanResult {
+    PassPlan plan;
+    std::vector<graph::Diagnostic> diagnostics;  // the graph's own errors (as validateGraph gives them)
+    // Why the graph cannot be evaluated by passes and needs its compiled program (per-vertex
+    // shading, a node with more linked inputs than kPassInputSlots); "" if it can.
+    std::string fallback;
+    bool ok() const { return !graph::hasErrors(diagnostics) && fallback.empty(); }
+};
+
+// The passes that evaluate `graph` (its groups dissolved into their nodes) at the main texture
+// coordinate; a function input's subgraph is evaluated again per sample, with the texture
+// coordinate that sample names. Each node output is drawn once per texture coordinate.
+PassPlanResult planPasses(const graph::Graph& graph, const graph::NodeRegistry& registry);
+
+}  // namespace codegen

@@ -1,0 +1,284 @@
+// G-buffer, value textures recycled after their last reader, one full-screen triangle per pass.
+#include "render/evaluator.h"
+
+#include <cstdio>
+#include <cstring>
+
+#include "render/set_error.h"
+#include "shaders/embedded.h"
+
+namespace render {
+
+namespace {
+
+// Texture units of a pass: the node's own samplers take units from 0 (codegen numbers them), the
+// evaluator's the top of the 32 a fragment stage has.
+constexpr GLint kTexcoordUnit = 11;
+constexpr GLint kGBufferUnit = 12;  // 12..15: position, normal, tangent, bitangent
+constexpr GLint kInputUnit = 16;    // 16..31: sg_pass_in0..15
+
+std::string embedded(const char* path) { return std::string(*shaders::findEmbedded(path)); }
+
+// A program from hand-written stages (the G-buffer's and the composite's), through the cache.
+codegen::Program fixedProgram(const std::string& vertexBody, const char* fragment) {
+    codegen::Program p;
+    p.vertexSource = "#version 330 core\n" + embedded("lib/scene.glsl") + vertexBody;
+    p.fragmentSource = "#version 330 core\n" + embedded(fragment);
+    return p;
+}
+
+GLuint makeFloatTexture(int width, int height) {
+    GLuint t = 0;
+    glGenTextures(1, &t);
+    glBindTexture(GL_TEXTURE_2D, t);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, width, height, 0, GL_RGBA, GL_FLOAT, nullptr);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, 0);
+    glBindTexture(GL_TEXTURE_2D, 0);
+    return t;
+}
+
+void bindUnit(GLuint program, const char* name, GLint unit, GLuint texture) {
+    glActiveTexture(GL_TEXTURE0 + static_cast<GLenum>(unit));
+    glBindTexture(GL_TEXTURE_2D, texture);
+    glBindSampler(static_cast<GLuint>(unit), 0);
+    const GLint location = glGetUniformLocation(program, name);
+    if (location >= 0) glUniform1i(location, unit);
+}
+
+// The scene the G-buffer depends on: everything but lights, time and background.
+std::string sceneKey(const graph::Preview& p, const RenderSettings& s) {
+    char buf[512];
+    std::snprintf(buf, sizeof buf, "%s|%d|%.17g,%.17g,%.17g,%.17g|%.17g,%.17g,%.17g|%.17g,%.17g,%.17g|%dx%d",
+                  p.mesh.c_str(), static_cast<int>(s.detail), p.camera.yaw, p.camera.pitch, p.camera.distance,
+                  p.camera.fov, p.model.scale[0], p.model.scale[1], p.model.scale[2], p.model.rotation[0],
+                  p.model.rotation[1], p.model.rotation[2], s.width, s.height);
+    return buf;
+}
+
+Image readTexture(GLuint fbo, GLuint texture, int width, int height) {
+    Image image;
+    image.width = width;
+    image.height = height;
+    const size_t row = static_cast<size_t>(width) * 4;
+    std::vector<float> bottomUp(row * static_cast<size_t>(height));
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo);
+    glFramebufferTexture2D(GL_READ_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, texture, 0);
+    glReadBuffer(GL_COLOR_ATTACHMENT0);
+    glPixelStorei(GL_PACK_ALIGNMENT, 4);
+    glReadPixels(0, 0, width, height, GL_RGBA, GL_FLOAT, bottomUp.data());
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+    image.pixels.resize(bottomUp.size());
+    for (int y = 0; y < height; ++y)  // GL's row 0 is the bottom
+        std::memcpy(image.pixels.data() + static_cast<size_t>(y) * row,
+                    bottomUp.data() + static_cast<size_t>(height - 1 - y) * row, row * sizeof(float));
+    return image;
+}
+
+}  // namespace
+
+Evaluator::~Evaluator() {
+    releaseTextures();
+    if (m_emptyVao) glDeleteVertexArrays(1, &m_emptyVao);
+}
+
+void Evaluator::releaseTextures() {
+    if (m_gbufferFbo) glDeleteFramebuffers(1, &m_gbufferFbo);
+    if (m_passFbo) glDeleteFramebuffers(1, &m_passFbo);
+    if (m_gbufferDepth) glDeleteRenderbuffers(1, &m_gbufferDepth);
+    glDeleteTextures(kGBufferTargets, m_gbuffer);
+    if (!m_freeValues.empty()) glDeleteTextures(static_cast<GLsizei>(m_freeValues.size()), m_freeValues.data());
+    if (m_result) glDeleteTextures(1, &m_result);
+    m_gbufferFbo = m_passFbo = m_gbufferDepth = m_result = 0;
+    for (GLuint& t : m_gbuffer) t = 0;
+    m_freeValues.clear();
+    m_gbufferKey.clear();
+    m_width = m_height = 0;
+}
+
+GLuint Evaluator::takeValueTexture() {
+    if (m_freeValues.empty()) return makeFloatTexture(m_width, m_height);
+    const GLuint t = m_freeValues.back();
+    m_freeValues.pop_back();
+    return t;
+}
+
+bool Evaluator::ensureGBuffer(const graph::Preview& preview, const RenderSettings& settings, std::string* error) {
+    const std::string key = sceneKey(preview, settings);
+    if (key == m_gbufferKey) return true;
+    const GpuMesh* mesh = m_renderer.mesh(preview.mesh, settings.detail, error);
+    if (!mesh) return false;
+    if (settings.width != m_width || settings.height != m_height) {
+        releaseTextures();
+        m_width = settings.width;
+        m_height = settings.height;
+        for (GLuint& t : m_gbuffer) t = makeFloatTexture(m_width, m_height);
+        m_result = makeFloatTexture(m_width, m_height);
+        glGenRenderbuffers(1, &m_gbufferDepth);
+        glBindRenderbuffer(GL_RENDERBUFFER, m_gbufferDepth);
+        glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, m_width, m_height);
+        glBindRenderbuffer(GL_RENDERBUFFER, 0);
+        glGenFramebuffers(1, &m_gbufferFbo);
+        glBindFramebuffer(GL_FRAMEBUFFER, m_gbufferFbo);
+        GLenum buffers[kGBufferTargets];
+        for (int k = 0; k < kGBufferTargets; ++k) {
+            glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0 + static_cast<GLenum>(k), GL_TEXTURE_2D,
+                                   m_gbuffer[k], 0);
+            buffers[k] = GL_COLOR_ATTACHMENT0 + static_cast<GLenum>(k);
+        }
+        glDrawBuffers(kGBufferTargets, buffers);
+        glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, m_gbufferDepth);
+        const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
+        glGenFramebuffers(1, &m_passFbo);
+        glBindFramebuffer(GL_FRAMEBUFFER, 0);
+        if (status != GL_FRAMEBUFFER_COMPLETE) {
+            char buf[96];
+            std::snprintf(buf, sizeof buf, "the evaluator's G-buffer %dx%d is incomplete (status 0x%04x)", m_width,
+                          m_height, status);
+            releaseTextures();
+            setError(error, buf);
+            return false;
+        }
+    }
+    ProgramError programError;
+    const GLuint program =
+        m_renderer.programs().get(fixedProgram(embedded("stages/standard.vert"), "stages/gbuffer.frag"), &programError);
+    if (!program) {
+        setError(error, "the evaluator's G-buffer program: " + programError.summary());
+        return false;
+    }
+    glBindFramebuffer(GL_FRAMEBUFFER, m_gbufferFbo);
+    glViewport(0, 0, m_width, m_height);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    glDepthMask(GL_TRUE);
+    glDisable(GL_CULL_FACE);
+    glDisable(GL_BLEND);
+    glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glUseProgram(program);
+    setSceneUniforms(program, preview, static_cast<float>(m_width) / static_cast<float>(m_height), 0.0);
+    mesh->draw();
+    glUseProgram(0);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    m_gbufferKey = key;
+    return true;
+}
+
+bool Evaluator::draw(const codegen::PassPlan& plan, const graph::Preview& preview, const RenderSettings& settings,
+                     std::string* error) {
+    m_passesDrawn = 0;
+    while (glGetError() != GL_NO_ERROR) {
+    }
+    GLint maxSize = 0;
+    glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &maxSize);
+    if (settings.width <= 0 || settings.height <= 0 || settings.width > maxSize || settings.height > maxSize) {
+        setError(error, "render size " + std::to_string(settings.width) + "x" + std::to_string(settings.height) +
+                            " is outside 1.." + std::to_string(maxSize));
+        return false;
+    }
+    if (plan.result < 0) {
+        setError(error, "the evaluator was given no passes");
+        return false;
+    }
+    if (!ensureGBuffer(preview, settings, error)) return false;
+    if (!m_emptyVao) glGenVertexArrays(1, &m_emptyVao);
+
+    const float aspect = static_cast<float>(m_width) / static_cast<float>(m_height);
+    std::vector<GLuint> values(static_cast<size_t>(plan.valueCount), 0);
+    auto release = [&](size_t p) {  // values whose last reader was pass p go back to the pool
+        for (size_t v = 0; v < values.size(); ++v)
+            if (plan.lastRead[v] == static_cast<int>(p) && values[v] && static_cast<int>(v) != plan.result) {
+                m_freeValues.push_back(values[v]);
+                values[v] = 0;
+            }
+    };
+    glBindFramebuffer(GL_FRAMEBUFFER, m_passFbo);
+    glViewport(0, 0, m_width, m_height);
+    glDisable(GL_DEPTH_TEST);
+    glDisable(GL_BLEND);
+    glBindVertexArray(m_emptyVao);
+    m_renderer.textures().beginDraw();
+    bool ok = true;
+    for (size_t p = 0; p < plan.passes.size() && ok; ++p) {
+        const codegen::Pass& pass = plan.passes[p];
+        ProgramError programError;
+        const GLuint program = m_renderer.programs().get(pass.program, &programError);
+        if (!program) {
+            setError(error, "node \"" + pass.node + "\": its evaluator pass does not build: " + programError.summary());
+            ok = false;
+            break;
+        }
+        // Targets first: binding a texture to attach it would unbind a sampler's.
+        const GLuint target = takeValueTexture();
+        values[static_cast<size_t>(pass.target)] = target;
+        glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, target, 0);
+        setUniforms(program, pass.program);
+        setSceneUniforms(program, preview, aspect, m_renderer.time());
+        for (const codegen::SamplerInfo& sampler : pass.program.samplers)
+            if (!m_renderer.textures().bind(sampler, error)) ok = false;
+        bindUnit(program, "sg_gbuffer_position", kGBufferUnit, m_gbuffer[static_cast<int>(GBufferTarget::Position)]);
+        bindUnit(program, "sg_gbuffer_normal", kGBufferUnit + 1, m_gbuffer[static_cast<int>(GBufferTarget::Normal)]);
+        bindUnit(program, "sg_gbuffer_tangent", kGBufferUnit + 2, m_gbuffer[static_cast<int>(GBufferTarget::Tangent)]);
+        bindUnit(program, "sg_gbuffer_bitangent", kGBufferUnit + 3,
+                 m_gbuffer[static_cast<int>(GBufferTarget::Bitangent)]);
+        bindUnit(program, "sg_pass_texcoord", kTexcoordUnit,
+                 pass.texcoord < 0 ? m_gbuffer[static_cast<int>(GBufferTarget::Texcoord)]
+                                   : values[static_cast<size_t>(pass.texcoord)]);
+        for (size_t k = 0; k < pass.inputs.size(); ++k) {
+            const std::string name = "sg_pass_in" + std::to_string(k);
+            bindUnit(program, name.c_str(), kInputUnit + static_cast<GLint>(k),
+                     values[static_cast<size_t>(pass.inputs[k])]);
+        }
+        if (!ok) break;
+        glDrawArrays(GL_TRIANGLES, 0, 3);
+        ++m_passesDrawn;
+        release(p);
+    }
+    if (ok) {  // the output over the background, into the result texture
+        ProgramError programError;
+        const GLuint program =
+            m_renderer.programs().get(fixedProgram(embedded("stages/pass.vert"), "stages/composite.frag"), &programError);
+        if (!program) {
+            setError(error, "the evaluator's composite program: " + programError.summary());
+            ok = false;
+        } else {
+            glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, m_result, 0);
+            glUseProgram(program);
+            bindUnit(program, "sg_value", kInputUnit, values[static_cast<size_t>(plan.result)]);
+            bindUnit(program, "sg_coverage", kGBufferUnit, m_gbuffer[static_cast<int>(GBufferTarget::Position)]);
+            const graph::Vec3d& bg = preview.background;
+            glUniform3f(glGetUniformLocation(program, "u_background"), static_cast<float>(bg[0]),
+                        static_cast<float>(bg[1]), static_cast<float>(bg[2]));
+            glDrawArrays(GL_TRIANGLES, 0, 3);
+        }
+    }
+    for (GLuint& v : values)
+        if (v) m_freeValues.push_back(v);
+    glUseProgram(0);
+    glBindVertexArray(0);
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, 0, 0);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glActiveTexture(GL_TEXTURE0);
+    if (!ok) return false;
+    if (const GLenum glError = glGetError(); glError != GL_NO_ERROR) {
+        char buf[64];
+        std::snprintf(buf, sizeof buf, "OpenGL error 0x%04x while evaluating", glError);
+        setError(error, buf);
+        return false;
+    }
+    return true;
+}
+
+std::optional<Image> Evaluator::render(const codegen::PassPlan& plan, const graph::Preview& preview,
+                                       const RenderSettings& settings, std::string* error) {
+    if (!draw(plan, preview, settings, error)) return std::nullopt;
+    return readTexture(m_passFbo, m_result, m_width, m_height);
+}
+
+Image Evaluator::readGBuffer(GBufferTarget target) const {
+    return readTexture(m_passFbo, m_gbuffer[static_cast<int>(target)], m_width, m_height);
+}
+
+}  // namespace render

@@ -1,0 +1,67 @@
+// The live evaluator (DESIGN.md, "Live preview"): a graph's picture without a program of its own.
+// The preview mesh is drawn once into a G-buffer; then each pass of a codegen::PassPlan is one
+// full-screen draw of a small per-node-kind program, which the renderer's program cache has
+// compiled once for every graph. A topology edit changes only which passes run and what they read.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <epoxy/gl.h>
+
+#include "codegen/pass_plan.h"
+#include "graph/preview.h"
+#include "render/image.h"
+#include "render/renderer.h"
+
+namespace render {
+
+// What the G-buffer holds per pixel (eye space): RGBA float textures.
+enum class GBufferTarget { Position, Normal, Texcoord, Tangent, Bitangent };
+constexpr int kGBufferTargets = 5;
+
+// Draws pass plans with a Renderer's program cache, texture cache and meshes. One sample per
+// pixel: MSAA edges are the compiled program's. Needs the Renderer's GL context current for its
+// whole life; not thread-safe.
+class Evaluator {
+public:
+    explicit Evaluator(Renderer& renderer) : m_renderer(renderer) {}
+    ~Evaluator();
+    Evaluator(const Evaluator&) = delete;
+    Evaluator& operator=(const Evaluator&) = delete;
+
+    // Runs every pass of `plan` at settings' size (samples ignored) and composites the output over
+    // the preview's background into resultTexture(). The G-buffer is kept while the mesh, camera,
+    // model transform and size stay the same. Errors: unknown mesh, a pass program that does not
+    // build (named by its node), texture errors, incomplete framebuffers.
+    bool draw(const codegen::PassPlan& plan, const graph::Preview& preview, const RenderSettings& settings,
+              std::string* error);
+    // draw(), then the picture read back as Renderer::render gives it.
+    std::optional<Image> render(const codegen::PassPlan& plan, const graph::Preview& preview,
+                                const RenderSettings& settings, std::string* error);
+
+    GLuint resultTexture() const { return m_result; }
+    // A G-buffer target of the last draw, read back (alpha 1 where the mesh covers the pixel).
+    Image readGBuffer(GBufferTarget target) const;
+
+    int passesDrawn() const { return m_passesDrawn; }  // in the last draw()
+
+private:
+    bool ensureGBuffer(const graph::Preview& preview, const RenderSettings& settings, std::string* error);
+    GLuint takeValueTexture();
+    void releaseTextures();
+
+    Renderer& m_renderer;
+    int m_width = 0, m_height = 0;
+    std::string m_gbufferKey;  // the scene the G-buffer holds
+    GLuint m_gbufferFbo = 0, m_gbufferDepth = 0;
+    GLuint m_gbuffer[kGBufferTargets] = {};
+    GLuint m_passFbo = 0;
+    GLuint m_emptyVao = 0;  // core profile draws need a VAO; the pass triangle has no attributes
+    std::vector<GLuint> m_freeValues;  // value textures not holding a live value
+    GLuint m_result = 0;
+    int m_passesDrawn = 0;
+};
+
+}  // namespace render

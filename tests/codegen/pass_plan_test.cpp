@@ -1,0 +1,148 @@
+// codegen/pass_plan.h: the live evaluator's passes. Each pass is a program of the node's kind
+// (through glslang), the same source whatever the graph around it, and a function input's
+// subgraph runs once per sample at that sample's coordinate.
+#include <algorithm>
+#include <set>
+
+#include <gtest/gtest.h>
+
+#include "codegen/glsl_check.h"
+#include "codegen/pass_plan.h"
+#include "graph/json_io.h"
+#include "tests/support/test_paths.h"
+
+namespace {
+
+using namespace graph;
+
+Graph parsed(const std::string& nodes, const std::string& shading = "") {
+    LoadResult r = parseGraph(R"({"format": "shadegraph", "version": 2, "name": "t", )" + shading + R"("nodes": [)" +
+                              nodes + "]}");
+    EXPECT_TRUE(r.ok()) << (r.diagnostics.empty() ? "" : r.diagnostics[0].format());
+    return r.graph;
+}
+
+std::set<std::string> sources(const codegen::PassPlan& plan) {
+    std::set<std::string> out;
+    for (const codegen::Pass& p : plan.passes) out.insert(p.program.fragmentSource);
+    return out;
+}
+
+const codegen::UniformInfo* uniformOf(const codegen::Pass& pass, const std::string& input) {
+    for (const codegen::UniformInfo& u : pass.program.uniforms)
+        if (u.input == input) return &u;
+    return nullptr;
+}
+
+const char* kBumpy = R"(
+    {"id": "uv", "type": "uv_transform", "inputs": {"scale": [2, 1]}},
+    {"id": "n", "type": "noise", "inputs": {"uv": {"link": "uv.uv"}, "scale": 40}},
+    {"id": "bump", "type": "bump", "inputs": {"height": {"link": "n.value"}, "strength": 0.01}},
+    {"id": "shade", "type": "blinn_phong", "inputs": {"normal": {"link": "bump.normal"}}},
+    {"id": "out", "type": "output", "inputs": {"color": {"link": "shade.color"}}})";
+
+TEST(PassPlan, EveryExamplesPassesAreValidGlsl) {
+    for (const std::string& file : testing_support::exampleFiles()) {
+        SCOPED_TRACE(file);
+        const LoadResult loaded = loadGraphFile(testing_support::examplesDir() / file);
+        ASSERT_TRUE(loaded.ok());
+        const codegen::PassPlanResult r = codegen::planPasses(loaded.graph, NodeRegistry::builtin());
+        if (loaded.graph.shading == Shading::Vertex) {
+            EXPECT_NE(r.fallback.find("per-vertex"), std::string::npos) << r.fallback;
+            continue;
+        }
+        ASSERT_TRUE(r.ok()) << r.fallback;
+        ASSERT_GE(r.plan.result, 0);
+        EXPECT_EQ(r.plan.passes.back().target, r.plan.result) << "the output node's pass is the last";
+        for (const std::string& source : sources(r.plan)) {
+            EXPECT_EQ(codegen::glslangLog(source, codegen::Stage::Fragment), "") << source;
+        }
+        EXPECT_EQ(codegen::glslangLog(r.plan.passes.front().program.vertexSource, codegen::Stage::Vertex), "");
+    }
+}
+
+TEST(PassPlan, AFunctionInputsSubgraphRunsOncePerSampleAtItsCoordinate) {
+    const codegen::PassPlanResult r = codegen::planPasses(parsed(kBumpy), NodeRegistry::builtin());
+    ASSERT_TRUE(r.ok()) << r.fallback;
+    auto count = [&](const std::string& node) {
+        return std::count_if(r.plan.passes.begin(), r.plan.passes.end(),
+                             [&](const codegen::Pass& p) { return p.node == node; });
+    };
+    EXPECT_EQ(count("n"), 4) << "noise at each of bump's four offset coordinates";
+    EXPECT_EQ(count("uv"), 4);
+    EXPECT_EQ(count("bump"), 5) << "four sample coordinates and the bumped normal";
+    EXPECT_EQ(count("shade"), 1);
+    EXPECT_EQ(r.plan.passes.size(), 15u);
+    std::set<int> coordinates;
+    for (const codegen::Pass& p : r.plan.passes) {
+        if (p.node == "n") coordinates.insert(p.texcoord);
+        if (p.node == "shade" || p.node == "out") {
+            EXPECT_EQ(p.texcoord, -1) << "the main coordinate";
+        }
+    }
+    EXPECT_EQ(coordinates.size(), 4u) << "each sample its own coordinate";
+    EXPECT_EQ(coordinates.count(-1), 0u);
+    // A value is read only after it is written, and freed after its last reader.
+    std::vector<int> writtenAt(static_cast<size_t>(r.plan.valueCount), -1);
+    for (size_t p = 0; p < r.plan.passes.size(); ++p) {
+        for (int v : r.plan.passes[p].inputs) EXPECT_GE(writtenAt[static_cast<size_t>(v)], 0);
+        writtenAt[static_cast<size_t>(r.plan.passes[p].target)] = static_cast<int>(p);
+    }
+    for (int v = 0; v < r.plan.valueCount; ++v)
+        if (v != r.plan.result) {
+            EXPECT_GT(r.plan.lastRead[static_cast<size_t>(v)], writtenAt[static_cast<size_t>(v)]);
+        }
+}
+
+TEST(PassPlan, AValueEditChangesUniformsAndATopologyEditNoNewKindOfProgram) {
+    const codegen::PassPlanResult before = codegen::planPasses(parsed(kBumpy), NodeRegistry::builtin());
+    ASSERT_TRUE(before.ok());
+    std::string edited = kBumpy;
+    edited.replace(edited.find("\"scale\": 40"), 11, "\"scale\": 25");
+    const codegen::PassPlanResult value = codegen::planPasses(parsed(edited), NodeRegistry::builtin());
+    ASSERT_TRUE(value.ok());
+    EXPECT_EQ(sources(value.plan), sources(before.plan));
+    for (size_t p = 0; p < value.plan.passes.size(); ++p) {
+        if (value.plan.passes[p].node != "n") continue;
+        ASSERT_NE(uniformOf(value.plan.passes[p], "scale"), nullptr);
+        EXPECT_EQ(uniformOf(value.plan.passes[p], "scale")->value[0], 25.0f);
+    }
+    // Two chains of the same kinds of node in the other order: the same programs.
+    const char* ab = R"({"id": "c", "type": "checker", "inputs": {"scale": 4}},
+        {"id": "a", "type": "add", "inputs": {"a": {"link": "c.color"}, "b": [0.1, 0.1, 0.1]}},
+        {"id": "m", "type": "multiply", "inputs": {"a": {"link": "a.value"}, "b": [0.5, 1, 1]}},
+        {"id": "out", "type": "output", "inputs": {"color": {"link": "m.value"}}})";
+    const char* ba = R"({"id": "c", "type": "checker", "inputs": {"scale": 4}},
+        {"id": "m", "type": "multiply", "inputs": {"a": {"link": "c.color"}, "b": [0.5, 1, 1]}},
+        {"id": "a", "type": "add", "inputs": {"a": {"link": "m.value"}, "b": [0.1, 0.1, 0.1]}},
+        {"id": "out", "type": "output", "inputs": {"color": {"link": "a.value"}}})";
+    const codegen::PassPlanResult first = codegen::planPasses(parsed(ab), NodeRegistry::builtin());
+    const codegen::PassPlanResult second = codegen::planPasses(parsed(ba), NodeRegistry::builtin());
+    ASSERT_TRUE(first.ok() && second.ok());
+    EXPECT_EQ(sources(first.plan), sources(second.plan));
+    EXPECT_EQ(first.plan.passes.size(), 4u);
+}
+
+TEST(PassPlan, GroupsAreEvaluatedAsTheirNodesAndPerVertexShadingFallsBack) {
+    const LoadResult grouped = loadGraphFile(testing_support::examplesDir() / "grouped_orange.json");
+    ASSERT_TRUE(grouped.ok());
+    const codegen::PassPlanResult r = codegen::planPasses(grouped.graph, NodeRegistry::builtin());
+    ASSERT_TRUE(r.ok()) << r.fallback;
+    for (const codegen::Pass& p : r.plan.passes) EXPECT_EQ(grouped.graph.findGroup(p.node), nullptr);
+
+    const codegen::PassPlanResult vertex =
+        codegen::planPasses(parsed(kBumpy, R"("shading": "vertex", )"), NodeRegistry::builtin());
+    EXPECT_FALSE(vertex.ok());
+    EXPECT_NE(vertex.fallback.find("per-vertex"), std::string::npos);
+}
+
+TEST(PassPlan, AnInvalidGraphGivesValidationsErrors) {
+    const Graph g = parsed(R"({"id": "a", "type": "add", "inputs": {"a": {"link": "a.value"}}},
+        {"id": "out", "type": "output", "inputs": {"color": {"link": "a.value"}}})");
+    const codegen::PassPlanResult r = codegen::planPasses(g, NodeRegistry::builtin());
+    EXPECT_FALSE(r.ok());
+    EXPECT_TRUE(hasErrors(r.diagnostics));
+    EXPECT_TRUE(r.plan.passes.empty());
+}
+
+}  // namespace

@@ -1,0 +1,29 @@
+// The live evaluator's picture against the compiled program's, both at one sample per pixel,
+// compared where the two are meant to agree (see evaluator_test.cpp).
+#pragma once
+
+#include <string>
+
+#include "graph/graph.h"
+
+namespace rendertest {
+
+struct Parity {
+    std::string fallback;  // why the graph is the compiled program's alone ("" if evaluated)
+    int passes = 0;
+    int compared = 0;   // pixels whose 3x3 neighbourhood is covered and continuous
+    int differing = 0;  // of those, pixels off by more than kSameRounding in a channel
+    double worst = 0.0, mean = 0.0;
+};
+
+// Float rounding of differently optimised code: well under an 8-bit step (as the golden tests).
+constexpr double kSameRounding = 1.0 / 512.0;
+
+// Renders `graph` both ways at size x size; fails the test on any error.
+Parity evaluatorParity(const graph::Graph& graph, int size);
+
+// The graph has a node that takes screen-space derivatives of a value (antialiased checker and
+// stripes, texture lookups' level of detail), where the two may differ by design.
+bool takesDerivatives(const graph::Graph& graph);
+
+}  // namespace rendertest
