@@ -203,7 +203,7 @@ private:
     // A pass's graph before its nodes: the scene and the folder its textures are relative to.
     graph::Graph frame() const {
         graph::Graph g;
-        g.name = m_graph.name;
+        g.name = "pass";  // not the graph's: a rename must not change every pass's source
         g.preview = m_graph.preview;
         g.baseDir = m_graph.baseDir;
         return g;

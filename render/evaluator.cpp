@@ -97,8 +97,17 @@ void Evaluator::releaseTextures() {
     m_width = m_height = 0;
 }
 
+// A texture for a pass to write. Passes write only the pixels the mesh covers; a new texture is
+// cleared so that the background pixels a 2x2 quad at the silhouette reads are finite (a recycled
+// one holds an earlier pass's values there).
 GLuint Evaluator::takeValueTexture() {
-    if (m_freeValues.empty()) return makeFloatTexture(m_width, m_height);
+    if (m_freeValues.empty()) {
+        const GLuint t = makeFloatTexture(m_width, m_height);
+        glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, t, 0);
+        glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
+        glClear(GL_COLOR_BUFFER_BIT);
+        return t;
+    }
     const GLuint t = m_freeValues.back();
     m_freeValues.pop_back();
     return t;
@@ -130,7 +139,10 @@ bool Evaluator::ensureGBuffer(const graph::Preview& preview, const RenderSetting
         glDrawBuffers(kGBufferTargets, buffers);
         glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, m_gbufferDepth);
         const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
+        // Passes test against the mesh's depth (never writing it): background pixels are skipped.
         glGenFramebuffers(1, &m_passFbo);
+        glBindFramebuffer(GL_FRAMEBUFFER, m_passFbo);
+        glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, m_gbufferDepth);
         glBindFramebuffer(GL_FRAMEBUFFER, 0);
         if (status != GL_FRAMEBUFFER_COMPLETE) {
             char buf[96];
@@ -196,7 +208,9 @@ bool Evaluator::draw(const codegen::PassPlan& plan, const graph::Preview& previe
     };
     glBindFramebuffer(GL_FRAMEBUFFER, m_passFbo);
     glViewport(0, 0, m_width, m_height);
-    glDisable(GL_DEPTH_TEST);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_GREATER);  // the pass triangle at depth 1 passes where the mesh is nearer
+    glDepthMask(GL_FALSE);
     glDisable(GL_BLEND);
     glBindVertexArray(m_emptyVao);
     m_renderer.textures().beginDraw();
@@ -245,6 +259,7 @@ bool Evaluator::draw(const codegen::PassPlan& plan, const graph::Preview& previe
             ok = false;
         } else {
             glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, m_result, 0);
+            glDisable(GL_DEPTH_TEST);  // every pixel: the background too
             glUseProgram(program);
             bindUnit(program, "sg_value", kInputUnit, values[static_cast<size_t>(plan.result)]);
             bindUnit(program, "sg_coverage", kGBufferUnit, m_gbuffer[static_cast<int>(GBufferTarget::Position)]);
@@ -256,6 +271,8 @@ bool Evaluator::draw(const codegen::PassPlan& plan, const graph::Preview& previe
     }
     for (GLuint& v : values)
         if (v) m_freeValues.push_back(v);
+    glDepthMask(GL_TRUE);
+    glDepthFunc(GL_LESS);
     glUseProgram(0);
     glBindVertexArray(0);
     glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, 0, 0);

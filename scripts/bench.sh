@@ -9,6 +9,7 @@ nproc; grep -m1 "model name" /proc/cpuinfo || true; uptime
 build-release/tests/bench/codegen_bench "$@"
 build-release/tests/bench/render_bench "$@"
 build-release/tests/bench/cache_bench "$@"  # sets up its own Mesa cache folder
+build-release/tests/bench/evaluator_bench "$@"  # its own Mesa cache folder too
 build-release/tests/editor/edit_latency_bench "$@"
 bash tests/bench/idle_cpu.sh build-release/editor/shadegraph-editor  # a real window under Xvfb
 build-release/tests/editor/editor_bench "$@"

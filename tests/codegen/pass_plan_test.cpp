@@ -102,6 +102,9 @@ TEST(PassPlan, AValueEditChangesUniformsAndATopologyEditNoNewKindOfProgram) {
     const codegen::PassPlanResult value = codegen::planPasses(parsed(edited), NodeRegistry::builtin());
     ASSERT_TRUE(value.ok());
     EXPECT_EQ(sources(value.plan), sources(before.plan));
+    Graph renamed = parsed(kBumpy);
+    renamed.name = "another name";
+    EXPECT_EQ(sources(codegen::planPasses(renamed, NodeRegistry::builtin()).plan), sources(before.plan));
     for (size_t p = 0; p < value.plan.passes.size(); ++p) {
         if (value.plan.passes[p].node != "n") continue;
         ASSERT_NE(uniformOf(value.plan.passes[p], "scale"), nullptr);

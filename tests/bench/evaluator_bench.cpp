@@ -1,0 +1,132 @@
+// The live evaluator (render/evaluator.h) per example at the editor's preview size (512x512):
+// planning (codegen of every pass, CPU) and drawing the passes (llvmpipe), cold (a new renderer
+// and an empty Mesa cache: every kind of pass compiled and JIT-compiled) and warm, where a topology
+// edit (the node feeding the output muted, unmuted, under a new graph name each step) needs at
+// most one new kind of pass. Beside it the compiled program's first draw after the same edit,
+// what the editor waits for today. Reports, never fails.
+#include <algorithm>
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <unistd.h>
+
+#include <benchmark/benchmark.h>
+#include <epoxy/gl.h>
+
+#include "codegen/codegen.h"
+#include "codegen/pass_plan.h"
+#include "graph/groups.h"
+#include "graph/json_io.h"
+#include "render/evaluator.h"
+#include "render/renderer.h"
+#include "tests/bench/bench_gl.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+double msSince(Clock::time_point start) { return std::chrono::duration<double, std::milli>(Clock::now() - start).count(); }
+
+double median(std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    return v.empty() ? 0.0 : v[v.size() / 2];
+}
+
+// The node whose output the output node's colour reads.
+graph::Node* feedingOutput(graph::Graph& g) {
+    for (graph::Node& n : g.nodes) {
+        if (n.type != "output") continue;
+        const graph::InputValue* color = n.input("color");
+        if (const graph::Link* link = color ? graph::asLink(*color) : nullptr) return g.find(link->node);
+    }
+    return nullptr;
+}
+
+struct Timing {
+    double planMs = 0, drawMs = 0;
+};
+
+Timing evaluate(render::Evaluator& evaluator, const graph::Graph& g, const render::RenderSettings& settings) {
+    Timing t;
+    auto start = Clock::now();
+    const codegen::PassPlanResult planned = codegen::planPasses(g, graph::NodeRegistry::builtin());
+    t.planMs = msSince(start);
+    start = Clock::now();
+    std::string error;
+    if (!planned.ok() || !evaluator.draw(planned.plan, g.preview, settings, &error)) return Timing{-1, -1};
+    glFinish();
+    t.drawMs = msSince(start);
+    return t;
+}
+
+void BM_Evaluator(benchmark::State& state, const std::string& example) {
+    if (!bench::glContext()) return state.SkipWithError("no EGL");
+    graph::Graph g = graph::loadGraphFile(fs::path(SHADEGRAPH_SOURCE_DIR) / "examples" / example).graph;
+    if (!codegen::planPasses(g, graph::NodeRegistry::builtin()).ok()) return state.SkipWithError("not evaluated");
+    render::RenderSettings settings;
+    settings.samples = 1;
+    settings.detail = render::MeshDetail::Medium;  // the editor's preview mesh up to 600 px
+    Timing cold, steady;
+    std::vector<double> editMs, editPlanMs, compiledMs;
+    size_t passes = 0;
+    for (auto _ : state) {
+        render::Renderer renderer;
+        render::Evaluator evaluator(renderer);
+        cold = evaluate(evaluator, g, settings);
+        steady = evaluate(evaluator, g, settings);  // a parameter edit: the same passes again
+        passes = codegen::planPasses(g, graph::NodeRegistry::builtin()).plan.passes.size();
+        render::RenderSettings compiledSettings = settings;
+        compiledSettings.samples = 4;
+        for (int step = 0; step < 6; ++step) {
+            graph::Node* fed = feedingOutput(g);
+            if (!fed) break;
+            fed->mute = !fed->mute;
+            g.name = example + " edit " + std::to_string(step);
+            const Timing t = evaluate(evaluator, g, settings);
+            editMs.push_back(t.planMs + t.drawMs);
+            editPlanMs.push_back(t.planMs);
+            const auto types = graph::registryWithGroups(g, graph::NodeRegistry::builtin());
+            const auto start = Clock::now();
+            const codegen::Result compiled = codegen::generate(g, *types);
+            std::string error;
+            renderer.draw(compiled.program, g.preview, compiledSettings, &error);
+            glFinish();
+            compiledMs.push_back(msSince(start));
+        }
+    }
+    state.counters["passes"] = static_cast<double>(passes);
+    state.counters["cold_ms"] = cold.planMs + cold.drawMs;
+    state.counters["warm_ms"] = steady.planMs + steady.drawMs;
+    state.counters["warm_plan_ms"] = steady.planMs;
+    state.counters["topology_edit_ms"] = median(editMs);
+    state.counters["topology_plan_ms"] = median(editPlanMs);
+    state.counters["compiled_edit_ms"] = median(compiledMs);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    // A new empty Mesa cache, so that the cold evaluation compiles every kind of pass.
+    const fs::path cache = fs::temp_directory_path() / ("shadegraph_evaluator_bench_" + std::to_string(::getpid()));
+    fs::create_directories(cache);
+    ::setenv("MESA_SHADER_CACHE_DIR", cache.c_str(), 1);
+    ::unsetenv("MESA_SHADER_CACHE_DISABLE");
+    std::vector<std::string> examples;
+    for (const auto& e : fs::directory_iterator(fs::path(SHADEGRAPH_SOURCE_DIR) / "examples"))
+        if (e.path().extension() == ".json") examples.push_back(e.path().filename().string());
+    std::sort(examples.begin(), examples.end());
+    for (const std::string& example : examples)
+        benchmark::RegisterBenchmark(("BM_Evaluator/" + example).c_str(), BM_Evaluator, example)
+            ->Iterations(1)
+            ->Unit(benchmark::kMillisecond);
+    benchmark::Initialize(&argc, argv);
+    benchmark::RunSpecifiedBenchmarks();
+    benchmark::Shutdown();
+    std::error_code ec;
+    fs::remove_all(cache, ec);
+    return 0;
+}
