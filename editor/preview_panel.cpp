@@ -75,6 +75,14 @@ void PreviewPanel::update(const Document& document, const graph::NodeRegistry& r
     m_usingShared = useShared;
     if (m_lastChange == LiveProgram::Change::Shaders) {
         m_programChanged = true;
+        // Under a millisecond for the examples (docs/performance.md): the preview's picture
+        // within a few passes' time instead of a compile's. Planning costs some 30 us a pass on
+        // the UI thread, so very large graphs wait for their compile.
+        codegen::PassPlanResult planned;
+        if (graph.nodes.size() <= kMaxEvaluatedNodes) planned = codegen::planPasses(graph, registry);
+        else planned.fallback = "more than " + std::to_string(kMaxEvaluatedNodes) + " nodes";
+        m_evaluationFallback = planned.fallback;
+        m_evaluation = planned.ok() ? std::make_shared<const codegen::PassPlan>(std::move(planned.plan)) : nullptr;
         if (useShared) {
             m_programGlslang = std::move(sharedGlslang);
         } else {
@@ -161,6 +169,12 @@ void PreviewPanel::rebuildNodeErrors() {
 
 void PreviewPanel::receive(const RenderResult& result) {
     if (result.ticket <= m_shownTicket) return;
+    if (result.evaluated) {  // shown until the compiled program's picture of the same ticket comes
+        if (!result.ok || result.ticket <= m_evaluatedTicket) return;
+        m_evaluatedTicket = result.ticket;
+        m_display.upload(result.rgba.data(), result.width, result.height);
+        return;
+    }
     if (!result.ok && !result.compileError.messages.empty() && m_usingShared && result.ticket >= m_shaderTicket) {
         // The driver rejects what glslang let through, in code the roots brought in: the preview
         // goes on with the graph's own program (update() regenerates now).
@@ -204,6 +218,7 @@ void PreviewPanel::render(const Document& document, int size) {
     RenderJob job;
     job.kind = RenderKind::Preview;
     job.program = live().program();
+    if (m_programChanged) job.evaluation = m_evaluation;
     job.preview = graph.preview;
     // Half the size in each direction: a quarter of the fragments. The multisampling stays, since
     // llvmpipe JIT-compiles a shader again for another sample count.
@@ -227,7 +242,8 @@ void PreviewPanel::drawImage(Document& document, float size) {
     probe::recordItem("preview/image");
     ImDrawList* draw = ImGui::GetWindowDrawList();
     const ImU32 white = IM_COL32(255, 255, 255, 255);
-    if (live().ok() && m_shownOk) {
+    const bool evaluatedOnScreen = m_evaluatedTicket > m_shownTicket;
+    if (live().ok() && (m_shownOk || evaluatedOnScreen)) {
         draw->AddImage(m_display.imguiId(), min, max, flippedUvMin(), flippedUvMax());
     } else if (live().ok() && m_shownTicket == 0) {
         draw->AddRectFilled(min, max, IM_COL32(24, 24, 28, 255));  // the first render is on its way
@@ -241,7 +257,11 @@ void PreviewPanel::drawImage(Document& document, float size) {
     }
     // The previous picture stays until the new program is compiled and drawn on the worker.
     if (live().ok() && m_shownTicket < m_shaderTicket) {
-        const char* note = "compiling shader...";
+        // The evaluator's picture is the new graph's already; the compiled one adds MSAA edges.
+        const std::string shown = evaluatedOnScreen ? "evaluated; compiling shader..."
+                                  : m_evaluationFallback.empty() ? "compiling shader..."
+                                                                 : "compiling shader... (not evaluated: " + m_evaluationFallback + ")";
+        const char* note = shown.c_str();
         const ImVec2 at(min.x + 8, max.y - ImGui::GetTextLineHeight() - 8);
         const ImVec2 text = ImGui::CalcTextSize(note);
         draw->AddRectFilled(ImVec2(at.x - 4, at.y - 2), ImVec2(at.x + text.x + 4, at.y + text.y + 2),

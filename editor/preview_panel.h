@@ -4,6 +4,7 @@
 #pragma once
 
 #include <map>
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
@@ -94,6 +95,7 @@ private:
     // and the full picture once nothing changed for kDraftWindow seconds.
     std::vector<graph::Diagnostic> m_renderNotes;
     static constexpr double kDraftWindow = 0.25;
+    static constexpr size_t kMaxEvaluatedNodes = 400;
     static constexpr double kOrbitDegrees = 120.0;  // a drag across the whole preview
     bool m_postedDraft = false;
     double m_lastChangeTime = -1.0;
@@ -101,6 +103,11 @@ private:
     unsigned long long m_shownTicket = 0;   // the render on screen (results older than it are dropped)
     unsigned long long m_shaderTicket = 0;  // the newest render asked for with a new program
     bool m_programChanged = false;          // since the last post
+    // The graph as the live evaluator's passes, made with each new program; null when the graph
+    // cannot be evaluated (per-vertex shading: then the preview waits for the compile).
+    std::shared_ptr<const codegen::PassPlan> m_evaluation;
+    std::string m_evaluationFallback;         // why not, if it cannot
+    unsigned long long m_evaluatedTicket = 0;  // the evaluator's picture on screen, if newer than m_shownTicket
     bool m_shownOk = false;                 // the render on screen succeeded
     double m_shownSeconds = 0.0;
     std::string m_renderError;

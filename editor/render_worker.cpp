@@ -10,6 +10,7 @@
 #include <optional>
 
 #include "editor/wake.h"
+#include "render/evaluator.h"
 #include "render/image_output.h"
 
 namespace editor {
@@ -78,6 +79,22 @@ RenderResult renderJob(const RenderJob& job, const codegen::Program& program, co
             result.ok = true;
         }
         result.notes = renderer.textures().anisotropyNotes(program.samplers);
+    }
+    result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return result;
+}
+
+// The preview job's passes drawn by the live evaluator, as a preview result marked evaluated.
+RenderResult evaluateJob(const RenderJob& job, render::Evaluator& evaluator) {
+    const auto start = std::chrono::steady_clock::now();
+    RenderResult result;
+    result.kind = job.kind;
+    result.evaluated = true;
+    if (std::optional<render::Image> image = evaluator.render(*job.evaluation, job.preview, job.settings, &result.error)) {
+        result.width = image->width;
+        result.height = image->height;
+        result.rgba = encodeBottomUp(*image);
+        result.ok = true;
     }
     result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return result;
@@ -195,9 +212,11 @@ void RenderWorker::run() {
     {
         // Both hold GL objects: they are made and destroyed while the context is current.
         std::unique_ptr<render::Renderer> preview, thumbnails;
+        std::unique_ptr<render::Evaluator> evaluator;  // on the preview's renderer: its caches
         if (haveContext) {
             preview = std::make_unique<render::Renderer>();
             thumbnails = std::make_unique<render::Renderer>();
+            evaluator = std::make_unique<render::Evaluator>(*preview);
         }
         auto failed = [&](const RenderJob& job) {
             RenderResult result;
@@ -222,6 +241,20 @@ void RenderWorker::run() {
             m_inHandCancelled = false;
             lock.unlock();
 
+            if (haveContext && job.job.kind == RenderKind::Preview && job.job.evaluation &&
+                !preview->programs().contains(job.job.program)) {
+                // A new shader: the evaluator's picture now, the compiled one after its compile and
+                // JIT, unless a newer preview has come meanwhile (this one is stale then).
+                RenderResult evaluated = evaluateJob(job.job, *evaluator);
+                evaluated.ticket = job.ticket;
+                lock.lock();
+                finish(std::move(evaluated));
+                if (m_stop || m_pending.count(slot)) {
+                    m_busy = false;
+                    continue;
+                }
+                lock.unlock();
+            }
             if (job.job.kind != RenderKind::Thumbnail) {
                 RenderResult result = haveContext ? renderJob(job.job, job.job.program, job.job.settings, *preview)
                                                   : failed(job.job);

@@ -16,12 +16,14 @@
 #include <condition_variable>
 #include <functional>
 #include <map>
+#include <memory>
 #include <mutex>
 #include <string>
 #include <thread>
 #include <utility>
 #include <vector>
 
+#include "codegen/pass_plan.h"
 #include "codegen/program.h"
 #include "editor/thumbnail_plan.h"
 #include "graph/diagnostic.h"
@@ -52,6 +54,10 @@ struct RenderJob {
     bool sharedProgram = false;
     graph::Preview preview;
     render::RenderSettings settings;
+    // Preview: the graph as the live evaluator's passes (codegen/pass_plan.h). When `program` is
+    // not built yet, these are drawn first (a few ms: their programs are built once for every
+    // graph) and their picture posted, then the program compiled, unless a newer preview waits.
+    std::shared_ptr<const codegen::PassPlan> evaluation;
     std::string exportPath;  // Export: written there (PNG, EXR or JPEG by extension)
 };
 
@@ -59,6 +65,8 @@ struct RenderResult {
     RenderKind kind = RenderKind::Preview;
     std::string node;
     std::string key;  // Thumbnail: the item's
+    // Preview: the live evaluator's picture, while the compiled program's is on its way.
+    bool evaluated = false;
     std::string exportPath;
     unsigned long long ticket = 0;  // post()'s return value for the job
     bool ok = false;

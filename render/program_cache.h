@@ -52,6 +52,10 @@ public:
     GLuint get(const codegen::Program& program, ProgramError* error = nullptr);
 
     std::size_t size() const { return m_programs.size(); }
+    // get() has built (or failed to build) this program already: it would cost a lookup, not a compile.
+    bool contains(const codegen::Program& program) const {
+        return m_programs.count(std::make_pair(program.vertexSource, program.fragmentSource)) > 0;
+    }
     void clear();
 
 private:

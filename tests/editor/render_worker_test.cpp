@@ -125,6 +125,43 @@ TEST_F(RenderWorkerTest, RendersTheNewestJobOfASlotOnly) {
     EXPECT_TRUE(worker->take(editor::RenderKind::Preview).empty()) << "taken results are gone";
 }
 
+// A new shader's preview comes first from the live evaluator (its passes' programs are built once
+// for every graph), then from the compiled program; the two pictures agree away from the edges.
+TEST_F(RenderWorkerTest, ANewShadersPreviewIsEvaluatedFirstThenCompiled) {
+    std::unique_ptr<editor::RenderWorker> worker = makeWorker();
+    const graph::Graph g = editor::starterGraph();
+    editor::RenderJob job = previewJob(g);
+    const codegen::PassPlanResult planned = codegen::planPasses(g, graph::NodeRegistry::builtin());
+    ASSERT_TRUE(planned.ok()) << planned.fallback;
+    job.evaluation = std::make_shared<const codegen::PassPlan>(planned.plan);
+    const unsigned long long ticket = worker->post(job);
+    std::vector<editor::RenderResult> results;
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+    while ((!worker->idle() || results.empty() || results.back().evaluated) && std::chrono::steady_clock::now() < deadline) {
+        for (editor::RenderResult& r : worker->take(editor::RenderKind::Preview)) results.push_back(std::move(r));
+        std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
+    ASSERT_EQ(results.size(), 2u) << "the evaluated picture, then the compiled one";
+    EXPECT_TRUE(results[0].evaluated);
+    EXPECT_FALSE(results[1].evaluated);
+    for (const editor::RenderResult& r : results) {
+        EXPECT_EQ(r.ticket, ticket);
+        ASSERT_TRUE(r.ok) << r.error;
+        ASSERT_EQ(r.rgba.size(), 64u * 64u * 4u);
+    }
+    const unsigned char* evaluated = &results[0].rgba[(32u * 64u + 32u) * 4u];
+    const unsigned char* compiled = &results[1].rgba[(32u * 64u + 32u) * 4u];
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(evaluated[c], compiled[c], 1) << "channel " << c << " at the centre";
+
+    // The same shader again (an undo back to it) is compiled already: no evaluation.
+    job.settings.width = job.settings.height = 48;
+    worker->post(job);
+    ASSERT_TRUE(waitIdle(*worker));
+    const std::vector<editor::RenderResult> again = worker->take(editor::RenderKind::Preview);
+    ASSERT_EQ(again.size(), 1u);
+    EXPECT_FALSE(again[0].evaluated);
+}
+
 TEST_F(RenderWorkerTest, ACompileErrorComesBackWithItsNode) {
     std::unique_ptr<editor::RenderWorker> worker = makeWorker();
     graph::Graph g = editor::starterGraph();
