@@ -133,6 +133,7 @@ public:
         pass.texcoord = texcoord;
         pass.node = source.id;
         pass.output = output >= 0 ? def->outputs[static_cast<size_t>(output)].name : "";
+        if (output >= 0) pass.type = m_typing.outputType(node, static_cast<size_t>(output));
 
         graph::Graph g = frame();
         graph::Node n = source;
@@ -176,6 +177,7 @@ private:
         pass.texcoord = texcoord;
         pass.node = source.id;
         pass.output = def->inputs[input].name + "#" + std::to_string(sample);
+        pass.type = ValueType::Vec2;
         graph::Graph g = frame();
         graph::Node n = source;
         n.id = "n";
@@ -262,7 +264,8 @@ private:
 
 }  // namespace
 
-PassPlanResult planPasses(const graph::Graph& graph, const graph::NodeRegistry& registry) {
+PassPlanResult planPasses(const graph::Graph& graph, const graph::NodeRegistry& registry,
+                          const std::vector<std::string>& shownNodes) {
     PassPlanResult result;
     if (graph.shading == graph::Shading::Vertex) {
         result.fallback = "per-vertex shading is evaluated by the compiled program only";
@@ -303,11 +306,25 @@ PassPlanResult planPasses(const graph::Graph& graph, const graph::NodeRegistry& 
     }
     Planner planner(flat, typing, passTypes, result);
     result.plan.result = planner.value(output, -1, -1);
+    for (const std::string& id : shownNodes) {
+        const int i = typing.indexOf(id);
+        if (!result.fallback.empty()) break;
+        if (i < 0 || !typing.definitions[static_cast<size_t>(i)] || typing.definitions[static_cast<size_t>(i)]->outputs.empty() ||
+            !typing.typed[static_cast<size_t>(i)])
+            continue;
+        const int value = planner.value(static_cast<size_t>(i), 0, -1);
+        if (value >= 0) result.plan.shown.push_back({id, value, typing.outputType(static_cast<size_t>(i), 0)});
+    }
     if (!result.fallback.empty()) return result;
-    result.plan.lastRead.assign(static_cast<size_t>(result.plan.valueCount), -1);
-    for (size_t p = 0; p < result.plan.passes.size(); ++p) {
-        for (int v : result.plan.passes[p].inputs) result.plan.lastRead[static_cast<size_t>(v)] = static_cast<int>(p);
-        if (int v = result.plan.passes[p].texcoord; v >= 0) result.plan.lastRead[static_cast<size_t>(v)] = static_cast<int>(p);
+    PassPlan& plan = result.plan;
+    plan.lastRead.assign(static_cast<size_t>(plan.valueCount), -1);
+    for (size_t p = 0; p < plan.passes.size(); ++p) {
+        for (int v : plan.passes[p].inputs) plan.lastRead[static_cast<size_t>(v)] = static_cast<int>(p);
+        if (int v = plan.passes[p].texcoord; v >= 0) plan.lastRead[static_cast<size_t>(v)] = static_cast<int>(p);
+    }
+    for (size_t p = 0; p < plan.passes.size(); ++p) {
+        int& last = plan.lastRead[static_cast<size_t>(plan.passes[p].target)];
+        if (last < 0 && plan.passes[p].target != plan.result) last = static_cast<int>(p);
     }
     return result;
 }

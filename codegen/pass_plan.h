@@ -28,13 +28,24 @@ struct Pass {
     int target = -1;
     std::string node;         // the node (id in the graph with its groups dissolved) it draws
     std::string output;       // its output, or "" for the output node's colour and alpha
+    graph::ValueType type = graph::ValueType::Vec4;  // of the value it writes
+};
+
+// A node's first output at the main texture coordinate: what its thumbnail shows.
+struct ShownValue {
+    std::string node;
+    int value = -1;
+    graph::ValueType type = graph::ValueType::Vec3;
 };
 
 struct PassPlan {
     std::vector<Pass> passes;   // in dependency order
     int valueCount = 0;
     int result = -1;            // the value holding the output node's vec4(colour, alpha)
-    std::vector<int> lastRead;  // per value: the last pass reading it (its texture is free after), -1 if none
+    // Per value: the last pass reading it, after which its texture is free (a value no pass reads
+    // is free after the pass that writes it).
+    std::vector<int> lastRead;
+    std::vector<ShownValue> shown;  // of the nodes planPasses() was asked to show, those that have one
 };
 
 struct PassPlanResult {
@@ -48,7 +59,10 @@ struct PassPlanResult {
 
 // The passes that evaluate `graph` (its groups dissolved into their nodes) at the main texture
 // coordinate; a function input's subgraph is evaluated again per sample, with the texture
-// coordinate that sample names. Each node output is drawn once per texture coordinate.
-PassPlanResult planPasses(const graph::Graph& graph, const graph::NodeRegistry& registry);
+// coordinate that sample names. Each node output is drawn once per texture coordinate. The first
+// output of each of `shownNodes` (ids of the graph's own nodes) is evaluated too, whether or not it
+// feeds the output, for its thumbnail.
+PassPlanResult planPasses(const graph::Graph& graph, const graph::NodeRegistry& registry,
+                          const std::vector<std::string>& shownNodes = {});
 
 }  // namespace codegen

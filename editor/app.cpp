@@ -157,7 +157,7 @@ bool App::frame(SyntheticInput* input, Screenshot* capture) {
             m_document, types(),
             // Only what is on screen: a large graph's thumbnails come as the view reaches them.
             [this](const std::string& id) { return m_canvas.thumbnailShown(id) && m_canvas.onScreen(id); },
-            m_preview->thumbnailProgram());
+            m_preview->thumbnailProgram(), m_preview->evaluation());
 
     const ImGuiViewport* viewport = ImGui::GetMainViewport();
     ImGui::SetNextWindowPos(viewport->Pos);

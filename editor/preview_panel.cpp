@@ -73,16 +73,21 @@ void PreviewPanel::update(const Document& document, const graph::NodeRegistry& r
     }
     m_lastChange = useShared != m_usingShared ? LiveProgram::Change::Shaders : useShared ? shared : plain;
     m_usingShared = useShared;
+    // Under a millisecond for the examples (docs/performance.md): while a new program compiles,
+    // the preview's picture and the thumbnails' within a few passes' time. Planning costs some
+    // 30 us a pass on the UI thread, so very large graphs wait for their compile.
+    codegen::PassPlanResult planned;
+    if (graph.nodes.size() > kMaxEvaluatedNodes) {
+        planned.fallback = "more than " + std::to_string(kMaxEvaluatedNodes) + " nodes";
+    } else {
+        std::vector<std::string> shown;
+        for (const graph::Link& root : options.roots) shown.push_back(root.node);
+        planned = codegen::planPasses(graph, registry, shown);
+    }
+    m_evaluationFallback = planned.fallback;
+    m_evaluation = planned.ok() ? std::make_shared<const codegen::PassPlan>(std::move(planned.plan)) : nullptr;
     if (m_lastChange == LiveProgram::Change::Shaders) {
         m_programChanged = true;
-        // Under a millisecond for the examples (docs/performance.md): the preview's picture
-        // within a few passes' time instead of a compile's. Planning costs some 30 us a pass on
-        // the UI thread, so very large graphs wait for their compile.
-        codegen::PassPlanResult planned;
-        if (graph.nodes.size() <= kMaxEvaluatedNodes) planned = codegen::planPasses(graph, registry);
-        else planned.fallback = "more than " + std::to_string(kMaxEvaluatedNodes) + " nodes";
-        m_evaluationFallback = planned.fallback;
-        m_evaluation = planned.ok() ? std::make_shared<const codegen::PassPlan>(std::move(planned.plan)) : nullptr;
         if (useShared) {
             m_programGlslang = std::move(sharedGlslang);
         } else {
@@ -218,7 +223,7 @@ void PreviewPanel::render(const Document& document, int size) {
     RenderJob job;
     job.kind = RenderKind::Preview;
     job.program = live().program();
-    if (m_programChanged) job.evaluation = m_evaluation;
+    job.evaluation = m_evaluation;  // drawn only if the worker has not built the program yet
     job.preview = graph.preview;
     // Half the size in each direction: a quarter of the fragments. The multisampling stays, since
     // llvmpipe JIT-compiles a shader again for another sample count.

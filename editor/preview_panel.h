@@ -38,6 +38,9 @@ public:
     const codegen::Program* thumbnailProgram() const {
         return m_usingShared && m_shared.ok() ? &m_shared.program() : nullptr;
     }
+    // The graph as the live evaluator's passes, with the thumbnails' nodes shown; null when it
+    // cannot be evaluated.
+    const std::shared_ptr<const codegen::PassPlan>& evaluation() const { return m_evaluation; }
     // glslang's errors in the current program, each on its node (with the line in a custom node's
     // code), and in custom nodes that do not feed the output yet: known as soon as the graph
     // changed, before the driver's compile on the worker.

@@ -100,6 +100,42 @@ RenderResult evaluateJob(const RenderJob& job, render::Evaluator& evaluator) {
     return result;
 }
 
+// The thumbnails of a batch from `first` on that the live evaluator's plan shows, drawn on the way
+// through its passes at kEvaluatedThumbnailScale times their size (then box-filtered down); the
+// items it does not show are left in `leftover`.
+constexpr int kEvaluatedThumbnailScale = 4;
+std::vector<RenderResult> evaluateThumbnails(const RenderJob& batch, size_t first, render::Evaluator& evaluator,
+                                             std::vector<ThumbnailItem>& leftover) {
+    const auto start = std::chrono::steady_clock::now();
+    render::EvaluatedThumbnails thumbnails;
+    thumbnails.size = batch.settings.width;
+    for (size_t k = first; k < batch.thumbnails.size(); ++k) thumbnails.nodes.push_back(batch.thumbnails[k].node);
+    render::RenderSettings settings = batch.settings;
+    settings.width = settings.height = batch.settings.width * kEvaluatedThumbnailScale;
+    std::string error;
+    const bool drawn = evaluator.draw(*batch.evaluation, batch.preview, settings, &error, &thumbnails);
+    std::vector<RenderResult> results;
+    for (size_t k = first; k < batch.thumbnails.size(); ++k) {
+        const std::optional<render::Image>& image = thumbnails.images.empty() ? std::nullopt : thumbnails.images[k - first];
+        if (!drawn || !image) {
+            leftover.push_back(batch.thumbnails[k]);
+            continue;
+        }
+        RenderResult result;
+        result.kind = RenderKind::Thumbnail;
+        result.node = batch.thumbnails[k].node;
+        result.key = batch.thumbnails[k].key;
+        result.width = image->width;
+        result.height = image->height;
+        result.rgba = encodeBottomUp(*image);
+        result.ok = true;
+        results.push_back(std::move(result));
+    }
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    for (RenderResult& r : results) r.seconds = seconds / static_cast<double>(results.size());
+    return results;
+}
+
 // Thumbnails [first, first + count) of a batch: tiles of one atlas drawn by the preview's renderer
 // (the preview's program, built already), or one program of the batch's own on the thumbnails'.
 std::vector<RenderResult> renderThumbnails(const RenderJob& batch, size_t first, size_t count,
@@ -212,12 +248,35 @@ void RenderWorker::run() {
     {
         // Both hold GL objects: they are made and destroyed while the context is current.
         std::unique_ptr<render::Renderer> preview, thumbnails;
-        std::unique_ptr<render::Evaluator> evaluator;  // on the preview's renderer: its caches
+        // On the preview's renderer (its program cache): one at the preview's size, one at the
+        // thumbnails' (each keeps a G-buffer and value textures of its size).
+        std::unique_ptr<render::Evaluator> evaluator, thumbnailEvaluator;
         if (haveContext) {
             preview = std::make_unique<render::Renderer>();
             thumbnails = std::make_unique<render::Renderer>();
             evaluator = std::make_unique<render::Evaluator>(*preview);
+            thumbnailEvaluator = std::make_unique<render::Evaluator>(*preview);
         }
+        // A batch drawn with the preview's program before that program is built: the thumbnails
+        // the evaluator shows come from it at once (no compile), the rest stay in the batch. Needs
+        // the lock held; releases it while drawing.
+        auto evaluateBatch = [&](Pending& batch, std::unique_lock<std::mutex>& held) {
+            std::vector<ThumbnailItem> leftover;
+            held.unlock();
+            std::vector<RenderResult> results =
+                evaluateThumbnails(batch.job, batch.nextThumbnail, *thumbnailEvaluator, leftover);
+            held.lock();
+            for (RenderResult& result : results) {
+                result.ticket = batch.ticket;
+                finish(std::move(result));
+            }
+            batch.job.thumbnails = std::move(leftover);
+            batch.nextThumbnail = 0;
+        };
+        auto unbuiltSharedBatch = [&](const Pending& batch) {
+            return batch.job.evaluation && batch.job.sharedProgram && !batch.job.programs.empty() &&
+                   !preview->programs().contains(batch.job.programs.front());
+        };
         auto failed = [&](const RenderJob& job) {
             RenderResult result;
             result.kind = job.kind;
@@ -249,6 +308,16 @@ void RenderWorker::run() {
                 evaluated.ticket = job.ticket;
                 lock.lock();
                 finish(std::move(evaluated));
+                // Then the thumbnails waiting for the program being built, before its compile.
+                const Slot batchSlot(RenderKind::Thumbnail, "");
+                if (auto batch = m_pending.find(batchSlot); batch != m_pending.end() && unbuiltSharedBatch(batch->second)) {
+                    Pending taken = std::move(batch->second);
+                    m_pending.erase(batch);
+                    evaluateBatch(taken, lock);
+                    // Unless a newer batch came meanwhile, what the evaluator did not show waits.
+                    if (!taken.job.thumbnails.empty() && !m_pending.count(batchSlot))
+                        m_pending.emplace(batchSlot, std::move(taken));
+                }
                 if (m_stop || m_pending.count(slot)) {
                     m_busy = false;
                     continue;
@@ -264,6 +333,17 @@ void RenderWorker::run() {
                 finish(std::move(result));
                 m_busy = false;
                 continue;
+            }
+            if (haveContext && unbuiltSharedBatch(job)) {
+                lock.lock();
+                if (m_pending.count(Slot(RenderKind::Preview, ""))) {
+                    // The preview first: its evaluation takes this batch's thumbnails along.
+                    if (!m_pending.count(slot)) m_pending.emplace(slot, std::move(job));
+                    m_busy = false;
+                    continue;
+                }
+                evaluateBatch(job, lock);
+                lock.unlock();
             }
             // A batch, a draw at a time (a few tiles of one atlas when the program is the preview's).
             // Between draws: a newer batch replaces the rest of this one, and a preview or export

@@ -14,7 +14,8 @@ bool Thumbnails::orphaned(const Entry& entry) {
 }
 
 void Thumbnails::update(const Document& document, const graph::NodeRegistry& registry,
-                        const std::function<bool(const std::string&)>& wanted, const codegen::Program* preview) {
+                        const std::function<bool(const std::string&)>& wanted, const codegen::Program* preview,
+                        std::shared_ptr<const codegen::PassPlan> evaluation) {
     // Thumbnails belong to a document, not to an id: a newly opened graph with a node of the same
     // id briefly showed the previous graph's picture.
     if (document.generation() != m_generation) {
@@ -91,6 +92,7 @@ void Thumbnails::update(const Document& document, const graph::NodeRegistry& reg
     // program again for another one.
     job.settings.samples = plan.shared ? kPreviewSamples : 1;
     job.sharedProgram = plan.shared;
+    if (plan.shared) job.evaluation = std::move(evaluation);
     std::set<std::string> inBatch;
     for (const ThumbnailItem& item : plan.items) inBatch.insert(item.node);
     job.thumbnails = std::move(plan.items);

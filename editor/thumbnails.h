@@ -24,9 +24,12 @@ public:
 
     // Takes finished thumbnails, and asks for those of the nodes `wanted` says yes to that are
     // out of date (the worker renders them after the preview, in one batch). `preview`:
-    // the preview's program for this revision of the document, if it has one (see thumbnail_plan.h).
+    // the preview's program for this revision of the document, if it has one (see thumbnail_plan.h);
+    // `evaluation` the live evaluator's plan of it, which draws the batch while that program is
+    // not built yet.
     void update(const Document& document, const graph::NodeRegistry& registry,
-                const std::function<bool(const std::string&)>& wanted, const codegen::Program* preview);
+                const std::function<bool(const std::string&)>& wanted, const codegen::Program* preview,
+                std::shared_ptr<const codegen::PassPlan> evaluation = nullptr);
     // The node's thumbnail, or null if it has none yet (or its cut graph does not compile).
     ImTextureID get(const std::string& node) const;
     // Thumbnails asked for and not received yet.

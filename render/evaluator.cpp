@@ -81,6 +81,46 @@ Image readTexture(GLuint fbo, GLuint texture, int width, int height) {
 Evaluator::~Evaluator() {
     releaseTextures();
     if (m_emptyVao) glDeleteVertexArrays(1, &m_emptyVao);
+    if (m_thumbnailFbo) glDeleteFramebuffers(1, &m_thumbnailFbo);
+    if (m_thumbnail) glDeleteTextures(1, &m_thumbnail);
+}
+
+std::optional<Image> Evaluator::drawThumbnail(GLuint texture, graph::ValueType type, const graph::Preview& preview,
+                                              int size, std::string* error) {
+    ProgramError programError;
+    const GLuint program =
+        m_renderer.programs().get(fixedProgram(embedded("stages/pass.vert"), "stages/thumbnail.frag"), &programError);
+    if (!program) {
+        setError(error, "the evaluator's thumbnail program: " + programError.summary());
+        return std::nullopt;
+    }
+    if (size != m_thumbnailSize) {
+        if (m_thumbnailFbo) glDeleteFramebuffers(1, &m_thumbnailFbo);
+        if (m_thumbnail) glDeleteTextures(1, &m_thumbnail);
+        m_thumbnail = makeFloatTexture(size, size);
+        glGenFramebuffers(1, &m_thumbnailFbo);
+        glBindFramebuffer(GL_FRAMEBUFFER, m_thumbnailFbo);
+        glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, m_thumbnail, 0);
+        m_thumbnailSize = size;
+    }
+    glBindFramebuffer(GL_FRAMEBUFFER, m_thumbnailFbo);
+    glViewport(0, 0, size, size);
+    glDisable(GL_DEPTH_TEST);
+    glUseProgram(program);
+    bindUnit(program, "sg_value", kInputUnit, texture);
+    bindUnit(program, "sg_coverage", kGBufferUnit, m_gbuffer[static_cast<int>(GBufferTarget::Position)]);
+    const graph::Vec3d& bg = preview.background;
+    glUniform3f(glGetUniformLocation(program, "u_background"), static_cast<float>(bg[0]), static_cast<float>(bg[1]),
+                static_cast<float>(bg[2]));
+    glUniform1i(glGetUniformLocation(program, "u_components"), graph::componentCount(type));
+    glUniform2f(glGetUniformLocation(program, "u_scale"), static_cast<float>(m_width) / static_cast<float>(size),
+                static_cast<float>(m_height) / static_cast<float>(size));
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    Image image = readTexture(m_thumbnailFbo, m_thumbnail, size, size);
+    glBindFramebuffer(GL_FRAMEBUFFER, m_passFbo);
+    glViewport(0, 0, m_width, m_height);
+    glEnable(GL_DEPTH_TEST);
+    return image;
 }
 
 void Evaluator::releaseTextures() {
@@ -179,7 +219,7 @@ bool Evaluator::ensureGBuffer(const graph::Preview& preview, const RenderSetting
 }
 
 bool Evaluator::draw(const codegen::PassPlan& plan, const graph::Preview& preview, const RenderSettings& settings,
-                     std::string* error) {
+                     std::string* error, EvaluatedThumbnails* thumbnails) {
     m_passesDrawn = 0;
     while (glGetError() != GL_NO_ERROR) {
     }
@@ -214,6 +254,14 @@ bool Evaluator::draw(const codegen::PassPlan& plan, const graph::Preview& previe
     glDisable(GL_BLEND);
     glBindVertexArray(m_emptyVao);
     m_renderer.textures().beginDraw();
+    // Per value: the thumbnails (indices into thumbnails->nodes) that show it.
+    std::vector<std::vector<size_t>> thumbnailsOf(values.size());
+    if (thumbnails) {
+        thumbnails->images.assign(thumbnails->nodes.size(), std::nullopt);
+        for (size_t k = 0; k < thumbnails->nodes.size(); ++k)
+            for (const codegen::ShownValue& s : plan.shown)
+                if (s.node == thumbnails->nodes[k]) thumbnailsOf[static_cast<size_t>(s.value)].push_back(k);
+    }
     bool ok = true;
     for (size_t p = 0; p < plan.passes.size() && ok; ++p) {
         const codegen::Pass& pass = plan.passes[p];
@@ -248,6 +296,14 @@ bool Evaluator::draw(const codegen::PassPlan& plan, const graph::Preview& previe
         if (!ok) break;
         glDrawArrays(GL_TRIANGLES, 0, 3);
         ++m_passesDrawn;
+        for (size_t k : thumbnailsOf[static_cast<size_t>(pass.target)]) {
+            const codegen::ShownValue* shown = nullptr;
+            for (const codegen::ShownValue& s : plan.shown)
+                if (s.value == pass.target) shown = &s;
+            thumbnails->images[k] = drawThumbnail(target, shown->type, preview, thumbnails->size, error);
+            if (!thumbnails->images[k]) ok = false;
+            glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, target, 0);
+        }
         release(p);
     }
     if (ok) {  // the output over the background, into the result texture

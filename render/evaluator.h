@@ -21,6 +21,14 @@ namespace render {
 enum class GBufferTarget { Position, Normal, Texcoord, Tangent, Bitangent };
 constexpr int kGBufferTargets = 5;
 
+// Thumbnails an evaluation draws on the way: each of `nodes` (among the plan's shown values) as
+// an image of size x size, box-filtered down from the evaluation's resolution.
+struct EvaluatedThumbnails {
+    int size = 96;
+    std::vector<std::string> nodes;
+    std::vector<std::optional<Image>> images;  // per node; nothing if the plan does not show it
+};
+
 // Draws pass plans with a Renderer's program cache, texture cache and meshes. One sample per
 // pixel: MSAA edges are the compiled program's. Needs the Renderer's GL context current for its
 // whole life; not thread-safe.
@@ -35,8 +43,10 @@ public:
     // the preview's background into resultTexture(). The G-buffer is kept while the mesh, camera,
     // model transform and size stay the same. Errors: unknown mesh, a pass program that does not
     // build (named by its node), texture errors, incomplete framebuffers.
+    // With `thumbnails`, each shown node's thumbnail is drawn right after its pass, while its value
+    // lives.
     bool draw(const codegen::PassPlan& plan, const graph::Preview& preview, const RenderSettings& settings,
-              std::string* error);
+              std::string* error, EvaluatedThumbnails* thumbnails = nullptr);
     // draw(), then the picture read back as Renderer::render gives it.
     std::optional<Image> render(const codegen::PassPlan& plan, const graph::Preview& preview,
                                 const RenderSettings& settings, std::string* error);
@@ -49,6 +59,10 @@ public:
 
 private:
     bool ensureGBuffer(const graph::Preview& preview, const RenderSettings& settings, std::string* error);
+    // Value `texture` of `type` as a thumbnail of thumbnails.size, read back; leaves the pass
+    // framebuffer bound again.
+    std::optional<Image> drawThumbnail(GLuint texture, graph::ValueType type, const graph::Preview& preview, int size,
+                                       std::string* error);
     GLuint takeValueTexture();
     void releaseTextures();
 
@@ -61,6 +75,8 @@ private:
     GLuint m_emptyVao = 0;  // core profile draws need a VAO; the pass triangle has no attributes
     std::vector<GLuint> m_freeValues;  // value textures not holding a live value
     GLuint m_result = 0;
+    GLuint m_thumbnailFbo = 0, m_thumbnail = 0;
+    int m_thumbnailSize = 0;
     int m_passesDrawn = 0;
 };
 

@@ -14,12 +14,12 @@
 
 namespace rendertest {
 
-namespace {
-
 render::Evaluator& evaluator() {
     static render::Evaluator e(renderer());
     return e;
 }
+
+namespace {
 
 // Silhouettes (the compiled draw's 2x2 quads extrapolate the texture coordinate past the edge, the
 // evaluator's neighbours are background), seams and creases (the coordinate or the surface jumps
@@ -45,6 +45,10 @@ std::vector<bool> comparable(const render::Image& position, const render::Image&
 
 }  // namespace
 
+std::vector<bool> comparablePixels(render::Evaluator& e) {
+    return comparable(e.readGBuffer(render::GBufferTarget::Position), e.readGBuffer(render::GBufferTarget::Texcoord));
+}
+
 Parity evaluatorParity(const graph::Graph& g, int size) {
     Parity parity;
     const codegen::PassPlanResult planned = codegen::planPasses(g, graph::NodeRegistry::builtin());
@@ -68,8 +72,7 @@ Parity evaluatorParity(const graph::Graph& g, int size) {
     if (!expected || !evaluated) return parity;
     EXPECT_EQ(evaluator().passesDrawn(), parity.passes);
 
-    const std::vector<bool> mask = comparable(evaluator().readGBuffer(render::GBufferTarget::Position),
-                                              evaluator().readGBuffer(render::GBufferTarget::Texcoord));
+    const std::vector<bool> mask = comparablePixels(evaluator());
     double total = 0.0;
     for (int y = 0; y < size; ++y)
         for (int x = 0; x < size; ++x) {

@@ -3,8 +3,10 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "graph/graph.h"
+#include "render/evaluator.h"
 
 namespace rendertest {
 
@@ -18,6 +20,13 @@ struct Parity {
 
 // Float rounding of differently optimised code: well under an 8-bit step (as the golden tests).
 constexpr double kSameRounding = 1.0 / 512.0;
+
+// The process's evaluator, on rendertest::renderer().
+render::Evaluator& evaluator();
+
+// Per pixel of the evaluator's last draw (row 0 at the top): its 3x3 neighbourhood is covered and
+// continuous in texture coordinate and position, so that the two paths are meant to agree there.
+std::vector<bool> comparablePixels(render::Evaluator& evaluator);
 
 // Renders `graph` both ways at size x size; fails the test on any error.
 Parity evaluatorParity(const graph::Graph& graph, int size);

@@ -1,12 +1,19 @@
 // The live evaluator (codegen/pass_plan.h, render/evaluator.h) against the compiled program on
 // every example: two independent paths to the same pixels (tests/render/evaluator_parity.h).
+#include <algorithm>
+#include <array>
+#include <cmath>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
+#include "codegen/codegen.h"
+#include "codegen/pass_plan.h"
 #include "graph/json_io.h"
 #include "tests/render/evaluator_parity.h"
 #include "tests/render/gl_fixture.h"
+#include "tests/render/graph_render.h"
 #include "tests/support/test_paths.h"
 
 namespace {
@@ -46,6 +53,78 @@ TEST_P(EvaluatorExample, DrawsTheCompiledProgramsPixels) {
                                    << " comparable pixels differ, by up to " << parity.worst << " (" << parity.passes
                                    << " passes)";
 }
+
+// A node's thumbnail on the way through the passes is its value as codegen's cut-at-node program
+// shows it, box-filtered: against each cut program drawn at 4x the thumbnail's size at one sample
+// and averaged over 4x4 blocks on the CPU, where every pixel of the block is comparable. A texture
+// node's own value differs by up to 0.0054 in textured_material (its level of detail, by design).
+class EvaluatorThumbnails : public rendertest::GlTest, public ::testing::WithParamInterface<std::string> {};
+
+TEST_P(EvaluatorThumbnails, AreTheCutGraphsPicturesBoxFiltered) {
+    constexpr int kThumbnail = 32, kScale = 4;
+    const graph::LoadResult loaded = graph::loadGraphFile(testing_support::examplesDir() / GetParam());
+    ASSERT_TRUE(loaded.ok());
+    const graph::Graph& g = loaded.graph;
+    std::vector<std::string> nodes;
+    for (const graph::Node& n : g.nodes)
+        if (n.type != "output") nodes.push_back(n.id);
+    const codegen::PassPlanResult planned = codegen::planPasses(g, graph::NodeRegistry::builtin(), nodes);
+    ASSERT_TRUE(planned.ok()) << planned.fallback;
+    EXPECT_EQ(planned.plan.shown.size(), nodes.size()) << "every node has a first output";
+    render::EvaluatedThumbnails thumbnails;
+    thumbnails.size = kThumbnail;
+    thumbnails.nodes = nodes;
+    render::RenderSettings settings;
+    settings.width = settings.height = kThumbnail * kScale;
+    settings.samples = 1;
+    std::string error;
+    ASSERT_TRUE(rendertest::evaluator().draw(planned.plan, g.preview, settings, &error, &thumbnails)) << error;
+    const std::vector<bool> mask = rendertest::comparablePixels(rendertest::evaluator());
+    ASSERT_EQ(thumbnails.images.size(), nodes.size());
+    for (size_t k = 0; k < nodes.size(); ++k) {
+        SCOPED_TRACE(nodes[k]);
+        ASSERT_TRUE(thumbnails.images[k]);
+        const graph::NodeDefinition* def = graph::NodeRegistry::builtin().resolve(*g.find(nodes[k]));
+        codegen::Options cut;
+        cut.root = graph::Link{nodes[k], def->outputs.front().name};
+        const codegen::Result program = codegen::generate(g, graph::NodeRegistry::builtin(), cut);
+        ASSERT_TRUE(program.ok());
+        const auto full = rendertest::renderer().render(program.program, g.preview, settings, &error);
+        ASSERT_TRUE(full) << error;
+        int compared = 0;
+        double worst = 0.0, total = 0.0;
+        for (int y = 0; y < kThumbnail; ++y)
+            for (int x = 0; x < kThumbnail; ++x) {
+                bool ok = true;
+                std::array<double, 3> sum{};
+                for (int dy = 0; dy < kScale; ++dy)
+                    for (int dx = 0; dx < kScale; ++dx) {
+                        const int px = x * kScale + dx, py = y * kScale + dy;
+                        ok = ok && mask[static_cast<size_t>(py * settings.width + px)];
+                        const auto v = full->at(px, py);
+                        for (int c = 0; c < 3; ++c) sum[c] += v[c] / (kScale * kScale);
+                    }
+                if (!ok) continue;
+                ++compared;
+                const auto t = thumbnails.images[k]->at(x, y);
+                double d = 0.0;
+                for (int c = 0; c < 3; ++c) d = std::max(d, std::fabs(sum[c] - t[c]));
+                worst = std::max(worst, d);
+                total += d;
+            }
+        EXPECT_GT(compared, 20);
+        if (rendertest::takesDerivatives(g)) {  // a texture's level of detail, as above
+            EXPECT_LT(total / compared, kDerivativeMean);
+            EXPECT_LT(worst, kDerivativeWorst);
+        } else {
+            EXPECT_LT(worst, rendertest::kSameRounding) << compared << " pixels compared";
+        }
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(Examples, EvaluatorThumbnails,
+                         ::testing::Values("organised_orange.json", "textured_material.json", "marble.json"),
+                         [](const auto& info) { return testing_support::testName(info.param); });
 
 INSTANTIATE_TEST_SUITE_P(Examples, EvaluatorExample, ::testing::ValuesIn(testing_support::exampleFiles()),
                          [](const auto& info) { return testing_support::testName(info.param); });
