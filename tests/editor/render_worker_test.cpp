@@ -162,6 +162,51 @@ TEST_F(RenderWorkerTest, ANewShadersPreviewIsEvaluatedFirstThenCompiled) {
     EXPECT_FALSE(again[0].evaluated);
 }
 
+// The thumbnails waiting for the preview's program come from the evaluator before its compile:
+// every one of them with the evaluated preview, none left for the compiled program.
+TEST_F(RenderWorkerTest, ThumbnailsWaitingForANewProgramAreEvaluated) {
+    std::unique_ptr<editor::RenderWorker> worker = makeWorker();
+    const graph::Graph g = editor::starterGraph();
+    codegen::Options options;
+    options.roots = editor::thumbnailRoots(g, graph::NodeRegistry::builtin());
+    editor::LiveProgram live;
+    live.update(g, graph::NodeRegistry::builtin(), options);
+    ASSERT_TRUE(live.ok());
+    std::vector<std::string> shown;
+    for (const graph::Link& root : options.roots) shown.push_back(root.node);
+    const codegen::PassPlanResult planned = codegen::planPasses(g, graph::NodeRegistry::builtin(), shown);
+    ASSERT_TRUE(planned.ok()) << planned.fallback;
+    const auto evaluation = std::make_shared<const codegen::PassPlan>(planned.plan);
+
+    editor::RenderJob batch;
+    batch.kind = editor::RenderKind::Thumbnail;
+    batch.preview = g.preview;
+    batch.settings.width = batch.settings.height = 32;
+    batch.settings.samples = editor::kPreviewSamples;
+    batch.settings.detail = render::MeshDetail::Thumbnail;
+    batch.sharedProgram = true;
+    batch.programs.push_back(live.program());
+    batch.evaluation = evaluation;
+    for (size_t k = 0; k < shown.size(); ++k) batch.thumbnails.push_back({shown[k], "key " + shown[k], 0, static_cast<int>(k)});
+    editor::RenderJob preview = previewJob(g);
+    preview.program = live.program();
+    preview.evaluation = evaluation;
+    const unsigned long long batchTicket = worker->post(std::move(batch));
+    worker->post(std::move(preview));
+    ASSERT_TRUE(waitIdle(*worker));
+    const std::vector<editor::RenderResult> thumbnails = worker->take(editor::RenderKind::Thumbnail);
+    ASSERT_EQ(thumbnails.size(), shown.size()) << "one per node";
+    for (const editor::RenderResult& r : thumbnails) {
+        EXPECT_EQ(r.ticket, batchTicket);
+        ASSERT_TRUE(r.ok) << r.error;
+        EXPECT_EQ(r.width, 32);
+        EXPECT_EQ(r.key, "key " + r.node);
+    }
+    // Drawn once each, by the evaluator: the compiled program drew only the preview.
+    EXPECT_EQ(worker->rendered(), shown.size() + 2) << "the thumbnails, the evaluated and the compiled preview";
+    EXPECT_EQ(worker->take(editor::RenderKind::Preview).size(), 1u);
+}
+
 TEST_F(RenderWorkerTest, ACompileErrorComesBackWithItsNode) {
     std::unique_ptr<editor::RenderWorker> worker = makeWorker();
     graph::Graph g = editor::starterGraph();
