@@ -19,6 +19,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include "codegen/pass_plan.h"
 #include "editor/live_program.h"
 #include "editor/mesh_detail.h"
 #include "editor/node_layout.h"
@@ -39,8 +40,9 @@ std::vector<fs::path> examples() {
     return files;
 }
 
-// Thumbnails drawn with the preview's program (the editor's way), or a program per node (before).
-enum class ThumbnailPrograms { Shared, PerNode };
+// Thumbnails drawn with the preview's program, or a program per node (before), or (the editor's
+// way) the preview and thumbnails from the live evaluator while the preview's program compiles.
+enum class ThumbnailPrograms { Shared, PerNode, Evaluated };
 
 // The editor's preview: a worker thread with its own EGL context, 512x512 at 4 samples.
 class Preview {
@@ -76,14 +78,23 @@ public:
     // As the editor does after an edit: the preview, then a batch of the thumbnails whose key
     // changed; waits for all of them. Seconds from the call to the preview's picture and to the
     // last thumbnail's. False on any failure.
+    // Evaluated: *compiledSeconds to the compiled program's picture.
     bool showAll(const graph::Graph& graph, ThumbnailPrograms mode, double* previewSeconds,
-                 double* thumbnailSeconds) {
+                 double* thumbnailSeconds, double* compiledSeconds = nullptr) {
         const auto start = std::chrono::steady_clock::now();
         codegen::Options options;
-        if (mode == ThumbnailPrograms::Shared) options.roots = editor::thumbnailRoots(graph, graph::NodeRegistry::builtin());
+        if (mode != ThumbnailPrograms::PerNode) options.roots = editor::thumbnailRoots(graph, graph::NodeRegistry::builtin());
         m_live.update(graph, graph::NodeRegistry::builtin(), options);
         if (!m_live.ok()) return false;
+        std::shared_ptr<const codegen::PassPlan> evaluation;
+        if (mode == ThumbnailPrograms::Evaluated) {
+            std::vector<std::string> shown;
+            for (const graph::Link& root : options.roots) shown.push_back(root.node);
+            codegen::PassPlanResult planned = codegen::planPasses(graph, graph::NodeRegistry::builtin(), shown);
+            if (planned.ok()) evaluation = std::make_shared<const codegen::PassPlan>(std::move(planned.plan));
+        }
         editor::RenderJob job;
+        job.evaluation = evaluation;
         job.program = m_live.program();
         job.preview = graph.preview;
         job.settings.width = job.settings.height = 512;
@@ -96,7 +107,7 @@ public:
         for (editor::ThumbnailItem& item : editor::thumbnailKeys(graph, graph::NodeRegistry::builtin(), ids))
             if (m_shownKeys[item.node] != item.key) changed.push_back(std::move(item));
         editor::ThumbnailPlan plan = editor::planThumbnails(graph, graph::NodeRegistry::builtin(), std::move(changed),
-                                                            mode == ThumbnailPrograms::Shared ? &m_live.program() : nullptr);
+                                                            mode != ThumbnailPrograms::PerNode ? &m_live.program() : nullptr);
         editor::RenderJob batch;
         batch.kind = editor::RenderKind::Thumbnail;
         batch.preview = graph.preview;
@@ -104,19 +115,22 @@ public:
         batch.settings.samples = plan.shared ? editor::kPreviewSamples : 1;
         batch.settings.detail = editor::thumbnailDetail(graph);
         batch.sharedProgram = plan.shared;
+        if (plan.shared) batch.evaluation = evaluation;
         batch.thumbnails = std::move(plan.items);
         size_t waiting = batch.thumbnails.size();
         batch.programs = std::move(plan.programs);
         const unsigned long long batchTicket = m_worker.post(std::move(batch));
-        bool previewDone = false, ok = true;
+        bool previewDone = false, compiledDone = false, ok = true;
         auto seconds = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
         *thumbnailSeconds = 0.0;
-        while (!previewDone || waiting > 0) {
+        while (!previewDone || !compiledDone || waiting > 0) {
             for (const editor::RenderResult& r : m_worker.take(editor::RenderKind::Preview))
                 if (r.ticket == ticket) {
+                    if (!previewDone) *previewSeconds = seconds();
                     previewDone = true;
+                    compiledDone = compiledDone || !r.evaluated;
+                    if (!r.evaluated && compiledSeconds) *compiledSeconds = seconds();
                     ok = ok && r.ok;
-                    *previewSeconds = seconds();
                 }
             for (const editor::RenderResult& r : m_worker.take(editor::RenderKind::Thumbnail))
                 if (r.ticket == batchTicket) {
@@ -247,7 +261,7 @@ void EditToAllPictures(benchmark::State& state, ThumbnailPrograms mode, Where wh
     }
     const std::string base = feeder->id;
     std::string id = base;
-    const std::string tag = (mode == ThumbnailPrograms::Shared ? "shared" : "pernode") +
+    const std::string tag = (mode == ThumbnailPrograms::Shared ? "shared" : mode == ThumbnailPrograms::PerNode ? "pernode" : "evaluated") +
                             std::to_string(std::chrono::steady_clock::now().time_since_epoch().count()) + "_";
     Preview preview;
     double previewSeconds = 0.0, thumbnailSeconds = 0.0;
@@ -256,7 +270,7 @@ void EditToAllPictures(benchmark::State& state, ThumbnailPrograms mode, Where wh
         return;
     }
     state.counters["open_thumbs_ms"] = 1e3 * thumbnailSeconds;  // every thumbnail, as after opening the file
-    double previewTotal = 0.0, thumbnailTotal = 0.0, slowestThumbnails = 0.0;
+    double previewTotal = 0.0, thumbnailTotal = 0.0, slowestThumbnails = 0.0, compiledTotal = 0.0, compiledSeconds = 0.0;
     int step = 0;
     for (auto _ : state) {
         ++step;
@@ -266,10 +280,11 @@ void EditToAllPictures(benchmark::State& state, ThumbnailPrograms mode, Where wh
         id = next;
         graph::Node* node = g.find(id);
         node->mute = !node->mute;
-        if (!preview.showAll(g, mode, &previewSeconds, &thumbnailSeconds)) {
+        if (!preview.showAll(g, mode, &previewSeconds, &thumbnailSeconds, &compiledSeconds)) {
             state.SkipWithError("an edited graph did not render");
             return;
         }
+        compiledTotal += compiledSeconds;
         previewTotal += previewSeconds;
         thumbnailTotal += thumbnailSeconds;
         slowestThumbnails = std::max(slowestThumbnails, thumbnailSeconds);
@@ -277,6 +292,7 @@ void EditToAllPictures(benchmark::State& state, ThumbnailPrograms mode, Where wh
     state.counters["preview_ms"] = 1e3 * previewTotal / step;
     state.counters["thumbs_ms"] = 1e3 * thumbnailTotal / step;
     state.counters["thumbs_max_ms"] = 1e3 * slowestThumbnails;
+    if (mode == ThumbnailPrograms::Evaluated) state.counters["compiled_ms"] = 1e3 * compiledTotal / step;
     state.counters["nodes"] = static_cast<double>(g.nodes.size());
 }
 
@@ -294,7 +310,9 @@ void registerAll() {
     const struct {
         const char* name;
         ThumbnailPrograms mode;
-    } modes[] = {{"Shared", ThumbnailPrograms::Shared}, {"PerNode", ThumbnailPrograms::PerNode}};
+    } modes[] = {{"Shared", ThumbnailPrograms::Shared},
+                 {"PerNode", ThumbnailPrograms::PerNode},
+                 {"Evaluated", ThumbnailPrograms::Evaluated}};
     const struct {
         const char* name;
         Where where;

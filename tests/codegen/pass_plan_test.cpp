@@ -139,6 +139,41 @@ TEST(PassPlan, GroupsAreEvaluatedAsTheirNodesAndPerVertexShadingFallsBack) {
     EXPECT_NE(vertex.fallback.find("per-vertex"), std::string::npos);
 }
 
+// The evaluator's memory: values live from their pass to their last reader, so a long chain holds
+// a few textures at once, not one per node. A 1,000-node chain with every node shown (its
+// thumbnail) at a 512^2 preview: the live values' RGBA float textures (4 MB each) and the
+// G-buffer's five stay far under issue 10's 256 MB.
+TEST(PassPlan, ValuesAreFreedAfterTheirLastReaderSoAChainHoldsAFew) {
+    std::string nodes = R"({"id": "n0", "type": "checker", "inputs": {"scale": 4}})";
+    std::vector<std::string> shown = {"n0"};
+    for (int k = 1; k < 1000; ++k) {
+        const std::string id = "n" + std::to_string(k), previous = "n" + std::to_string(k - 1);
+        nodes += R"(, {"id": ")" + id + R"(", "type": "add", "inputs": {"a": {"link": ")" + previous +
+                 (k == 1 ? ".color" : ".value") + R"("}, "b": [0.001, 0, 0]}})";
+        shown.push_back(id);
+    }
+    nodes += R"(, {"id": "out", "type": "output", "inputs": {"color": {"link": "n999.value"}}})";
+    const codegen::PassPlanResult r = codegen::planPasses(parsed(nodes), NodeRegistry::builtin(), shown);
+    ASSERT_TRUE(r.ok()) << r.fallback;
+    EXPECT_EQ(r.plan.passes.size(), 1001u);
+    EXPECT_EQ(r.plan.shown.size(), 1000u);
+    EXPECT_EQ(sources(r.plan).size(), 3u) << "checker, add (of vec3s), output: one program per kind";
+    int live = 0, peak = 0;
+    std::vector<bool> alive(static_cast<size_t>(r.plan.valueCount), false);
+    for (size_t p = 0; p < r.plan.passes.size(); ++p) {
+        alive[static_cast<size_t>(r.plan.passes[p].target)] = true;
+        peak = std::max(peak, ++live);
+        for (int v = 0; v < r.plan.valueCount; ++v)
+            if (alive[static_cast<size_t>(v)] && r.plan.lastRead[static_cast<size_t>(v)] == static_cast<int>(p)) {
+                alive[static_cast<size_t>(v)] = false;
+                --live;
+            }
+    }
+    EXPECT_LE(peak, 3);
+    const double megabytes = (peak + 5 + 1) * 512.0 * 512.0 * 16.0 / (1024.0 * 1024.0);  // + G-buffer, result
+    EXPECT_LT(megabytes, 256.0);
+}
+
 TEST(PassPlan, AnInvalidGraphGivesValidationsErrors) {
     const Graph g = parsed(R"({"id": "a", "type": "add", "inputs": {"a": {"link": "a.value"}}},
         {"id": "out", "type": "output", "inputs": {"color": {"link": "a.value"}}})");

@@ -218,14 +218,31 @@ TEST_F(RenderWorkerTest, ACompileErrorComesBackWithItsNode) {
     custom.setInput("a", graph::Link{"base", "color"});
     g.nodes.push_back(custom);
     graph::connect("broken", "result", "shade", "kd")->apply(g);
-    worker->post(previewJob(g));
-    ASSERT_TRUE(waitIdle(*worker));
-    std::vector<editor::RenderResult> results = worker->take(editor::RenderKind::Preview);
-    ASSERT_EQ(results.size(), 1u);
-    EXPECT_FALSE(results[0].ok);
-    EXPECT_TRUE(results[0].rgba.empty());
-    ASSERT_FALSE(results[0].compileError.messages.empty()) << results[0].error;
-    EXPECT_EQ(results[0].compileError.messages[0].node, "broken") << results[0].compileError.messages[0].text;
+    // As the editor posts it, with the live evaluator's passes: the broken node's pass does not
+    // build either, so no picture comes from them, and the compiled program's error follows.
+    editor::RenderJob job = previewJob(g);
+    const codegen::PassPlanResult planned = codegen::planPasses(g, graph::NodeRegistry::builtin());
+    ASSERT_TRUE(planned.ok()) << "the code generator does not compile GLSL: " << planned.fallback;
+    job.evaluation = std::make_shared<const codegen::PassPlan>(planned.plan);
+    worker->post(job);
+    std::vector<editor::RenderResult> results;
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+    while ((!worker->idle() || results.empty() || results.back().evaluated) && std::chrono::steady_clock::now() < deadline) {
+        for (editor::RenderResult& r : worker->take(editor::RenderKind::Preview)) results.push_back(std::move(r));
+        std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
+    ASSERT_FALSE(results.empty());
+    for (const editor::RenderResult& r : results) {
+        EXPECT_FALSE(r.ok);
+        EXPECT_TRUE(r.rgba.empty());
+        if (r.evaluated) {
+            EXPECT_NE(r.error.find("node \"broken\""), std::string::npos) << r.error;
+        }
+    }
+    const editor::RenderResult& compiled = results.back();
+    EXPECT_FALSE(compiled.evaluated);
+    ASSERT_FALSE(compiled.compileError.messages.empty()) << compiled.error;
+    EXPECT_EQ(compiled.compileError.messages[0].node, "broken") << compiled.compileError.messages[0].text;
 }
 
 TEST_F(RenderWorkerTest, AnExportIsWrittenOnTheWorker) {
