@@ -83,6 +83,10 @@ NodeDefinition sampleCoordinate(const NodeDefinition& def, size_t input, size_t 
     d.inputs = def.inputs;
     for (graph::InputDef& in : d.inputs) in.samples.clear();
     d.settings = def.settings;
+    d.glsl = def.glsl;  // the expression may call the node's helpers
+    d.uses = def.uses;
+    d.samplers = def.samplers;
+    d.glslVersion = def.glslVersion;
     graph::OutputDef out;
     out.name = "st";
     out.type.fixed = ValueType::Vec2;
@@ -108,6 +112,10 @@ bool dissolveGroups(graph::Graph& graph, std::string* error) {
         for (const graph::Node& n : graph.nodes)
             if (graph.findGroup(n.type)) instance = &n;
         if (!instance) return true;
+        if (instance->mute) {  // passes an input through, as the compiled program does: not dissolved
+            *error = "node \"" + instance->id + "\" is a muted group instance";
+            return false;
+        }
         graph::CommandPtr ungroup = graph::ungroupNode(graph, instance->id, nullptr, error);
         if (!ungroup) return false;
         ungroup->apply(graph);
@@ -232,6 +240,10 @@ private:
     }
 
     int schedule(Pass pass, const graph::Graph& g, const Options& options, std::tuple<size_t, int, int> key) {
+        if (m_result.plan.passes.size() >= kMaxPasses) {
+            fallback("more than " + std::to_string(kMaxPasses) + " passes");
+            return -1;
+        }
         if (pass.inputs.size() > kPassInputSlots) {
             fallback("node \"" + pass.node + "\" reads " + std::to_string(pass.inputs.size()) +
                      " linked values, more than an evaluator pass's " + std::to_string(kPassInputSlots));
@@ -306,9 +318,12 @@ PassPlanResult planPasses(const graph::Graph& graph, const graph::NodeRegistry& 
     }
     Planner planner(flat, typing, passTypes, result);
     result.plan.result = planner.value(output, -1, -1);
+    result.plan.resultPasses = result.plan.passes.size();
     for (const std::string& id : shownNodes) {
-        const int i = typing.indexOf(id);
         if (!result.fallback.empty()) break;
+        const graph::Node* original = graph.find(id);
+        if (!original || graph.findGroup(original->type)) continue;
+        const int i = typing.indexOf(id);
         if (i < 0 || !typing.definitions[static_cast<size_t>(i)] || typing.definitions[static_cast<size_t>(i)]->outputs.empty() ||
             !typing.typed[static_cast<size_t>(i)])
             continue;

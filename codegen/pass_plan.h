@@ -17,6 +17,9 @@ namespace codegen {
 
 // Textures a pass may read for its node's linked inputs (sg_pass_in0..15 in shaders/lib/pass/).
 constexpr size_t kPassInputSlots = 16;
+// Past this many passes a graph is left to its compiled program: nested function inputs multiply
+// the passes (each sample runs its subgraph again), and planning costs some 20 us a pass.
+constexpr size_t kMaxPasses = 2048;
 
 // One full-screen pass: `program` draws one value (a node's output, or a texture coordinate a
 // function input samples at) into the texture of value `target`. Values are RGBA float textures
@@ -42,6 +45,7 @@ struct PassPlan {
     std::vector<Pass> passes;   // in dependency order
     int valueCount = 0;
     int result = -1;            // the value holding the output node's vec4(colour, alpha)
+    size_t resultPasses = 0;    // passes[0, resultPasses) are what `result` needs; the rest only show nodes
     // Per value: the last pass reading it, after which its texture is free (a value no pass reads
     // is free after the pass that writes it).
     std::vector<int> lastRead;
@@ -52,7 +56,8 @@ struct PassPlanResult {
     PassPlan plan;
     std::vector<graph::Diagnostic> diagnostics;  // the graph's own errors (as validateGraph gives them)
     // Why the graph cannot be evaluated by passes and needs its compiled program (per-vertex
-    // shading, a node with more linked inputs than kPassInputSlots); "" if it can.
+    // shading, a muted group instance, a node with more linked inputs than kPassInputSlots, more
+    // than kMaxPasses passes); "" if it can.
     std::string fallback;
     bool ok() const { return !graph::hasErrors(diagnostics) && fallback.empty(); }
 };
@@ -60,8 +65,9 @@ struct PassPlanResult {
 // The passes that evaluate `graph` (its groups dissolved into their nodes) at the main texture
 // coordinate; a function input's subgraph is evaluated again per sample, with the texture
 // coordinate that sample names. Each node output is drawn once per texture coordinate. The first
-// output of each of `shownNodes` (ids of the graph's own nodes) is evaluated too, whether or not it
-// feeds the output, for its thumbnail.
+// output of each of `shownNodes` (ids of the graph's own nodes; group instances are not shown, as
+// their ids may go to their inner nodes) is evaluated too, whether or not it feeds the output, for
+// its thumbnail.
 PassPlanResult planPasses(const graph::Graph& graph, const graph::NodeRegistry& registry,
                           const std::vector<std::string>& shownNodes = {});
 

@@ -76,9 +76,14 @@ void PreviewPanel::update(const Document& document, const graph::NodeRegistry& r
     // Under a millisecond for the examples (docs/performance.md): while a new program compiles,
     // the preview's picture and the thumbnails' within a few passes' time. Planning costs some
     // 30 us a pass on the UI thread, so very large graphs wait for their compile.
+    // A value edit re-plans only a small graph (its passes' uniforms change); a larger one's
+    // compiled program is built already, or its preview waits for it.
+    const bool valueEdit = m_lastChange != LiveProgram::Change::Shaders;
     codegen::PassPlanResult planned;
     if (graph.nodes.size() > kMaxEvaluatedNodes) {
         planned.fallback = "more than " + std::to_string(kMaxEvaluatedNodes) + " nodes";
+    } else if (valueEdit && !(m_evaluation && m_evaluation->passes.size() <= kReplannedPasses)) {
+        planned.fallback = m_evaluation ? "a value edit of a large graph" : m_evaluationFallback;
     } else {
         std::vector<std::string> shown;
         for (const graph::Link& root : options.roots) shown.push_back(root.node);
@@ -263,7 +268,9 @@ void PreviewPanel::drawImage(Document& document, float size) {
     // The previous picture stays until the new program is compiled and drawn on the worker.
     if (live().ok() && m_shownTicket < m_shaderTicket) {
         // The evaluator's picture is the new graph's already; the compiled one adds MSAA edges.
-        const std::string shown = evaluatedOnScreen ? "evaluated; compiling shader..."
+        // An older evaluated picture (a newer graph could not be evaluated) is not called current.
+        const bool evaluatedCurrent = evaluatedOnScreen && m_evaluatedTicket >= m_shaderTicket;
+        const std::string shown = evaluatedCurrent                ? "evaluated; compiling shader..."
                                   : m_evaluationFallback.empty() ? "compiling shader..."
                                                                  : "compiling shader... (not evaluated: " + m_evaluationFallback + ")";
         const char* note = shown.c_str();

@@ -99,6 +99,7 @@ private:
     std::vector<graph::Diagnostic> m_renderNotes;
     static constexpr double kDraftWindow = 0.25;
     static constexpr size_t kMaxEvaluatedNodes = 400;
+    static constexpr size_t kReplannedPasses = 64;  // re-planned on a value edit up to this many passes
     static constexpr double kOrbitDegrees = 120.0;  // a drag across the whole preview
     bool m_postedDraft = false;
     double m_lastChangeTime = -1.0;

@@ -89,6 +89,7 @@ RenderResult evaluateJob(const RenderJob& job, render::Evaluator& evaluator) {
     const auto start = std::chrono::steady_clock::now();
     RenderResult result;
     result.kind = job.kind;
+    result.node = kEvaluatedNode;  // a slot of its own: the compiled picture never replaces it untaken
     result.evaluated = true;
     if (std::optional<render::Image> image = evaluator.render(*job.evaluation, job.preview, job.settings, &result.error)) {
         result.width = image->width;
@@ -259,19 +260,30 @@ void RenderWorker::run() {
         }
         // A batch drawn with the preview's program before that program is built: the thumbnails
         // the evaluator shows come from it at once (no compile), the rest stay in the batch. Needs
-        // the lock held; releases it while drawing.
+        // the lock held; releases it while drawing, with the batch in hand (cancel() names it).
+        // False if the batch was cancelled or a newer one came meanwhile: nothing of it is left.
+        const Slot batchSlot(RenderKind::Thumbnail, "");
         auto evaluateBatch = [&](Pending& batch, std::unique_lock<std::mutex>& held) {
+            const Slot hand = m_inHand;
+            const bool handCancelled = m_inHandCancelled;
+            m_inHand = batchSlot;
+            m_inHandCancelled = false;
             std::vector<ThumbnailItem> leftover;
             held.unlock();
             std::vector<RenderResult> results =
                 evaluateThumbnails(batch.job, batch.nextThumbnail, *thumbnailEvaluator, leftover);
             held.lock();
+            const bool cancelled = m_inHandCancelled;
+            m_inHand = hand;
+            m_inHandCancelled = handCancelled;
+            if (cancelled) return false;  // asked for by what the UI has left (another document)
             for (RenderResult& result : results) {
                 result.ticket = batch.ticket;
                 finish(std::move(result));
             }
             batch.job.thumbnails = std::move(leftover);
             batch.nextThumbnail = 0;
+            return !m_stop && !m_pending.count(batchSlot);
         };
         auto unbuiltSharedBatch = [&](const Pending& batch) {
             return batch.job.evaluation && batch.job.sharedProgram && !batch.job.programs.empty() &&
@@ -309,16 +321,20 @@ void RenderWorker::run() {
                 lock.lock();
                 finish(std::move(evaluated));
                 // Then the thumbnails waiting for the program being built, before its compile.
-                const Slot batchSlot(RenderKind::Thumbnail, "");
                 if (auto batch = m_pending.find(batchSlot); batch != m_pending.end() && unbuiltSharedBatch(batch->second)) {
                     Pending taken = std::move(batch->second);
                     m_pending.erase(batch);
-                    evaluateBatch(taken, lock);
-                    // Unless a newer batch came meanwhile, what the evaluator did not show waits.
-                    if (!taken.job.thumbnails.empty() && !m_pending.count(batchSlot))
+                    // What the evaluator did not show waits for the program.
+                    if (evaluateBatch(taken, lock) && !taken.job.thumbnails.empty())
                         m_pending.emplace(batchSlot, std::move(taken));
                 }
-                if (m_stop || m_pending.count(slot)) {
+                // A newer preview of another program makes this compile stale; one of the same
+                // program (a slider dragged meanwhile) draws with it once it is built.
+                const auto newer = m_pending.find(slot);
+                const bool stale = newer != m_pending.end() &&
+                                   (newer->second.job.program.vertexSource != job.job.program.vertexSource ||
+                                    newer->second.job.program.fragmentSource != job.job.program.fragmentSource);
+                if (m_stop || stale) {
                     m_busy = false;
                     continue;
                 }
@@ -336,13 +352,20 @@ void RenderWorker::run() {
             }
             if (haveContext && unbuiltSharedBatch(job)) {
                 lock.lock();
+                if (m_inHandCancelled) {
+                    m_busy = false;
+                    continue;
+                }
                 if (m_pending.count(Slot(RenderKind::Preview, ""))) {
                     // The preview first: its evaluation takes this batch's thumbnails along.
                     if (!m_pending.count(slot)) m_pending.emplace(slot, std::move(job));
                     m_busy = false;
                     continue;
                 }
-                evaluateBatch(job, lock);
+                if (!evaluateBatch(job, lock)) {
+                    m_busy = false;
+                    continue;
+                }
                 lock.unlock();
             }
             // A batch, a draw at a time (a few tiles of one atlas when the program is the preview's).

@@ -61,11 +61,14 @@ struct RenderJob {
     std::string exportPath;  // Export: written there (PNG, EXR or JPEG by extension)
 };
 
+constexpr const char* kEvaluatedNode = "(evaluated)";
+
 struct RenderResult {
     RenderKind kind = RenderKind::Preview;
     std::string node;
     std::string key;  // Thumbnail: the item's
-    // Preview: the live evaluator's picture, while the compiled program's is on its way.
+    // Preview: the live evaluator's picture, while the compiled program's is on its way; its node
+    // is kEvaluatedNode, a slot of its own, so that the compiled picture never replaces it untaken.
     bool evaluated = false;
     std::string exportPath;
     unsigned long long ticket = 0;  // post()'s return value for the job

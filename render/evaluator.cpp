@@ -1,6 +1,7 @@
 // G-buffer, value textures recycled after their last reader, one full-screen triangle per pass.
 #include "render/evaluator.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <cstring>
 
@@ -16,6 +17,7 @@ namespace {
 constexpr GLint kTexcoordUnit = 11;
 constexpr GLint kGBufferUnit = 12;  // 12..15: position, normal, tangent, bitangent
 constexpr GLint kInputUnit = 16;    // 16..31: sg_pass_in0..15
+constexpr size_t kKeptValues = 16;  // free value textures kept for the next draw
 
 std::string embedded(const char* path) { return std::string(*shaders::findEmbedded(path)); }
 
@@ -263,7 +265,10 @@ bool Evaluator::draw(const codegen::PassPlan& plan, const graph::Preview& previe
                 if (s.node == thumbnails->nodes[k]) thumbnailsOf[static_cast<size_t>(s.value)].push_back(k);
     }
     bool ok = true;
-    for (size_t p = 0; p < plan.passes.size() && ok; ++p) {
+    // The passes that only show nodes are drawn for their thumbnails alone: a broken node that
+    // feeds nothing must not keep the preview from its picture.
+    const size_t passes = thumbnails ? plan.passes.size() : std::min(plan.resultPasses, plan.passes.size());
+    for (size_t p = 0; p < passes && ok; ++p) {
         const codegen::Pass& pass = plan.passes[p];
         ProgramError programError;
         const GLuint program = m_renderer.programs().get(pass.program, &programError);
@@ -327,6 +332,11 @@ bool Evaluator::draw(const codegen::PassPlan& plan, const graph::Preview& previe
     }
     for (GLuint& v : values)
         if (v) m_freeValues.push_back(v);
+    // A wide graph's peak stays in the pool only up to a few textures (4 MB each at 512^2).
+    if (m_freeValues.size() > kKeptValues) {
+        glDeleteTextures(static_cast<GLsizei>(m_freeValues.size() - kKeptValues), m_freeValues.data() + kKeptValues);
+        m_freeValues.resize(kKeptValues);
+    }
     glDepthMask(GL_TRUE);
     glDepthFunc(GL_LESS);
     glUseProgram(0);

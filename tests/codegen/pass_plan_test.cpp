@@ -131,7 +131,30 @@ TEST(PassPlan, GroupsAreEvaluatedAsTheirNodesAndPerVertexShadingFallsBack) {
     ASSERT_TRUE(grouped.ok());
     const codegen::PassPlanResult r = codegen::planPasses(grouped.graph, NodeRegistry::builtin());
     ASSERT_TRUE(r.ok()) << r.fallback;
-    for (const codegen::Pass& p : r.plan.passes) EXPECT_EQ(grouped.graph.findGroup(p.node), nullptr);
+    for (const codegen::Pass& p : r.plan.passes) {
+        const Node* drawn = grouped.graph.find(p.node);
+        EXPECT_FALSE(drawn && grouped.graph.findGroup(drawn->type)) << "instance \"" << p.node << "\" is drawn as its nodes";
+    }
+    std::vector<std::string> everyNode;
+    for (const Node& n : grouped.graph.nodes) everyNode.push_back(n.id);
+    const codegen::PassPlanResult shown = codegen::planPasses(grouped.graph, NodeRegistry::builtin(), everyNode);
+    ASSERT_TRUE(shown.ok());
+    for (const codegen::ShownValue& s : shown.plan.shown) {
+        const Node* n = grouped.graph.find(s.node);
+        ASSERT_NE(n, nullptr);
+        EXPECT_EQ(grouped.graph.findGroup(n->type), nullptr) << "an instance's id may go to one of its nodes: not shown";
+    }
+    EXPECT_EQ(shown.plan.resultPasses, r.plan.passes.size()) << "the output's passes first, the shown ones after";
+
+    // A muted instance passes an input through, which dissolving it would not: the compiled program's.
+    Graph muted = grouped.graph;
+    for (Node& n : muted.nodes)
+        if (muted.findGroup(n.type)) {
+            n.mute = true;
+            break;
+        }
+    const codegen::PassPlanResult mutedPlan = codegen::planPasses(muted, NodeRegistry::builtin());
+    EXPECT_NE(mutedPlan.fallback.find("muted group instance"), std::string::npos) << mutedPlan.fallback;
 
     const codegen::PassPlanResult vertex =
         codegen::planPasses(parsed(kBumpy, R"("shading": "vertex", )"), NodeRegistry::builtin());

@@ -135,14 +135,12 @@ TEST_F(RenderWorkerTest, ANewShadersPreviewIsEvaluatedFirstThenCompiled) {
     ASSERT_TRUE(planned.ok()) << planned.fallback;
     job.evaluation = std::make_shared<const codegen::PassPlan>(planned.plan);
     const unsigned long long ticket = worker->post(job);
-    std::vector<editor::RenderResult> results;
-    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
-    while ((!worker->idle() || results.empty() || results.back().evaluated) && std::chrono::steady_clock::now() < deadline) {
-        for (editor::RenderResult& r : worker->take(editor::RenderKind::Preview)) results.push_back(std::move(r));
-        std::this_thread::sleep_for(std::chrono::milliseconds(1));
-    }
+    ASSERT_TRUE(waitIdle(*worker));
+    // The evaluated picture keeps a slot of its own: the compiled one never replaces it untaken.
+    const std::vector<editor::RenderResult> results = worker->take(editor::RenderKind::Preview);
     ASSERT_EQ(results.size(), 2u) << "the evaluated picture, then the compiled one";
     EXPECT_TRUE(results[0].evaluated);
+    EXPECT_EQ(results[0].node, editor::kEvaluatedNode);
     EXPECT_FALSE(results[1].evaluated);
     for (const editor::RenderResult& r : results) {
         EXPECT_EQ(r.ticket, ticket);
@@ -204,7 +202,7 @@ TEST_F(RenderWorkerTest, ThumbnailsWaitingForANewProgramAreEvaluated) {
     }
     // Drawn once each, by the evaluator: the compiled program drew only the preview.
     EXPECT_EQ(worker->rendered(), shown.size() + 2) << "the thumbnails, the evaluated and the compiled preview";
-    EXPECT_EQ(worker->take(editor::RenderKind::Preview).size(), 1u);
+    EXPECT_EQ(worker->take(editor::RenderKind::Preview).size(), 2u) << "the evaluated and the compiled preview";
 }
 
 TEST_F(RenderWorkerTest, ACompileErrorComesBackWithItsNode) {
@@ -225,20 +223,15 @@ TEST_F(RenderWorkerTest, ACompileErrorComesBackWithItsNode) {
     ASSERT_TRUE(planned.ok()) << "the code generator does not compile GLSL: " << planned.fallback;
     job.evaluation = std::make_shared<const codegen::PassPlan>(planned.plan);
     worker->post(job);
-    std::vector<editor::RenderResult> results;
-    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
-    while ((!worker->idle() || results.empty() || results.back().evaluated) && std::chrono::steady_clock::now() < deadline) {
-        for (editor::RenderResult& r : worker->take(editor::RenderKind::Preview)) results.push_back(std::move(r));
-        std::this_thread::sleep_for(std::chrono::milliseconds(1));
-    }
-    ASSERT_FALSE(results.empty());
+    ASSERT_TRUE(waitIdle(*worker));
+    const std::vector<editor::RenderResult> results = worker->take(editor::RenderKind::Preview);
+    ASSERT_EQ(results.size(), 2u);
     for (const editor::RenderResult& r : results) {
         EXPECT_FALSE(r.ok);
         EXPECT_TRUE(r.rgba.empty());
-        if (r.evaluated) {
-            EXPECT_NE(r.error.find("node \"broken\""), std::string::npos) << r.error;
-        }
     }
+    EXPECT_TRUE(results[0].evaluated);
+    EXPECT_NE(results[0].error.find("node \"broken\""), std::string::npos) << results[0].error;
     const editor::RenderResult& compiled = results.back();
     EXPECT_FALSE(compiled.evaluated);
     ASSERT_FALSE(compiled.compileError.messages.empty()) << compiled.error;

@@ -58,6 +58,8 @@ TEST_P(EvaluatorExample, DrawsTheCompiledProgramsPixels) {
 // shows it, box-filtered: against each cut program drawn at 4x the thumbnail's size at one sample
 // and averaged over 4x4 blocks on the CPU, where every pixel of the block is comparable. A texture
 // node's own value differs by up to 0.0054 in textured_material (its level of detail, by design).
+class EvaluatorShowsNodes : public rendertest::GlTest {};
+
 class EvaluatorThumbnails : public rendertest::GlTest, public ::testing::WithParamInterface<std::string> {};
 
 TEST_P(EvaluatorThumbnails, AreTheCutGraphsPicturesBoxFiltered) {
@@ -120,6 +122,29 @@ TEST_P(EvaluatorThumbnails, AreTheCutGraphsPicturesBoxFiltered) {
             EXPECT_LT(worst, rendertest::kSameRounding) << compared << " pixels compared";
         }
     }
+}
+
+// A custom node that feeds nothing and whose code the driver refuses: the preview's passes do not
+// include it, so the picture comes; with its thumbnail asked for, the draw fails naming it.
+TEST_F(EvaluatorShowsNodes, ABrokenNodeThatFeedsNothingSpoilsOnlyItsThumbnail) {
+    const graph::Graph g = rendertest::graphFrom(R"(
+        {"id": "c", "type": "checker", "inputs": {"scale": 4}},
+        {"id": "broken", "type": "custom", "settings": {"code": "void broken(vec3 a, out vec3 r) { r = a + undefined_thing; }"},
+         "inputs": {"a": {"link": "c.color"}}},
+        {"id": "out", "type": "output", "inputs": {"color": {"link": "c.color"}}})");
+    const codegen::PassPlanResult planned = codegen::planPasses(g, graph::NodeRegistry::builtin(), {"c", "broken"});
+    ASSERT_TRUE(planned.ok()) << planned.fallback;
+    EXPECT_EQ(planned.plan.resultPasses, 2u);
+    render::RenderSettings settings;
+    settings.width = settings.height = 32;
+    std::string error;
+    EXPECT_TRUE(rendertest::evaluator().render(planned.plan, g.preview, settings, &error)) << error;
+    EXPECT_EQ(rendertest::evaluator().passesDrawn(), 2);
+    render::EvaluatedThumbnails thumbnails;
+    thumbnails.size = 8;
+    thumbnails.nodes = {"c", "broken"};
+    EXPECT_FALSE(rendertest::evaluator().draw(planned.plan, g.preview, settings, &error, &thumbnails));
+    EXPECT_NE(error.find("node \"broken\""), std::string::npos) << error;
 }
 
 INSTANTIATE_TEST_SUITE_P(Examples, EvaluatorThumbnails,
