@@ -5,6 +5,7 @@
 #include "codegen/pass_plan.h"
 
 #include <map>
+#include <optional>
 #include <tuple>
 
 #include "codegen/codegen.h"
@@ -131,10 +132,64 @@ public:
         : m_graph(flat), m_typing(typing), m_types(passTypes), m_result(result) {}
 
     // The value of output `output` of node `node` (-1: the output node's colour) with texture
-    // coordinate `texcoord`; its pass and those it needs are scheduled first.
+    // coordinate `texcoord`; its pass and those it needs are scheduled first. Depth-first with a
+    // stack of its own: a chain of 100,000 nodes must not exhaust the thread's.
     int value(size_t node, int output, int texcoord) {
-        const auto key = std::make_tuple(node, output, texcoord);
-        if (auto it = m_values.find(key); it != m_values.end()) return it->second;
+        const Key root{node, output, texcoord};
+        std::vector<Key> stack{root};
+        while (!stack.empty() && m_result.fallback.empty()) {
+            const Key request = stack.back();
+            if (m_values.count(request)) {
+                stack.pop_back();
+            } else if (std::optional<Key> needed = missing(request)) {
+                stack.push_back(*needed);
+            } else {
+                m_values[request] = std::get<1>(request) <= -2 ? buildSample(request) : buildValue(request);
+                stack.pop_back();
+            }
+        }
+        auto found = m_values.find(root);
+        return m_result.fallback.empty() && found != m_values.end() ? found->second : -1;
+    }
+
+private:
+    // (node, output or sampleCode(), texture coordinate's value or -1): what a pass computes.
+    using Key = std::tuple<size_t, int, int>;
+    static int sampleCode(size_t input, size_t sample) { return -2 - static_cast<int>(input * 64 + sample); }
+
+    // The first value `request` reads that is not scheduled yet, if any.
+    std::optional<Key> missing(const Key& request) const {
+        const auto [node, slot, texcoord] = request;
+        const NodeDefinition* def = m_typing.definitions[node];
+        const graph::Node& source = m_graph.nodes[node];
+        for (size_t k = 0; k < def->inputs.size(); ++k) {
+            const graph::InputDef& in = def->inputs[k];
+            const graph::InputValue* v = source.input(in.name);
+            if (!v || !graph::asLink(*v)) continue;
+            const graph::LinkTarget& t = m_typing.link(node, k);
+            if (!in.isFunction()) {
+                const Key read{static_cast<size_t>(t.node), t.output, texcoord};
+                if (!m_values.count(read)) return read;
+                continue;
+            }
+            if (slot <= -2) continue;  // a sample's coordinate reads no function input
+            for (size_t s = 0; s < in.samples.size(); ++s) {
+                const Key coordinate{node, sampleCode(k, s), texcoord};
+                auto at = m_values.find(coordinate);
+                if (at == m_values.end()) return coordinate;
+                const Key read{static_cast<size_t>(t.node), t.output, at->second};
+                if (!m_values.count(read)) return read;
+            }
+        }
+        return std::nullopt;
+    }
+
+    // A value `missing()` found scheduled.
+    int known(size_t node, int slot, int texcoord) const { return m_values.at(Key{node, slot, texcoord}); }
+
+    // The pass of a node output whose inputs are all scheduled.
+    int buildValue(const Key& key) {
+        const auto [node, output, texcoord] = key;
         const graph::Node& source = m_graph.nodes[node];
         const NodeDefinition* def = m_typing.definitions[node];
         Pass pass;
@@ -154,7 +209,7 @@ public:
             const graph::LinkTarget& t = m_typing.link(node, k);
             const ValueType type = m_typing.outputType(static_cast<size_t>(t.node), static_cast<size_t>(t.output));
             if (!in.isFunction()) {
-                const size_t slot = bind(pass, value(static_cast<size_t>(t.node), t.output, texcoord));
+                const size_t slot = bind(pass, known(static_cast<size_t>(t.node), t.output, texcoord));
                 g.nodes.push_back(sourceNode(type, slot));
                 n.setInput(in.name, graph::Link{g.nodes.back().id, "value"});
                 continue;
@@ -162,8 +217,8 @@ public:
             // A function input: its subgraph drawn once per sample, at the sample's coordinate.
             std::vector<std::string>& arguments = options.sampleArguments["n." + in.name];
             for (size_t s = 0; s < in.samples.size(); ++s) {
-                const int at = sampleCoordinate(node, k, s, texcoord);
-                const size_t slot = bind(pass, value(static_cast<size_t>(t.node), t.output, at));
+                const int at = known(node, sampleCode(k, s), texcoord);
+                const size_t slot = bind(pass, known(static_cast<size_t>(t.node), t.output, at));
                 const graph::Coercion c = graph::coercion(type, in.type.fixed);
                 arguments.push_back(std::string(c.prefix) + fetch(slot, type) + std::string(c.suffix));
             }
@@ -171,14 +226,14 @@ public:
         }
         g.nodes.insert(g.nodes.begin(), std::move(n));
         if (output >= 0) g.nodes.push_back(sinkNode(m_typing.outputType(node, static_cast<size_t>(output)), pass.output));
-        return schedule(std::move(pass), g, options, key);
+        return schedule(std::move(pass), g, options);
     }
 
-private:
-    // Sample `sample` of function input `input` of node `node`: the coordinate its subgraph runs at.
-    int sampleCoordinate(size_t node, size_t input, size_t sample, int texcoord) {
-        const auto key = std::make_tuple(node, -2 - static_cast<int>(input * 64 + sample), texcoord);
-        if (auto it = m_values.find(key); it != m_values.end()) return it->second;
+    // A sample's coordinate (sample `code % 64` of function input `code / 64`, code = -2 - slot):
+    // what the function input's subgraph runs at.
+    int buildSample(const Key& key) {
+        const auto [node, slot, texcoord] = key;
+        const size_t input = static_cast<size_t>(-2 - slot) / 64, sample = static_cast<size_t>(-2 - slot) % 64;
         const graph::Node& source = m_graph.nodes[node];
         const NodeDefinition* def = m_typing.definitions[node];
         Pass pass;
@@ -201,13 +256,13 @@ private:
             }
             const graph::LinkTarget& t = m_typing.link(node, k);
             const ValueType type = m_typing.outputType(static_cast<size_t>(t.node), static_cast<size_t>(t.output));
-            const size_t slot = bind(pass, value(static_cast<size_t>(t.node), t.output, texcoord));
-            g.nodes.push_back(sourceNode(type, slot));
+            const size_t bound = bind(pass, known(static_cast<size_t>(t.node), t.output, texcoord));
+            g.nodes.push_back(sourceNode(type, bound));
             n.setInput(in.name, graph::Link{g.nodes.back().id, "value"});
         }
         g.nodes.insert(g.nodes.begin(), std::move(n));
         g.nodes.push_back(sinkNode(ValueType::Vec2, "st"));
-        return schedule(std::move(pass), g, passOptions(), key);
+        return schedule(std::move(pass), g, passOptions());
     }
 
     // A pass's graph before its nodes: the scene and the folder its textures are relative to.
@@ -239,7 +294,7 @@ private:
         return s;
     }
 
-    int schedule(Pass pass, const graph::Graph& g, const Options& options, std::tuple<size_t, int, int> key) {
+    int schedule(Pass pass, const graph::Graph& g, const Options& options) {
         if (m_result.plan.passes.size() >= kMaxPasses) {
             fallback("more than " + std::to_string(kMaxPasses) + " passes");
             return -1;
@@ -260,7 +315,7 @@ private:
         pass.program = std::move(generated.program);
         pass.target = m_result.plan.valueCount++;
         m_result.plan.passes.push_back(std::move(pass));
-        return m_values[key] = m_result.plan.passes.back().target;
+        return m_result.plan.passes.back().target;
     }
 
     void fallback(const std::string& why) {
@@ -271,7 +326,7 @@ private:
     const graph::GraphTyping& m_typing;
     const graph::NodeRegistry& m_types;
     PassPlanResult& m_result;
-    std::map<std::tuple<size_t, int, int>, int> m_values;
+    std::map<Key, int> m_values;  // scheduled values (-1 where a pass could not be made)
 };
 
 }  // namespace

@@ -197,6 +197,19 @@ TEST(PassPlan, ValuesAreFreedAfterTheirLastReaderSoAChainHoldsAFew) {
     EXPECT_LT(megabytes, 256.0);
 }
 
+// A very deep graph is the compiled program's: planning stops at kMaxPasses, with its own stack
+// (a recursion per node overflowed the thread's at 1,000 nodes under AddressSanitizer).
+TEST(PassPlan, AVeryDeepGraphFallsBackWithoutExhaustingTheStack) {
+    std::string nodes = R"({"id": "n0", "type": "constant", "settings": {"type": "float"}, "inputs": {"value": 0.5}})";
+    for (int k = 1; k < 20000; ++k)
+        nodes += R"(, {"id": "n)" + std::to_string(k) + R"(", "type": "sin", "inputs": {"x": {"link": "n)" +
+                 std::to_string(k - 1) + R"(.value"}}})";
+    nodes += R"(, {"id": "out", "type": "output", "inputs": {"color": {"link": "n19999.value"}}})";
+    const codegen::PassPlanResult r = codegen::planPasses(parsed(nodes), NodeRegistry::builtin());
+    EXPECT_FALSE(r.ok());
+    EXPECT_NE(r.fallback.find("more than 2048 passes"), std::string::npos) << r.fallback;
+}
+
 TEST(PassPlan, AnInvalidGraphGivesValidationsErrors) {
     const Graph g = parsed(R"({"id": "a", "type": "add", "inputs": {"a": {"link": "a.value"}}},
         {"id": "out", "type": "output", "inputs": {"color": {"link": "a.value"}}})");
