@@ -79,7 +79,11 @@ Parity evaluatorParity(const graph::Graph& g, int size) {
             if (!mask[static_cast<size_t>(y * size + x)]) continue;
             const auto a = expected->at(x, y), b = evaluated->at(x, y);
             double d = 0.0;
-            for (int c = 0; c < 4; ++c) d = std::max(d, static_cast<double>(std::fabs(a[c] - b[c])));
+            // As an image shows them (the golden images are 8-bit): values past [0, 1], where a
+            // graph's arithmetic overflows, are the same white or black either way.
+            for (int c = 0; c < 4; ++c)
+                d = std::max(d, std::fabs(std::clamp(static_cast<double>(a[c]), 0.0, 1.0) -
+                                          std::clamp(static_cast<double>(b[c]), 0.0, 1.0)));
             ++parity.compared;
             total += d;
             parity.worst = std::max(parity.worst, d);
