@@ -14,6 +14,7 @@
 #include "cli/libraries.h"
 #include "cli/render_command.h"
 #ifdef SHADEGRAPH_HAS_RENDER
+#include "graph/preview.h"
 #include "render/normal_bake.h"
 #endif
 
@@ -77,7 +78,7 @@ int main(int argc, char** argv) {
     renderCmd->add_option("--format", render.format, "image type written into a folder")
         ->check(CLI::IsMember({"png", "jpg", "exr"}));
     renderCmd->add_option("--size", render.size, "image width and height in pixels (default 512)");
-    renderCmd->add_option("--mesh", mesh, "override the preview mesh: sphere, plane, cube, torus");
+    renderCmd->add_option("--mesh", mesh, "override the preview mesh: sphere, plane, cube, torus, or a mesh file (.obj, .gltf, .glb, .ply, .fbx)");
     renderCmd->add_option("--samples", render.samples, "MSAA samples (default 4; 1 for none)");
     renderCmd->add_flag("-q,--quiet", render.quiet, "print only errors");
     renderCmd->add_option("--set", render.overrides,
@@ -153,7 +154,15 @@ int main(int argc, char** argv) {
     }
     if (*renderCmd) {
         cli::useLibraries(libraryFolders);
-        if (!mesh.empty()) render.mesh = mesh;
+        if (!mesh.empty()) {
+            if (graph::isMeshFile(mesh) && !graph::hasMeshFileExtension(mesh)) {
+                std::fprintf(stderr, "error: unknown --mesh \"%s\" (expected one of: sphere, plane, cube, torus, or a mesh "
+                                     "file: .obj, .gltf, .glb, .ply, .fbx)\n", mesh.c_str());
+                return cli::kUsage;
+            }
+            // A file on the command line is relative to where the command runs, not to each graph.
+            render.mesh = graph::isMeshFile(mesh) ? std::filesystem::absolute(mesh).lexically_normal().string() : mesh;
+        }
         render.commandLine.assign(argv, argv + argc);
         return cli::runRender(render);
     }

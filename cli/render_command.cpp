@@ -226,6 +226,8 @@ int renderOne(const Job& job, const RenderArgs& args, const std::vector<graph::O
         const std::vector<graph::Diagnostic> set = graph::applyOverrides(loaded.graph, types, overrides);
         problems.insert(problems.end(), set.begin(), set.end());
     }
+    // Before validation, so that a mesh file named by --mesh must exist like the file's own.
+    if (args.mesh) loaded.graph.preview.mesh = *args.mesh;
     if (loaded.ok() && !graph::hasErrors(problems)) {
         std::vector<graph::Diagnostic> valid = validateWithLibraries(loaded.graph);
         problems.insert(problems.end(), valid.begin(), valid.end());
@@ -233,14 +235,6 @@ int renderOne(const Job& job, const RenderArgs& args, const std::vector<graph::O
     if (loaded.ok() && args.confine) {
         const std::vector<graph::Diagnostic> outside = graph::checkConfinement(loaded.graph, types);
         problems.insert(problems.end(), outside.begin(), outside.end());
-    }
-    if (args.mesh) {
-        const auto& names = graph::meshNames();
-        if (std::find(names.begin(), names.end(), *args.mesh) == names.end()) {
-            std::fprintf(stderr, "error: unknown --mesh \"%s\" (expected one of: sphere, plane, cube, torus)\n", args.mesh->c_str());
-            return kUsage;
-        }
-        loaded.graph.preview.mesh = *args.mesh;
     }
     codegen::Result generated;
     if (!graph::hasErrors(problems)) {
@@ -259,7 +253,8 @@ int renderOne(const Job& job, const RenderArgs& args, const std::vector<graph::O
     settings.detail = loaded.graph.preview.detail == "coarse" ? render::MeshDetail::Coarse : render::MeshDetail::Fine;
     std::string error;
     renderer.setTime(job.frame >= 0 ? static_cast<double>(job.frame) / args.fps : 0.0);
-    auto image = renderer.render(generated.program, loaded.graph.preview, settings, &error);
+    const graph::Preview preview = graph::scenePreview(loaded.graph);
+    auto image = renderer.render(generated.program, preview, settings, &error);
     if (!image) {
         std::fprintf(stderr, "%s: error: %s\n", file.c_str(), error.c_str());
         // Shaders that do not build (custom code the driver refuses) and textures are the graph's.
@@ -267,6 +262,14 @@ int renderOne(const Job& job, const RenderArgs& args, const std::vector<graph::O
     }
     for (const graph::Diagnostic& note : renderer.textures().anisotropyNotes(generated.program.samplers))
         std::fprintf(stderr, "%s: warning: %s\n", file.c_str(), note.message.c_str());
+    const std::vector<std::string> meshWarnings = renderer.meshWarnings(preview.mesh);
+    if (!meshWarnings.empty()) {
+        std::string readers;
+        for (const std::string& id : graph::nodesReadingTexcoord(loaded.graph, types)) readers += (readers.empty() ? "" : ", ") + id;
+        for (const std::string& warning : meshWarnings)
+            std::fprintf(stderr, "%s: warning: %s%s\n", file.c_str(), warning.c_str(),
+                         readers.empty() ? "" : ("; nodes that read (s, t): " + readers).c_str());
+    }
     if (!render::writeImage(target.string(), *image, &error)) {
         std::fprintf(stderr, "%s: error: %s\n", file.c_str(), error.c_str());
         return kSystem;

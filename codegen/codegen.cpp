@@ -769,6 +769,7 @@ private:
         setting("colorspace", s.colorspace);
         setting("anisotropy", s.anisotropy);
         s.resolvedFile = s.file.empty() ? "" : graph::resolvePath(m_graph, s.file).string();
+        s.environment = sampler == kEnvironmentSampler;
         s.unit = static_cast<int>(m_samplers.size());
         m_samplerNames[key] = s.name;
         m_samplers.push_back(std::move(s));

@@ -37,7 +37,11 @@ struct SamplerInfo {
     std::string colorspace = "srgb";
     std::string anisotropy = "1";  // the maximum anisotropy setting: 1, 2, 4, 8 or 16
     int unit = 0;            // texture unit, in order of appearance
+    // A sampler named kEnvironmentSampler is the preview's environment map (graph::Environment),
+    // which the renderer binds; it has no file.
+    bool environment = false;
 };
+constexpr const char* kEnvironmentSampler = "environment_map";
 
 // The samplers' nodes as a message lists them: "a", "b", "c".
 inline std::string quotedSamplerNodes(const std::vector<SamplerInfo>& samplers) {

@@ -31,8 +31,7 @@ namespace {
 constexpr float kSplitter = 5.0f;
 
 bool isImageFile(const std::filesystem::path& path) {
-    std::string ext = path.extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    const std::string ext = graph::lowerExtension(path.string());
     for (const char* image : {".png", ".jpg", ".jpeg", ".tif", ".tiff", ".exr", ".hdr", ".tga", ".bmp"})
         if (ext == image) return true;
     return false;
@@ -66,7 +65,7 @@ constexpr const char* kShortcuts[][2] = {
     {"Ctrl+Z, Ctrl+Shift+Z or Ctrl+Y", "undo, redo"},
     {"Ctrl+N, Ctrl+O, Ctrl+S, Ctrl+Shift+S", "new, open, save, save as"},
     {"drag in the preview, wheel", "orbit the camera, zoom"},
-    {"drop a .json / an image", "open it / add a texture node"},
+    {"drop a .json / an image / a mesh", "open it / add a texture node / show the material on it"},
     {"F1", "this help"},
 };
 
@@ -125,7 +124,7 @@ bool App::rendering() const { return m_preview->rendering() || (m_thumbnailsOn &
 CanvasContext App::canvasContext() const {
     if (inGroup())  // no thumbnails or badges yet: those are of the graph's nodes, by id
         return CanvasContext{m_scopeGraph, *m_scopeTypes, m_scopeTyping, m_noErrors, false,
-                             [](const std::string&) { return ImTextureID(); }, true};
+                             [](const std::string&) { return AtlasImage(); }, true};
     return CanvasContext{m_document.graph(), types(), m_typing, m_preview->nodeErrors(), m_thumbnailsOn,
                          [this](const std::string& id) { return m_thumbnails.get(id); }};
 }
@@ -163,9 +162,17 @@ bool App::frame(SyntheticInput* input, Screenshot* capture) {
     ImGui::SetNextWindowPos(viewport->Pos);
     ImGui::SetNextWindowSize(viewport->Size);
     ImGui::PushStyleVar(ImGuiStyleVar_WindowRounding, 0.0f);
+    // No background: Window::render's clear is it. ImGui's is a blended quad over the whole
+    // window, which llvmpipe shades every frame; its one-pixel border stays.
     ImGui::Begin("shadegraph", nullptr, ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_MenuBar | ImGuiWindowFlags_NoMove |
-                                            ImGuiWindowFlags_NoBringToFrontOnFocus | ImGuiWindowFlags_NoSavedSettings);
+                                            ImGuiWindowFlags_NoBringToFrontOnFocus | ImGuiWindowFlags_NoSavedSettings |
+                                            ImGuiWindowFlags_NoBackground);
     ImGui::PopStyleVar();
+    ImDrawList* backdrop = ImGui::GetWindowDrawList();
+    backdrop->PushClipRectFullScreen();
+    backdrop->AddRect(viewport->Pos, ImVec2(viewport->Pos.x + viewport->Size.x, viewport->Pos.y + viewport->Size.y),
+                      ImGui::GetColorU32(ImGuiCol_Border), 0.0f, 0, ImGui::GetStyle().WindowBorderSize);
+    backdrop->PopClipRect();
     drawMenuBar();
     const float width = ImGui::GetContentRegionAvail().x;
     m_sideWidth = std::clamp(m_sideWidth, 240.0f, std::max(240.0f, width - m_paletteWidth - 300.0f));
@@ -608,10 +615,18 @@ void App::addTextureNode(const std::string& path) {
     m_canvas.select(id);
 }
 
+void App::useMeshFile(const std::string& path) {
+    graph::Preview preview = m_document.graph().preview;
+    preview.mesh = graph::storedPath(m_document.graph(), path);
+    m_document.execute(graph::setPreview(preview));
+    m_status = "preview mesh: " + std::filesystem::path(path).filename().string();
+}
+
 void App::handleDrops() {
     for (const std::string& path : m_window.takeDrops()) {
         if (std::filesystem::path(path).extension() == ".json") openFile(path);
         else if (isImageFile(path)) addTextureNode(path);
+        else if (graph::hasMeshFileExtension(path)) useMeshFile(path);
         else m_status = "cannot use dropped file " + path;
     }
 }

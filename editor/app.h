@@ -85,6 +85,8 @@ private:
     // kIdleWaitSeconds (the file watch and the autosave count time in about that unit). Renders
     // wake the loop when they finish, so an idle editor takes no CPU.
     double nextWait();
+    // Shows the material on a mesh file (dropped on the window): the preview's mesh, one undo step.
+    void useMeshFile(const std::string& path);
     void addTextureNode(const std::string& path);
     void addNodeAtCentre(const graph::NodeDefinition& def);
     void exportGlsl(const std::string& path);

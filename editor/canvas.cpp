@@ -18,13 +18,6 @@ namespace editor {
 
 // [SECTION] Layout and hit testing
 
-struct Canvas::Layouts {
-    std::vector<NodeLayout> nodes;                     // parallel to graph.nodes
-    std::vector<const graph::NodeDefinition*> defs;    // null for unknown types
-    std::vector<std::string> ids;
-    std::map<std::string, size_t> index;
-};
-
 namespace {
 
 ImVec2 add(ImVec2 a, ImVec2 b) { return ImVec2(a.x + b.x, a.y + b.y); }
@@ -66,17 +59,29 @@ void CanvasView::zoomAbout(ImVec2 screen, float newZoom) {
 
 Canvas::Layouts Canvas::layoutAll(const CanvasContext& context) const {
     Layouts layouts;
-    layouts.nodes.reserve(context.graph.nodes.size());
-    for (size_t i = 0; i < context.graph.nodes.size(); ++i) {
-        const graph::Node& node = context.graph.nodes[i];
-        const graph::NodeDefinition* def = context.registry.resolve(node);
-        const bool thumbnail = context.thumbnails && def && !def->outputs.empty() && thumbnailShown(node.id);
-        layouts.nodes.push_back(layoutNode(node, def, thumbnail));
-        layouts.defs.push_back(def);
-        layouts.ids.push_back(node.id);
-        layouts.index[node.id] = i;
-    }
+    layoutAll(context, layouts);
     return layouts;
+}
+
+void Canvas::layoutAll(const CanvasContext& context, Layouts& layouts) const {
+    const std::vector<graph::Node>& nodes = context.graph.nodes;
+    bool sameIds = layouts.ids.size() == nodes.size();
+    for (size_t i = 0; sameIds && i < nodes.size(); ++i) sameIds = layouts.ids[i] == nodes[i].id;
+    if (!sameIds) {
+        layouts.ids.clear();
+        for (const graph::Node& node : nodes) layouts.ids.push_back(node.id);
+        layouts.index.clear();
+        layouts.index.reserve(nodes.size());
+        for (size_t i = 0; i < nodes.size(); ++i) layouts.index[layouts.ids[i]] = i;
+    }
+    layouts.nodes.resize(nodes.size());
+    layouts.defs.resize(nodes.size());
+    for (size_t i = 0; i < nodes.size(); ++i) {
+        const graph::NodeDefinition* def = context.registry.resolve(nodes[i]);
+        const bool thumbnail = context.thumbnails && def && !def->outputs.empty() && thumbnailShown(nodes[i].id);
+        layoutNode(nodes[i], def, thumbnail, layouts.nodes[i]);
+        layouts.defs[i] = def;
+    }
 }
 
 std::optional<Canvas::PinRef> Canvas::hitPin(const Layouts& layouts, ImVec2 grid) const {
@@ -106,8 +111,9 @@ std::optional<Canvas::LinkRef> Canvas::hitLink(const CanvasContext& context, con
         for (const PinLayout& pin : layouts.nodes[i].inputs) {
             const graph::InputValue* value = node.input(pin.name);
             const graph::Link* link = value ? graph::asLink(*value) : nullptr;
-            if (!link || !layouts.index.count(link->node)) continue;
-            const size_t from = layouts.index.at(link->node);
+            const auto source = link ? layouts.index.find(link->node) : layouts.index.end();
+            if (source == layouts.index.end()) continue;
+            const size_t from = source->second;
             const graph::NodeDefinition* def = layouts.defs[from];
             const int out = def ? def->outputIndex(link->output) : -1;
             if (out < 0) continue;
@@ -183,7 +189,8 @@ std::vector<CanvasEdit> Canvas::draw(const CanvasContext& context, ImVec2 size) 
     ImGui::InvisibleButton("canvas", size, ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonMiddle |
                                                ImGuiButtonFlags_MouseButtonRight);
     probe::recordItem("canvas");
-    const Layouts layouts = layoutAll(context);
+    layoutAll(context, m_layouts);
+    const Layouts& layouts = m_layouts;
     applyFrame(layouts, size);
 
     handleMouse(context, layouts, edits);
@@ -199,8 +206,9 @@ std::vector<CanvasEdit> Canvas::draw(const CanvasContext& context, ImVec2 size) 
     drawFrames(context, draw);
     drawLinks(context, layouts, draw);
     m_drawn.clear();
+    AtlasImage solid;
     for (size_t i = 0; i < context.graph.nodes.size(); ++i)
-        if (drawNode(context, layouts, i, draw)) m_drawn.insert(context.graph.nodes[i].id);
+        if (drawNode(context, layouts, i, draw, solid)) m_drawn.insert(context.graph.nodes[i].id);
     drawDragFeedback(context, layouts, draw);
     draw->PopClipRect();
 
@@ -329,7 +337,7 @@ void Canvas::handleMouse(const CanvasContext& context, const Layouts& layouts, s
             for (const auto& [id, index] : layouts.index) {
                 const NodeLayout& layout = layouts.nodes[index];
                 if (layout.max.x >= lo.x && layout.min.x <= hi.x && layout.max.y >= lo.y && layout.min.y <= hi.y)
-                    m_selection.insert(id);
+                    m_selection.insert(std::string(id));
             }
             m_interaction = Interaction::Idle;
         }
@@ -478,7 +486,7 @@ void Canvas::applyFrame(const Layouts& layouts, ImVec2 size) {
     if (m_frameRequest == Frame::None || size.x <= 0.0f || size.y <= 0.0f) return;
     ImVec2 lo(1e30f, 1e30f), hi(-1e30f, -1e30f);
     for (const auto& [id, index] : layouts.index) {
-        if (m_frameRequest == Frame::Selection && !m_selection.count(id)) continue;
+        if (m_frameRequest == Frame::Selection && !m_selection.count(std::string(id))) continue;
         lo = ImVec2(std::min(lo.x, layouts.nodes[index].min.x), std::min(lo.y, layouts.nodes[index].min.y));
         hi = ImVec2(std::max(hi.x, layouts.nodes[index].max.x), std::max(hi.y, layouts.nodes[index].max.y));
     }
@@ -527,9 +535,10 @@ void Canvas::drawLinks(const CanvasContext& context, const Layouts& layouts, ImD
         for (const PinLayout& pin : layouts.nodes[i].inputs) {
             const graph::InputValue* value = node.input(pin.name);
             const graph::Link* link = value ? graph::asLink(*value) : nullptr;
-            if (!link || !layouts.index.count(link->node)) continue;
+            const auto source = link ? layouts.index.find(link->node) : layouts.index.end();
+            if (source == layouts.index.end()) continue;
             if (m_interaction == Interaction::DraggingLink && m_detached && m_detached->node == node.id && m_detached->input == pin.name) continue;
-            const size_t from = layouts.index.at(link->node);
+            const size_t from = source->second;
             const int out = layouts.defs[from] ? layouts.defs[from]->outputIndex(link->output) : -1;
             if (out < 0) continue;
             const ImVec2 p0 = m_view.gridToScreen(layouts.nodes[from].outputs[static_cast<size_t>(out)].pos);
@@ -550,7 +559,7 @@ void Canvas::drawLinks(const CanvasContext& context, const Layouts& layouts, ImD
     }
 }
 
-bool Canvas::drawNode(const CanvasContext& context, const Layouts& layouts, size_t index, ImDrawList* draw) const {
+bool Canvas::drawNode(const CanvasContext& context, const Layouts& layouts, size_t index, ImDrawList* draw, AtlasImage& solid) const {
     const graph::Node& node = context.graph.nodes[index];
     const NodeLayout& layout = layouts.nodes[index];
     const graph::NodeDefinition* def = layouts.defs[index];
@@ -564,7 +573,7 @@ bool Canvas::drawNode(const CanvasContext& context, const Layouts& layouts, size
     // Off screen (with room for the shadow and the error badge): nothing to draw.
     if (!onScreen(add(min, ImVec2(-12, -12)), add(max, ImVec2(12, 12)))) return false;
     if (z < kOverviewZoom) {
-        drawNodeOverview(context, layouts, index, draw);
+        drawNodeOverview(context, layouts, index, draw, solid);
         return true;
     }
     // Zoomed out, the pins' labels are too small to read and most of a node's vertices.
@@ -592,8 +601,8 @@ bool Canvas::drawNode(const CanvasContext& context, const Layouts& layouts, size
     }
     if (layout.hasThumbnail()) {
         const ImVec2 tmin = m_view.gridToScreen(layout.thumbnailMin), tmax = m_view.gridToScreen(layout.thumbnailMax);
-        const ImTextureID texture = context.thumbnail ? context.thumbnail(node.id) : nullptr;
-        if (texture) draw->AddImage(texture, tmin, tmax, ImVec2(0, 1), ImVec2(1, 0));
+        if (const AtlasImage image = context.thumbnail ? context.thumbnail(node.id) : AtlasImage())
+            draw->AddImage(image.texture, tmin, tmax, image.uvMin, image.uvMax);
         else draw->AddRectFilled(tmin, tmax, IM_COL32(30, 30, 30, 255));
     }
 
@@ -647,22 +656,33 @@ bool Canvas::drawNode(const CanvasContext& context, const Layouts& layouts, size
 // Zoomed far out (an overview of a large graph), a node is its box, header and thumbnail: plain
 // rectangles of four vertices each, where the full drawing's rounded corners, outlines, pins and
 // anti-aliased edges take some 150, too small to see at this size and most of a frame on llvmpipe.
-void Canvas::drawNodeOverview(const CanvasContext& context, const Layouts& layouts, size_t index, ImDrawList* draw) const {
+// The rectangles are drawn with the thumbnails' texture (its white texel), so that the nodes on
+// screen are one draw command per atlas page, in their order, rather than two per node.
+void Canvas::drawNodeOverview(const CanvasContext& context, const Layouts& layouts, size_t index, ImDrawList* draw,
+                              AtlasImage& solid) const {
     const graph::Node& node = context.graph.nodes[index];
     const NodeLayout& layout = layouts.nodes[index];
     const graph::NodeDefinition* def = layouts.defs[index];
+    const AtlasImage image = layout.hasThumbnail() && context.thumbnail ? context.thumbnail(node.id) : AtlasImage();
+    if (image) solid = image;
+    const auto rect = [&](ImVec2 lo, ImVec2 hi, ImU32 colour) {
+        if (!solid) {
+            draw->AddRectFilled(lo, hi, colour);
+            return;
+        }
+        draw->PushTextureID(solid.texture);
+        draw->PrimReserve(6, 4);
+        draw->PrimRectUV(lo, hi, solid.white, solid.white, colour);
+        draw->PopTextureID();
+    };
     const ImVec2 min = m_view.gridToScreen(layout.min), max = m_view.gridToScreen(layout.max);
-    draw->AddRectFilled(min, max, node.mute ? IM_COL32(40, 34, 36, 255) : IM_COL32(48, 48, 52, 255));
+    rect(min, max, node.mute ? IM_COL32(40, 34, 36, 255) : IM_COL32(48, 48, 52, 255));
     const ImVec2 headerMax = m_view.gridToScreen(ImVec2(layout.max.x, layout.min.y + kHeaderHeight));
-    draw->AddRectFilled(min, headerMax, node.mute ? IM_COL32(150, 40, 40, 255) : def ? categoryColor(def->category) : IM_COL32(160, 30, 30, 255));
+    rect(min, headerMax, node.mute ? IM_COL32(150, 40, 40, 255) : def ? categoryColor(def->category) : IM_COL32(160, 30, 30, 255));
     if (node.mute) probe::record("canvas/muted/" + node.id, min, max);
     if (m_selection.count(node.id)) draw->AddRect(min, max, IM_COL32(255, 170, 60, 255), 0.0f, 0, 2.0f);
-    if (layout.hasThumbnail()) {
-        const ImVec2 tmin = m_view.gridToScreen(layout.thumbnailMin), tmax = m_view.gridToScreen(layout.thumbnailMax);
-        if (const ImTextureID texture = context.thumbnail ? context.thumbnail(node.id) : nullptr)
-            draw->AddImage(texture, tmin, tmax, ImVec2(0, 1), ImVec2(1, 0));
-    }
-    if (context.errors.count(node.id)) draw->AddRectFilled(ImVec2(max.x - 8, min.y), ImVec2(max.x, min.y + 8), IM_COL32(220, 40, 40, 255));
+    if (image) draw->AddImage(image.texture, m_view.gridToScreen(layout.thumbnailMin), m_view.gridToScreen(layout.thumbnailMax), image.uvMin, image.uvMax);
+    if (context.errors.count(node.id)) rect(ImVec2(max.x - 8, min.y), ImVec2(max.x, min.y + 8), IM_COL32(220, 40, 40, 255));
 }
 
 void Canvas::drawDragFeedback(const CanvasContext& context, const Layouts& layouts, ImDrawList* draw) const {

@@ -14,12 +14,15 @@
 #include <optional>
 #include <set>
 #include <string>
+#include <string_view>
+#include <unordered_map>
 #include <unordered_set>
 #include <utility>
 #include <vector>
 
 #include <imgui.h>
 
+#include "editor/display_texture.h"
 #include "editor/node_layout.h"
 #include "editor/node_search.h"
 #include "graph/commands.h"
@@ -52,8 +55,8 @@ struct CanvasContext {
     const graph::GraphTyping& typing;
     const std::map<std::string, std::string>& errors;  // node id -> compile error text (badges)
     bool thumbnails = true;                             // global switch
-    // The thumbnail of a node, or null while it is not ready.
-    std::function<ImTextureID(const std::string& node)> thumbnail;
+    // The thumbnail of a node, or none while it is not ready.
+    std::function<AtlasImage(const std::string& node)> thumbnail;
     // The graph is a group's nodes (the editor entered the group): no frames there.
     bool inGroup = false;
 };
@@ -107,8 +110,21 @@ private:
         std::string input;
     };
 
-    struct Layouts;
+    struct Layouts {
+        std::vector<NodeLayout> nodes;                   // parallel to graph.nodes
+        std::vector<const graph::NodeDefinition*> defs;  // null for unknown types
+        std::vector<std::string> ids;
+        std::unordered_map<std::string_view, size_t> index;  // views of `ids`
+        // Moved, never copied: a copy's index would view the original's ids.
+        Layouts() = default;
+        Layouts(Layouts&&) = default;
+        Layouts& operator=(Layouts&&) = default;
+        Layouts(const Layouts&) = delete;
+        Layouts& operator=(const Layouts&) = delete;
+    };
     Layouts layoutAll(const CanvasContext& context) const;
+    // The same into `layouts`, reusing its memory; its index is rebuilt only when the ids changed.
+    void layoutAll(const CanvasContext& context, Layouts& layouts) const;
     std::optional<PinRef> hitPin(const Layouts& layouts, ImVec2 grid) const;
     std::optional<std::string> hitNode(const Layouts& layouts, ImVec2 grid) const;
     std::optional<LinkRef> hitLink(const CanvasContext& context, const Layouts& layouts, ImVec2 screen) const;
@@ -129,7 +145,8 @@ private:
     void drawGrid(ImDrawList* draw, ImVec2 size) const;
     void drawFrames(const CanvasContext& context, ImDrawList* draw) const;
     void drawLinks(const CanvasContext& context, const Layouts& layouts, ImDrawList* draw) const;
-    void drawNodeOverview(const CanvasContext& context, const Layouts& layouts, size_t index, ImDrawList* draw) const;
+    // `solid`: the texture plain rectangles are drawn with, the last thumbnail's (kept from node to node).
+    void drawNodeOverview(const CanvasContext& context, const Layouts& layouts, size_t index, ImDrawList* draw, AtlasImage& solid) const;
     // Below this zoom, nodes and links are drawn plainly (drawNodeOverview).
     static constexpr float kOverviewZoom = 0.35f;
     // Whether a screen rectangle meets the canvas's.
@@ -137,10 +154,13 @@ private:
         return max.x >= m_clipMin.x && min.x <= m_clipMax.x && max.y >= m_clipMin.y && min.y <= m_clipMax.y;
     }
     // False when the node is off screen, and nothing was drawn.
-    bool drawNode(const CanvasContext& context, const Layouts& layouts, size_t index, ImDrawList* draw) const;
+    bool drawNode(const CanvasContext& context, const Layouts& layouts, size_t index, ImDrawList* draw, AtlasImage& solid) const;
     void drawDragFeedback(const CanvasContext& context, const Layouts& layouts, ImDrawList* draw) const;
 
     CanvasView m_view;
+    // Laid out again every frame, into the same memory: at 10,000 nodes allocating every node's
+    // pin rows and index entry anew was most of the canvas's CPU.
+    Layouts m_layouts;
     // The canvas's screen rectangle this frame: what lies outside it is not drawn.
     ImVec2 m_clipMin, m_clipMax;
     std::unordered_set<std::string> m_drawn;  // the nodes on screen in the last frame

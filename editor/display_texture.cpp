@@ -1,7 +1,8 @@
-// sRGB encoding pass (one full-screen triangle) and the error checker texture.
+// sRGB encoding pass (one full-screen triangle), the error checker texture and the thumbnails' atlas.
 #include "editor/display_texture.h"
 
 #include <atomic>
+#include <cassert>
 #include <cstdint>
 #include <cstdio>
 #include <vector>
@@ -154,6 +155,76 @@ void DisplayTexture::encode(GLuint linear, int width, int height) {
     glBindVertexArray(0);
     glUseProgram(0);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
+}
+
+ThumbnailAtlas::~ThumbnailAtlas() {
+    if (!m_pages.empty()) glDeleteTextures(static_cast<GLsizei>(m_pages.size()), m_pages.data());
+}
+
+int ThumbnailAtlas::allocate() {
+    if (!m_free.empty()) {
+        const int cell = m_free.back();
+        m_free.pop_back();
+        return cell;
+    }
+    const int cell = static_cast<int>(m_sizes.size());
+    m_sizes.emplace_back(0.0f, 0.0f);
+    if (cell % cellsPerPage() != 0) return cell;
+    // A new page: empty cells, and a white corner past the last column (the rest of the page's
+    // width) for AtlasImage::white.
+    GLuint page = 0;
+    glGenTextures(1, &page);
+    glBindTexture(GL_TEXTURE_2D, page);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, kPageSize, kPageSize, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    const std::vector<std::uint32_t> white(kWhite * kWhite, 0xffffffffu);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+    glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
+    glTexSubImage2D(GL_TEXTURE_2D, 0, kPageSize - kWhite, 0, kWhite, kWhite, GL_RGBA, GL_UNSIGNED_BYTE, white.data());
+    glBindTexture(GL_TEXTURE_2D, 0);
+    m_pages.push_back(page);
+    return cell;
+}
+
+void ThumbnailAtlas::release(int cell) {
+    assert(cell >= 0 && cell < static_cast<int>(m_sizes.size()) && "release() takes a cell allocate() gave");
+    m_sizes[static_cast<size_t>(cell)] = ImVec2(0.0f, 0.0f);
+    m_free.push_back(cell);
+}
+
+void ThumbnailAtlas::upload(int cell, const unsigned char* rgba, int width, int height) {
+    assert(cell >= 0 && cell < static_cast<int>(m_sizes.size()) && "upload() takes a cell allocate() gave");
+    assert(width <= m_cellSize && height <= m_cellSize && "a picture larger than the atlas's cells");
+    ++g_generation;
+    const int index = cell % cellsPerPage();
+    glBindTexture(GL_TEXTURE_2D, m_pages[static_cast<size_t>(cell / cellsPerPage())]);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+    glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
+    glTexSubImage2D(GL_TEXTURE_2D, 0, index % cellsPerRow() * m_cellSize, index / cellsPerRow() * m_cellSize, width,
+                    height, GL_RGBA, GL_UNSIGNED_BYTE, rgba);
+    glBindTexture(GL_TEXTURE_2D, 0);
+    m_sizes[static_cast<size_t>(cell)] = ImVec2(static_cast<float>(width), static_cast<float>(height));
+}
+
+AtlasImage ThumbnailAtlas::image(int cell) const {
+    const ImVec2 size = m_sizes[static_cast<size_t>(cell)];
+    if (size.x <= 0.0f) return {};
+    const int index = cell % cellsPerPage();
+    const float x = static_cast<float>(index % cellsPerRow() * m_cellSize);
+    const float y = static_cast<float>(index / cellsPerRow() * m_cellSize);
+    const float texel = 1.0f / kPageSize;
+    AtlasImage image;
+    const GLuint page = m_pages[static_cast<size_t>(cell / cellsPerPage())];
+    image.texture = reinterpret_cast<ImTextureID>(static_cast<intptr_t>(page));
+    // Half a texel inside the cell, so that linear filtering never reads the neighbours'; rows
+    // are bottom-up, so the top of the picture is its last row.
+    image.uvMin = ImVec2((x + 0.5f) * texel, (y + size.y - 0.5f) * texel);
+    image.uvMax = ImVec2((x + size.x - 0.5f) * texel, (y + 0.5f) * texel);
+    image.white = ImVec2((kPageSize - 2) * texel, 2 * texel);
+    return image;
 }
 
 }  // namespace editor

@@ -34,6 +34,14 @@ void rebaseFiles(graph::Graph& g, const std::filesystem::path& folder) {
             node.setSetting(setting.name, (g.baseDir / file).lexically_normal().lexically_relative(folder).generic_string());
         }
     }
+    // The preview's files too: a mesh file and an environment image.
+    auto rebased = [&](std::string& file) {
+        const std::filesystem::path path = file;
+        if (!file.empty() && !path.is_absolute())
+            file = (g.baseDir / path).lexically_normal().lexically_relative(folder).generic_string();
+    };
+    if (graph::isMeshFile(g.preview.mesh)) rebased(g.preview.mesh);
+    rebased(g.preview.environment.file);
     g.baseDir = folder;
 }
 

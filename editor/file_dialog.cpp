@@ -2,22 +2,14 @@
 #include "editor/file_dialog.h"
 
 #include <algorithm>
-#include <cctype>
+#include <cstdio>
 
 #include <imgui.h>
 #include <imgui_stdlib.h>
 
+#include "graph/preview.h"
+
 namespace editor {
-
-namespace {
-
-std::string lowerExtension(const std::filesystem::path& p) {
-    std::string ext = p.extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-    return ext;
-}
-
-}  // namespace
 
 void FileDialog::open(const std::string& title, const std::filesystem::path& folder, std::vector<std::string> extensions,
                       bool save, const std::string& name) {
@@ -37,7 +29,7 @@ void FileDialog::list() {
     for (const auto& entry : std::filesystem::directory_iterator(m_folder, ec)) {
         if (entry.path().filename().string().rfind('.', 0) == 0) continue;  // hidden
         if (entry.is_directory(ec)) m_folders.push_back(entry.path());
-        else if (m_extensions.empty() || std::count(m_extensions.begin(), m_extensions.end(), lowerExtension(entry.path())))
+        else if (m_extensions.empty() || std::count(m_extensions.begin(), m_extensions.end(), graph::lowerExtension(entry.path().string())))
             m_files.push_back(entry.path());
     }
     std::sort(m_folders.begin(), m_folders.end());
@@ -45,7 +37,11 @@ void FileDialog::list() {
 }
 
 std::optional<std::string> FileDialog::draw() {
-    const std::string id = m_title + "###file_dialog";
+    // The ID after ### is what ImGui keys the popup by: this dialog's own, so that two dialogs
+    // drawn in one window (the preview's mesh and environment files) never share a popup.
+    char key[48];
+    std::snprintf(key, sizeof key, "###file_dialog_%p", static_cast<const void*>(this));
+    const std::string id = m_title + key;
     if (m_requested) {
         ImGui::OpenPopup(id.c_str());
         m_requested = false;

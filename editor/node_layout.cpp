@@ -5,11 +5,19 @@ namespace editor {
 
 NodeLayout layoutNode(const graph::Node& node, const graph::NodeDefinition* def, bool thumbnail) {
     NodeLayout layout;
+    layoutNode(node, def, thumbnail, layout);
+    return layout;
+}
+
+void layoutNode(const graph::Node& node, const graph::NodeDefinition* def, bool thumbnail, NodeLayout& layout) {
     const ImVec2 origin(static_cast<float>(node.pos[0]), static_cast<float>(node.pos[1]));
     layout.min = origin;
     layout.toggleMin = ImVec2(origin.x + kNodeWidth - 20.0f, origin.y + 4.0f);
     layout.toggleMax = ImVec2(origin.x + kNodeWidth - 4.0f, origin.y + kHeaderHeight - 4.0f);
     float y = origin.y + kHeaderHeight;
+    layout.thumbnailMin = layout.thumbnailMax = ImVec2();
+    layout.outputs.clear();
+    layout.inputs.clear();
     if (thumbnail) {
         const float x = origin.x + (kNodeWidth - kThumbnailSize) * 0.5f;
         layout.thumbnailMin = ImVec2(x, y + 4.0f);
@@ -17,13 +25,14 @@ NodeLayout layoutNode(const graph::Node& node, const graph::NodeDefinition* def,
         y += kThumbnailSize + 8.0f;
     }
     if (def) {
+        layout.outputs.reserve(def->outputs.size());
+        layout.inputs.reserve(def->inputs.size());
         for (size_t i = 0; i < def->outputs.size(); ++i, y += kRowHeight)
             layout.outputs.push_back({def->outputs[i].name, static_cast<int>(i), ImVec2(origin.x + kNodeWidth, y + kRowHeight * 0.5f)});
         for (size_t i = 0; i < def->inputs.size(); ++i, y += kRowHeight)
             layout.inputs.push_back({def->inputs[i].name, static_cast<int>(i), ImVec2(origin.x, y + kRowHeight * 0.5f)});
     }
     layout.max = ImVec2(origin.x + kNodeWidth, y + 6.0f);
-    return layout;
 }
 
 }  // namespace editor

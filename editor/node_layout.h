@@ -35,6 +35,8 @@ struct NodeLayout {
 
 // `def` may be null (unknown type): a header only.
 NodeLayout layoutNode(const graph::Node& node, const graph::NodeDefinition* def, bool thumbnail);
+// The same into `layout`, reusing the memory of its pin rows.
+void layoutNode(const graph::Node& node, const graph::NodeDefinition* def, bool thumbnail, NodeLayout& layout);
 
 inline bool contains(ImVec2 min, ImVec2 max, ImVec2 p) { return p.x >= min.x && p.y >= min.y && p.x < max.x && p.y < max.y; }
 

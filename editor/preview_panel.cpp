@@ -13,6 +13,7 @@
 #include "editor/thumbnail_plan.h"
 #include "editor/wake.h"
 #include "graph/commands.h"
+#include "graph/validate.h"
 
 namespace editor {
 
@@ -229,7 +230,7 @@ void PreviewPanel::render(const Document& document, int size) {
     job.kind = RenderKind::Preview;
     job.program = live().program();
     job.evaluation = m_evaluation;  // drawn only if the worker has not built the program yet
-    job.preview = graph.preview;
+    job.preview = graph::scenePreview(graph);
     // Half the size in each direction: a quarter of the fragments. The multisampling stays, since
     // llvmpipe JIT-compiles a shader again for another sample count.
     job.settings = settingsFor(graph, draft ? std::max(64, size / 2) : size, kPreviewSamples);
@@ -314,13 +315,28 @@ void PreviewPanel::drawControls(Document& document) {
     };
 
     ImGui::PushItemWidth(ImGui::GetContentRegionAvail().x * 0.5f);
-    int mesh = 0;
-    const auto& meshes = graph::meshNames();
-    for (size_t i = 0; i < meshes.size(); ++i)
-        if (meshes[i] == preview.mesh) mesh = static_cast<int>(i);
-    const char* meshLabels[] = {"sphere", "plane", "cube", "torus"};
-    if (ImGui::Combo("mesh", &mesh, meshLabels, IM_ARRAYSIZE(meshLabels))) {
-        preview.mesh = meshLabels[mesh];
+    // The built-in meshes, the mesh file in use (by its name), and a way to choose another.
+    const std::string shownMesh = graph::isMeshFile(preview.mesh) ? std::filesystem::path(preview.mesh).filename().string()
+                                                                  : preview.mesh;
+    if (ImGui::BeginCombo("mesh", shownMesh.c_str())) {
+        for (const std::string& name : graph::meshNames()) {
+            if (ImGui::Selectable(name.c_str(), name == preview.mesh)) {
+                preview.mesh = name;
+                edited(true);
+            }
+        }
+        if (graph::isMeshFile(preview.mesh)) ImGui::Selectable(shownMesh.c_str(), true);
+        if (ImGui::Selectable("mesh file...")) {
+            const std::filesystem::path current = graph::isMeshFile(preview.mesh) ? graph::resolvePath(graph, preview.mesh)
+                                                                                  : graph.baseDir / "x";
+            m_meshDialog.open("Choose mesh file", current.parent_path().empty() ? std::filesystem::current_path() : current.parent_path(),
+                              graph::meshFileExtensions(), false);
+        }
+        ImGui::EndCombo();
+    }
+    if (ImGui::IsItemHovered() && graph::isMeshFile(preview.mesh)) ImGui::SetTooltip("%s", preview.mesh.c_str());
+    if (std::optional<std::string> chosen = m_meshDialog.draw()) {
+        preview.mesh = graph::storedPath(graph, *chosen);
         edited(true);
     }
     bool perVertex = graph.shading == graph::Shading::Vertex;
@@ -339,6 +355,39 @@ void PreviewPanel::drawControls(Document& document) {
     ImGui::SameLine();
     edited(ImGui::ColorEdit3("background", background, ImGuiColorEditFlags_NoInputs));
     for (int i = 0; i < 3; ++i) preview.background[i] = fromWidget(background[i]);
+
+    // The environment: light for the environment node, the procedural sky or an HDR/EXR file.
+    graph::Environment& environment = preview.environment;
+    if (ImGui::Checkbox("environment", &environment.enabled)) edited(true);
+    if (environment.enabled) {
+        ImGui::SameLine();
+        const std::string shown = environment.file.empty() ? "procedural sky" : std::filesystem::path(environment.file).filename().string();
+        if (ImGui::Button((shown + "...").c_str())) {
+            const std::filesystem::path current = environment.file.empty() ? graph.baseDir / "x" : graph::resolvePath(graph, environment.file);
+            m_environmentDialog.open("Choose environment image", current.parent_path().empty() ? std::filesystem::current_path() : current.parent_path(),
+                                     {".exr", ".hdr"}, false);
+        }
+        if (ImGui::IsItemHovered()) ImGui::SetTooltip("an equirectangular HDR or EXR image; top row straight up");
+        if (!environment.file.empty()) {
+            ImGui::SameLine();
+            if (ImGui::SmallButton("sky")) {
+                environment.file.clear();
+                edited(true);
+            }
+        }
+        float rotation = float(environment.rotation), intensity = float(environment.intensity);
+        ImGui::SetNextItemWidth(120);
+        edited(ImGui::DragFloat("rotation", &rotation, 1.0f, -180.0f, 180.0f, "%.0f deg"));
+        environment.rotation = fromWidget(rotation);
+        ImGui::SameLine();
+        ImGui::SetNextItemWidth(90);
+        edited(ImGui::DragFloat("intensity##environment", &intensity, 0.01f, 0.0f, 10.0f, "%.2f", ImGuiSliderFlags_AlwaysClamp));
+        environment.intensity = fromWidget(intensity);
+    }
+    if (std::optional<std::string> chosen = m_environmentDialog.draw()) {
+        environment.file = graph::storedPath(graph, *chosen);
+        edited(true);
+    }
 
     for (size_t i = 0; i < preview.lights.size(); ++i) {
         graph::Light& light = preview.lights[i];
@@ -388,7 +437,7 @@ bool PreviewPanel::exportImage(const Document& document, const std::string& path
     RenderJob job;
     job.kind = RenderKind::Export;
     job.program = live().program();
-    job.preview = graph.preview;
+    job.preview = graph::scenePreview(graph);
     job.settings = settingsFor(graph, size, 4);
     job.settings.detail = namedDetail(graph);  // a file to keep: the mesh `shadegraph render` draws
     job.exportPath = path;

@@ -12,6 +12,7 @@
 #include "editor/display_texture.h"
 #include "editor/document.h"
 #include "editor/edit_tracker.h"
+#include "editor/file_dialog.h"
 #include "editor/live_program.h"
 #include "editor/render_worker.h"
 #include "graph/node_registry.h"
@@ -91,6 +92,8 @@ private:
     DisplayTexture m_display;
     DisplayTexture m_checker;
     EditTracker m_edits;
+    FileDialog m_meshDialog;
+    FileDialog m_environmentDialog;
     unsigned long long m_programRevision = ~0ull;
     unsigned long long m_postedRevision = ~0ull;
     int m_postedSize = 0;

@@ -79,6 +79,8 @@ RenderResult renderJob(const RenderJob& job, const codegen::Program& program, co
             result.ok = true;
         }
         result.notes = renderer.textures().anisotropyNotes(program.samplers);
+        for (const std::string& warning : renderer.meshWarnings(job.preview.mesh))
+            result.notes.push_back({graph::Severity::Warning, warning, "", "mesh", "/preview/mesh", ""});
     }
     result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return result;

@@ -6,11 +6,17 @@
 #include "editor/mesh_detail.h"
 #include "editor/node_layout.h"
 #include "editor/thumbnail_plan.h"
+#include "graph/validate.h"
 
 namespace editor {
 
 bool Thumbnails::orphaned(const Entry& entry) {
     return entry.wanted && entry.shownKey != entry.key && entry.postedTicket <= entry.shownTicket;
+}
+
+void Thumbnails::erase(std::map<std::string, Entry>::iterator entry) {
+    if (entry->second.cell >= 0) m_atlas.release(entry->second.cell);
+    m_entries.erase(entry);
 }
 
 void Thumbnails::update(const Document& document, const graph::NodeRegistry& registry,
@@ -21,7 +27,7 @@ void Thumbnails::update(const Document& document, const graph::NodeRegistry& reg
     if (document.generation() != m_generation) {
         m_generation = document.generation();
         m_worker.cancel(RenderKind::Thumbnail);
-        m_entries.clear();
+        while (!m_entries.empty()) erase(m_entries.begin());
         m_staleBefore = m_lastPosted + 1;
         m_revision = ~0ull;
     }
@@ -34,8 +40,8 @@ void Thumbnails::update(const Document& document, const graph::NodeRegistry& reg
         entry.shownKey = result.key;
         entry.ok = result.ok;
         if (!result.ok) continue;
-        if (!entry.texture) entry.texture = std::make_unique<DisplayTexture>();
-        entry.texture->upload(result.rgba.data(), result.width, result.height);
+        if (entry.cell < 0) entry.cell = m_atlas.allocate();
+        m_atlas.upload(entry.cell, result.rgba.data(), result.width, result.height);
     }
     // A picture of a dropped batch may have come after its node went back to an older key (an edit
     // and its undo): ask again for what no batch on its way has.
@@ -58,7 +64,10 @@ void Thumbnails::update(const Document& document, const graph::NodeRegistry& reg
     // its picture at once, and is redrawn only if its key changed meanwhile.
     std::set<std::string> existing;
     for (const graph::Node& node : graph.nodes) existing.insert(node.id);
-    for (auto it = m_entries.begin(); it != m_entries.end();) it = existing.count(it->first) ? std::next(it) : m_entries.erase(it);
+    for (auto it = m_entries.begin(); it != m_entries.end();) {
+        if (existing.count(it->first)) ++it;
+        else erase(it++);
+    }
     std::vector<ThumbnailItem> items = thumbnailKeys(graph, registry, ids);
     std::set<std::string> wantedNow;
     for (auto& [id, entry] : m_entries) entry.wanted = false;
@@ -85,7 +94,7 @@ void Thumbnails::update(const Document& document, const graph::NodeRegistry& reg
     }
     RenderJob job;
     job.kind = RenderKind::Thumbnail;
-    job.preview = graph.preview;
+    job.preview = graph::scenePreview(graph);
     job.settings.width = job.settings.height = static_cast<int>(kThumbnailSize);
     job.settings.detail = thumbnailDetail(graph);
     // The preview's program is drawn with the preview's sample count: llvmpipe JIT-compiles a
@@ -107,10 +116,10 @@ void Thumbnails::update(const Document& document, const graph::NodeRegistry& reg
     }
 }
 
-ImTextureID Thumbnails::get(const std::string& node) const {
+AtlasImage Thumbnails::get(const std::string& node) const {
     auto found = m_entries.find(node);
-    if (found == m_entries.end() || !found->second.ok || !found->second.texture) return nullptr;
-    return found->second.texture->imguiId();
+    if (found == m_entries.end() || !found->second.ok || found->second.cell < 0) return {};
+    return m_atlas.image(found->second.cell);
 }
 
 bool Thumbnails::rendering() const {

@@ -12,6 +12,7 @@
 
 #include "editor/display_texture.h"
 #include "editor/document.h"
+#include "editor/node_layout.h"
 #include "editor/render_worker.h"
 #include "graph/node_registry.h"
 
@@ -20,7 +21,7 @@ namespace editor {
 class Thumbnails {
 public:
     // `worker` outlives it; needs the window's GL context for its whole life.
-    explicit Thumbnails(RenderWorker& worker) : m_worker(worker) {}
+    explicit Thumbnails(RenderWorker& worker) : m_worker(worker), m_atlas(static_cast<int>(kThumbnailSize)) {}
 
     // Takes finished thumbnails, and asks for those of the nodes `wanted` says yes to that are
     // out of date (the worker renders them after the preview, in one batch). `preview`:
@@ -30,8 +31,8 @@ public:
     void update(const Document& document, const graph::NodeRegistry& registry,
                 const std::function<bool(const std::string&)>& wanted, const codegen::Program* preview,
                 std::shared_ptr<const codegen::PassPlan> evaluation = nullptr);
-    // The node's thumbnail, or null if it has none yet (or its cut graph does not compile).
-    ImTextureID get(const std::string& node) const;
+    // The node's thumbnail, or none if it has none yet (or its cut graph does not compile).
+    AtlasImage get(const std::string& node) const;
     // Thumbnails asked for and not received yet.
     bool rendering() const;
 
@@ -42,14 +43,16 @@ private:
         std::string shownKey;   // the key of the picture on show
         unsigned long long postedTicket = 0;
         unsigned long long shownTicket = 0;
-        std::unique_ptr<DisplayTexture> texture;
-        bool ok = false;       // the cut graph generates and its last render succeeded
-        bool wanted = false;   // on screen with its thumbnail on, at the last plan
+        int cell = -1;        // in m_atlas, once it has a picture
+        bool ok = false;      // the cut graph generates and its last render succeeded
+        bool wanted = false;  // on screen with its thumbnail on, at the last plan
     };
     // Its picture is not its key's, and no batch on its way has it.
     static bool orphaned(const Entry& entry);
+    void erase(std::map<std::string, Entry>::iterator entry);
 
     RenderWorker& m_worker;
+    ThumbnailAtlas m_atlas;
     std::map<std::string, Entry> m_entries;
     unsigned long long m_revision = ~0ull;
     unsigned long long m_generation = 0;   // Document::generation() the entries belong to

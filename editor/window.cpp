@@ -184,7 +184,9 @@ bool Window::render(bool force) {
     m_damaged = false;
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     glViewport(0, 0, width, height);
-    glClearColor(0.08f, 0.08f, 0.09f, 1.0f);
+    // The editor's backdrop (App draws its main window without a background): ImGui's dark
+    // WindowBg as it looked blended over this window's earlier clear colour.
+    glClearColor(15.0f / 255.0f, 15.0f / 255.0f, 15.0f / 255.0f, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT);
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
     return true;

@@ -2,6 +2,8 @@
 #include "graph/graph.h"
 
 #include <algorithm>
+#include <cctype>
+#include <filesystem>
 
 namespace graph {
 
@@ -111,6 +113,8 @@ int formatVersionNeeded(const Graph& graph, std::string* feature) {
     for (const Group& g : graph.groups)
         if (g.library.empty()) return needs("groups");
     if (!graph.frames.empty()) return needs("frames");
+    if (isMeshFile(graph.preview.mesh)) return needs("the preview's mesh is a file");
+    if (graph.preview.environment.enabled) return needs("the preview has an environment");
     for (const Node& n : graph.nodes) {
         if (n.mute) return needs("node \"" + n.id + "\" is muted");
         if (!n.frame.empty()) return needs("node \"" + n.id + "\" is in a frame");
@@ -118,6 +122,22 @@ int formatVersionNeeded(const Graph& graph, std::string* feature) {
         if (graph.findGroup(n.type)) return needs("node \"" + n.id + "\" is an instance of group \"" + n.type + "\"");
     }
     return 1;
+}
+
+bool isMeshFile(const std::string& mesh) {
+    const auto& names = meshNames();
+    return std::find(names.begin(), names.end(), mesh) == names.end();
+}
+
+std::string lowerExtension(const std::string& path) {
+    std::string extension = std::filesystem::path(path).extension().string();
+    for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    return extension;
+}
+
+bool hasMeshFileExtension(const std::string& path) {
+    const auto& known = meshFileExtensions();
+    return std::find(known.begin(), known.end(), lowerExtension(path)) != known.end();
 }
 
 }  // namespace graph

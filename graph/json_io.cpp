@@ -94,18 +94,21 @@ public:
     void preview(const Json& j, Preview& p) {
         const std::string path = "/preview";
         if (!j.is_object()) return error(path, "\"preview\" must be an object");
-        checkKeys(j, {"mesh", "detail", "camera", "lights", "background", "model"}, path, "preview");
+        checkKeys(j, {"mesh", "detail", "camera", "lights", "background", "model", "environment"}, path, "preview");
         if (auto it = j.find("detail"); it != j.end()) {
             if (*it == "fine" || *it == "coarse") p.detail = it->get<std::string>();
             else error(path + "/detail", "preview: unknown detail " + shown(*it) + " (expected one of: fine, coarse)", "", "detail");
         }
         if (auto it = j.find("mesh"); it != j.end()) {
-            const auto& names = meshNames();
-            if (!it->is_string() || std::find(names.begin(), names.end(), it->get<std::string>()) == names.end())
-                error(path + "/mesh", "preview: unknown mesh " + shown(*it) + " (expected one of: sphere, plane, cube, torus)",
+            const std::string mesh = it->is_string() ? it->get<std::string>() : "";
+            if (!it->is_string() || (isMeshFile(mesh) && !hasMeshFileExtension(mesh))) {
+                error(path + "/mesh", "preview: unknown mesh " + shown(*it) +
+                          " (expected one of: sphere, plane, cube, torus, or a mesh file: .obj, .gltf, .glb, .ply, .fbx)",
                       "", "mesh");
-            else
-                p.mesh = it->get<std::string>();
+            } else {
+                if (isMeshFile(mesh)) needsVersion2(path + "/mesh", "preview: a mesh file", "", "mesh");
+                p.mesh = mesh;
+            }
         }
         if (auto it = j.find("camera"); it != j.end()) {
             if (!it->is_object()) {
@@ -131,6 +134,7 @@ public:
             }
         }
         if (j.contains("background")) vec3(j, "background", p.background, path, "preview");
+        if (auto it = j.find("environment"); it != j.end()) environment(*it, p.environment);
         if (auto it = j.find("model"); it != j.end()) {
             if (!it->is_object()) {
                 error(path + "/model", "preview: \"model\" must be an object", "", "model");
@@ -140,6 +144,23 @@ public:
                 vec3(*it, "rotation", p.model.rotation, path + "/model", "model");
             }
         }
+    }
+
+    void environment(const Json& j, Environment& e) {
+        const std::string path = "/preview/environment";
+        needsVersion2(path, "preview: \"environment\"", "", "environment");
+        if (!j.is_object()) return error(path, "preview: \"environment\" must be an object", "", "environment");
+        // "background" (showing the environment behind the mesh) is in DESIGN.md's contract but
+        // not drawn yet: refused by name rather than ignored.
+        checkKeys(j, {"file", "rotation", "intensity"}, path, "environment");
+        e.enabled = true;
+        if (auto it = j.find("file"); it != j.end()) {
+            if (it->is_string() && !it->get<std::string>().empty()) e.file = it->get<std::string>();
+            else error(path + "/file", "environment: \"file\" must name an image (HDR or EXR)", "", "file");
+        }
+        number(j, "rotation", e.rotation, path, "environment");
+        number(j, "intensity", e.intensity, path, "environment");
+        if (e.intensity < 0) error(path + "/intensity", "environment: \"intensity\" must not be negative", "", "intensity");
     }
 
     Light light(const Json& j, const std::string& path) {
@@ -686,6 +707,13 @@ std::string serializeGraph(const Graph& g) {
     p["background"] = toJson(g.preview.background);
     if (g.preview.model.scale != Vec3d{1, 1, 1} || g.preview.model.rotation != Vec3d{0, 0, 0})
         p["model"] = {{"scale", toJson(g.preview.model.scale)}, {"rotation", toJson(g.preview.model.rotation)}};
+    if (g.preview.environment.enabled) {
+        Json e = Json::object();
+        if (!g.preview.environment.file.empty()) e["file"] = g.preview.environment.file;
+        if (g.preview.environment.rotation != 0) e["rotation"] = g.preview.environment.rotation;
+        if (g.preview.environment.intensity != 1) e["intensity"] = g.preview.environment.intensity;
+        p["environment"] = e;
+    }
     j["preview"] = p;
     if (std::any_of(g.groups.begin(), g.groups.end(), [](const Group& group) { return group.library.empty(); })) {
         Json groups = Json::object();

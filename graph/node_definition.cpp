@@ -20,6 +20,10 @@ const std::vector<ContextValue>& contextValues() {
         {"normal", "sg_normal", ValueType::Vec3},       {"tangent", "sg_tangent", ValueType::Vec3},
         {"bitangent", "sg_bitangent", ValueType::Vec3}, {"view_dir", "sg_view_dir", ValueType::Vec3},
         {"time", "u_time", ValueType::Float},
+        // The ray from the camera to the point (eye space: the camera is at the origin).
+        {"view_ray", "(-sg_view_dir)", ValueType::Vec3},
+        // The view ray mirrored about the normal: what a mirror shows.
+        {"reflection", "reflect(-sg_view_dir, sg_normal)", ValueType::Vec3},
     };
     return values;
 }

@@ -35,18 +35,47 @@ struct ModelTransform {
     Vec3d rotation{0.0, 0.0, 0.0};  // degrees about X, then Y, then Z
 };
 
+// The built-in meshes.
 inline const std::vector<std::string>& meshNames() {
     static const std::vector<std::string> names = {"sphere", "plane", "cube", "torus"};
     return names;
 }
 
+// The mesh files the preview reads (through Assimp), by extension in lower case.
+inline const std::vector<std::string>& meshFileExtensions() {
+    static const std::vector<std::string> extensions = {".obj", ".gltf", ".glb", ".ply", ".fbx"};
+    return extensions;
+}
+
+// A preview.mesh that is not a built-in name is a mesh file's path (a version 2 feature).
+bool isMeshFile(const std::string& mesh);
+// The file's extension in lower case, with its dot (".obj"); "" if none.
+std::string lowerExtension(const std::string& path);
+// Whether `path` ends in one of meshFileExtensions(), in any case.
+bool hasMeshFileExtension(const std::string& path);
+
+// Light from all around (DESIGN.md, "Meshes and environment light"): an equirectangular image
+// whose top row is straight up (+Y) and whose centre column looks along -Z, or with no file the
+// procedural sky the renderer makes. Format version 2.
+struct Environment {
+    bool enabled = false;
+    std::string file;        // "" for the procedural sky; else relative to the graph's folder
+    double rotation = 0.0;   // degrees about +Y
+    double intensity = 1.0;  // scales its radiance
+    bool operator==(const Environment& o) const {
+        return enabled == o.enabled && file == o.file && rotation == o.rotation && intensity == o.intensity;
+    }
+    bool operator!=(const Environment& o) const { return !(*this == o); }
+};
+
 struct Preview {
-    std::string mesh = "sphere";
+    std::string mesh = "sphere";  // a built-in name, or a mesh file relative to the graph's folder
     std::string detail = "fine";  // mesh tessellation: "fine", or "coarse" to show per-vertex shading
     Camera camera;
     std::vector<Light> lights{Light{}};
     Vec3d background{0.1, 0.1, 0.12};
     ModelTransform model;
+    Environment environment;
 };
 
 }  // namespace graph

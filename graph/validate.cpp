@@ -464,16 +464,35 @@ std::vector<Diagnostic> checkConfinement(const Graph& graph, const NodeRegistry&
         if (g.library.empty())
             for (size_t i = 0; i < g.nodes.size(); ++i)
                 nodes.emplace_back(&g.nodes[i], paths.at(g.name) + "/" + g.nodes[i].id, "/groups/" + g.name + "/nodes/" + std::to_string(i));
+    auto outside = [&](const std::string& file) {
+        const std::filesystem::path real = std::filesystem::weakly_canonical(resolvePath(graph, file), ec);
+        const std::filesystem::path inside = real.lexically_relative(folder);
+        return ec || inside.empty() || *inside.begin() == "..";
+    };
+    if (isMeshFile(graph.preview.mesh) && outside(graph.preview.mesh)) {
+        Diagnostic d;
+        d.field = "mesh";
+        d.path = "/preview/mesh";
+        d.message = "preview: mesh file \"" + graph.preview.mesh + "\" is outside the graph's folder " + folder.string() +
+                    " (refused by --confine)";
+        out.push_back(std::move(d));
+    }
+    const Environment& environment = graph.preview.environment;
+    if (environment.enabled && !environment.file.empty() && outside(environment.file)) {
+        Diagnostic d;
+        d.field = "file";
+        d.path = "/preview/environment/file";
+        d.message = "preview: environment file \"" + environment.file + "\" is outside the graph's folder " + folder.string() +
+                    " (refused by --confine)";
+        out.push_back(std::move(d));
+    }
     for (const auto& [node, id, at] : nodes) {
         const Node& n = *node;
         const NodeDefinition* def = registry.resolve(n);
         if (!def) continue;
         for (const SettingDef& s : def->settings) {
             const std::string file = s.kind == SettingDef::Kind::File ? settingValue(n, s) : "";
-            if (file.empty()) continue;
-            const std::filesystem::path real = std::filesystem::weakly_canonical(resolvePath(graph, file), ec);
-            const std::filesystem::path inside = real.lexically_relative(folder);
-            if (!ec && !inside.empty() && *inside.begin() != "..") continue;
+            if (file.empty() || !outside(file)) continue;
             Diagnostic d;
             d.node = id;
             d.field = s.name;
@@ -674,12 +693,65 @@ std::vector<Diagnostic> validateGraph(const Graph& graph, const NodeRegistry& re
                                       bool checkFiles) {
     GraphTyping local;
     GraphTyping& result = typing ? *typing : local;
-    if (graph.groups.empty()) return Validator(graph, withoutGroups(registry), checkFiles, result).run();
-    std::shared_ptr<const NodeRegistry> types = registryWithGroups(graph, registry);
-    std::vector<Diagnostic> diagnostics = Validator(graph, *types, checkFiles, result).run();
-    result.types = types;  // the instances' definitions live there
-    checkGroups(graph, withoutGroups(registry), *types, checkFiles, diagnostics);
+    std::vector<Diagnostic> diagnostics;
+    if (graph.groups.empty()) {
+        diagnostics = Validator(graph, withoutGroups(registry), checkFiles, result).run();
+    } else {
+        std::shared_ptr<const NodeRegistry> types = registryWithGroups(graph, registry);
+        diagnostics = Validator(graph, *types, checkFiles, result).run();
+        result.types = types;  // the instances' definitions live there
+        checkGroups(graph, withoutGroups(registry), *types, checkFiles, diagnostics);
+    }
+    std::error_code ec;
+    if (checkFiles && isMeshFile(graph.preview.mesh) &&
+        !std::filesystem::is_regular_file(resolvePath(graph, graph.preview.mesh), ec)) {
+        Diagnostic d;
+        d.field = "mesh";
+        d.path = "/preview/mesh";
+        d.message = "preview: mesh file not found: " + resolvePath(graph, graph.preview.mesh).string();
+        diagnostics.push_back(std::move(d));
+    }
+    const Environment& environment = graph.preview.environment;
+    if (checkFiles && environment.enabled && !environment.file.empty() &&
+        !std::filesystem::is_regular_file(resolvePath(graph, environment.file), ec)) {
+        Diagnostic d;
+        d.field = "file";
+        d.path = "/preview/environment/file";
+        d.message = "preview: environment file not found: " + resolvePath(graph, environment.file).string();
+        diagnostics.push_back(std::move(d));
+    }
     return diagnostics;
+}
+
+std::vector<std::string> nodesReadingTexcoord(const Graph& graph, const NodeRegistry& registry) {
+    const auto reads = [&](const Node& n) {
+        const NodeDefinition* def = registry.resolve(n);
+        if (!def) return false;
+        const std::string context = "{{@texcoord}}";
+        for (const InputDef& in : def->inputs) {
+            const InputValue* value = n.input(in.name);
+            if (in.contextDefault == "texcoord" && !value) return true;
+            for (const std::string& sample : in.samples)
+                if (sample.find(context) != std::string::npos) return true;
+        }
+        for (const OutputDef& out : def->outputs)
+            if (out.expr.find(context) != std::string::npos) return true;
+        return false;
+    };
+    std::vector<std::string> ids;
+    for (const Node& n : graph.nodes)
+        if (reads(n)) ids.push_back(n.id);
+    for (const Group& g : graph.groups)
+        for (const Node& n : g.nodes)
+            if (reads(n)) ids.push_back(g.name + "/" + n.id);
+    return ids;
+}
+
+Preview scenePreview(const Graph& graph) {
+    Preview preview = graph.preview;
+    if (isMeshFile(preview.mesh)) preview.mesh = resolvePath(graph, preview.mesh).string();
+    if (!preview.environment.file.empty()) preview.environment.file = resolvePath(graph, preview.environment.file).string();
+    return preview;
 }
 
 }  // namespace graph

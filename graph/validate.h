@@ -78,7 +78,8 @@ struct GraphTyping {
 // group's nodes (as a graph of their own, ending in one group_output), named through instances
 // ("skin/n"). Never throws.
 // If `typing` is given it is overwritten with what validation resolved (see GraphTyping).
-// With `checkFiles`, file settings (textures) must name files that exist, relative to graph.baseDir.
+// With `checkFiles`, file settings (textures) and a preview mesh file must name files that exist,
+// relative to graph.baseDir.
 std::vector<Diagnostic> validateGraph(const Graph& graph, const NodeRegistry& registry,
                                       GraphTyping* typing = nullptr, bool checkFiles = true);
 
@@ -89,7 +90,16 @@ ValueType resolveSettingType(const Node& node, const NodeDefinition& def, const 
 // A file named in the graph, resolved against the graph's folder.
 std::filesystem::path resolvePath(const Graph& graph, const std::string& file);
 
-// For graphs from elsewhere (render --confine): every file a node names must resolve, symbolic
+// The graph's preview as the renderer takes it: a mesh file's path resolved against the graph's
+// folder (the renderer knows no graph), a built-in mesh as it is.
+Preview scenePreview(const Graph& graph);
+
+// The nodes that read the mesh's texture coordinate (s, t) (an input left to its @texcoord
+// default, an expression or a function input's samples over it): what a mesh without texture
+// coordinates spoils. Ids of the graph's nodes, then "group/id" for its groups' nodes.
+std::vector<std::string> nodesReadingTexcoord(const Graph& graph, const NodeRegistry& registry);
+
+// For graphs from elsewhere (render --confine): every file a node or the preview's mesh names must resolve, symbolic
 // links followed, to somewhere under the graph's folder; each one that does not is an error
 // naming the node, the setting and the path as written.
 std::vector<Diagnostic> checkConfinement(const Graph& graph, const NodeRegistry& registry);

@@ -75,4 +75,12 @@ EyeLights eyeSpaceLights(const std::vector<graph::Light>& lights, const glm::mat
     return eye;
 }
 
+glm::mat3 environmentFromEye(const graph::Camera& camera, double rotation) {
+    const glm::mat3 worldFromEye = glm::transpose(glm::mat3(viewMatrix(camera)));
+    const float a = glm::radians(static_cast<float>(-rotation));
+    // Column-major: rotation about +Y by a.
+    const glm::mat3 turn(std::cos(a), 0.0f, -std::sin(a), 0.0f, 1.0f, 0.0f, std::sin(a), 0.0f, std::cos(a));
+    return turn * worldFromEye;
+}
+
 }  // namespace render

@@ -29,6 +29,10 @@ glm::mat4 modelMatrix(const graph::ModelTransform& model);
 // perpendicular to surfaces under non-uniform scale.
 glm::mat3 normalMatrix(const glm::mat4& modelView);
 
+// Eye space to an environment map's frame: the view's inverse rotation, then the map turned by
+// `rotation` degrees about +Y (so the picture on the map turns that way around the scene).
+glm::mat3 environmentFromEye(const graph::Camera& camera, double rotation);
+
 // The scene's lights as the uniforms of shaders/lib/scene.glsl expect them, in eye space.
 constexpr int kMaxLights = 4;  // SG_MAX_LIGHTS
 struct EyeLights {

@@ -156,10 +156,13 @@ GLuint Evaluator::takeValueTexture() {
 }
 
 bool Evaluator::ensureGBuffer(const graph::Preview& preview, const RenderSettings& settings, std::string* error) {
-    const std::string key = sceneKey(preview, settings);
-    if (key == m_gbufferKey) return true;
+    // The mesh first: a mesh file changed on disk is a new GpuMesh, so a new scene.
     const GpuMesh* mesh = m_renderer.mesh(preview.mesh, settings.detail, error);
     if (!mesh) return false;
+    char address[32];
+    std::snprintf(address, sizeof address, "|%p", static_cast<const void*>(mesh));
+    const std::string key = sceneKey(preview, settings) + address;
+    if (key == m_gbufferKey) return true;
     if (settings.width != m_width || settings.height != m_height) {
         releaseTextures();
         m_width = settings.width;
@@ -283,8 +286,7 @@ bool Evaluator::draw(const codegen::PassPlan& plan, const graph::Preview& previe
         glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, target, 0);
         setUniforms(program, pass.program);
         setSceneUniforms(program, preview, aspect, m_renderer.time());
-        for (const codegen::SamplerInfo& sampler : pass.program.samplers)
-            if (!m_renderer.textures().bind(sampler, error)) ok = false;
+        if (!m_renderer.bindSamplers(program, pass.program, preview, error)) ok = false;
         bindUnit(program, "sg_gbuffer_position", kGBufferUnit, m_gbuffer[static_cast<int>(GBufferTarget::Position)]);
         bindUnit(program, "sg_gbuffer_normal", kGBufferUnit + 1, m_gbuffer[static_cast<int>(GBufferTarget::Normal)]);
         bindUnit(program, "sg_gbuffer_tangent", kGBufferUnit + 2, m_gbuffer[static_cast<int>(GBufferTarget::Tangent)]);

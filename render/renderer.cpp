@@ -9,7 +9,9 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include "render/camera.h"
+#include "render/environment_map.h"
 #include "render/mesh.h"
+#include "render/mesh_file.h"
 #include "render/set_error.h"
 
 namespace render {
@@ -38,9 +40,18 @@ void setSceneUniforms(GLuint program, const graph::Preview& preview, float aspec
     glUniform3fv(location(program, "u_light_color"), kMaxLights, glm::value_ptr(lights.color[0]));
     glUniform3fv(location(program, "u_light_attenuation"), kMaxLights, glm::value_ptr(lights.attenuation[0]));
     glUniform2fv(location(program, "u_light_spot"), kMaxLights, glm::value_ptr(lights.spot[0]));
+
+    const graph::Environment& environment = preview.environment;
+    const glm::mat3 fromEye = environmentFromEye(preview.camera, environment.rotation);
+    glUniformMatrix3fv(location(program, "u_environment_from_eye"), 1, GL_FALSE, glm::value_ptr(fromEye));
+    glUniform1f(location(program, "u_environment_intensity"),
+                environment.enabled ? static_cast<float>(environment.intensity) : 0.0f);
 }
 
-Renderer::~Renderer() { releaseTargets(); }
+Renderer::~Renderer() {
+    releaseTargets();
+    for (auto& [file, entry] : m_environments) glDeleteTextures(1, &entry.texture);
+}
 
 void Renderer::releaseTargets() {
     if (m_msaaFbo) glDeleteFramebuffers(1, &m_msaaFbo);
@@ -98,6 +109,22 @@ bool Renderer::ensureTargets(int width, int height, int samples, std::string* er
 }
 
 const GpuMesh* Renderer::mesh(const std::string& name, MeshDetail detail, std::string* error) {
+    if (graph::isMeshFile(name) && graph::hasMeshFileExtension(name)) {
+        std::error_code ec;
+        const auto modified = std::filesystem::last_write_time(name, ec);
+        const std::uintmax_t bytes = ec ? 0 : std::filesystem::file_size(name, ec);
+        auto found = m_meshFiles.find(name);
+        if (found != m_meshFiles.end() && !ec && found->second.modified == modified && found->second.bytes == bytes)
+            return found->second.mesh.get();
+        std::optional<MeshFile> file = loadMeshFile(name, error);
+        if (!file) return nullptr;
+        // The new mesh is made while the old one lives, so its address differs from the last one
+        // (the evaluator's G-buffer is keyed by it).
+        MeshFileEntry entry{std::make_unique<GpuMesh>(file->mesh), modified, bytes, std::move(file->warnings)};
+        MeshFileEntry& kept = m_meshFiles[name];
+        kept = std::move(entry);
+        return kept.mesh.get();
+    }
     auto key = std::make_pair(name, detail);
     auto found = m_meshes.find(key);
     if (found != m_meshes.end()) return found->second.get();
@@ -109,6 +136,64 @@ const GpuMesh* Renderer::mesh(const std::string& name, MeshDetail detail, std::s
     if (!cpu) return nullptr;
     auto gpu = std::make_unique<GpuMesh>(*cpu);
     return m_meshes.emplace(std::move(key), std::move(gpu)).first->second.get();
+}
+
+std::vector<std::string> Renderer::meshWarnings(const std::string& name) const {
+    auto found = m_meshFiles.find(name);
+    return found == m_meshFiles.end() ? std::vector<std::string>{} : found->second.warnings;
+}
+
+bool Renderer::bindEnvironment(const graph::Environment& environment, int unit, std::string* error) {
+    const std::string file = environment.enabled ? environment.file : "";
+    std::error_code ec;
+    const auto modified = file.empty() ? std::filesystem::file_time_type{} : std::filesystem::last_write_time(file, ec);
+    auto found = m_environments.find(file);
+    if (found == m_environments.end() || found->second.modified != modified) {
+        std::optional<Image> image = file.empty() ? makeProceduralSky() : readEnvironmentFile(file, error);
+        if (!image) return false;
+        GLint maxSize = 0;
+        glGetIntegerv(GL_MAX_TEXTURE_SIZE, &maxSize);
+        if (image->width > maxSize || image->height > maxSize) {
+            setError(error, "environment file " + file + ": " + std::to_string(image->width) + "x" +
+                                std::to_string(image->height) + " is larger than this GL's " + std::to_string(maxSize) +
+                                " texels a side");
+            return false;
+        }
+        EnvironmentEntry& entry = m_environments[file];
+        if (!entry.texture) glGenTextures(1, &entry.texture);
+        entry.modified = modified;
+        glActiveTexture(GL_TEXTURE0 + static_cast<GLenum>(unit));
+        glBindTexture(GL_TEXTURE_2D, entry.texture);
+        // Rows top-down as GL's t = 0 first, so t = 0 is straight up as the GLSL lookup expects.
+        // 32-bit floats: a real sun is brighter than half floats' 65504, which would become Inf
+        // and spread through every MIP level.
+        glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, image->width, image->height, 0, GL_RGBA, GL_FLOAT, image->pixels.data());
+        // The box-filtered MIP chain of linear radiance is what `blur` picks from.
+        glGenerateMipmap(GL_TEXTURE_2D);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+        entry.levels = 1 + static_cast<int>(std::floor(std::log2(static_cast<double>(std::max(image->width, image->height)))));
+        found = m_environments.find(file);
+    }
+    glActiveTexture(GL_TEXTURE0 + static_cast<GLenum>(unit));
+    glBindTexture(GL_TEXTURE_2D, found->second.texture);
+    glBindSampler(static_cast<GLuint>(unit), 0);
+    glActiveTexture(GL_TEXTURE0);  // as TextureCache::bind leaves it
+    m_environmentLevels = found->second.levels;
+    return true;
+}
+
+bool Renderer::bindSamplers(GLuint glProgram, const codegen::Program& program, const graph::Preview& preview,
+                            std::string* error) {
+    for (const codegen::SamplerInfo& sampler : program.samplers) {
+        const bool bound = sampler.environment ? bindEnvironment(preview.environment, sampler.unit, error)
+                                               : m_textures.bind(sampler, error);
+        if (!bound) return false;
+    }
+    glUniform1f(glGetUniformLocation(glProgram, "u_environment_levels"), static_cast<float>(m_environmentLevels));
+    return true;
 }
 
 int Renderer::maxSamples() {
@@ -161,11 +246,10 @@ bool Renderer::drawTiles(const codegen::Program& program, const graph::Preview& 
     m_graphsFault = false;
     if (!ensureTargets(width, height, samples, error)) return false;
     m_textures.beginDraw();
-    for (const codegen::SamplerInfo& sampler : program.samplers) {
-        if (!m_textures.bind(sampler, error)) {
-            m_graphsFault = true;
-            return false;
-        }
+    glUseProgram(glProgram);
+    if (!bindSamplers(glProgram, program, preview, error)) {
+        m_graphsFault = true;
+        return false;
     }
 
     glBindFramebuffer(GL_FRAMEBUFFER, m_msaaFbo);

@@ -1,6 +1,8 @@
 // Offscreen preview rendering of a codegen Program in a graph::Preview scene, read back as linear floats.
 #pragma once
 
+#include <cstdint>
+#include <filesystem>
 #include <map>
 #include <memory>
 #include <optional>
@@ -70,7 +72,20 @@ public:
     GLuint resolvedTexture() const { return m_resolveColor; }
 
     // The preview mesh `name` at `detail`, uploaded on first use; null with *error if unknown.
+    // A name that is not built in is a mesh file's path (graph::scenePreview resolves it): read
+    // once, and again when the file changes on disk; `detail` does not apply to it.
     const GpuMesh* mesh(const std::string& name, MeshDetail detail, std::string* error);
+    // What reading the mesh file `name` warned about (no texture coordinates, say); empty for
+    // built-in meshes and files not read yet.
+    std::vector<std::string> meshWarnings(const std::string& name) const;
+
+    // Binds the preview's environment map (the procedural sky when `environment` names no file,
+    // or is off: its light is then zero) to texture `unit`; read once per file, and again when the
+    // file changes. False with *error if the file cannot be read.
+    bool bindEnvironment(const graph::Environment& environment, int unit, std::string* error);
+    // Binds every sampler of `program` for a draw: its textures, and the environment map; sets
+    // u_environment_levels in `glProgram` (in use).
+    bool bindSamplers(GLuint glProgram, const codegen::Program& program, const graph::Preview& preview, std::string* error);
 
     // Seconds fed to u_time.
     void setTime(double seconds) { m_time = seconds; }
@@ -95,6 +110,20 @@ private:
     ProgramCache m_programs;
     TextureCache m_textures;
     std::map<std::pair<std::string, MeshDetail>, std::unique_ptr<GpuMesh>> m_meshes;
+    struct MeshFileEntry {
+        std::unique_ptr<GpuMesh> mesh;
+        std::filesystem::file_time_type modified;
+        std::uintmax_t bytes = 0;
+        std::vector<std::string> warnings;
+    };
+    std::map<std::string, MeshFileEntry> m_meshFiles;
+    struct EnvironmentEntry {
+        GLuint texture = 0;
+        int levels = 1;
+        std::filesystem::file_time_type modified;
+    };
+    std::map<std::string, EnvironmentEntry> m_environments;  // by file; "" the procedural sky
+    int m_environmentLevels = 1;  // of the map bound last
     double m_time = 0.0;
     bool m_graphsFault = false;
 

@@ -8,9 +8,11 @@
 #include <memory>
 #include <string>
 
+#include <time.h>
 #include <unistd.h>
 
 #include <benchmark/benchmark.h>
+#include <imgui.h>
 
 #include "editor/app.h"
 #include "editor/window.h"
@@ -21,6 +23,20 @@
 namespace {
 
 namespace fs = std::filesystem;
+
+double processCpuMs() {
+    timespec t{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+    return static_cast<double>(t.tv_sec) * 1e3 + static_cast<double>(t.tv_nsec) * 1e-6;
+}
+
+// The last frame's ImGui draw commands: one glDrawElements each, llvmpipe's cost per call.
+size_t drawCommands() {
+    const ImDrawData* data = ImGui::GetDrawData();
+    size_t count = 0;
+    for (int i = 0; data && i < data->CmdListsCount; ++i) count += static_cast<size_t>(data->CmdLists[i]->CmdBuffer.Size);
+    return count;
+}
 
 void CanvasFrameGl(benchmark::State& state) {
     const fs::path dir = fs::temp_directory_path() / ("shadegraph_canvas_bench_" + std::to_string(::getpid()));
@@ -51,14 +67,21 @@ void CanvasFrameGl(benchmark::State& state) {
         input.buttons[2] = true;  // the middle button pans
         ui.frames(1);
         int frame = 0;
+        size_t commands = 0;
+        const double cpuStart = processCpuMs();
         for (auto _ : state) {
             // Back and forth by 40 px: every frame a new picture, the same nodes on average.
             const float dx = static_cast<float>((frame++ % 20) < 10 ? 4 : -4);
             input.mouse = ImVec2(input.mouse.x + dx, input.mouse.y);
             app.frame(&input);
+            commands = drawCommands();
         }
         input.buttons[2] = false;
         ui.frames(1);
+        // Every thread's CPU (llvmpipe's rasterizer threads, the worker's while it still draws
+        // thumbnails): a measure that a busy machine spoils less than time.
+        state.counters["process_cpu_ms"] = (processCpuMs() - cpuStart) / static_cast<double>(state.iterations());
+        state.counters["draw_cmds"] = static_cast<double>(commands);  // GL draw calls a frame
         state.counters["rendering"] = app.rendering() ? 1 : 0;  // the worker still had thumbnails to draw
     }
     window.reset();

@@ -272,6 +272,67 @@ TEST(Cli, RenderConfineRefusesFilesOutsideTheGraphsFolder) {
     fs::remove_all(dir);
 }
 
+TEST(Cli, RenderShowsAGraphOnAMeshFileAndRefusesBadOnes) {
+    namespace fs = std::filesystem;
+    const fs::path dir = fs::temp_directory_path() / ("sg_cli_mesh_" + std::to_string(::getpid()));
+    fs::remove_all(dir);
+    fs::create_directories(dir / "models");
+    // A unit quad, once with texture coordinates and once without, and an OBJ that points past its vertices.
+    std::ofstream(dir / "models" / "quad.obj") << "v -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\n"
+                                                  "vt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\nf 1/1 2/2 3/3 4/4\n";
+    std::ofstream(dir / "models" / "bare.obj") << "v -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\nf 1 2 3 4\n";
+    std::ofstream(dir / "models" / "broken.obj") << "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 7\n";
+    auto graphOn = [&](const std::string& name, int version, const std::string& mesh) {
+        const nlohmann::json graph = {
+            {"format", "shadegraph"},
+            {"version", version},
+            {"preview", {{"mesh", mesh}}},
+            {"nodes",
+             {{{"id", "c"}, {"type", "checker"}},
+              {{"id", "out"}, {"type", "output"}, {"inputs", {{"color", {{"link", "c.color"}}}}}}}}};
+        std::ofstream(dir / name) << graph.dump();
+        return (dir / name).string();
+    };
+    const std::string out = (dir / "out").string();
+
+    CliRun ok = run("render " + graphOn("quad.json", 2, "models/quad.obj") + " --size 32 -o " + out);
+    EXPECT_EQ(ok.code, 0) << ok.output;
+    EXPECT_TRUE(fs::exists(dir / "out" / "quad.png")) << ok.output;
+    EXPECT_EQ(ok.output.find("warning"), std::string::npos) << ok.output;
+
+    CliRun old = run("render " + graphOn("old.json", 1, "models/quad.obj") + " --size 32 -o " + out);
+    EXPECT_EQ(old.code, 1) << old.output;
+    EXPECT_NE(old.output.find("needs format version 2"), std::string::npos) << old.output;
+
+    CliRun bare = run("render " + graphOn("bare.json", 2, "models/bare.obj") + " --size 32 -o " + out);
+    EXPECT_EQ(bare.code, 0) << bare.output;
+    EXPECT_NE(bare.output.find("bare.obj has no texture coordinates"), std::string::npos) << bare.output;
+    EXPECT_NE(bare.output.find("nodes that read (s, t): c"), std::string::npos) << bare.output;
+
+    CliRun broken = run("render " + graphOn("broken.json", 2, "models/broken.obj") + " --size 32 -o " + out);
+    EXPECT_EQ(broken.code, 1) << broken.output;
+    EXPECT_NE(broken.output.find("broken.obj"), std::string::npos) << broken.output;
+    EXPECT_FALSE(fs::exists(dir / "out" / "broken.png")) << "no image for a mesh that cannot be read";
+
+    CliRun missing = run("render " + graphOn("missing.json", 2, "models/gone.obj") + " --size 32 -o " + out);
+    EXPECT_EQ(missing.code, 1) << missing.output;
+    EXPECT_NE(missing.output.find("mesh file not found"), std::string::npos) << missing.output;
+    EXPECT_NE(missing.output.find("gone.obj"), std::string::npos) << missing.output;
+
+    // --mesh takes a file too (relative to where the command runs), and an unknown name is usage.
+    CliRun flag = run("render " + example("checker_floor.json") + " --mesh " + (dir / "models" / "quad.obj").string() +
+                      " --size 32 -o " + out);
+    EXPECT_EQ(flag.code, 0) << flag.output;
+    CliRun unknown = run("render " + example("checker_floor.json") + " --mesh teapot --size 32 -o " + out);
+    EXPECT_EQ(unknown.code, 2) << unknown.output;
+    EXPECT_NE(unknown.output.find("or a mesh file: .obj"), std::string::npos) << unknown.output;
+    CliRun gone = run("render " + example("checker_floor.json") + " --mesh " + (dir / "nowhere.obj").string() +
+                      " --size 32 -o " + out);
+    EXPECT_EQ(gone.code, 1) << gone.output;
+    EXPECT_NE(gone.output.find("nowhere.obj"), std::string::npos) << gone.output;
+    fs::remove_all(dir);
+}
+
 // A graph that never finishes (a custom loop llvmpipe would run for hours) used to hold the batch
 // for good. Past --timeout it fails and the rest renders (in a new process: a draw cannot be stopped).
 TEST(Cli, RenderTimeoutFailsThatGraphAndTheBatchGoesOn) {

@@ -75,6 +75,27 @@ TEST_F(DocumentTest, SaveAsElsewhereRebasesTexturePaths) {
     EXPECT_EQ(doc.graph().find("tex")->setting("file")->get<std::string>(), "../a/tex/brick.png");
 }
 
+TEST_F(DocumentTest, SaveAsElsewhereRebasesThePreviewsMeshAndEnvironmentFiles) {
+    editor::Document doc(editor::starterGraph());
+    std::string error;
+    fs::create_directories(dir / "a");
+    ASSERT_TRUE(doc.saveAs(dir / "a" / "g.json", &error)) << error;
+    graph::Preview preview = doc.graph().preview;
+    preview.mesh = "models/pot.obj";
+    preview.environment.enabled = true;
+    preview.environment.file = "skies/noon.exr";
+    doc.execute(graph::setPreview(preview));
+    fs::create_directories(dir / "b");
+    ASSERT_TRUE(doc.saveAs(dir / "b" / "g.json", &error)) << error;
+    EXPECT_EQ(doc.graph().preview.mesh, "../a/models/pot.obj");
+    EXPECT_EQ(doc.graph().preview.environment.file, "../a/skies/noon.exr");
+    preview = doc.graph().preview;
+    preview.mesh = "torus";
+    doc.execute(graph::setPreview(preview));
+    ASSERT_TRUE(doc.saveAs(dir / "a" / "g2.json", &error)) << error;
+    EXPECT_EQ(doc.graph().preview.mesh, "torus") << "a built-in mesh is no file";
+}
+
 TEST_F(DocumentTest, RecentFilesMostRecentFirstWithoutDuplicates) {
     {
         editor::RecentFiles recent(dir);

@@ -23,6 +23,7 @@
 
 #include <gtest/gtest.h>
 
+#include "editor/node_layout.h"
 #include "editor/recovery.h"
 #include "editor/screenshot.h"
 #include "editor/starter_graph.h"
@@ -358,6 +359,66 @@ TEST_F(EditorWindow, ANewlyOpenedGraphNeverShowsThePreviousGraphsThumbnails) {
     EXPECT_FALSE(app.canvasContext().thumbnail("shade")) << "the previous graph's picture of \"shade\" is shown";
     ASSERT_TRUE(ui.settle());
     EXPECT_TRUE(app.canvasContext().thumbnail("shade")) << "its own thumbnail follows";
+}
+
+// Thumbnails share one atlas texture: each node still shows its own picture, drawn in full and in
+// the overview (whose plain rectangles come from the atlas's white texel, so they keep their colours).
+TEST_F(EditorWindow, EachThumbnailShowsItsOwnNodesPictureFromTheAtlas) {
+    const std::vector<std::pair<std::string, std::array<double, 3>>> colours{
+        {"red", {0.9, 0.05, 0.05}}, {"green", {0.05, 0.9, 0.05}}, {"blue", {0.05, 0.05, 0.9}}, {"yellow", {0.9, 0.9, 0.05}}};
+    graph::Graph g = editor::starterGraph();
+    g.nodes.clear();
+    for (size_t i = 0; i < colours.size(); ++i) {
+        graph::Node node;
+        node.id = colours[i].first;
+        node.type = "color";
+        node.pos = {static_cast<double>(i) * 240.0, 0.0};
+        node.setInput("value", graph::Value{3, {colours[i].second[0], colours[i].second[1], colours[i].second[2], 0.0}});
+        g.nodes.push_back(std::move(node));
+    }
+    graph::Node out;
+    out.id = "out";
+    out.type = "output";
+    out.pos = {960.0, 0.0};
+    out.setInput("color", graph::Link{"red", "color"});
+    g.nodes.push_back(std::move(out));
+    std::string error;
+    ASSERT_TRUE(graph::saveGraphFile(g, m_file, &error)) << error;
+    editor::App app(*m_window, options());
+    WindowDriver ui(app);
+    ASSERT_TRUE(ui.settle());
+
+    const auto check = [&](const std::string& name) {
+        editor::Screenshot shot;
+        app.frame(&ui.input(), &shot);
+        ASSERT_TRUE(editor::writeScreenshotPng(std::string(EDITOR_TEST_OUTPUT_DIR) + "/atlas_thumbnails_" + name + ".png", shot, &error)) << error;
+        const auto pixel = [&](ImVec2 p) {
+            return &shot.rgba[(static_cast<size_t>(p.y) * static_cast<size_t>(shot.width) + static_cast<size_t>(p.x)) * 4];
+        };
+        const editor::CanvasView& view = app.canvas().view();
+        for (const auto& [id, rgb] : colours) {
+            const graph::Node* node = app.document().graph().find(id);
+            const ImVec2 at(static_cast<float>(node->pos[0]), static_cast<float>(node->pos[1]));
+            const unsigned char* p =
+                pixel(view.gridToScreen(ImVec2(at.x + editor::kNodeWidth * 0.5f, at.y + editor::kHeaderHeight + 4.0f + editor::kThumbnailSize * 0.5f)));
+            for (int c = 0; c < 3; ++c)
+                if (rgb[static_cast<size_t>(c)] > 0.5) EXPECT_GT(p[c], 120) << name << ": node \"" << id << "\" channel " << c;
+                else EXPECT_LT(p[c], 90) << name << ": node \"" << id << "\" channel " << c;
+            // Its body, below the thumbnail: the node's grey, not a picture's.
+            const unsigned char* body = pixel(view.gridToScreen(ImVec2(at.x + 10.0f, at.y + editor::kHeaderHeight + editor::kThumbnailSize + 14.0f)));
+            EXPECT_NEAR(body[0], 48, 6) << name << ": node \"" << id << "\"'s body";
+            EXPECT_NEAR(body[2], 52, 6) << name << ": node \"" << id << "\"'s body";
+        }
+    };
+    ASSERT_GE(app.canvas().view().zoom, 0.45f) << "framed: drawn in full";
+    check("full");
+    // Zoomed out past the overview's threshold, about the canvas's centre.
+    ui.moveTo(centre("canvas"));
+    ui.input().wheel = -8.0f;
+    ui.frames(1);
+    ASSERT_LT(app.canvas().view().zoom, 0.35f) << "zoomed out to the overview";
+    ASSERT_TRUE(ui.settle());
+    check("overview");
 }
 
 TEST_F(EditorWindow, LinkDroppedOnEmptyCanvasOffersNodesThatTakeIt) {

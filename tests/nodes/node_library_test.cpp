@@ -27,7 +27,7 @@ struct Contract {
     std::vector<Port> outputs;  // exactly these
 };
 
-// The node catalogue v1 of DESIGN.md for the procedural and stylised-shading families.
+// The node catalogue of DESIGN.md for the procedural, stylised-shading and environment families.
 const std::vector<Contract>& contracts() {
     static const std::vector<Contract> c = {
         {"checker", "Procedural",
@@ -51,6 +51,12 @@ const std::vector<Contract>& contracts() {
          {{"color", "vec3"}, {"threshold", "float"}, {"outline_color", "vec3"}, {"normal", "vec3", "normal"}},
          {{"color", "vec3"}}},
         {"fresnel", "Shading", {{"f0", "float"}, {"normal", "vec3", "normal"}}, {{"value", "float"}}},
+        // Environment light (DESIGN.md, "Meshes and environment light").
+        {"reflect", "Geometry", {{"incident", "vec3", "view_ray"}, {"normal", "vec3", "normal"}}, {{"value", "vec3"}}},
+        {"environment", "Texture", {{"direction", "vec3", "reflection"}, {"blur", "float"}}, {{"color", "vec3"}}},
+        {"refract", "Geometry",
+         {{"incident", "vec3", "view_ray"}, {"normal", "vec3", "normal"}, {"eta", "float"}},
+         {{"value", "vec3"}}},
     };
     return c;
 }
@@ -227,13 +233,17 @@ TEST(NodeLibrary, AllNewNodesTogetherInBothStages) {
         Graph g;
         g.shading = shading;
         std::string previous;
+        std::string previousOutput;
         for (const auto& c : contracts()) {
             Node n;
             n.id = c.type;
             n.type = c.type;
             if (!previous.empty() && c.inputs[0].type == "vec3" && c.outputs[0].type == "vec3")
-                n.setInput(c.inputs[0].name, Link{previous, "color"});
-            if (c.outputs[0].type == "vec3") previous = c.type;
+                n.setInput(c.inputs[0].name, Link{previous, previousOutput});
+            if (c.outputs[0].type == "vec3") {
+                previous = c.type;
+                previousOutput = c.outputs[0].name;
+            }
             g.nodes.push_back(n);
         }
         // Sum every output into the colour, so that no node is pruned.

@@ -23,9 +23,11 @@ shadegraph_render_test(render_tests render
   camera_test.cpp
   image_output_test.cpp
   mesh_test.cpp
+  mesh_file_test.cpp
   program_cache_test.cpp
   renderer_test.cpp
   texture_test.cpp)
 shadegraph_render_test(pipeline_tests render pipeline_test.cpp nodes_render_test.cpp filter_reference_test.cpp
-  preview_roots_test.cpp groups_render_test.cpp bake_test.cpp evaluator_test.cpp)
+  preview_roots_test.cpp groups_render_test.cpp bake_test.cpp evaluator_test.cpp mesh_file_render_test.cpp
+  environment_test.cpp)
 shadegraph_render_test(golden_tests golden golden_test.cpp)

@@ -9,6 +9,7 @@
 #include "codegen/codegen.h"
 #include "codegen/pass_plan.h"
 #include "graph/groups.h"
+#include "graph/validate.h"
 #include "render/evaluator.h"
 #include "tests/render/graph_render.h"
 
@@ -65,9 +66,9 @@ Parity evaluatorParity(const graph::Graph& g, int size) {
     const codegen::Result compiled = codegen::generate(g, *types);
     EXPECT_TRUE(compiled.ok());
     std::string error;
-    const auto expected = renderer().render(compiled.program, g.preview, settings, &error);
+    const auto expected = renderer().render(compiled.program, graph::scenePreview(g), settings, &error);
     EXPECT_TRUE(expected) << error;
-    const auto evaluated = evaluator().render(planned.plan, g.preview, settings, &error);
+    const auto evaluated = evaluator().render(planned.plan, graph::scenePreview(g), settings, &error);
     EXPECT_TRUE(evaluated) << error;
     if (!expected || !evaluated) return parity;
     EXPECT_EQ(evaluator().passesDrawn(), parity.passes);

@@ -25,9 +25,11 @@ constexpr int kSize = 128;
 // compiled draw's derivative is the pixel's own triangle's gradient (its 2x2 quad extrapolates
 // that triangle), the evaluator's the difference to the neighbouring pixel, which may lie on
 // another triangle. Bounded by design, not equal: on average under an 8-bit step. Measured at
-// 128^2: candy_stripes 976 of 5,471 pixels, by up to 0.039; filter_anisotropic_16 1 of 8,688.
+// 128^2: candy_stripes 976 of 5,471 pixels, by up to 0.039; filter_anisotropic_16 1 of 8,688;
+// glazed_vase (antialiased stripes on a mesh file) 149 of 3,822, by up to 0.034, none without
+// the stripes' antialiasing.
 bool derivativesDifferByDesign(const std::string& example) {
-    return example == "candy_stripes.json" || example == "filter_anisotropic_16.json";
+    return example == "candy_stripes.json" || example == "filter_anisotropic_16.json" || example == "glazed_vase.json";
 }
 constexpr double kDerivativeMean = 1.0 / 255.0;
 constexpr double kDerivativeWorst = 0.05;

@@ -28,7 +28,7 @@ std::optional<render::Image> renderGraph(const graph::Graph& graph, int size, in
     settings.samples = samples;
     settings.detail = graph.preview.detail == "coarse" ? render::MeshDetail::Coarse : render::MeshDetail::Fine;
     std::string error;
-    auto image = renderer().render(generated.program, graph.preview, settings, &error);
+    auto image = renderer().render(generated.program, graph::scenePreview(graph), settings, &error);
     if (!image) ADD_FAILURE() << error << "\n" << generated.program.fragmentSource;
     return image;
 }

@@ -1,6 +1,8 @@
 // The lecture's nodes checked through Mesa against independent answers: Gooch against its formula
-// on a ray-traced sphere, the number of toon bands, the outline ring's width, checker anti-aliasing.
+// on a ray-traced sphere, reflect and refract by their formulas, the number of toon bands, the
+// outline ring's width, checker anti-aliasing.
 #include <cmath>
+#include <functional>
 #include <set>
 
 #include <glm/glm.hpp>
@@ -24,6 +26,27 @@ const char* kLitSphere = R"({"mesh": "sphere", "camera": {"yaw": 0, "pitch": 0, 
     "lights": [{"type": "directional", "direction": [-1, -0.5, -0.6], "color": [1, 1, 1], "intensity": 1}],
     "background": [0, 0, 0]})";
 
+struct SphereComparison {
+    int compared = 0;
+    double worst = 0;  // the largest channel difference
+};
+
+// Every 6th pixel of `image` (size x size) that sees the ray-traced unit sphere, against
+// `expected` of the sphere's world-space point there.
+SphereComparison compareOnSphere(const render::Image& image, const graph::Camera& camera, int size,
+                                 const std::function<glm::dvec3(const glm::dvec3&)>& expected) {
+    SphereComparison c;
+    for (int y = 3; y < size; y += 6)
+        for (int x = 3; x < size; x += 6) {
+            const auto p = rendertest::spherePoint(camera, x, y, size);
+            if (!p) continue;
+            const glm::dvec3 want = expected(*p);
+            for (int k = 0; k < 3; ++k) c.worst = std::max(c.worst, std::fabs(image.at(x, y)[k] - want[k]));
+            ++c.compared;
+        }
+    return c;
+}
+
 TEST_F(Nodes, GoochMatchesTheFormulaOf1998) {
     const graph::Graph g = graphFrom(R"({"id": "g", "type": "gooch", "inputs": {"kd": [0.8, 0.2, 0.1], "cool": [0, 0, 0.55],
         "warm": [0.3, 0.3, 0], "alpha": 0.25, "beta": 0.5}}, {"id": "out", "type": "output", "inputs": {"color": {"link": "g.color"}}})",
@@ -33,19 +56,43 @@ TEST_F(Nodes, GoochMatchesTheFormulaOf1998) {
     ASSERT_TRUE(image);
     const glm::dvec3 kd(0.8, 0.2, 0.1), kCool = glm::dvec3(0, 0, 0.55) + 0.25 * kd, kWarm = glm::dvec3(0.3, 0.3, 0) + 0.5 * kd;
     const glm::dvec3 toLight = glm::normalize(glm::dvec3(1, 0.5, 0.6));
-    double worst = 0;
-    int compared = 0;
-    for (int y = 3; y < size; y += 6)
-        for (int x = 3; x < size; x += 6) {
-            auto p = rendertest::spherePoint(g.preview.camera, x, y, size);
-            if (!p) continue;
-            const double t = (1 + glm::dot(glm::normalize(*p), toLight)) / 2;
-            const glm::dvec3 expected = glm::mix(kCool, kWarm, t);
-            for (int k = 0; k < 3; ++k) worst = std::max(worst, std::fabs(image->at(x, y)[k] - expected[k]));
-            ++compared;
-        }
-    EXPECT_GT(compared, 100);
-    EXPECT_LT(worst, 0.01);
+    const SphereComparison c = compareOnSphere(*image, g.preview.camera, size, [&](const glm::dvec3& p) {
+        const double t = (1 + glm::dot(glm::normalize(p), toLight)) / 2;
+        return glm::mix(kCool, kWarm, t);
+    });
+    EXPECT_GT(c.compared, 100);
+    EXPECT_LT(c.worst, 0.01);
+}
+
+// reflect and refract of the view ray on a ray-traced sphere against GLSL's formulas done here:
+// R = I - 2 (N.I) N; T = eta I - (eta N.I + sqrt(k)) N with k = 1 - eta^2 (1 - (N.I)^2), zero if k < 0.
+TEST_F(Nodes, ReflectAndRefractTheViewRayByTheirFormulas) {
+    for (const bool refraction : {false, true}) {
+        SCOPED_TRACE(refraction ? "refract" : "reflect");
+        const std::string direction = refraction ? R"({"id": "d", "type": "refract", "inputs": {"eta": 0.75}})"
+                                                 : R"({"id": "d", "type": "reflect"})";
+        // Shown as d * 0.5 + 0.5, so every direction is a colour in [0, 1].
+        const graph::Graph g = graphFrom(direction + R"(,
+            {"id": "half", "type": "multiply", "inputs": {"a": {"link": "d.value"}, "b": 0.5}},
+            {"id": "shown", "type": "add", "inputs": {"a": {"link": "half.value"}, "b": 0.5}},
+            {"id": "out", "type": "output", "inputs": {"color": {"link": "shown.value"}}})",
+                                         kLitSphere);
+        const int size = 96;
+        auto image = renderGraph(g, size);
+        ASSERT_TRUE(image);
+        const SphereComparison c = compareOnSphere(*image, g.preview.camera, size, [&](const glm::dvec3& p) {
+            // Eye space at yaw 0, pitch 0: the world shifted by the camera distance along -Z.
+            const glm::dvec3 n = glm::normalize(p);
+            const glm::dvec3 i = glm::normalize(p - glm::dvec3(0, 0, g.preview.camera.distance));
+            const double ni = glm::dot(n, i), eta = 0.75, k = 1 - eta * eta * (1 - ni * ni);
+            const glm::dvec3 direction = !refraction ? i - 2 * ni * n
+                                         : k < 0     ? glm::dvec3(0)
+                                                     : eta * i - (eta * ni + std::sqrt(k)) * n;
+            return 0.5 * direction + 0.5;
+        });
+        EXPECT_GT(c.compared, 100);
+        EXPECT_LT(c.worst, 0.01);
+    }
 }
 
 TEST_F(Nodes, ToonShowsExactlyBandsShades) {
@@ -144,7 +191,7 @@ TEST_P(EveryNodeTypeOnTheDriver, CompilesAndLinks) {
         graph::Node n;
         n.id = "n";
         n.type = def->type;
-        if (!def->samplers.empty()) n.setSetting("file", (testing_support::examplesDir() / "textures/checker.png").string());
+        if (def->findSetting("file")) n.setSetting("file", (testing_support::examplesDir() / "textures/checker.png").string());
         g.nodes.push_back(n);
         std::vector<std::optional<graph::Link>> roots;
         for (const auto& out : def->outputs) roots.push_back(graph::Link{"n", out.name});
