@@ -356,7 +356,8 @@ void PreviewPanel::drawControls(Document& document) {
     edited(ImGui::ColorEdit3("background", background, ImGuiColorEditFlags_NoInputs));
     for (int i = 0; i < 3; ++i) preview.background[i] = fromWidget(background[i]);
 
-    // The environment: light for the environment node, the procedural sky or an HDR/EXR file.
+    // The environment: light for the environment node and the shading nodes' diffuse term, the
+    // procedural sky or an HDR/EXR file, and optionally the backdrop.
     graph::Environment& environment = preview.environment;
     if (ImGui::Checkbox("environment", &environment.enabled)) edited(true);
     if (environment.enabled) {
@@ -383,6 +384,9 @@ void PreviewPanel::drawControls(Document& document) {
         ImGui::SetNextItemWidth(90);
         edited(ImGui::DragFloat("intensity##environment", &intensity, 0.01f, 0.0f, 10.0f, "%.2f", ImGuiSliderFlags_AlwaysClamp));
         environment.intensity = fromWidget(intensity);
+        ImGui::SameLine();
+        if (ImGui::Checkbox("as background", &environment.background)) edited(true);
+        if (ImGui::IsItemHovered()) ImGui::SetTooltip("show the environment behind the mesh instead of the background colour");
     }
     if (std::optional<std::string> chosen = m_environmentDialog.draw()) {
         environment.file = graph::storedPath(graph, *chosen);

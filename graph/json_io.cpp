@@ -150,9 +150,7 @@ public:
         const std::string path = "/preview/environment";
         needsVersion2(path, "preview: \"environment\"", "", "environment");
         if (!j.is_object()) return error(path, "preview: \"environment\" must be an object", "", "environment");
-        // "background" (showing the environment behind the mesh) is in DESIGN.md's contract but
-        // not drawn yet: refused by name rather than ignored.
-        checkKeys(j, {"file", "rotation", "intensity"}, path, "environment");
+        checkKeys(j, {"file", "rotation", "intensity", "background"}, path, "environment");
         e.enabled = true;
         if (auto it = j.find("file"); it != j.end()) {
             if (it->is_string() && !it->get<std::string>().empty()) e.file = it->get<std::string>();
@@ -161,6 +159,10 @@ public:
         number(j, "rotation", e.rotation, path, "environment");
         number(j, "intensity", e.intensity, path, "environment");
         if (e.intensity < 0) error(path + "/intensity", "environment: \"intensity\" must not be negative", "", "intensity");
+        if (auto it = j.find("background"); it != j.end()) {
+            if (it->is_boolean()) e.background = it->get<bool>();
+            else error(path + "/background", "environment: \"background\" must be true or false", "", "background");
+        }
     }
 
     Light light(const Json& j, const std::string& path) {
@@ -712,6 +714,7 @@ std::string serializeGraph(const Graph& g) {
         if (!g.preview.environment.file.empty()) e["file"] = g.preview.environment.file;
         if (g.preview.environment.rotation != 0) e["rotation"] = g.preview.environment.rotation;
         if (g.preview.environment.intensity != 1) e["intensity"] = g.preview.environment.intensity;
+        if (g.preview.environment.background) e["background"] = true;
         p["environment"] = e;
     }
     j["preview"] = p;

@@ -62,8 +62,10 @@ struct Environment {
     std::string file;        // "" for the procedural sky; else relative to the graph's folder
     double rotation = 0.0;   // degrees about +Y
     double intensity = 1.0;  // scales its radiance
+    bool background = false; // shown behind the mesh instead of Preview::background
     bool operator==(const Environment& o) const {
-        return enabled == o.enabled && file == o.file && rotation == o.rotation && intensity == o.intensity;
+        return enabled == o.enabled && file == o.file && rotation == o.rotation && intensity == o.intensity &&
+               background == o.background;
     }
     bool operator!=(const Environment& o) const { return !(*this == o); }
 };

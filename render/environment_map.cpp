@@ -94,4 +94,46 @@ std::optional<Image> readEnvironmentFile(const std::filesystem::path& file, std:
     return image;
 }
 
+std::array<float, 9> sphericalHarmonicsBasis(const glm::vec3& d) {
+    const float x = d.x, y = d.y, z = d.z;
+    return {0.282095f,         0.488603f * y,     0.488603f * z,
+            0.488603f * x,     1.092548f * x * y, 1.092548f * y * z,
+            0.315392f * (3.0f * z * z - 1.0f), 1.092548f * x * z, 0.546274f * (x * x - y * y)};
+}
+
+SphericalHarmonics9 projectOntoSphericalHarmonics(const Image& map) {
+    // Sums in double: a 8192 x 4096 map adds 33M terms per coefficient.
+    std::array<glm::dvec3, 9> sum{};
+    const double dPhi = 2.0 * kPi / map.width;
+    for (int y = 0; y < map.height; ++y) {
+        // A texel row spans theta in [y, y + 1] * pi / height: its solid angle is
+        // dphi * (cos theta0 - cos theta1), exact however coarse the map is.
+        const double solidAngle =
+            dPhi * (std::cos(kPi * static_cast<double>(y) / map.height) - std::cos(kPi * static_cast<double>(y + 1) / map.height));
+        for (int x = 0; x < map.width; ++x) {
+            const auto basis = sphericalHarmonicsBasis(equirectDirection((x + 0.5f) / map.width, (y + 0.5f) / map.height));
+            const auto texel = map.at(x, y);
+            const glm::dvec3 radiance(texel[0], texel[1], texel[2]);
+            for (int k = 0; k < 9; ++k) sum[k] += radiance * (solidAngle * basis[k]);
+        }
+    }
+    SphericalHarmonics9 coefficients;
+    for (int k = 0; k < 9; ++k) coefficients[k] = glm::vec3(sum[k]);
+    return coefficients;
+}
+
+SphericalHarmonics9 diffuseCoefficients(const SphericalHarmonics9& radiance) {
+    SphericalHarmonics9 diffuse = radiance;
+    for (int k = 1; k < 4; ++k) diffuse[k] *= 2.0f / 3.0f;
+    for (int k = 4; k < 9; ++k) diffuse[k] *= 0.25f;
+    return diffuse;
+}
+
+glm::vec3 diffuseLight(const SphericalHarmonics9& diffuse, const glm::vec3& n) {
+    const auto basis = sphericalHarmonicsBasis(n);
+    glm::vec3 sum(0.0f);
+    for (int k = 0; k < 9; ++k) sum += diffuse[k] * basis[k];
+    return glm::max(sum, glm::vec3(0.0f));
+}
+
 }  // namespace render

@@ -14,6 +14,7 @@ namespace {
 
 // Texture units of a pass: the node's own samplers take units from 0 (codegen numbers them), the
 // evaluator's the top of the 32 a fragment stage has.
+constexpr GLint kBackgroundUnit = 10;  // the environment map behind the mesh
 constexpr GLint kTexcoordUnit = 11;
 constexpr GLint kGBufferUnit = 12;  // 12..15: position, normal, tangent, bitangent
 constexpr GLint kInputUnit = 16;    // 16..31: sg_pass_in0..15
@@ -25,7 +26,8 @@ std::string embedded(const char* path) { return std::string(*shaders::findEmbedd
 codegen::Program fixedProgram(const std::string& vertexBody, const char* fragment) {
     codegen::Program p;
     p.vertexSource = "#version 330 core\n" + embedded("lib/scene.glsl") + vertexBody;
-    p.fragmentSource = "#version 330 core\n" + embedded(fragment);
+    // The evaluator's own stages show the backdrop (lib/background.glsl) where the mesh is not.
+    p.fragmentSource = "#version 330 core\n" + embedded("lib/environment.glsl") + embedded("lib/background.glsl") + embedded(fragment);
     return p;
 }
 
@@ -111,9 +113,9 @@ std::optional<Image> Evaluator::drawThumbnail(GLuint texture, graph::ValueType t
     glUseProgram(program);
     bindUnit(program, "sg_value", kInputUnit, texture);
     bindUnit(program, "sg_coverage", kGBufferUnit, m_gbuffer[static_cast<int>(GBufferTarget::Position)]);
-    const graph::Vec3d& bg = preview.background;
-    glUniform3f(glGetUniformLocation(program, "u_background"), static_cast<float>(bg[0]), static_cast<float>(bg[1]),
-                static_cast<float>(bg[2]));
+    if (!m_renderer.setBackground(program, preview, static_cast<float>(m_width) / static_cast<float>(m_height),
+                                  kBackgroundUnit, error))
+        return std::nullopt;
     glUniform1i(glGetUniformLocation(program, "u_components"), graph::componentCount(type));
     glUniform2f(glGetUniformLocation(program, "u_scale"), static_cast<float>(m_width) / static_cast<float>(size),
                 static_cast<float>(m_height) / static_cast<float>(size));
@@ -326,10 +328,11 @@ bool Evaluator::draw(const codegen::PassPlan& plan, const graph::Preview& previe
             glUseProgram(program);
             bindUnit(program, "sg_value", kInputUnit, values[static_cast<size_t>(plan.result)]);
             bindUnit(program, "sg_coverage", kGBufferUnit, m_gbuffer[static_cast<int>(GBufferTarget::Position)]);
-            const graph::Vec3d& bg = preview.background;
-            glUniform3f(glGetUniformLocation(program, "u_background"), static_cast<float>(bg[0]),
-                        static_cast<float>(bg[1]), static_cast<float>(bg[2]));
-            glDrawArrays(GL_TRIANGLES, 0, 3);
+            if (m_renderer.setBackground(program, preview, static_cast<float>(m_width) / static_cast<float>(m_height),
+                                         kBackgroundUnit, error))
+                glDrawArrays(GL_TRIANGLES, 0, 3);
+            else
+                ok = false;
         }
     }
     for (GLuint& v : values)

@@ -13,6 +13,7 @@
 #include "render/mesh.h"
 #include "render/mesh_file.h"
 #include "render/set_error.h"
+#include "shaders/embedded.h"
 
 namespace render {
 
@@ -50,6 +51,7 @@ void setSceneUniforms(GLuint program, const graph::Preview& preview, float aspec
 
 Renderer::~Renderer() {
     releaseTargets();
+    if (m_emptyVao) glDeleteVertexArrays(1, &m_emptyVao);
     for (auto& [file, entry] : m_environments) glDeleteTextures(1, &entry.texture);
 }
 
@@ -143,45 +145,52 @@ std::vector<std::string> Renderer::meshWarnings(const std::string& name) const {
     return found == m_meshFiles.end() ? std::vector<std::string>{} : found->second.warnings;
 }
 
-bool Renderer::bindEnvironment(const graph::Environment& environment, int unit, std::string* error) {
+const Renderer::EnvironmentEntry* Renderer::environmentMap(const graph::Environment& environment, std::string* error) {
     const std::string file = environment.enabled ? environment.file : "";
     std::error_code ec;
     const auto modified = file.empty() ? std::filesystem::file_time_type{} : std::filesystem::last_write_time(file, ec);
     auto found = m_environments.find(file);
-    if (found == m_environments.end() || found->second.modified != modified) {
-        std::optional<Image> image = file.empty() ? makeProceduralSky() : readEnvironmentFile(file, error);
-        if (!image) return false;
-        GLint maxSize = 0;
-        glGetIntegerv(GL_MAX_TEXTURE_SIZE, &maxSize);
-        if (image->width > maxSize || image->height > maxSize) {
-            setError(error, "environment file " + file + ": " + std::to_string(image->width) + "x" +
-                                std::to_string(image->height) + " is larger than this GL's " + std::to_string(maxSize) +
-                                " texels a side");
-            return false;
-        }
-        EnvironmentEntry& entry = m_environments[file];
-        if (!entry.texture) glGenTextures(1, &entry.texture);
-        entry.modified = modified;
-        glActiveTexture(GL_TEXTURE0 + static_cast<GLenum>(unit));
-        glBindTexture(GL_TEXTURE_2D, entry.texture);
-        // Rows top-down as GL's t = 0 first, so t = 0 is straight up as the GLSL lookup expects.
-        // 32-bit floats: a real sun is brighter than half floats' 65504, which would become Inf
-        // and spread through every MIP level.
-        glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, image->width, image->height, 0, GL_RGBA, GL_FLOAT, image->pixels.data());
-        // The box-filtered MIP chain of linear radiance is what `blur` picks from.
-        glGenerateMipmap(GL_TEXTURE_2D);
-        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
-        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
-        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-        entry.levels = 1 + static_cast<int>(std::floor(std::log2(static_cast<double>(std::max(image->width, image->height)))));
-        found = m_environments.find(file);
+    if (found != m_environments.end() && found->second.modified == modified) return &found->second;
+    std::optional<Image> image = file.empty() ? makeProceduralSky() : readEnvironmentFile(file, error);
+    if (!image) return nullptr;
+    GLint maxSize = 0;
+    glGetIntegerv(GL_MAX_TEXTURE_SIZE, &maxSize);
+    if (image->width > maxSize || image->height > maxSize) {
+        setError(error, "environment file " + file + ": " + std::to_string(image->width) + "x" +
+                            std::to_string(image->height) + " is larger than this GL's " + std::to_string(maxSize) +
+                            " texels a side");
+        return nullptr;
     }
+    EnvironmentEntry& entry = m_environments[file];
+    if (!entry.texture) glGenTextures(1, &entry.texture);
+    entry.modified = modified;
+    entry.diffuse = diffuseCoefficients(projectOntoSphericalHarmonics(*image));
+    GLint bound = 0;  // the active unit's texture, given back: a draw may have bound it already
+    glGetIntegerv(GL_TEXTURE_BINDING_2D, &bound);
+    glBindTexture(GL_TEXTURE_2D, entry.texture);
+    // Rows top-down as GL's t = 0 first, so t = 0 is straight up as the GLSL lookup expects.
+    // 32-bit floats: a real sun is brighter than half floats' 65504, which would become Inf
+    // and spread through every MIP level.
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, image->width, image->height, 0, GL_RGBA, GL_FLOAT, image->pixels.data());
+    // The box-filtered MIP chain of linear radiance is what `blur` picks from.
+    glGenerateMipmap(GL_TEXTURE_2D);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    glBindTexture(GL_TEXTURE_2D, static_cast<GLuint>(bound));
+    entry.levels = 1 + static_cast<int>(std::floor(std::log2(static_cast<double>(std::max(image->width, image->height)))));
+    return &entry;
+}
+
+bool Renderer::bindEnvironment(const graph::Environment& environment, int unit, std::string* error) {
+    const EnvironmentEntry* entry = environmentMap(environment, error);
+    if (!entry) return false;
     glActiveTexture(GL_TEXTURE0 + static_cast<GLenum>(unit));
-    glBindTexture(GL_TEXTURE_2D, found->second.texture);
+    glBindTexture(GL_TEXTURE_2D, entry->texture);
     glBindSampler(static_cast<GLuint>(unit), 0);
     glActiveTexture(GL_TEXTURE0);  // as TextureCache::bind leaves it
-    m_environmentLevels = found->second.levels;
+    m_environmentLevels = entry->levels;
     return true;
 }
 
@@ -193,6 +202,61 @@ bool Renderer::bindSamplers(GLuint glProgram, const codegen::Program& program, c
         if (!bound) return false;
     }
     glUniform1f(glGetUniformLocation(glProgram, "u_environment_levels"), static_cast<float>(m_environmentLevels));
+    // The shading nodes' diffuse environment light needs the map's harmonics, not the map; with
+    // the environment off it is zero (u_environment_intensity), so nothing is read for it.
+    const GLint harmonics = glGetUniformLocation(glProgram, "u_environment_sh");
+    if (harmonics >= 0 && preview.environment.enabled) {
+        const EnvironmentEntry* entry = environmentMap(preview.environment, error);
+        if (!entry) return false;
+        glUniform3fv(harmonics, 9, glm::value_ptr(entry->diffuse[0]));
+    }
+    return true;
+}
+
+bool Renderer::setBackground(GLuint glProgram, const graph::Preview& preview, float aspect, int unit,
+                             std::string* error) {
+    const graph::Vec3d& bg = preview.background;
+    glUniform3f(location(glProgram, "u_background"), static_cast<float>(bg[0]), static_cast<float>(bg[1]),
+                static_cast<float>(bg[2]));
+    const bool environment = preview.environment.enabled && preview.environment.background;
+    glUniform1i(location(glProgram, "u_background_environment"), environment ? 1 : 0);
+    if (!environment) return true;
+    setSceneUniforms(glProgram, preview, aspect, m_time);
+    const glm::mat4 eyeFromClip = glm::inverse(projectionMatrix(preview.camera, aspect));
+    glUniformMatrix4fv(location(glProgram, "u_eye_from_clip"), 1, GL_FALSE, glm::value_ptr(eyeFromClip));
+    glUniform1i(location(glProgram, "sg_background_map"), unit);
+    return bindEnvironment(preview.environment, unit, error);
+}
+
+bool Renderer::drawBackground(const graph::Preview& preview, const RenderSettings& settings, size_t roots, int columns,
+                              std::string* error) {
+    auto text = [](const char* path) { return std::string(*shaders::findEmbedded(path)); };
+    codegen::Program background;
+    background.vertexSource = "#version 330 core\n" + text("stages/pass.vert");
+    background.fragmentSource = "#version 330 core\n" + text("lib/environment.glsl") + text("lib/background.glsl") +
+                                text("stages/background.frag");
+    ProgramError programError;
+    const GLuint glProgram = m_programs.get(background, &programError);
+    if (!glProgram) {
+        setError(error, "the environment background's program: " + programError.summary());
+        return false;
+    }
+    glUseProgram(glProgram);
+    if (!setBackground(glProgram, preview, static_cast<float>(settings.width) / static_cast<float>(settings.height), 0,
+                       error))
+        return false;
+    if (!m_emptyVao) glGenVertexArrays(1, &m_emptyVao);
+    glBindVertexArray(m_emptyVao);
+    glDisable(GL_DEPTH_TEST);
+    for (size_t k = 0; k < roots; ++k) {
+        const int x = static_cast<int>(k) % columns * settings.width, y = static_cast<int>(k) / columns * settings.height;
+        glViewport(x, y, settings.width, settings.height);
+        glUniform4f(location(glProgram, "u_viewport"), static_cast<float>(x), static_cast<float>(y),
+                    static_cast<float>(settings.width), static_cast<float>(settings.height));
+        glDrawArrays(GL_TRIANGLES, 0, 3);
+    }
+    glBindVertexArray(0);
+    glEnable(GL_DEPTH_TEST);
     return true;
 }
 
@@ -246,11 +310,6 @@ bool Renderer::drawTiles(const codegen::Program& program, const graph::Preview& 
     m_graphsFault = false;
     if (!ensureTargets(width, height, samples, error)) return false;
     m_textures.beginDraw();
-    glUseProgram(glProgram);
-    if (!bindSamplers(glProgram, program, preview, error)) {
-        m_graphsFault = true;
-        return false;
-    }
 
     glBindFramebuffer(GL_FRAMEBUFFER, m_msaaFbo);
     glViewport(0, 0, width, height);
@@ -264,6 +323,18 @@ bool Renderer::drawTiles(const codegen::Program& program, const graph::Preview& 
     const graph::Vec3d& bg = preview.background;
     glClearColor(static_cast<float>(bg[0]), static_cast<float>(bg[1]), static_cast<float>(bg[2]), 1.0f);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    // The backdrop before the graph's samplers are bound: its map takes a unit of theirs.
+    if (preview.environment.enabled && preview.environment.background &&
+        !drawBackground(preview, settings, roots.size(), columns, error)) {
+        m_graphsFault = true;
+        return false;
+    }
+
+    glUseProgram(glProgram);
+    if (!bindSamplers(glProgram, program, preview, error)) {
+        m_graphsFault = true;
+        return false;
+    }
 
     setUniforms(glProgram, program);
     setSceneUniforms(glProgram, preview, static_cast<float>(settings.width) / static_cast<float>(settings.height),

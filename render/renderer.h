@@ -14,6 +14,7 @@
 
 #include "codegen/program.h"
 #include "graph/preview.h"
+#include "render/environment_map.h"
 #include "render/gpu_mesh.h"
 #include "render/image.h"
 #include "render/program_cache.h"
@@ -87,6 +88,11 @@ public:
     // u_environment_levels in `glProgram` (in use).
     bool bindSamplers(GLuint glProgram, const codegen::Program& program, const graph::Preview& preview, std::string* error);
 
+    // Sets the backdrop uniforms of shaders/lib/background.glsl in `glProgram` (in use) for a view
+    // of `aspect`: the flat colour, or with the environment as background its map bound to `unit`.
+    // False with *error if the map cannot be read.
+    bool setBackground(GLuint glProgram, const graph::Preview& preview, float aspect, int unit, std::string* error);
+
     // Seconds fed to u_time.
     void setTime(double seconds) { m_time = seconds; }
     double time() const { return m_time; }
@@ -101,6 +107,19 @@ public:
     static int maxSamples();
 
 private:
+    struct EnvironmentEntry {
+        GLuint texture = 0;
+        int levels = 1;
+        std::filesystem::file_time_type modified;
+        SphericalHarmonics9 diffuse{};  // diffuseCoefficients() of the map
+    };
+    // The preview's environment map, read and uploaded once per file (again when it changes);
+    // null with *error if it cannot be read.
+    const EnvironmentEntry* environmentMap(const graph::Environment& environment, std::string* error);
+
+    // The environment behind each of `roots`' tiles, into the bound target; depth is left alone.
+    bool drawBackground(const graph::Preview& preview, const RenderSettings& settings, size_t roots, int columns,
+                        std::string* error);
     // draw() of each root into tiles of settings' size, `columns` a row.
     bool drawTiles(const codegen::Program& program, const graph::Preview& preview, const RenderSettings& settings,
                    const std::vector<int>& roots, int columns, std::string* error);
@@ -117,14 +136,11 @@ private:
         std::vector<std::string> warnings;
     };
     std::map<std::string, MeshFileEntry> m_meshFiles;
-    struct EnvironmentEntry {
-        GLuint texture = 0;
-        int levels = 1;
-        std::filesystem::file_time_type modified;
-    };
+
     std::map<std::string, EnvironmentEntry> m_environments;  // by file; "" the procedural sky
     int m_environmentLevels = 1;  // of the map bound last
     double m_time = 0.0;
+    GLuint m_emptyVao = 0;  // for the backdrop's full-screen triangle, which reads no vertex buffer
     bool m_graphsFault = false;
 
     // Multisampled colour + depth, then a single-sample float colour texture to resolve into.

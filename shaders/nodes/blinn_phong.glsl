@@ -1,7 +1,7 @@
 // Blinn-Phong reflection with the half vector H = normalize(L + V), summed over the scene's lights.
-void nd_blinn_phong(vec3 kd, vec3 ks, float shininess, vec3 ambient, vec3 normal, out vec3 color) {
+void nd_blinn_phong(vec3 kd, vec3 ks, float shininess, vec3 ambient, vec3 normal, float environment, out vec3 color) {
     vec3 n = normalize(normal);
-    color = ambient * kd;
+    color = kd * (ambient + environment * sg_environment_diffuse(n));
     for (int i = 0; i < u_light_count; ++i) {
         vec3 l, radiance;
         sg_light(i, sg_position, l, radiance);

@@ -1,8 +1,8 @@
 // Toon (cel) shading: diffuse light quantised into flat bands, plus a hard-edged highlight.
-void nd_toon(vec3 color, float bands, float spec_threshold, vec3 normal, out vec3 result) {
+void nd_toon(vec3 color, float bands, float spec_threshold, vec3 normal, float environment, out vec3 result) {
     vec3 n = normalize(normal);
     float count = max(floor(bands + 0.5), 1.0);
-    float diffuse = 0.0;
+    float diffuse = environment * dot(sg_environment_diffuse(n), vec3(0.2126, 0.7152, 0.0722));
     vec3 highlight = vec3(0.0);
     bool specular = false;
     for (int i = 0; i < u_light_count; ++i) {

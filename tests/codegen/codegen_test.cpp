@@ -80,7 +80,7 @@ TEST(Codegen, UniformTableDescribesUnconnectedInputs) {
     EXPECT_EQ(find("shade", "normal"), nullptr) << "context defaults are not uniforms";
     EXPECT_NE(r.program.fragmentSource.find("uniform float u_shade_shininess = 10.0;"), std::string::npos);
     EXPECT_NE(r.program.fragmentSource.find("uniform vec3 u_c_value = vec3(1.0, 0.5, 0.25);"), std::string::npos);
-    EXPECT_NE(r.program.fragmentSource.find("sg_normal, n_shade_color);"), std::string::npos);
+    EXPECT_NE(r.program.fragmentSource.find("sg_normal, u_shade_environment, n_shade_color);"), std::string::npos);
 }
 
 TEST(Codegen, SamplersAreDescribed) {
@@ -168,7 +168,7 @@ TEST(Codegen, CoercesLinksToTheInputType) {
                         {"id": "k", "type": "constant", "settings": {"type": "vec4"}, "inputs": {"value": [1, 2, 3, 4]}},
                         {"id": "shade", "type": "lambert", "inputs": {"kd": {"link": "s.value"}, "normal": {"link": "k.value"}}},
                         {"id": "out", "type": "output", "inputs": {"color": {"link": "shade.color"}}})");
-    EXPECT_NE(r.program.fragmentSource.find("nd_lambert(vec3(n_s_value), (n_k_value).xyz, n_shade_color);"), std::string::npos)
+    EXPECT_NE(r.program.fragmentSource.find("nd_lambert(vec3(n_s_value), (n_k_value).xyz, u_shade_environment, n_shade_color);"), std::string::npos)
         << r.program.fragmentSource;
 }
 

@@ -72,7 +72,7 @@ TEST(PassThrough, AMutedBumpPassesTheUnbumpedNormalAndDropsItsHeightFunction) {
     EXPECT_EQ(s.find("_height_fn"), std::string::npos) << "the height function is not generated";
     EXPECT_EQ(s.find("nd_noise("), std::string::npos);
     EXPECT_EQ(s.find("void nd_bump("), std::string::npos) << "nor the muted node's own GLSL";
-    EXPECT_NE(mainOf(c.result).find("sg_normal, n_shade_color"), std::string::npos) << mainOf(c.result);
+    EXPECT_NE(mainOf(c.result).find("sg_normal, u_shade_environment, n_shade_color"), std::string::npos) << mainOf(c.result);
 }
 
 TEST(PassThrough, ReroutesGenerateNothingInMainAndInFunctionSubgraphs) {
@@ -87,7 +87,7 @@ TEST(PassThrough, ReroutesGenerateNothingInMainAndInFunctionSubgraphs) {
     const std::string& s = c.result.program.fragmentSource;
     for (const char* name : {"n_r1", "n_r2", "n_r3", "\"r1\"", "\"r3\""}) EXPECT_EQ(s.find(name), std::string::npos) << name;
     EXPECT_NE(s.find("return n_n_value;"), std::string::npos) << "the height function returns the noise itself";
-    EXPECT_NE(s.find("n_bump_normal, n_shade_color"), std::string::npos);
+    EXPECT_NE(s.find("n_bump_normal, u_shade_environment, n_shade_color"), std::string::npos);
 }
 
 TEST(PassThrough, AnUnlinkedRerouteIsItsOwnUniformAndTakesAnyType) {

@@ -172,7 +172,7 @@ TEST(FormatV2, TheNodesThatReadTheTextureCoordinateAreNamed) {
 }
 
 // The preview's environment (issue 13): version 2, saved as written with defaults left out, its
-// file resolved and checked like the mesh's; the contract's "background" is refused by name.
+// file resolved and checked like the mesh's; "background" a boolean.
 TEST(FormatV2, APreviewEnvironmentNeedsVersionTwoAndItsFileIsCheckedLikeAFile) {
     const std::string nodes = R"("nodes": [{"id": "out", "type": "output"}])";
     const LoadResult v1 = parseWith(1, R"("preview": {"environment": {}}, )" + nodes);
@@ -191,10 +191,12 @@ TEST(FormatV2, APreviewEnvironmentNeedsVersionTwoAndItsFileIsCheckedLikeAFile) {
     std::filesystem::create_directories(folder);
     std::filesystem::remove(folder / "sky.exr");
     const std::string text = kHeader + "2, " +
-                             R"("preview": {"environment": {"file": "sky.exr", "rotation": 30, "intensity": 2}}, )" + nodes + "}";
+                             R"("preview": {"environment": {"file": "sky.exr", "rotation": 30, "intensity": 2, "background": true}}, )" +
+                             nodes + "}";
     const LoadResult file = parseGraph(text, "g.json", folder);
     ASSERT_TRUE(file.ok());
-    EXPECT_NE(serializeGraph(file.graph).find(R"("environment": {"file": "sky.exr", "rotation": 30, "intensity": 2})"),
+    EXPECT_TRUE(file.graph.preview.environment.background);
+    EXPECT_NE(serializeGraph(file.graph).find(R"("environment": {"file": "sky.exr", "rotation": 30, "intensity": 2, "background": true})"),
               std::string::npos)
         << serializeGraph(file.graph);
     EXPECT_EQ(scenePreview(file.graph).environment.file, (folder / "sky.exr").lexically_normal().string());
@@ -203,7 +205,7 @@ TEST(FormatV2, APreviewEnvironmentNeedsVersionTwoAndItsFileIsCheckedLikeAFile) {
     EXPECT_EQ(problems[0].path, "/preview/environment/file");
     EXPECT_NE(problems[0].message.find("environment file not found"), std::string::npos) << problems[0].message;
 
-    for (const char* bad : {R"({"background": true})", R"({"intensity": -1})", R"({"file": ""})", R"("sky")"}) {
+    for (const char* bad : {R"({"background": 1})", R"({"intensity": -1})", R"({"file": ""})", R"("sky")"}) {
         const LoadResult r = parseWith(2, std::string(R"("preview": {"environment": )") + bad + "}, " + nodes);
         EXPECT_FALSE(r.ok()) << bad;
     }

@@ -75,7 +75,7 @@ TEST(Overrides, EachProblemNamesTheOverrideNodeInputAndType) {
     EXPECT_NE(message("nope.kd=1").find("no node \"nope\" in this graph (nodes: uv, n, bump, shade, out)"),
               std::string::npos);
     EXPECT_NE(
-        message("shade.kdd=1").find("has no input or setting \"kdd\" (it has: kd, ks, shininess, ambient, normal)"),
+        message("shade.kdd=1").find("has no input or setting \"kdd\" (it has: kd, ks, shininess, ambient, normal, environment)"),
         std::string::npos);
     EXPECT_NE(message("shade.normal=0,0,1").find("is linked to \"bump.normal\"; --set replaces values, not links"),
               std::string::npos);

@@ -27,6 +27,9 @@ shadegraph_render_test(render_tests render
   program_cache_test.cpp
   renderer_test.cpp
   texture_test.cpp)
+# mesh_file_test writes an FBX with Assimp's exporter (the project has no FBX writer of its own).
+find_package(assimp 5.2 REQUIRED CONFIG)
+target_link_libraries(render_tests PRIVATE assimp::assimp)
 shadegraph_render_test(pipeline_tests render pipeline_test.cpp nodes_render_test.cpp filter_reference_test.cpp
   preview_roots_test.cpp groups_render_test.cpp bake_test.cpp evaluator_test.cpp mesh_file_render_test.cpp
   environment_test.cpp)

@@ -1,5 +1,5 @@
 // Mesh files through Assimp, written by the tests: fitted into the unit sphere, smooth normals and
-// dp/ds, dp/dt against the analytic sphere and cube, glTF and PLY, and every bad file a clear error.
+// dp/ds, dp/dt against the analytic sphere and cube, glTF, PLY and FBX, and every bad file a clear error.
 #include <algorithm>
 #include <cmath>
 #include <utility>
@@ -7,6 +7,10 @@
 #include <fstream>
 #include <string>
 
+#include <assimp/Exporter.hpp>
+#include <assimp/Importer.hpp>
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
 #include <gtest/gtest.h>
 
 #include "render/mesh.h"
@@ -180,6 +184,30 @@ TEST(RenderMeshFile, GltfAndPlyFilesLoad) {
     const render::MeshFile fromPly = load(writeText("quad.ply", ply));
     EXPECT_EQ(fromPly.mesh.indices.size(), 6u);  // the quad as two triangles
     for (const glm::vec3& n : fromPly.mesh.normals) EXPECT_NEAR(n.z, 1.0f, 1e-5f);
+}
+
+// FBX is Autodesk's; the test makes one with Assimp's own exporter from an OBJ sphere it wrote,
+// and the loaded FBX is that sphere: as many triangles, on the unit sphere, normals outward. ASCII
+// FBX: the binary files Assimp 5.2 writes are refused by its own reader ("FBX-Tokenize: block
+// offset is out of range"), a writer's fault that says nothing of binary files from other tools.
+TEST(RenderMeshFile, AnFbxFileLoadsAsTheSphereItWasExportedFrom) {
+    const render::Mesh sphere = render::makeSphere(32);
+    const fs::path obj = writeObj("fbx_source.obj", sphere, true, true);
+    Assimp::Importer importer;
+    const aiScene* scene = importer.ReadFile(obj.string(), aiProcess_Triangulate);
+    ASSERT_TRUE(scene) << importer.GetErrorString();
+    const fs::path fbx = folder() / "sphere.fbx";
+    Assimp::Exporter exporter;
+    ASSERT_EQ(exporter.Export(scene, "fbxa", fbx.string()), AI_SUCCESS) << exporter.GetErrorString();
+    const render::MeshFile file = load(fbx);
+    EXPECT_EQ(file.mesh.indices.size(), sphere.indices.size());
+    ASSERT_EQ(file.mesh.positions.size(), file.mesh.normals.size());
+    for (size_t i = 0; i < file.mesh.positions.size(); ++i) {
+        const glm::vec3 p = file.mesh.positions[i];
+        EXPECT_NEAR(glm::length(p), 1.0f, 1e-3f) << i;
+        EXPECT_GT(glm::dot(file.mesh.normals[i], glm::normalize(p)), 0.999f) << i;
+    }
+    EXPECT_TRUE(file.warnings.empty()) << "the texture coordinates came through";
 }
 
 TEST(RenderMeshFile, BadFilesAreErrorsThatNameTheFile) {
