@@ -384,7 +384,6 @@ void PreviewPanel::drawControls(Document& document) {
         ImGui::SetNextItemWidth(90);
         edited(ImGui::DragFloat("intensity##environment", &intensity, 0.01f, 0.0f, 10.0f, "%.2f", ImGuiSliderFlags_AlwaysClamp));
         environment.intensity = fromWidget(intensity);
-        ImGui::SameLine();
         if (ImGui::Checkbox("as background", &environment.background)) edited(true);
         if (ImGui::IsItemHovered()) ImGui::SetTooltip("show the environment behind the mesh instead of the background colour");
     }
