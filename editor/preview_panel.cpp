@@ -240,7 +240,12 @@ void PreviewPanel::render(const Document& document, int size) {
 }
 
 void PreviewPanel::draw(Document& document) {
-    const float size = std::max(64.0f, std::min(ImGui::GetContentRegionAvail().x, ImGui::GetContentRegionAvail().y - 150.0f));
+    // The width as if the side panel's scrollbar were shown: sized to what is left beside it, the
+    // preview would shrink when a tall inspector brings the scrollbar, which then goes, and so on,
+    // a new size (and render) every frame while a texture node is selected.
+    const bool scrolling = ImGui::GetScrollMaxY() > 0.0f;
+    const float width = ImGui::GetContentRegionAvail().x - (scrolling ? 0.0f : ImGui::GetStyle().ScrollbarSize);
+    const float size = std::max(64.0f, std::min(width, ImGui::GetContentRegionAvail().y - 150.0f));
     drawImage(document, size);
     drawControls(document);
 }

@@ -7,7 +7,7 @@ packages=(
   libglfw3-dev libimgui-dev libglm-dev libopenimageio-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev libepoxy-dev glslang-dev glslang-tools
   libcli11-dev libassimp-dev libegl-dev libgl-dev libopengl-dev libegl1-mesa-dev libgl1-mesa-dri
-  xvfb xauth xdotool mesa-utils fonts-dejavu-core
+  libx11-dev xvfb xauth xdotool mesa-utils fonts-dejavu-core
   clang libclang-rt-14-dev
 )
 

@@ -16,7 +16,13 @@ target_compile_definitions(editor_tests PRIVATE EDITOR_TEST_SHADER_CACHE="${CMAK
 add_executable(editor_window_test editor_window_test.cpp)
 target_link_libraries(editor_window_test PRIVATE shadegraph_editor_lib shadegraph_test_support GTest::gtest_main
   shadegraph_warnings)
-target_compile_definitions(editor_window_test PRIVATE EDITOR_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+# The window test drops files on the editor through the X server with this XDND source.
+find_package(X11 REQUIRED)
+add_executable(xdnd_drop xdnd_drop.cpp)
+target_link_libraries(xdnd_drop PRIVATE X11::X11 shadegraph_warnings)
+target_compile_definitions(editor_window_test PRIVATE EDITOR_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}"
+  XDND_DROP="$<TARGET_FILE:xdnd_drop>")
+add_dependencies(editor_window_test xdnd_drop)
 
 # A real window needs an X server: Xvfb through xvfb-run. Without it the test fails and says so,
 # rather than skipping: the window test is the editor's acceptance test.

@@ -62,6 +62,11 @@ ImVec2 centre(const std::string& probeName) {
     return rect ? rect->center() : ImVec2(0, 0);
 }
 
+std::vector<std::string> operator+(std::vector<std::string> a, const std::vector<std::string>& b) {
+    a.insert(a.end(), b.begin(), b.end());
+    return a;
+}
+
 // Real X input: xdotool sends events through the X server (XTEST) as a keyboard and a mouse
 // would, while the editor runs frames from its own event loop (no synthetic input).
 class RealInput {
@@ -71,14 +76,20 @@ public:
     static bool available() { return std::system("command -v xdotool > /dev/null 2>&1") == 0; }
 
     // Runs `xdotool args...`, drawing frames until it exits, then `after` frames more.
-    bool run(const std::vector<std::string>& args, int after = 3) {
-        std::vector<std::string> all{"xdotool"};
+    bool run(const std::vector<std::string>& args, int after = 3) { return runProgram("xdotool", args, after); }
+    // Drops `files` at window position `p` through the X server (tests/editor/xdnd_drop.cpp).
+    bool drop(ImVec2 p, const std::vector<std::string>& files) {
+        return runProgram(XDND_DROP,
+                          std::vector<std::string>{std::to_string(m_x + static_cast<int>(p.x)), std::to_string(m_y + static_cast<int>(p.y))} + files);
+    }
+    bool runProgram(const std::string& program, const std::vector<std::string>& args, int after = 3) {
+        std::vector<std::string> all{program};
         all.insert(all.end(), args.begin(), args.end());
         std::vector<char*> argv;
         for (std::string& a : all) argv.push_back(a.data());
         argv.push_back(nullptr);
         pid_t pid = 0;
-        if (posix_spawnp(&pid, "xdotool", nullptr, nullptr, argv.data(), environ) != 0) return false;
+        if (posix_spawnp(&pid, program.c_str(), nullptr, nullptr, argv.data(), environ) != 0) return false;
         int status = 0;
         const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
         while (waitpid(pid, &status, WNOHANG) == 0) {
@@ -104,11 +115,6 @@ private:
     editor::App& m_app;
     int m_x = 0, m_y = 0;
 };
-
-std::vector<std::string> operator+(std::vector<std::string> a, const std::vector<std::string>& b) {
-    a.insert(a.end(), b.begin(), b.end());
-    return a;
-}
 
 class EditorWindow : public ::testing::Test {
 protected:
@@ -321,6 +327,28 @@ TEST_F(EditorWindow, AnIdleEditorWaitsForEvents) {
     }
     EXPECT_LE(frames, 10) << "an idle editor should sleep between events, not draw frame after frame";
     EXPECT_GE(frames, 2) << "the idle loop still ticks (file watch, autosave)";
+}
+
+// A texture node's inspector (with its picture) is taller than the side panel: the scrollbar it
+// brings must not change the preview's size, which rendered the preview again every frame (90%
+// of a core) while the scrollbar came and went.
+TEST_F(EditorWindow, AnIdleEditorWithATextureNodeSelectedWaitsForEvents) {
+    editor::AppOptions o = options();
+    o.file = (fs::path(SHADEGRAPH_SOURCE_DIR) / "examples" / "textured_material.json").string();
+    editor::App app(*m_window, o);
+    WindowDriver ui(app);
+    ASSERT_TRUE(ui.settle());
+    ui.click(*app.canvas().headerScreenPos(app.canvasContext(), "kd"));
+    ui.moveTo(ImVec2(5, 500));  // off the canvas: no hover to settle
+    ASSERT_TRUE(ui.settle());
+    ASSERT_TRUE(editor::probe::find("inspector/texture_thumbnail")) << "the texture's picture is in the inspector";
+    const auto start = std::chrono::steady_clock::now();
+    int frames = 0;
+    while (std::chrono::steady_clock::now() - start < std::chrono::seconds(3)) {
+        app.frame();
+        ++frames;
+    }
+    EXPECT_LE(frames, 10) << "the preview's size changed frame after frame";
 }
 
 // The orbit was 0.5 degrees a pixel whatever the preview's size (30 px moved the view a lot): a
@@ -823,6 +851,39 @@ TEST_F(EditorWindow, BumpyOrangeShowsInPreviewAndThumbnails) {
 // Version 2 on the canvas: frames under the nodes, a muted node drawn red, M mutes and unmutes
 // the selection with real keys (one undo step each), and the preview keeps the same picture
 // since muting the tint passes the shading on.
+// Files dropped through the X server as a file manager drops them (XDND, not xdotool): a graph
+// file is opened, a mesh file becomes the preview's mesh (one undo step), an image a texture node.
+TEST_F(EditorWindow, DroppedFilesOpenAGraphUseAMeshAndAddATexture) {
+    ASSERT_TRUE(RealInput::available()) << "xdotool is not installed (Debian package xdotool; run scripts/setup.sh)";
+    editor::App app(*m_window, options());
+    RealInput x(app, *m_window);
+    ASSERT_TRUE(x.settle());
+    const fs::path other = m_dir / "chrome.json", mesh = m_dir / "triangle.obj";
+    fs::copy_file(fs::path(SHADEGRAPH_SOURCE_DIR) / "examples" / "chrome_sphere.json", other);
+    std::ofstream(mesh) << "v -1 -1 0\nv 1 -1 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 0.5 1\nf 1/1 2/2 3/3\n";
+    const ImVec2 onCanvas(700, 450);
+
+    ASSERT_TRUE(x.drop(onCanvas, {other.string()}));
+    EXPECT_EQ(app.document().path(), other) << app.status();
+    ASSERT_TRUE(x.drop(onCanvas, {mesh.string()}));
+    EXPECT_EQ(app.document().graph().preview.mesh, "triangle.obj") << app.status();
+    EXPECT_NE(app.status().find("triangle.obj"), std::string::npos) << app.status();
+    ASSERT_TRUE(x.settle());
+    ASSERT_TRUE(x.run({"key", "ctrl+z"}));
+    EXPECT_EQ(app.document().graph().preview.mesh, "sphere") << "the mesh drop is one undo step";
+
+    const fs::path image = fs::path(SHADEGRAPH_SOURCE_DIR) / "examples" / "textures" / "checker.png";
+    const size_t before = app.document().graph().nodes.size();
+    ASSERT_TRUE(x.drop(onCanvas, {image.string()}));
+    ASSERT_EQ(app.document().graph().nodes.size(), before + 1) << app.status();
+    const graph::Node& added = app.document().graph().nodes.back();
+    EXPECT_EQ(added.type, "texture");
+    const graph::Json* file = added.setting("file");
+    ASSERT_TRUE(file && file->is_string());
+    EXPECT_EQ(fs::path(file->get<std::string>()).filename(), "checker.png");
+    ASSERT_TRUE(x.settle());
+}
+
 TEST_F(EditorWindow, FramesShowAndMTogglesMuteWithRealKeys) {
     ASSERT_TRUE(RealInput::available()) << "xdotool is not installed (Debian package xdotool; run scripts/setup.sh)";
     std::filesystem::copy_file(std::filesystem::path(SHADEGRAPH_SOURCE_DIR) / "examples" / "organised_orange.json", m_file,
