@@ -19,6 +19,7 @@ void FileDialog::open(const std::string& title, const std::filesystem::path& fol
     m_extensions = std::move(extensions);
     m_save = save;
     m_name = name;
+    m_problem.clear();
     list();
 }
 
@@ -52,10 +53,26 @@ std::optional<std::string> FileDialog::draw() {
     std::optional<std::string> chosen;
     std::string folder = m_folder.string();
     ImGui::SetNextItemWidth(-1);
-    if (ImGui::InputText("##folder", &folder, ImGuiInputTextFlags_EnterReturnsTrue)) {
-        m_folder = folder;
-        list();
+    // Focused when the dialog opens, all selected: a typed or pasted path replaces it.
+    if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
+    if (ImGui::InputText("##folder", &folder, ImGuiInputTextFlags_EnterReturnsTrue | ImGuiInputTextFlags_AutoSelectAll)) {
+        // A folder is entered; a file (or, when saving, a new name in a folder that exists) is the choice.
+        std::filesystem::path typed(folder);
+        if (typed.is_relative()) typed = m_folder / typed;
+        typed = typed.lexically_normal();
+        std::error_code ec;
+        m_problem.clear();
+        if (std::filesystem::is_directory(typed, ec)) {
+            m_folder = typed;
+            list();
+        } else if (std::filesystem::is_regular_file(typed, ec) ||
+                   (m_save && !typed.filename().empty() && std::filesystem::is_directory(typed.parent_path(), ec))) {
+            chosen = typed.string();
+        } else {
+            m_problem = "no such file or folder: " + typed.string();
+        }
     }
+    if (!m_problem.empty()) ImGui::TextColored(ImVec4(1.0f, 0.4f, 0.4f, 1.0f), "%s", m_problem.c_str());
     ImGui::BeginChild("entries", ImVec2(0, -ImGui::GetFrameHeightWithSpacing() * (m_save ? 2.2f : 1.2f)), true);
     std::optional<std::filesystem::path> enter;
     if (ImGui::Selectable("../")) enter = m_folder.parent_path();

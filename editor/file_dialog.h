@@ -1,5 +1,6 @@
 // A small file browser in ImGui (Debian 12 packages no native file dialog library): folders to
-// walk, files filtered by extension, a name field for saving.
+// walk, files filtered by extension, a name field for saving, and a path field that takes a typed
+// folder or file.
 #pragma once
 
 #include <filesystem>
@@ -26,6 +27,7 @@ private:
     std::vector<std::string> m_extensions;
     bool m_save = false;
     std::string m_name;
+    std::string m_problem;  // what the typed path was not
     std::vector<std::filesystem::path> m_folders, m_files;
 };
 

@@ -851,6 +851,30 @@ TEST_F(EditorWindow, BumpyOrangeShowsInPreviewAndThumbnails) {
 // Version 2 on the canvas: frames under the nodes, a muted node drawn red, M mutes and unmutes
 // the selection with real keys (one undo step each), and the preview keeps the same picture
 // since muting the tint passes the shading on.
+// The Open dialog's path field is focused with its text selected: a typed folder is entered, a
+// typed file is opened, and a path to nothing says so and opens nothing.
+TEST_F(EditorWindow, TheOpenDialogTakesATypedPath) {
+    editor::App app(*m_window, options());
+    WindowDriver ui(app);
+    ASSERT_TRUE(ui.settle());
+    const fs::path other = m_dir / "typed.json";
+    fs::copy_file(fs::path(SHADEGRAPH_SOURCE_DIR) / "examples" / "chrome_sphere.json", other);
+
+    ui.key(GLFW_KEY_O, {GLFW_KEY_LEFT_CONTROL});
+    ui.type((m_dir / "nothing_here.json").string());
+    ui.key(GLFW_KEY_ENTER);
+    EXPECT_EQ(app.document().path(), m_file) << "a path to nothing opens nothing";
+    ui.key(GLFW_KEY_ESCAPE);
+    ui.frames(3);
+
+    ui.key(GLFW_KEY_O, {GLFW_KEY_LEFT_CONTROL});
+    ui.type(other.string());
+    ui.key(GLFW_KEY_ENTER);
+    ui.frames(3);
+    EXPECT_EQ(app.document().path(), other) << app.status();
+    ASSERT_TRUE(ui.settle());
+}
+
 // Files dropped through the X server as a file manager drops them (XDND, not xdotool): a graph
 // file is opened, a mesh file becomes the preview's mesh (one undo step), an image a texture node.
 TEST_F(EditorWindow, DroppedFilesOpenAGraphUseAMeshAndAddATexture) {
