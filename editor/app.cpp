@@ -54,6 +54,7 @@ constexpr const char* kShortcuts[][2] = {
     {"drag from a linked input", "move or detach the link"},
     {"click, Shift/Ctrl+click, drag on empty", "select, add/toggle, box select"},
     {"X, Delete", "delete the selected nodes (or link)"},
+    {"Ctrl+X", "dissolve: delete the selection and reconnect what read it to what it passed on"},
     {"Ctrl+D", "duplicate"},
     {"Ctrl+C, Ctrl+V", "copy, paste (as graph JSON text)"},
     {"M", "mute the selection (it passes its inputs on), or unmute it"},

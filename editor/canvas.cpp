@@ -13,6 +13,7 @@
 #include "editor/canvas_style.h"
 #include "editor/clipboard.h"
 #include "editor/probe.h"
+#include "graph/dissolve.h"
 
 namespace editor {
 
@@ -388,6 +389,18 @@ void Canvas::handleKeys(const CanvasContext& context, const Layouts& layouts, st
         } else if (!m_selectedFrame.empty() && context.graph.findFrame(m_selectedFrame)) {
             edits.push_back({graph::removeFrame(m_selectedFrame), false});  // its nodes stay
             m_selectedFrame.clear();
+        }
+    }
+    if (io.KeyCtrl && letterPressed(GLFW_KEY_X)) {  // dissolve: delete and reconnect through (the output node stays)
+        std::vector<std::string> dissolved;
+        for (const std::string& id : selected) {
+            const int i = context.typing.indexOf(id);
+            const graph::NodeDefinition* def = i >= 0 ? context.typing.definitions[static_cast<size_t>(i)] : nullptr;
+            if (!def || !def->isOutput) dissolved.push_back(id);
+        }
+        if (graph::CommandPtr command = graph::dissolveNodes(context.graph, context.typing, dissolved, nullptr)) {
+            edits.push_back({std::move(command), false});
+            m_selection.clear();
         }
     }
     if (io.KeyCtrl && !io.KeyAlt && letterPressed(GLFW_KEY_G)) m_groupAction = GroupAction::Group;

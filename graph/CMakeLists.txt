@@ -4,6 +4,7 @@ add_library(shadegraph_graph STATIC
   diagnostic.cpp
   graph.cpp
   groups.cpp
+  dissolve.cpp
   group_edit.cpp
   json_io.cpp
   json_locate.cpp

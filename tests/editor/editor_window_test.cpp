@@ -875,6 +875,29 @@ TEST_F(EditorWindow, TheOpenDialogTakesATypedPath) {
     ASSERT_TRUE(ui.settle());
 }
 
+// Ctrl+X dissolves the selection with real keys: the multiply goes and the output reads the
+// checker it passed on; one undo step brings it back.
+TEST_F(EditorWindow, CtrlXDissolvesTheSelectionWithRealKeys) {
+    ASSERT_TRUE(RealInput::available()) << "xdotool is not installed (Debian package xdotool; run scripts/setup.sh)";
+    std::ofstream(m_file) << R"({"format": "shadegraph", "version": 1, "nodes": [
+        {"id": "c", "type": "checker", "pos": [0, 0]},
+        {"id": "m", "type": "multiply", "pos": [260, 0], "inputs": {"a": {"link": "c.color"}, "b": [0.5, 0.5, 0.5]}},
+        {"id": "out", "type": "output", "pos": [520, 0], "inputs": {"color": {"link": "m.value"}}}]})";
+    editor::App app(*m_window, options());
+    RealInput x(app, *m_window);
+    ASSERT_TRUE(x.settle());
+    const graph::Graph& g = app.document().graph();
+    ASSERT_TRUE(x.run(x.moveTo(*app.canvas().headerScreenPos(app.canvasContext(), "m")) + std::vector<std::string>{"click", "1"}));
+    ASSERT_TRUE(x.run({"key", "ctrl+x"}));
+    EXPECT_FALSE(g.find("m"));
+    ASSERT_TRUE(linkOf(g, "out", "color"));
+    EXPECT_EQ(*linkOf(g, "out", "color"), (graph::Link{"c", "color"}));
+    ASSERT_TRUE(x.run({"key", "ctrl+z"}));
+    ASSERT_TRUE(g.find("m")) << "one undo step";
+    EXPECT_EQ(*linkOf(g, "out", "color"), (graph::Link{"m", "value"}));
+    ASSERT_TRUE(x.settle());
+}
+
 // Files dropped through the X server as a file manager drops them (XDND, not xdotool): a graph
 // file is opened, a mesh file becomes the preview's mesh (one undo step), an image a texture node.
 TEST_F(EditorWindow, DroppedFilesOpenAGraphUseAMeshAndAddATexture) {
