@@ -315,6 +315,22 @@ void Canvas::handleMouse(const CanvasContext& context, const Layouts& layouts, s
             m_interaction = Interaction::Idle;
         }
         break;
+    case Interaction::Grabbing:
+        if (io.MouseDelta.x != 0.0f || io.MouseDelta.y != 0.0f) {
+            const std::array<double, 2> delta{io.MouseDelta.x / m_view.zoom, io.MouseDelta.y / m_view.zoom};
+            edits.push_back({graph::moveNodes(m_dragIds, delta), m_dragMoved});
+            m_dragMoved = true;
+            m_grabbed = {m_grabbed[0] + delta[0], m_grabbed[1] + delta[1]};
+        }
+        if (ImGui::IsMouseClicked(ImGuiMouseButton_Left) || keyPressed(ImGuiKey_Enter)) {
+            if (m_dragMoved) updateFrameMembership(context, layouts, edits);
+            m_interaction = Interaction::Idle;
+        } else if (ImGui::IsMouseClicked(ImGuiMouseButton_Right) || keyPressed(ImGuiKey_Escape)) {
+            // Back where they were, in the same undo step as the moves.
+            if (m_dragMoved) edits.push_back({graph::moveNodes(m_dragIds, {-m_grabbed[0], -m_grabbed[1]}), true});
+            m_interaction = Interaction::Idle;
+        }
+        break;
     case Interaction::DraggingFrame:  // moves the frame and the nodes in it
         if (io.MouseDelta.x != 0.0f || io.MouseDelta.y != 0.0f) {
             const std::array<double, 2> delta{io.MouseDelta.x / m_view.zoom, io.MouseDelta.y / m_view.zoom};
@@ -373,6 +389,13 @@ void Canvas::finishLinkDrag(const CanvasContext& context, const Layouts& layouts
     }
 }
 
+void Canvas::startGrab(const std::vector<std::string>& ids) {
+    m_dragIds = ids;
+    m_dragMoved = false;
+    m_grabbed = {0.0, 0.0};
+    m_interaction = Interaction::Grabbing;
+}
+
 void Canvas::handleKeys(const CanvasContext& context, const Layouts& layouts, std::vector<CanvasEdit>& edits) {
     const ImGuiIO& io = ImGui::GetIO();
     const bool hovered = ImGui::IsItemHovered();
@@ -408,7 +431,10 @@ void Canvas::handleKeys(const CanvasContext& context, const Layouts& layouts, st
     if (io.KeyCtrl && letterPressed(GLFW_KEY_J) && !selected.empty() && !context.inGroup)
         if (graph::CommandPtr command = frameSelection(context, layouts)) edits.push_back({std::move(command), false});
     if (io.KeyCtrl && letterPressed(GLFW_KEY_C) && !selected.empty()) ImGui::SetClipboardText(copyNodes(context.graph, selected).c_str());
-    const bool duplicate = io.KeyCtrl && letterPressed(GLFW_KEY_D) && !selected.empty();
+    if (letterPressed(GLFW_KEY_G) && !io.KeyCtrl && !io.KeyAlt && !selected.empty() && m_interaction == Interaction::Idle)
+        startGrab(selected);
+    const bool duplicateAndGrab = io.KeyShift && !io.KeyCtrl && letterPressed(GLFW_KEY_D) && !selected.empty();
+    const bool duplicate = (io.KeyCtrl || duplicateAndGrab) && letterPressed(GLFW_KEY_D) && !selected.empty();
     const bool paste = io.KeyCtrl && letterPressed(GLFW_KEY_V);
     if (duplicate || paste) {
         std::array<double, 2> at{mouseGrid.x, mouseGrid.y};
@@ -424,9 +450,11 @@ void Canvas::handleKeys(const CanvasContext& context, const Layouts& layouts, st
             text = clip;
         }
         std::vector<std::string> ids;
+        if (duplicateAndGrab) at = {at[0] - 40.0, at[1] - 40.0};  // on top of the originals: the grab places them
         if (graph::CommandPtr command = pasteNodes(context.graph, text, at, &ids)) {
             edits.push_back({std::move(command), false});
             m_selection = std::set<std::string>(ids.begin(), ids.end());
+            if (duplicateAndGrab && m_interaction == Interaction::Idle) startGrab(ids);
         }
     }
     if (letterPressed(GLFW_KEY_M) && !io.KeyCtrl && !selected.empty()) {

@@ -9,6 +9,7 @@
 // canvas), per-node thumbnails, compile-error badges.
 #pragma once
 
+#include <array>
 #include <functional>
 #include <map>
 #include <optional>
@@ -97,7 +98,9 @@ public:
     std::optional<std::pair<ImVec2, ImVec2>> nodeScreenRect(const CanvasContext& context, const std::string& node) const;
 
 private:
-    enum class Interaction { Idle, DraggingNodes, DraggingFrame, DraggingLink, BoxSelect, Panning };
+    // Grabbing: Blender's G, the selection follows the mouse until a click or Enter places it, or
+    // Escape or a right click puts it back.
+    enum class Interaction { Idle, DraggingNodes, DraggingFrame, DraggingLink, BoxSelect, Panning, Grabbing };
     enum class Frame { None, All, Selection };
 
     struct PinRef {
@@ -139,6 +142,7 @@ private:
 
     void handleMouse(const CanvasContext& context, const Layouts& layouts, std::vector<CanvasEdit>& edits);
     void handleKeys(const CanvasContext& context, const Layouts& layouts, std::vector<CanvasEdit>& edits);
+    void startGrab(const std::vector<std::string>& ids);
     void finishLinkDrag(const CanvasContext& context, const Layouts& layouts, std::vector<CanvasEdit>& edits);
     void applyFrame(const Layouts& layouts, ImVec2 size);
 
@@ -167,6 +171,7 @@ private:
     Interaction m_interaction = Interaction::Idle;
     Frame m_frameRequest = Frame::All;
     GroupAction m_groupAction = GroupAction::None;
+    std::array<double, 2> m_grabbed{0.0, 0.0};  // how far the grab has moved its nodes
     std::set<std::string> m_selection;
     std::optional<LinkRef> m_selectedLink;
     std::string m_selectedFrame;

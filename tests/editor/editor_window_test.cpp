@@ -898,6 +898,42 @@ TEST_F(EditorWindow, CtrlXDissolvesTheSelectionWithRealKeys) {
     ASSERT_TRUE(x.settle());
 }
 
+// G grabs the selection: it follows the mouse until a click places it; Shift+D duplicates the
+// selection and grabs the copy, and Escape puts the grabbed copy back where it was made.
+TEST_F(EditorWindow, GGrabsAndShiftDDuplicatesAndGrabsWithRealKeys) {
+    ASSERT_TRUE(RealInput::available()) << "xdotool is not installed (Debian package xdotool; run scripts/setup.sh)";
+    std::ofstream(m_file) << R"({"format": "shadegraph", "version": 1, "nodes": [
+        {"id": "c", "type": "checker", "pos": [0, 0]},
+        {"id": "out", "type": "output", "pos": [520, 0], "inputs": {"color": {"link": "c.color"}}}]})";
+    editor::App app(*m_window, options());
+    RealInput x(app, *m_window);
+    ASSERT_TRUE(x.settle());
+    const graph::Graph& g = app.document().graph();
+    const ImVec2 header = *app.canvas().headerScreenPos(app.canvasContext(), "c");
+    ASSERT_TRUE(x.run(x.moveTo(header) + std::vector<std::string>{"click", "1"}));
+    const float zoom = app.canvas().view().zoom;
+    ASSERT_TRUE(x.run({"key", "g"}));
+    ASSERT_TRUE(x.run(x.moveTo(ImVec2(header.x + 100, header.y + 50))));
+    ASSERT_TRUE(x.run({"click", "1"}));
+    EXPECT_NEAR(g.find("c")->pos[0], 100 / zoom, 2 / zoom);
+    EXPECT_NEAR(g.find("c")->pos[1], 50 / zoom, 2 / zoom);
+    ASSERT_TRUE(x.run({"key", "ctrl+z"}));
+    EXPECT_NEAR(g.find("c")->pos[0], 0, 1e-9) << "the grab is one undo step";
+
+    const size_t nodes = g.nodes.size();
+    ASSERT_TRUE(x.run(x.moveTo(header) + std::vector<std::string>{"click", "1"}));
+    ASSERT_TRUE(x.run({"key", "shift+d"}));
+    ASSERT_EQ(g.nodes.size(), nodes + 1);
+    const std::string copy = g.nodes.back().id;
+    ASSERT_TRUE(x.run(x.moveTo(ImVec2(header.x + 60, header.y + 200))));
+    EXPECT_GT(g.find(copy)->pos[1], 100) << "the copy follows the mouse";
+    ASSERT_TRUE(x.run({"key", "Escape"}));
+    EXPECT_NEAR(g.find(copy)->pos[0], 0, 1e-6) << "Escape puts it back on top of the original";
+    EXPECT_NEAR(g.find(copy)->pos[1], 0, 1e-6);
+    EXPECT_NEAR(g.find("c")->pos[0], 0, 1e-9) << "the original never moved";
+    ASSERT_TRUE(x.settle());
+}
+
 // Files dropped through the X server as a file manager drops them (XDND, not xdotool): a graph
 // file is opened, a mesh file becomes the preview's mesh (one undo step), an image a texture node.
 TEST_F(EditorWindow, DroppedFilesOpenAGraphUseAMeshAndAddATexture) {
