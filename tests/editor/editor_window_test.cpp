@@ -340,8 +340,11 @@ TEST_F(EditorWindow, AnIdleEditorWithATextureNodeSelectedWaitsForEvents) {
     ASSERT_TRUE(ui.settle());
     ui.click(*app.canvas().headerScreenPos(app.canvasContext(), "kd"));
     ui.moveTo(ImVec2(5, 500));  // off the canvas: no hover to settle
-    ASSERT_TRUE(ui.settle());
+    // The picture is read on a thread of its own (slow under AddressSanitizer): wait for it.
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+    while (!editor::probe::find("inspector/texture_thumbnail") && std::chrono::steady_clock::now() < deadline) ui.frames(1);
     ASSERT_TRUE(editor::probe::find("inspector/texture_thumbnail")) << "the texture's picture is in the inspector";
+    ASSERT_TRUE(ui.settle());
     const auto start = std::chrono::steady_clock::now();
     int frames = 0;
     while (std::chrono::steady_clock::now() - start < std::chrono::seconds(3)) {
