@@ -11,6 +11,7 @@ option(SHADEGRAPH_WERROR "Treat warnings as errors" OFF)
 option(SHADEGRAPH_RENDER "Build the GL renderer (EGL) and the render command" ON)
 # scripts/sanitize.sh and scripts/fuzz.sh (docs/robustness.md) build with these in their own folders.
 option(SHADEGRAPH_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(SHADEGRAPH_BENCHMARKS "Build the Google Benchmark programs in tests/bench" ON)
 option(SHADEGRAPH_FUZZ "Build the libFuzzer targets (clang; implies SHADEGRAPH_SANITIZE)" OFF)
 
 find_program(CCACHE_PROGRAM ccache)

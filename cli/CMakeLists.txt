@@ -8,7 +8,7 @@ add_executable(shadegraph main.cpp)
 target_link_libraries(shadegraph PRIVATE shadegraph_cli_commands CLI11::CLI11 shadegraph_warnings)
 
 if(SHADEGRAPH_RENDER)
-  add_executable(shadegraph-gl main.cpp render_command.cpp bake_command.cpp manifest.cpp)
+  add_executable(shadegraph-gl main.cpp render_command.cpp bake_command.cpp manifest.cpp image_writer.cpp)
   target_link_libraries(shadegraph-gl PRIVATE shadegraph_cli_commands shadegraph_render CLI11::CLI11 shadegraph_warnings)
   target_compile_definitions(shadegraph-gl PRIVATE SHADEGRAPH_HAS_RENDER)
   add_dependencies(shadegraph shadegraph-gl)

@@ -14,6 +14,8 @@ struct BakeArgs {
     std::vector<std::string> overrides;  // --set node.input=value
     int variations = 0;                  // 0: one image; N: N images of random values (render's --variations)
     unsigned long long seed = 0;
+    std::string manifest;                // "" for manifest.jsonl beside the images, "none" for none
+    int encodeThreads = -1;              // as render's
 };
 
 // Exit codes as render's: 1 for a bad graph, node or value, 2 for usage, 3 for GL or files.

@@ -108,6 +108,9 @@ int main(int argc, char** argv) {
     renderCmd->add_option("--fps", render.fps, "frames per second of --frames (default 24)");
     renderCmd->add_option("--manifest", render.manifest,
                           "where the manifest goes (default: manifest.jsonl beside the images; none: no manifest)");
+    renderCmd->add_option("--encode-threads", render.encodeThreads,
+                          "threads that encode images while the next one draws (default: one fewer than the cores; 0: encode between draws)")
+        ->check(CLI::Range(0, 16));
     renderCmd->add_flag("--confine", render.confine,
                         "refuse files (textures) outside each graph's folder: for batches of graphs from elsewhere");
 
@@ -131,6 +134,10 @@ int main(int argc, char** argv) {
         ->allow_extra_args(false);
     bakeNodeCmd->add_option("--variations", bake.variations, "bake N images of random values, as render's --variations");
     bakeNodeCmd->add_option("--seed", bake.seed, "the variations' seed (default 0)");
+    bakeNodeCmd->add_option("--encode-threads", bake.encodeThreads, "threads that encode images while the next one draws (default: one fewer than the cores; 0: encode between draws)")
+        ->check(CLI::Range(0, 16));
+    bakeNodeCmd->add_option("--manifest", bake.manifest,
+                            "where the manifest goes (default: manifest.jsonl beside the images; none: no manifest)");
     libraryOption(bakeNodeCmd);
 
     try {

@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <cstring>
 #include <fcntl.h>
+#include <fstream>
+#include <sstream>
 #include <unistd.h>
 
 #include "graph/fnv1a.h"
@@ -38,6 +40,35 @@ std::string contentHash(const std::string& bytes) {
     char hex[17];
     std::snprintf(hex, sizeof hex, "%016llx", graph::fnv1a(bytes));
     return std::string("fnv1a64:") + hex;
+}
+
+std::string fileHash(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) return "";
+    std::stringstream bytes;
+    bytes << in.rdbuf();
+    return contentHash(bytes.str());
+}
+
+nlohmann::ordered_json overrideValues(const std::vector<std::string>& texts) {
+    nlohmann::ordered_json set = nlohmann::ordered_json::object();
+    for (const std::string& text : texts) {
+        const size_t equals = text.find('=');
+        set[text.substr(0, equals)] = equals == std::string::npos ? "" : text.substr(equals + 1);
+    }
+    return set;
+}
+
+nlohmann::ordered_json sampledValues(const std::vector<graph::SampledValue>& sampled) {
+    nlohmann::ordered_json values = nlohmann::ordered_json::object();
+    for (const graph::SampledValue& v : sampled) {
+        nlohmann::ordered_json value;
+        if (v.value.size == 1) value = v.value.v[0];
+        else
+            for (int c = 0; c < v.value.size; ++c) value.push_back(v.value.v[static_cast<size_t>(c)]);
+        values[v.node + "." + v.input] = value;
+    }
+    return values;
 }
 
 }  // namespace cli

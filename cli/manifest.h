@@ -5,8 +5,11 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
+
+#include "graph/variations.h"
 
 namespace cli {
 
@@ -33,5 +36,12 @@ std::filesystem::path manifestPath(const std::filesystem::path& folder, size_t s
 
 // "fnv1a64:<16 hex digits>" of `bytes`: names a graph file's content, to trace an image to it.
 std::string contentHash(const std::string& bytes);
+// contentHash of the file at `path` as it is now ("" if it cannot be read).
+std::string fileHash(const std::string& path);
+
+// The manifest's "set" object of --set texts (node.input=value), value as given.
+nlohmann::ordered_json overrideValues(const std::vector<std::string>& texts);
+// The manifest's "values" object: each sampled input's number or array of numbers.
+nlohmann::ordered_json sampledValues(const std::vector<graph::SampledValue>& sampled);
 
 }  // namespace cli

@@ -2,6 +2,7 @@
 // fails is reported and the batch goes on.
 #include "cli/render_command.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <chrono>
@@ -18,6 +19,7 @@
 #include <unistd.h>
 
 #include "cli/commands.h"
+#include "cli/image_writer.h"
 #include "cli/libraries.h"
 #include "cli/manifest.h"
 #include "codegen/codegen.h"
@@ -27,7 +29,6 @@
 #include "graph/sweep.h"
 #include "graph/variations.h"
 #include "render/egl_context.h"
-#include "render/image_output.h"
 #include "render/renderer.h"
 
 namespace cli {
@@ -145,29 +146,28 @@ std::string progressLine(size_t done, size_t total, size_t rendered, std::chrono
     return line + "  " + file;
 }
 
+// How long one image's phases took, for its manifest line.
+struct Timings {
+    double prepare = 0.0;  // load, overrides, validation, code generation
+    double draw = 0.0;     // compile (when new), draw and readback
+    double encode = 0.0;   // compression and the atomic write
+};
+
+double secondsSince(std::chrono::steady_clock::time_point start) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
 // What the manifest says of one finished image.
 nlohmann::ordered_json manifestLine(const Job& job, const RenderArgs& args, const graph::Sweep& sweep,
-                                    const std::vector<graph::SampledValue>& sampled, double seconds) {
-    const std::string& file = job.file;
-    const fs::path& target = job.target;
-    std::ifstream in(file, std::ios::binary);
-    std::stringstream bytes;
-    bytes << in.rdbuf();
+                                    const std::vector<graph::SampledValue>& sampled, const Timings& timings) {
     nlohmann::ordered_json line;
-    line["image"] = target.string();
-    line["graph"] = file;
-    line["graph_hash"] = contentHash(bytes.str());
+    line["image"] = job.target.string();
+    line["graph"] = job.file;
+    line["graph_hash"] = fileHash(job.file);
     line["size"] = args.size;
     line["samples"] = args.samples;
     if (args.mesh) line["mesh"] = *args.mesh;
-    if (!args.overrides.empty()) {
-        nlohmann::ordered_json set = nlohmann::ordered_json::object();
-        for (const std::string& text : args.overrides) {
-            const size_t equals = text.find('=');
-            set[text.substr(0, equals)] = text.substr(equals + 1);
-        }
-        line["set"] = set;
-    }
+    if (!args.overrides.empty()) line["set"] = overrideValues(args.overrides);
     if (job.sweep >= 0) {
         line["sweep"] = job.sweep;
         nlohmann::ordered_json values = nlohmann::ordered_json::object();
@@ -177,35 +177,30 @@ nlohmann::ordered_json manifestLine(const Job& job, const RenderArgs& args, cons
     if (job.variation >= 0) {
         line["variation"] = job.variation;
         line["seed"] = args.seed;
-        nlohmann::ordered_json values = nlohmann::ordered_json::object();
-        for (const graph::SampledValue& v : sampled) {
-            nlohmann::ordered_json value;
-            if (v.value.size == 1) value = v.value.v[0];
-            else
-                for (int c = 0; c < v.value.size; ++c) value.push_back(v.value.v[static_cast<size_t>(c)]);
-            values[v.node + "." + v.input] = value;
-        }
-        line["values"] = values;
+        line["values"] = sampledValues(sampled);
     }
     if (job.frame >= 0) {
         line["frame"] = job.frame;
         line["time"] = static_cast<double>(job.frame) / args.fps;
     }
     if (!args.shard.empty()) line["shard"] = args.shard;
-    line["seconds"] = seconds;
+    const auto rounded = [](double seconds) { return std::round(seconds * 1000.0) / 1000.0; };
+    line["seconds"] = rounded(timings.prepare + timings.draw + timings.encode);
+    line["timings"] = {{"prepare", rounded(timings.prepare)}, {"draw", rounded(timings.draw)}, {"encode", rounded(timings.encode)}};
     return line;
 }
 
+// Draws one job into *out (the batch's ImageWriter writes it).
 int renderOne(const Job& job, const RenderArgs& args, const std::vector<graph::Override>& commandLine,
               const std::vector<graph::VaryInput>& vary, const graph::Sweep& sweep, render::Renderer& renderer,
-              std::vector<graph::SampledValue>* sampled) {
+              std::vector<graph::SampledValue>* sampled, render::Image* out, Timings* timings) {
+    const auto started = std::chrono::steady_clock::now();
     std::vector<graph::Override> overrides = commandLine;
     if (job.sweep >= 0) {
         const auto& point = sweep.points[static_cast<size_t>(job.sweep)];
         overrides.insert(overrides.end(), point.begin(), point.end());
     }
     const std::string& file = job.file;
-    const fs::path& target = job.target;
     graph::LoadResult loaded = loadGraph(file);
     std::vector<graph::Diagnostic> problems = loaded.diagnostics;
     const graph::NodeRegistry& types = libraries().types();
@@ -254,7 +249,10 @@ int renderOne(const Job& job, const RenderArgs& args, const std::vector<graph::O
     std::string error;
     renderer.setTime(job.frame >= 0 ? static_cast<double>(job.frame) / args.fps : 0.0);
     const graph::Preview preview = graph::scenePreview(loaded.graph);
+    timings->prepare = secondsSince(started);
+    const auto drawStarted = std::chrono::steady_clock::now();
     auto image = renderer.render(generated.program, preview, settings, &error);
+    timings->draw = secondsSince(drawStarted);
     if (!image) {
         std::fprintf(stderr, "%s: error: %s\n", file.c_str(), error.c_str());
         // Shaders that do not build (custom code the driver refuses) and textures are the graph's.
@@ -270,10 +268,7 @@ int renderOne(const Job& job, const RenderArgs& args, const std::vector<graph::O
             std::fprintf(stderr, "%s: warning: %s%s\n", file.c_str(), warning.c_str(),
                          readers.empty() ? "" : ("; nodes that read (s, t): " + readers).c_str());
     }
-    if (!render::writeImage(target.string(), *image, &error)) {
-        std::fprintf(stderr, "%s: error: %s\n", file.c_str(), error.c_str());
-        return kSystem;
-    }
+    *out = std::move(*image);
     return kOk;
 }
 
@@ -283,8 +278,8 @@ int renderOne(const Job& job, const RenderArgs& args, const std::vector<graph::O
 // written stays (they are renamed into place only when complete).
 class Watchdog {
 public:
-    Watchdog(const RenderArgs& args, const std::vector<Job>& batch, bool progress, size_t jobs)
-        : m_args(args), m_batch(batch), m_progress(progress), m_jobs(jobs) {
+    Watchdog(const RenderArgs& args, const std::vector<Job>& batch, bool progress, size_t jobs, ImageWriter& writer)
+        : m_args(args), m_batch(batch), m_progress(progress), m_jobs(jobs), m_writer(writer) {
         if (args.timeout > 0.0) m_thread = std::thread([this] { run(); });
     }
     ~Watchdog() {
@@ -327,7 +322,10 @@ private:
         const size_t total = m_batch.size();  // the batch's jobs; m_jobs of them are this shard's
         std::fprintf(stderr, "%s%s: error: took longer than --timeout %g s; skipped\n", m_progress ? "\r\033[K" : "",
                      m_batch[m_graph].file.c_str(), m_args.timeout);
-        const int failed = m_failed + 1, worst = std::max(m_worst, static_cast<int>(kInvalid));
+        // The images drawn before this graph are written (with their manifest lines) first.
+        m_writer.drain();
+        const int failed = m_failed + 1 + m_writer.failed();
+        const int worst = std::max({m_worst, m_writer.worst(), static_cast<int>(kInvalid)});
         std::fflush(stdout);
         std::fflush(stderr);
         if (m_graph + 1 >= total || m_args.commandLine.empty()) {
@@ -359,6 +357,7 @@ private:
     const std::vector<Job>& m_batch;
     const bool m_progress;
     const size_t m_jobs;
+    ImageWriter& m_writer;
     std::thread m_thread;
     std::mutex m_mutex;
     std::condition_variable m_wake;
@@ -507,7 +506,8 @@ int runRender(const RenderArgs& args) {
     for (size_t i = 0; i < batch.size(); ++i) jobs += shard->takes(i);
     size_t skipped = 0, rendered = 0;
     const auto batchStart = std::chrono::steady_clock::now();
-    Watchdog watchdog(args, batch, progress, jobs);
+    ImageWriter writer(args.encodeThreads >= 0 ? static_cast<unsigned>(args.encodeThreads) : ImageWriter::defaultThreads());
+    Watchdog watchdog(args, batch, progress, jobs, writer);
     for (size_t i = args.resume.from; i < batch.size(); ++i) {
         if (!shard->takes(i)) continue;
         const Job& job = batch[i];
@@ -523,32 +523,48 @@ int runRender(const RenderArgs& args) {
         if (progress) std::fprintf(stderr, "\r\033[K%s", progressLine(i / shard->count, jobs, rendered, batchStart, file).c_str());
         int code = kSystem;
         std::vector<graph::SampledValue> sampled;
-        const auto started = std::chrono::steady_clock::now();
+        render::Image image;
+        Timings timings;
         watchdog.start(i, failed, worst);
         // One graph's failure of the system kind (memory) fails that graph, not the batch.
         try {
-            code = renderOne(job, args, overrides, vary, sweep, renderer, &sampled);
+            code = renderOne(job, args, overrides, vary, sweep, renderer, &sampled, &image, &timings);
         } catch (const std::exception& e) {
             std::fprintf(stderr, "%s%s: error: %s\n", progress ? "\r\033[K" : "", file.c_str(), e.what());
         }
         watchdog.stop();
         if (progress) std::fprintf(stderr, "\r\033[K");
         ++rendered;
-        if (code == kOk && manifest.isOpen()) {
-            const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-            std::string manifestError;
-            if (!manifest.add(manifestLine(job, args, sweep, sampled, std::round(seconds * 1000.0) / 1000.0), &manifestError)) {
-                std::fprintf(stderr, "%s: error: %s\n", file.c_str(), manifestError.c_str());
-                code = kSystem;
-            }
-        }
         if (code != kOk) {
             ++failed;
             worst = std::max(worst, code);
-        } else if (!args.quiet) {
-            std::printf("%s -> %s\n", file.c_str(), target.string().c_str());
+            continue;
         }
+        // Encoded while the next job draws; its manifest line follows the image into place.
+        const auto encodeStarted = std::chrono::steady_clock::now();
+        writer.write(target.string(), std::move(image),
+                     [&, sampled = std::move(sampled), timings, encodeStarted](bool written, const std::string& writeError) mutable {
+                         const char* clear = progress ? "\r\033[K" : "";
+                         if (!written) {
+                             std::fprintf(stderr, "%s%s: error: %s\n", clear, job.file.c_str(), writeError.c_str());
+                             return static_cast<int>(kSystem);
+                         }
+                         timings.encode = secondsSince(encodeStarted);
+                         std::string manifestError;
+                         if (manifest.isOpen() && !manifest.add(manifestLine(job, args, sweep, sampled, timings), &manifestError)) {
+                             std::fprintf(stderr, "%s%s: error: %s\n", clear, job.file.c_str(), manifestError.c_str());
+                             return static_cast<int>(kSystem);
+                         }
+                         if (!args.quiet) {
+                             if (progress) std::fprintf(stderr, "%s", clear);
+                             std::printf("%s -> %s\n", job.file.c_str(), job.target.string().c_str());
+                         }
+                         return static_cast<int>(kOk);
+                     });
     }
+    writer.drain();
+    failed += writer.failed();
+    worst = std::max(worst, writer.worst());
     if (failed) std::fprintf(stderr, "%d of %zu %s failed\n", failed, jobs, batch.size() > args.graphs.size() ? "images" : "graphs");
     if (skipped && !args.quiet) std::printf("%zu of %zu images existed already and were skipped\n", skipped, jobs);
     return worst;

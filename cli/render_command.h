@@ -27,6 +27,7 @@ struct RenderArgs {
     std::string frames;         // "A:B": frames A to B, both included, at time frame / fps ("" for one image)
     double fps = 24.0;
     unsigned long long seed = 0;
+    int encodeThreads = -1;     // threads that encode images while the next draws; -1: one fewer than the cores
 
     // A batch that went on past a graph that timed out (a new process: see runRender). Not for users.
     struct Resume {

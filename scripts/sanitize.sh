@@ -12,8 +12,9 @@ build_dir=${SHADEGRAPH_ASAN_BUILD_DIR:-build-asan}
 quick=false
 [ "${1:-}" = "--quick" ] && quick=true
 if [ ! -f "$build_dir/build.ninja" ]; then
+  # No benchmarks: they are not run here, and built instrumented they would only cost CI time.
   # Warnings are not errors here: GCC's sanitizer instrumentation brings false -Wmaybe-uninitialized.
-  cmake -S . -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSHADEGRAPH_SANITIZE=ON
+  cmake -S . -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSHADEGRAPH_SANITIZE=ON -DSHADEGRAPH_BENCHMARKS=OFF
 fi
 if $quick; then
   cmake --build "$build_dir" -j "${SHADEGRAPH_JOBS:-2}" --target graph_tests codegen_tests cli_tests node_tests \

@@ -37,7 +37,9 @@ shadegraph_test(codegen_tests codegen
   codegen/groups_test.cpp
   codegen/pass_plan_test.cpp)
 
-add_subdirectory(bench)
+if(SHADEGRAPH_BENCHMARKS)
+  add_subdirectory(bench)
+endif()
 
 # Suites that live in their own folders join when they exist.
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/nodes/CMakeLists.txt)

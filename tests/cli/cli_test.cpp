@@ -10,6 +10,7 @@
 #include <map>
 #include <memory>
 #include <set>
+#include <sstream>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -477,6 +478,35 @@ TEST(Cli, RenderBakeWritesANodeOverTextureSpace) {
     CliRun varied = run("bake " + graph + " --node color --size 16 --variations 3 --seed 2 -o " + (dir / "many").string());
     ASSERT_EQ(varied.code, 0) << varied.output;
     EXPECT_TRUE(fs::exists(dir / "many" / "marble_v0002.png"));
+    // A manifest beside the images, as render's: a line per baked image with its node, values and timings.
+    auto lines = [&](const fs::path& file) {
+        std::vector<nlohmann::json> out;
+        std::istringstream in(bytes(file));
+        for (std::string line; std::getline(in, line);) out.push_back(nlohmann::json::parse(line));
+        return out;
+    };
+    const std::vector<nlohmann::json> variations = lines(dir / "many" / "manifest.jsonl");
+    ASSERT_EQ(variations.size(), 3u) << bytes(dir / "many" / "manifest.jsonl");
+    std::set<int> numbers;
+    for (const nlohmann::json& line : variations) {
+        numbers.insert(line["variation"].get<int>());
+        EXPECT_EQ(line["node"], "color");
+        EXPECT_EQ(line["seed"], 2);
+        EXPECT_EQ(line["size"], 16);
+        EXPECT_EQ(line["graph_hash"].get<std::string>().rfind("fnv1a64:", 0), 0u);
+        EXPECT_TRUE(fs::exists(line["image"].get<std::string>())) << line;
+        EXPECT_FALSE(line["values"].empty()) << "the sampled values: " << line;
+        EXPECT_FALSE(line["values"].contains("shade.ks")) << "the shading, which the pattern does not read, is not sampled: " << line;
+        EXPECT_TRUE(line["values"].contains("turb.scale")) << line;
+        for (const char* phase : {"prepare", "draw", "encode"}) EXPECT_GE(line["timings"][phase].get<double>(), 0.0) << line;
+    }
+    EXPECT_EQ(numbers, (std::set<int>{0, 1, 2}));
+    const std::vector<nlohmann::json> single = lines(dir / "manifest.jsonl");
+    ASSERT_EQ(single.size(), 3u) << "the three single bakes, each a line beside its image";
+    EXPECT_EQ(single[2]["set"]["turb.scale"], "9");
+    EXPECT_FALSE(single[0].contains("variation"));
+    ASSERT_EQ(run("bake " + graph + " --node color --size 8 --manifest none -o " + (dir / "quiet.png").string()).code, 0);
+    EXPECT_EQ(lines(dir / "manifest.jsonl").size(), 3u) << "--manifest none adds no line";
     CliRun missing = run("bake " + graph + " --node nothing --size 16 -o " + (dir / "x.png").string());
     EXPECT_EQ(missing.code, 1);
     EXPECT_NE(missing.output.find("--node nothing"), std::string::npos) << missing.output;
@@ -536,6 +566,30 @@ TEST(Cli, RenderBatchGoesOnPastAFailureAndExits1) {
     std::filesystem::remove_all(dir);
 }
 
+// Images are encoded on a thread of their own while the next draws: one that cannot be written
+// (here its name is taken by a folder) fails alone, with no manifest line, and the batch goes on.
+TEST(Cli, RenderReportsAnImageItCannotWriteAndGoesOn) {
+    namespace fs = std::filesystem;
+    const fs::path dir = fs::temp_directory_path() / ("sg_cli_unwritable_" + std::to_string(::getpid()));
+    fs::remove_all(dir);
+    fs::create_directories(dir / "marble.png");
+    CliRun r = run("render " + example("gooch_sphere.json") + " " + example("marble.json") + " " + example("toon_outline.json") +
+                   " -o " + dir.string() + " --size 16 --samples 1");
+    EXPECT_EQ(r.code, 3) << r.output;
+    EXPECT_NE(r.output.find("marble.json: error: "), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("1 of 3 graphs failed"), std::string::npos) << r.output;
+    EXPECT_TRUE(fs::is_regular_file(dir / "gooch_sphere.png"));
+    EXPECT_TRUE(fs::is_regular_file(dir / "toon_outline.png"));
+    std::ifstream manifest(dir / "manifest.jsonl");
+    std::set<std::string> images;
+    for (std::string line; std::getline(manifest, line);) images.insert(fs::path(nlohmann::json::parse(line)["image"].get<std::string>()).filename());
+    EXPECT_EQ(images, (std::set<std::string>{"gooch_sphere.png", "toon_outline.png"}));
+    size_t leftovers = 0;
+    for (const auto& e : fs::directory_iterator(dir)) leftovers += e.path().extension() == ".tmp";
+    EXPECT_EQ(leftovers, 0u) << "no temporary file left behind";
+    fs::remove_all(dir);
+}
+
 std::string readBytes(const std::filesystem::path& path) {
     std::ifstream in(path, std::ios::binary);
     return std::string(std::istreambuf_iterator<char>(in), {});
@@ -570,6 +624,7 @@ TEST(Cli, RenderShardsTogetherCoverTheBatchOnceAndSkipExistingResumesIt) {
         for (std::string line; std::getline(in, line);) {
             nlohmann::json entry = nlohmann::json::parse(line);
             entry.erase("seconds");
+            entry.erase("timings");
             entry.erase("shard");
             entry["image"] = std::filesystem::path(entry["image"].get<std::string>()).filename().string();
             lines.insert(entry.dump());

@@ -39,17 +39,19 @@ set_tests_properties(editor_window PROPERTIES LABELS "editor;window" TIMEOUT 180
   ENVIRONMENT "LIBGL_ALWAYS_SOFTWARE=1;MESA_SHADER_CACHE_DIR=${CMAKE_CURRENT_BINARY_DIR}/mesa_shader_cache")
 
 # Benchmarks report and never fail (tests/bench holds them; built here because they need the editor).
-find_package(benchmark REQUIRED)
-add_executable(editor_bench ${PROJECT_SOURCE_DIR}/tests/bench/editor_bench.cpp)
-target_include_directories(editor_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR})
-target_link_libraries(editor_bench PRIVATE shadegraph_editor_lib benchmark::benchmark shadegraph_warnings)
-add_executable(canvas_gl_bench ${PROJECT_SOURCE_DIR}/tests/bench/canvas_gl_bench.cpp)
-target_include_directories(canvas_gl_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR})
-target_link_libraries(canvas_gl_bench PRIVATE shadegraph_editor_lib benchmark::benchmark shadegraph_warnings)
-add_executable(edit_latency_bench ${PROJECT_SOURCE_DIR}/tests/bench/edit_latency_bench.cpp)
-target_include_directories(edit_latency_bench PRIVATE ${PROJECT_SOURCE_DIR})
-target_compile_definitions(edit_latency_bench PRIVATE SHADEGRAPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(edit_latency_bench PRIVATE shadegraph_editor_lib shadegraph_render benchmark::benchmark shadegraph_warnings)
+if(SHADEGRAPH_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_executable(editor_bench ${PROJECT_SOURCE_DIR}/tests/bench/editor_bench.cpp)
+  target_include_directories(editor_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR})
+  target_link_libraries(editor_bench PRIVATE shadegraph_editor_lib benchmark::benchmark shadegraph_warnings)
+  add_executable(canvas_gl_bench ${PROJECT_SOURCE_DIR}/tests/bench/canvas_gl_bench.cpp)
+  target_include_directories(canvas_gl_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR})
+  target_link_libraries(canvas_gl_bench PRIVATE shadegraph_editor_lib benchmark::benchmark shadegraph_warnings)
+  add_executable(edit_latency_bench ${PROJECT_SOURCE_DIR}/tests/bench/edit_latency_bench.cpp)
+  target_include_directories(edit_latency_bench PRIVATE ${PROJECT_SOURCE_DIR})
+  target_compile_definitions(edit_latency_bench PRIVATE SHADEGRAPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_link_libraries(edit_latency_bench PRIVATE shadegraph_editor_lib shadegraph_render benchmark::benchmark shadegraph_warnings)
+endif()
 
 # The soak: a minute of seeded random real X input to the real editor (tests/editor/soak.sh; a
 # 30-minute run is in docs/robustness.md). Serial for the same reason as the window test.
