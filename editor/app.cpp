@@ -48,6 +48,12 @@ bool ctrlKey(int glfwKey, bool shift = false) {
     return io.KeyCtrl && io.KeyShift == shift && ImGui::IsKeyPressed(glfwKey, false);
 }
 
+// Escape closes the open menu (ImGui does so itself only with keyboard navigation on). Called
+// inside a BeginMenu block.
+void closeMenuOnEscape() {
+    if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape), false)) ImGui::CloseCurrentPopup();
+}
+
 constexpr const char* kShortcuts[][2] = {
     {"Shift+A, Tab", "add a node (search at the cursor); Tab on a group instance enters it"},
     {"drag output -> input", "link; drop on empty canvas to add a node taking it"},
@@ -59,6 +65,9 @@ constexpr const char* kShortcuts[][2] = {
     {"G", "grab: the selection follows the mouse; click or Enter places it, Escape or right-click puts it back"},
     {"Ctrl+C, Ctrl+V", "copy, paste (as graph JSON text)"},
     {"M", "mute the selection (it passes its inputs on), or unmute it"},
+    {"right-click", "the context menu of the node, link or canvas under the mouse (Escape closes it)"},
+    {"Ctrl+right-drag", "cut every link the stroke crosses"},
+    {"Shift+right-drag, double-click a link", "put a reroute on the links crossed (one per source), on the link"},
     {"Ctrl+J", "put the selection in a new frame (drag a frame to move it with its nodes)"},
     {"Ctrl+G, Alt+G", "group the selection (crossing links become its inputs and outputs), ungroup"},
     {"Tab (in a group)", "back out of the group (edits inside change every instance)"},
@@ -449,12 +458,15 @@ void App::arrange() {
 
 void App::drawMenuBar() {
     if (!ImGui::BeginMenuBar()) return;
-    if (ImGui::BeginMenu("File")) {
+    const bool fileMenu = ImGui::BeginMenu("File");
+    probe::recordItem("menu/File");
+    if (fileMenu) {
         if (ImGui::MenuItem("New", "Ctrl+N")) confirmThen([this] { newDocument(); });
         if (ImGui::MenuItem("Open...", "Ctrl+O")) openFile("");
         if (ImGui::BeginMenu("Open Recent", !m_recent.files().empty())) {
             for (const std::string& file : m_recent.files())
                 if (ImGui::MenuItem(file.c_str())) openFile(file);
+            closeMenuOnEscape();
             ImGui::EndMenu();
         }
         if (ImGui::MenuItem("Save", "Ctrl+S")) save();
@@ -470,6 +482,7 @@ void App::drawMenuBar() {
         }
         ImGui::Separator();
         if (ImGui::MenuItem("Quit")) confirmThen([this] { m_quit = true; });
+        closeMenuOnEscape();
         ImGui::EndMenu();
     }
     if (ImGui::BeginMenu("Edit")) {
@@ -478,12 +491,14 @@ void App::drawMenuBar() {
         if (ImGui::MenuItem(redo.c_str(), "Ctrl+Shift+Z", false, m_document.history().canRedo())) m_document.redo();
         ImGui::Separator();
         if (ImGui::MenuItem("Arrange nodes", nullptr, false, !m_document.graph().nodes.empty())) arrange();
+        closeMenuOnEscape();
         ImGui::EndMenu();
     }
     if (ImGui::BeginMenu("View")) {
         ImGui::MenuItem("Node thumbnails", nullptr, &m_thumbnailsOn);
         if (ImGui::MenuItem("Frame all", "Home")) m_canvas.frameAll();
         ImGui::MenuItem("Shortcuts", "F1", &m_helpOpen);
+        closeMenuOnEscape();
         ImGui::EndMenu();
     }
     ImGui::TextDisabled("%s", m_document.title().c_str());

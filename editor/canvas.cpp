@@ -14,6 +14,7 @@
 #include "editor/clipboard.h"
 #include "editor/probe.h"
 #include "graph/dissolve.h"
+#include "graph/reroute.h"
 
 namespace editor {
 
@@ -105,8 +106,8 @@ std::optional<std::string> Canvas::hitNode(const Layouts& layouts, ImVec2 grid) 
     return std::nullopt;
 }
 
-std::optional<Canvas::LinkRef> Canvas::hitLink(const CanvasContext& context, const Layouts& layouts, ImVec2 screen) const {
-    constexpr float kReach = 6.0f;  // pixels from the curve
+std::vector<Canvas::LinkCurve> Canvas::linkCurves(const CanvasContext& context, const Layouts& layouts) const {
+    std::vector<LinkCurve> curves;
     for (size_t i = 0; i < context.graph.nodes.size(); ++i) {
         const graph::Node& node = context.graph.nodes[i];
         for (const PinLayout& pin : layouts.nodes[i].inputs) {
@@ -118,15 +119,73 @@ std::optional<Canvas::LinkRef> Canvas::hitLink(const CanvasContext& context, con
             const graph::NodeDefinition* def = layouts.defs[from];
             const int out = def ? def->outputIndex(link->output) : -1;
             if (out < 0) continue;
-            const ImVec2 p0 = m_view.gridToScreen(layouts.nodes[from].outputs[static_cast<size_t>(out)].pos);
-            const ImVec2 p3 = m_view.gridToScreen(pin.pos);
-            ImVec2 p1, p2;
-            linkCurve(p0, p3, m_view.zoom, &p1, &p2);
-            for (int s = 0; s <= 32; ++s)
-                if (distanceSq(bezier(p0, p1, p2, p3, s / 32.0f), screen) < kReach * kReach) return LinkRef{node.id, pin.name};
+            LinkCurve curve{LinkRef{node.id, pin.name}, {}, {}, {}, {}};
+            curve.p0 = m_view.gridToScreen(layouts.nodes[from].outputs[static_cast<size_t>(out)].pos);
+            curve.p3 = m_view.gridToScreen(pin.pos);
+            linkCurve(curve.p0, curve.p3, m_view.zoom, &curve.p1, &curve.p2);
+            curves.push_back(std::move(curve));
         }
     }
+    return curves;
+}
+
+std::optional<Canvas::LinkRef> Canvas::hitLink(const CanvasContext& context, const Layouts& layouts, ImVec2 screen) const {
+    constexpr float kReach = 6.0f;  // pixels from the curve
+    for (const LinkCurve& c : linkCurves(context, layouts))
+        for (int s = 0; s <= 32; ++s)
+            if (distanceSq(bezier(c.p0, c.p1, c.p2, c.p3, s / 32.0f), screen) < kReach * kReach) return c.to;
     return std::nullopt;
+}
+
+namespace {
+
+// Where segments ab and cd cross, if they do.
+std::optional<ImVec2> segmentsCross(ImVec2 a, ImVec2 b, ImVec2 c, ImVec2 d) {
+    const ImVec2 r(b.x - a.x, b.y - a.y), q(d.x - c.x, d.y - c.y);
+    const float denominator = r.x * q.y - r.y * q.x;
+    if (std::fabs(denominator) < 1e-6f) return std::nullopt;  // parallel
+    const ImVec2 ac(c.x - a.x, c.y - a.y);
+    const float t = (ac.x * q.y - ac.y * q.x) / denominator, u = (ac.x * r.y - ac.y * r.x) / denominator;
+    if (t < 0.0f || t > 1.0f || u < 0.0f || u > 1.0f) return std::nullopt;
+    return ImVec2(a.x + t * r.x, a.y + t * r.y);
+}
+
+}  // namespace
+
+std::vector<std::pair<Canvas::LinkRef, ImVec2>> Canvas::linksCrossing(const CanvasContext& context, const Layouts& layouts,
+                                                                      const std::vector<ImVec2>& stroke) const {
+    std::vector<std::pair<LinkRef, ImVec2>> crossed;
+    if (stroke.size() < 2) return crossed;
+    for (const LinkCurve& c : linkCurves(context, layouts)) {
+        // The curve as 32 segments, as it is hit-tested; the first crossing along the stroke counts.
+        std::optional<ImVec2> first;
+        for (size_t k = 0; k + 1 < stroke.size() && !first; ++k) {
+            ImVec2 previous = c.p0;
+            for (int s = 1; s <= 32 && !first; ++s) {
+                const ImVec2 next = bezier(c.p0, c.p1, c.p2, c.p3, s / 32.0f);
+                first = segmentsCross(stroke[k], stroke[k + 1], previous, next);
+                previous = next;
+            }
+        }
+        if (first) crossed.emplace_back(c.to, *first);
+    }
+    return crossed;
+}
+
+void Canvas::insertReroutes(const CanvasContext& context, const std::vector<std::pair<LinkRef, ImVec2>>& links,
+                            std::vector<CanvasEdit>& edits) {
+    std::vector<graph::RerouteCrossing> crossings;
+    for (const auto& [link, screen] : links) {
+        // The reroute centred on the point: the link runs on through its pins.
+        const ImVec2 grid = m_view.screenToGrid(screen);
+        crossings.push_back({link.node, link.input, {grid.x - kRerouteWidth * 0.5, grid.y - kRerouteHeight * 0.5}});
+    }
+    std::vector<std::string> ids;
+    if (graph::CommandPtr command = graph::insertReroutes(context.graph, crossings, &ids)) {
+        edits.push_back({std::move(command), false});
+        m_selection = std::set<std::string>(ids.begin(), ids.end());
+        m_selectedLink.reset();
+    }
 }
 
 std::optional<graph::ValueType> Canvas::outputType(const CanvasContext& context, const std::string& node, int index) const {
@@ -161,6 +220,8 @@ std::optional<ImVec2> Canvas::headerScreenPos(const CanvasContext& context, cons
     auto found = layouts.index.find(node);
     if (found == layouts.index.end()) return std::nullopt;
     const NodeLayout& layout = layouts.nodes[found->second];
+    // A reroute has no header: its middle.
+    if (layout.max.y - layout.min.y <= kRerouteHeight) return m_view.gridToScreen(ImVec2((layout.min.x + layout.max.x) * 0.5f, (layout.min.y + layout.max.y) * 0.5f));
     return m_view.gridToScreen(ImVec2(layout.min.x + 40.0f, layout.min.y + kHeaderHeight * 0.5f));
 }
 
@@ -198,6 +259,7 @@ std::vector<CanvasEdit> Canvas::draw(const CanvasContext& context, ImVec2 size) 
     // Keys act on the canvas it is focused or under the mouse (Blender's rule: the hovered editor).
     const bool active = ImGui::IsWindowFocused() || ImGui::IsWindowHovered();
     if (active && !ImGui::GetIO().WantTextInput && !m_search.isOpen()) handleKeys(context, layouts, edits);
+    drawContextMenu(context, layouts, edits);
 
     ImDrawList* draw = ImGui::GetWindowDrawList();
     draw->PushClipRect(m_view.origin, add(m_view.origin, size), true);
@@ -235,6 +297,11 @@ void Canvas::handleMouse(const CanvasContext& context, const Layouts& layouts, s
         if (!hovered) break;
         if (ImGui::IsMouseClicked(ImGuiMouseButton_Middle) || (io.KeyAlt && ImGui::IsMouseClicked(ImGuiMouseButton_Left))) {
             m_interaction = Interaction::Panning;
+            break;
+        }
+        if (ImGui::IsMouseClicked(ImGuiMouseButton_Right)) {
+            m_stroke = {mouse};
+            m_interaction = io.KeyCtrl ? Interaction::Cutting : io.KeyShift ? Interaction::Rerouting : Interaction::RightPress;
             break;
         }
         if (!ImGui::IsMouseClicked(ImGuiMouseButton_Left)) break;
@@ -282,8 +349,12 @@ void Canvas::handleMouse(const CanvasContext& context, const Layouts& layouts, s
         }
         m_selectedFrame.clear();
         if (std::optional<LinkRef> link = hitLink(context, layouts, mouse)) {
-            m_selectedLink = link;
             m_selection.clear();
+            if (ImGui::IsMouseDoubleClicked(ImGuiMouseButton_Left)) {  // a reroute where it was clicked
+                insertReroutes(context, {{*link, mouse}}, edits);
+                break;
+            }
+            m_selectedLink = link;
             break;
         }
         if (std::string frame = frameAt(context, grid); !frame.empty()) {
@@ -345,6 +416,44 @@ void Canvas::handleMouse(const CanvasContext& context, const Layouts& layouts, s
             m_interaction = Interaction::Idle;
         }
         break;
+    case Interaction::Cutting:
+    case Interaction::Rerouting:
+        if (distanceSq(mouse, m_stroke.back()) > 9.0f) m_stroke.push_back(mouse);
+        if (!ImGui::IsMouseDown(ImGuiMouseButton_Right)) {
+            m_stroke.push_back(mouse);
+            const std::vector<std::pair<LinkRef, ImVec2>> crossed = linksCrossing(context, layouts, m_stroke);
+            if (m_interaction == Interaction::Rerouting) {
+                insertReroutes(context, crossed, edits);
+            } else if (!crossed.empty()) {  // every link the knife crossed, one undo step
+                std::vector<graph::CommandPtr> steps;
+                for (const auto& [link, at] : crossed) steps.push_back(graph::disconnect(link.node, link.input));
+                edits.push_back({graph::group(crossed.size() == 1 ? "cut link" : "cut links", std::move(steps)), false});
+                m_selectedLink.reset();
+            }
+            m_stroke.clear();
+            m_interaction = Interaction::Idle;
+        }
+        break;
+    case Interaction::RightPress:
+        if (!ImGui::IsMouseDown(ImGuiMouseButton_Right)) {
+            m_interaction = Interaction::Idle;
+            if (distanceSq(mouse, m_stroke.front()) > 25.0f) break;  // dragged away: no menu
+            // What the menu acts on: the node under the mouse (selected, if it was not), else a link.
+            m_menu = MenuTarget{};
+            m_menu.grid = grid;
+            m_menu.screen = mouse;
+            if (std::optional<std::string> id = hitNode(layouts, grid)) {
+                m_menu.node = *id;
+                if (!m_selection.count(*id)) m_selection = {*id};
+                m_selectedLink.reset();
+            } else if (std::optional<LinkRef> link = hitLink(context, layouts, mouse)) {
+                m_menu.link = link;
+                m_selectedLink = link;
+                m_selection.clear();
+            }
+            m_openMenu = true;
+        }
+        break;
     case Interaction::BoxSelect:
         if (!ImGui::IsMouseDown(ImGuiMouseButton_Left)) {
             const ImVec2 lo(std::min(m_boxStart.x, grid.x), std::min(m_boxStart.y, grid.y));
@@ -398,11 +507,35 @@ void Canvas::startGrab(const std::vector<std::string>& ids) {
 
 void Canvas::handleKeys(const CanvasContext& context, const Layouts& layouts, std::vector<CanvasEdit>& edits) {
     const ImGuiIO& io = ImGui::GetIO();
-    const bool hovered = ImGui::IsItemHovered();
-    const ImVec2 mouseGrid = m_view.screenToGrid(io.MousePos);
-    std::vector<std::string> selected(m_selection.begin(), m_selection.end());
+    const ImVec2 at = m_view.screenToGrid(io.MousePos);
+    const auto act = [&](Action action) { perform(action, context, layouts, at, edits); };
+    if (keyPressed(ImGuiKey_Delete) || (letterPressed(GLFW_KEY_X) && !io.KeyCtrl)) act(Action::Delete);
+    if (io.KeyCtrl && letterPressed(GLFW_KEY_X)) act(Action::Dissolve);
+    if (io.KeyCtrl && !io.KeyAlt && letterPressed(GLFW_KEY_G)) act(Action::Group);
+    if (io.KeyAlt && !io.KeyCtrl && letterPressed(GLFW_KEY_G)) act(Action::Ungroup);
+    if (io.KeyCtrl && letterPressed(GLFW_KEY_J)) act(Action::FrameNodes);
+    if (io.KeyCtrl && letterPressed(GLFW_KEY_C)) act(Action::Copy);
+    if (letterPressed(GLFW_KEY_G) && !io.KeyCtrl && !io.KeyAlt) act(Action::Grab);
+    if (io.KeyShift && !io.KeyCtrl && letterPressed(GLFW_KEY_D)) act(Action::DuplicateAndGrab);
+    else if (io.KeyCtrl && letterPressed(GLFW_KEY_D)) act(Action::Duplicate);
+    if (io.KeyCtrl && letterPressed(GLFW_KEY_V)) act(Action::Paste);
+    if (letterPressed(GLFW_KEY_M) && !io.KeyCtrl) act(Action::Mute);
+    if (letterPressed(GLFW_KEY_F) && !io.KeyCtrl) act(Action::ViewSelected);
+    if (keyPressed(ImGuiKey_Home)) act(Action::ViewAll);
+    // Tab, as in Blender: into the selected group instance, or out of the group shown; else the
+    // node search (Shift+A too).
+    const bool tab = keyPressed(ImGuiKey_Tab);
+    const graph::Node* single = m_selection.size() == 1 ? context.graph.find(*m_selection.begin()) : nullptr;
+    const graph::NodeDefinition* singleDef = single ? context.registry.resolve(*single) : nullptr;
+    if (tab && singleDef && singleDef->groupRole == graph::NodeDefinition::GroupRole::Instance) act(Action::EnterGroup);
+    else if (tab && context.inGroup) act(Action::LeaveGroup);
+    else if (ImGui::IsItemHovered() && ((io.KeyShift && letterPressed(GLFW_KEY_A)) || tab)) act(Action::AddNode);
+}
 
-    if (keyPressed(ImGuiKey_Delete) || (letterPressed(GLFW_KEY_X) && !io.KeyCtrl)) {
+void Canvas::perform(Action action, const CanvasContext& context, const Layouts& layouts, ImVec2 at, std::vector<CanvasEdit>& edits) {
+    std::vector<std::string> selected(m_selection.begin(), m_selection.end());
+    switch (action) {
+    case Action::Delete:
         if (!selected.empty()) {
             edits.push_back({graph::removeNodes(selected), false});
             m_selection.clear();
@@ -413,8 +546,8 @@ void Canvas::handleKeys(const CanvasContext& context, const Layouts& layouts, st
             edits.push_back({graph::removeFrame(m_selectedFrame), false});  // its nodes stay
             m_selectedFrame.clear();
         }
-    }
-    if (io.KeyCtrl && letterPressed(GLFW_KEY_X)) {  // dissolve: delete and reconnect through (the output node stays)
+        break;
+    case Action::Dissolve: {  // delete and reconnect through (the output node stays)
         std::vector<std::string> dissolved;
         for (const std::string& id : selected) {
             const int i = context.typing.indexOf(id);
@@ -425,56 +558,127 @@ void Canvas::handleKeys(const CanvasContext& context, const Layouts& layouts, st
             edits.push_back({std::move(command), false});
             m_selection.clear();
         }
+        break;
     }
-    if (io.KeyCtrl && !io.KeyAlt && letterPressed(GLFW_KEY_G)) m_groupAction = GroupAction::Group;
-    if (io.KeyAlt && !io.KeyCtrl && letterPressed(GLFW_KEY_G)) m_groupAction = GroupAction::Ungroup;
-    if (io.KeyCtrl && letterPressed(GLFW_KEY_J) && !selected.empty() && !context.inGroup)
-        if (graph::CommandPtr command = frameSelection(context, layouts)) edits.push_back({std::move(command), false});
-    if (io.KeyCtrl && letterPressed(GLFW_KEY_C) && !selected.empty()) ImGui::SetClipboardText(copyNodes(context.graph, selected).c_str());
-    if (letterPressed(GLFW_KEY_G) && !io.KeyCtrl && !io.KeyAlt && !selected.empty() && m_interaction == Interaction::Idle)
-        startGrab(selected);
-    const bool duplicateAndGrab = io.KeyShift && !io.KeyCtrl && letterPressed(GLFW_KEY_D) && !selected.empty();
-    const bool duplicate = (io.KeyCtrl || duplicateAndGrab) && letterPressed(GLFW_KEY_D) && !selected.empty();
-    const bool paste = io.KeyCtrl && letterPressed(GLFW_KEY_V);
-    if (duplicate || paste) {
-        std::array<double, 2> at{mouseGrid.x, mouseGrid.y};
+    case Action::Group: m_groupAction = GroupAction::Group; break;
+    case Action::Ungroup: m_groupAction = GroupAction::Ungroup; break;
+    case Action::EnterGroup: m_groupAction = GroupAction::Enter; break;
+    case Action::LeaveGroup: m_groupAction = GroupAction::Leave; break;
+    case Action::FrameNodes:
+        if (!selected.empty() && !context.inGroup)
+            if (graph::CommandPtr command = frameSelection(context, layouts)) edits.push_back({std::move(command), false});
+        break;
+    case Action::Copy:
+        if (!selected.empty()) ImGui::SetClipboardText(copyNodes(context.graph, selected).c_str());
+        break;
+    case Action::Grab:
+        if (!selected.empty() && m_interaction == Interaction::Idle) startGrab(selected);
+        break;
+    case Action::Duplicate:
+    case Action::DuplicateAndGrab:
+    case Action::Paste: {
+        const bool grab = action == Action::DuplicateAndGrab;
+        std::array<double, 2> where{at.x, at.y};
         std::string text;
-        if (duplicate) {
+        if (action != Action::Paste) {
+            if (selected.empty()) break;
             text = copyNodes(context.graph, selected);
-            const graph::Node* first = context.graph.find(selected.front());
-            at = first->pos;
+            where = context.graph.find(selected.front())->pos;
             for (const std::string& id : selected)
-                at = {std::min(at[0], context.graph.find(id)->pos[0]), std::min(at[1], context.graph.find(id)->pos[1])};
-            at = {at[0] + 40.0, at[1] + 40.0};
+                where = {std::min(where[0], context.graph.find(id)->pos[0]), std::min(where[1], context.graph.find(id)->pos[1])};
+            // Beside the originals; on top of them for a grab, which places them.
+            if (!grab) where = {where[0] + 40.0, where[1] + 40.0};
         } else if (const char* clip = ImGui::GetClipboardText()) {
             text = clip;
         }
         std::vector<std::string> ids;
-        if (duplicateAndGrab) at = {at[0] - 40.0, at[1] - 40.0};  // on top of the originals: the grab places them
-        if (graph::CommandPtr command = pasteNodes(context.graph, text, at, &ids)) {
+        if (graph::CommandPtr command = pasteNodes(context.graph, text, where, &ids)) {
             edits.push_back({std::move(command), false});
             m_selection = std::set<std::string>(ids.begin(), ids.end());
-            if (duplicateAndGrab && m_interaction == Interaction::Idle) startGrab(ids);
+            if (grab && m_interaction == Interaction::Idle) startGrab(ids);
         }
+        break;
     }
-    if (letterPressed(GLFW_KEY_M) && !io.KeyCtrl && !selected.empty()) {
-        // Blender's M: mutes the selection, or unmutes it when all of it is muted already.
-        const bool allMuted = std::all_of(selected.begin(), selected.end(), [&](const std::string& id) {
+    case Action::Mute:
+        if (!selected.empty()) {
+            // Blender's M: mutes the selection, or unmutes it when all of it is muted already.
+            const bool allMuted = std::all_of(selected.begin(), selected.end(), [&](const std::string& id) {
+                const graph::Node* n = context.graph.find(id);
+                return n && n->mute;
+            });
+            edits.push_back({graph::setMute(selected, !allMuted), false});
+        }
+        break;
+    case Action::ViewSelected: m_frameRequest = m_selection.empty() ? Frame::All : Frame::Selection; break;
+    case Action::ViewAll: m_frameRequest = Frame::All; break;
+    case Action::AddNode: m_search.open(at); break;
+    case Action::ToggleThumbnail:
+        for (const std::string& id : selected)
+            if (!m_hiddenThumbnails.erase(id)) m_hiddenThumbnails.insert(id);
+        break;
+    case Action::InsertReroute:
+        if (m_menu.link) insertReroutes(context, {{*m_menu.link, m_menu.screen}}, edits);
+        break;
+    }
+}
+
+void Canvas::drawContextMenu(const CanvasContext& context, const Layouts& layouts, std::vector<CanvasEdit>& edits) {
+    if (m_openMenu) {
+        ImGui::OpenPopup("canvas menu");
+        m_openMenu = false;
+    }
+    m_menuShown = ImGui::BeginPopup("canvas menu");
+    if (!m_menuShown) return;
+    probe::record("canvas/menu", ImGui::GetWindowPos(), add(ImGui::GetWindowPos(), ImGui::GetWindowSize()));
+    std::optional<Action> chosen;
+    const auto item = [&](const char* label, const char* shortcut, Action action, bool enabled = true) {
+        if (ImGui::MenuItem(label, shortcut, false, enabled)) chosen = action;
+        probe::recordItem(std::string("canvas/menu/") + label);
+    };
+    const auto hint = [&](const char* label, const char* how) { ImGui::MenuItem(label, how, false, false); };
+    const graph::Node* node = context.graph.find(m_menu.node);
+    if (node) {
+        const graph::NodeDefinition* def = context.registry.resolve(*node);
+        const bool instance = def && def->groupRole == graph::NodeDefinition::GroupRole::Instance;
+        const bool muted = std::all_of(m_selection.begin(), m_selection.end(), [&](const std::string& id) {
             const graph::Node* n = context.graph.find(id);
             return n && n->mute;
         });
-        edits.push_back({graph::setMute(selected, !allMuted), false});
+        ImGui::TextDisabled("%s", m_selection.size() > 1 ? (std::to_string(m_selection.size()) + " nodes").c_str() : node->id.c_str());
+        ImGui::Separator();
+        item("Grab", "G", Action::Grab);
+        item("Duplicate", "Shift+D", Action::DuplicateAndGrab);
+        item("Copy", "Ctrl+C", Action::Copy);
+        item(muted ? "Unmute" : "Mute", "M", Action::Mute);
+        item("Dissolve", "Ctrl+X", Action::Dissolve);
+        item("Delete", "X", Action::Delete);
+        ImGui::Separator();
+        item("Group", "Ctrl+G", Action::Group);
+        item("Ungroup", "Alt+G", Action::Ungroup, instance && m_selection.size() == 1);
+        item("Enter group", "Tab", Action::EnterGroup, instance && m_selection.size() == 1);
+        item("Frame", "Ctrl+J", Action::FrameNodes, !context.inGroup);
+        ImGui::Separator();
+        item(thumbnailShown(node->id) ? "Hide thumbnail" : "Show thumbnail", "", Action::ToggleThumbnail);
+        item("View selected", "F", Action::ViewSelected);
+    } else if (m_menu.link) {
+        ImGui::TextDisabled("link into %s.%s", m_menu.link->node.c_str(), m_menu.link->input.c_str());
+        ImGui::Separator();
+        item("Insert reroute", "double-click", Action::InsertReroute);
+        item("Delete link", "X", Action::Delete);
+        hint("Cut links", "Ctrl+right-drag");
+    } else {
+        item("Add node...", "Shift+A", Action::AddNode);
+        item("Paste", "Ctrl+V", Action::Paste);
+        item("View all", "Home", Action::ViewAll);
+        if (context.inGroup) item("Leave group", "Tab", Action::LeaveGroup);
+        ImGui::Separator();
+        hint("Cut links", "Ctrl+right-drag");
+        hint("Reroute links", "Shift+right-drag");
     }
-    if (letterPressed(GLFW_KEY_F) && !io.KeyCtrl) m_frameRequest = m_selection.empty() ? Frame::All : Frame::Selection;
-    if (keyPressed(ImGuiKey_Home)) m_frameRequest = Frame::All;
-    // Tab, as in Blender: into the selected group instance, or out of the group shown; else the
-    // node search (Shift+A too).
-    const bool tab = keyPressed(ImGuiKey_Tab);
-    const graph::Node* single = selected.size() == 1 ? context.graph.find(selected.front()) : nullptr;
-    const graph::NodeDefinition* singleDef = single ? context.registry.resolve(*single) : nullptr;
-    if (tab && singleDef && singleDef->groupRole == graph::NodeDefinition::GroupRole::Instance) m_groupAction = GroupAction::Enter;
-    else if (tab && context.inGroup) m_groupAction = GroupAction::Leave;
-    else if (hovered && ((io.KeyShift && letterPressed(GLFW_KEY_A)) || tab)) m_search.open(mouseGrid);
+    // Escape closes the menu, as it does every menu in the editor.
+    if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape), false)) ImGui::CloseCurrentPopup();
+    ImGui::EndPopup();
+    if (chosen) perform(*chosen, context, layouts, m_menu.grid, edits);
 }
 
 std::string Canvas::frameAt(const CanvasContext& context, ImVec2 grid) const {
@@ -617,6 +821,16 @@ bool Canvas::drawNode(const CanvasContext& context, const Layouts& layouts, size
         drawNodeOverview(context, layouts, index, draw, solid);
         return true;
     }
+    if (def && def->type == graph::kRerouteType) {
+        // A reroute: a small box in the colour of what it carries, its two pins, no text.
+        const bool typed = typing && typing->outputs.size() > 0;
+        const ImU32 colour = typed ? typeColor(typing->outputs[0]) : IM_COL32(200, 60, 60, 255);
+        draw->AddRectFilled(min, max, IM_COL32(48, 48, 52, 255), rounding);
+        draw->AddRect(min, max, selected ? IM_COL32(255, 170, 60, 255) : withAlpha(colour, 200), rounding, 0, selected ? 2.5f : 1.5f);
+        for (const PinLayout& pin : layout.outputs) draw->AddCircleFilled(m_view.gridToScreen(pin.pos), kPinRadius * z, colour);
+        for (const PinLayout& pin : layout.inputs) draw->AddCircleFilled(m_view.gridToScreen(pin.pos), kPinRadius * z, colour);
+        return true;
+    }
     // Zoomed out, the pins' labels are too small to read and most of a node's vertices.
     const bool pinLabels = z >= 0.45f;
 
@@ -718,7 +932,7 @@ void Canvas::drawNodeOverview(const CanvasContext& context, const Layouts& layou
     };
     const ImVec2 min = m_view.gridToScreen(layout.min), max = m_view.gridToScreen(layout.max);
     rect(min, max, node.mute ? IM_COL32(40, 34, 36, 255) : IM_COL32(48, 48, 52, 255));
-    const ImVec2 headerMax = m_view.gridToScreen(ImVec2(layout.max.x, layout.min.y + kHeaderHeight));
+    const ImVec2 headerMax = m_view.gridToScreen(ImVec2(layout.max.x, std::min(layout.max.y, layout.min.y + kHeaderHeight)));
     rect(min, headerMax, node.mute ? IM_COL32(150, 40, 40, 255) : def ? categoryColor(def->category) : IM_COL32(160, 30, 30, 255));
     if (node.mute) probe::record("canvas/muted/" + node.id, min, max);
     if (m_selection.count(node.id)) draw->AddRect(min, max, IM_COL32(255, 170, 60, 255), 0.0f, 0, 2.0f);
@@ -736,6 +950,12 @@ void Canvas::drawDragFeedback(const CanvasContext& context, const Layouts& layou
         linkCurve(p0, mouse, m_view.zoom, &p1, &p2);
         const std::optional<graph::ValueType> type = outputType(context, m_linkFrom.node, m_linkFrom.index);
         draw->AddBezierCubic(p0, p1, p2, mouse, type ? typeColor(*type) : IM_COL32_WHITE, 2.5f);
+    }
+    if ((m_interaction == Interaction::Cutting || m_interaction == Interaction::Rerouting) && !m_stroke.empty()) {
+        // The knife red, the reroute stroke the selection's orange; to the mouse as it is now.
+        const ImU32 colour = m_interaction == Interaction::Cutting ? IM_COL32(255, 80, 70, 230) : IM_COL32(255, 170, 60, 230);
+        for (size_t k = 0; k < m_stroke.size(); ++k)
+            draw->AddLine(m_stroke[k], k + 1 < m_stroke.size() ? m_stroke[k + 1] : mouse, colour, 2.0f);
     }
     if (m_interaction == Interaction::BoxSelect) {
         const ImVec2 start = m_view.gridToScreen(m_boxStart);

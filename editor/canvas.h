@@ -6,7 +6,8 @@
 // dimmed), drag a link off an input to detach or move it, click/box select, multi-drag (one
 // undo step), delete (X, Delete), duplicate (Ctrl+D), copy/paste (Ctrl+C/V, as graph JSON),
 // frame selection (F) / all (Home), add-node search (Shift+A, Tab, or a link dropped on empty
-// canvas), per-node thumbnails, compile-error badges.
+// canvas), per-node thumbnails, compile-error badges, link cut (Ctrl+right-drag), reroutes
+// (Shift+right-drag across links, double-click on a link), a right-click context menu.
 #pragma once
 
 #include <array>
@@ -86,6 +87,7 @@ public:
     void select(const std::string& id);  // selects only this node and frames it
     void frameAll() { m_frameRequest = Frame::All; }
     const CanvasView& view() const { return m_view; }
+    bool menuOpen() const { return m_menuShown; }  // the right-click context menu, as last drawn
     bool thumbnailShown(const std::string& id) const { return !m_hiddenThumbnails.count(id); }
     // Whether the node was on screen in the last frame drawn (thumbnails are drawn for those only).
     bool onScreen(const std::string& id) const { return m_drawn.count(id) > 0; }
@@ -100,7 +102,14 @@ public:
 private:
     // Grabbing: Blender's G, the selection follows the mouse until a click or Enter places it, or
     // Escape or a right click puts it back.
-    enum class Interaction { Idle, DraggingNodes, DraggingFrame, DraggingLink, BoxSelect, Panning, Grabbing };
+    // Cutting (Ctrl+right-drag) and Rerouting (Shift+right-drag) draw a stroke across links;
+    // RightPress is a right button held down that, released in place, opens the context menu.
+    enum class Interaction { Idle, DraggingNodes, DraggingFrame, DraggingLink, BoxSelect, Panning, Grabbing, Cutting, Rerouting, RightPress };
+    // What a key or the context menu asks; perform() does it, so both do the same.
+    enum class Action {
+        Delete, Dissolve, Copy, Paste, Duplicate, DuplicateAndGrab, Grab, Mute, FrameNodes, Group, Ungroup,
+        EnterGroup, LeaveGroup, AddNode, ViewSelected, ViewAll, ToggleThumbnail, InsertReroute
+    };
     enum class Frame { None, All, Selection };
 
     struct PinRef {
@@ -131,6 +140,20 @@ private:
     std::optional<PinRef> hitPin(const Layouts& layouts, ImVec2 grid) const;
     std::optional<std::string> hitNode(const Layouts& layouts, ImVec2 grid) const;
     std::optional<LinkRef> hitLink(const CanvasContext& context, const Layouts& layouts, ImVec2 screen) const;
+    // Every link's curve on screen: the input it ends in and its control points.
+    struct LinkCurve {
+        LinkRef to;
+        ImVec2 p0, p1, p2, p3;
+    };
+    std::vector<LinkCurve> linkCurves(const CanvasContext& context, const Layouts& layouts) const;
+    // The links a screen polyline crosses, each with the first point where it does.
+    std::vector<std::pair<LinkRef, ImVec2>> linksCrossing(const CanvasContext& context, const Layouts& layouts,
+                                                          const std::vector<ImVec2>& stroke) const;
+    // Reroutes on the given links (screen points), selected afterwards.
+    void insertReroutes(const CanvasContext& context, const std::vector<std::pair<LinkRef, ImVec2>>& links,
+                        std::vector<CanvasEdit>& edits);
+    void perform(Action action, const CanvasContext& context, const Layouts& layouts, ImVec2 at, std::vector<CanvasEdit>& edits);
+    void drawContextMenu(const CanvasContext& context, const Layouts& layouts, std::vector<CanvasEdit>& edits);
     // The topmost frame (the last drawn) under a grid point; "" if none.
     std::string frameAt(const CanvasContext& context, ImVec2 grid) const;
     // Ctrl+J: a frame around the selected nodes, which join it.
@@ -186,6 +209,16 @@ private:
     std::optional<LinkRef> m_detached;
     // BoxSelect: start corner in grid units.
     ImVec2 m_boxStart;
+    // Cutting, Rerouting: the stroke so far, on screen.
+    std::vector<ImVec2> m_stroke;
+    // The context menu: what was under the mouse when it opened (a node, a link or neither), and where.
+    struct MenuTarget {
+        std::string node;
+        std::optional<LinkRef> link;
+        ImVec2 grid, screen;
+    } m_menu;
+    bool m_openMenu = false;   // open it in this frame's draw
+    bool m_menuShown = false;  // it was drawn in the last frame
 
     NodeSearch m_search;
 };

@@ -12,6 +12,14 @@ NodeLayout layoutNode(const graph::Node& node, const graph::NodeDefinition* def,
 void layoutNode(const graph::Node& node, const graph::NodeDefinition* def, bool thumbnail, NodeLayout& layout) {
     const ImVec2 origin(static_cast<float>(node.pos[0]), static_cast<float>(node.pos[1]));
     layout.min = origin;
+    if (def && def->type == graph::kRerouteType) {
+        const float middle = origin.y + kRerouteHeight * 0.5f;
+        layout.toggleMin = layout.toggleMax = layout.thumbnailMin = layout.thumbnailMax = ImVec2();
+        layout.outputs.assign(1, {def->outputs[0].name, 0, ImVec2(origin.x + kRerouteWidth, middle)});
+        layout.inputs.assign(1, {def->inputs[0].name, 0, ImVec2(origin.x, middle)});
+        layout.max = ImVec2(origin.x + kRerouteWidth, origin.y + kRerouteHeight);
+        return;
+    }
     layout.toggleMin = ImVec2(origin.x + kNodeWidth - 20.0f, origin.y + 4.0f);
     layout.toggleMax = ImVec2(origin.x + kNodeWidth - 4.0f, origin.y + kHeaderHeight - 4.0f);
     float y = origin.y + kHeaderHeight;

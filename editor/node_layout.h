@@ -17,6 +17,9 @@ constexpr float kHeaderHeight = 24.0f;
 constexpr float kRowHeight = 20.0f;
 constexpr float kPinRadius = 5.5f;
 constexpr float kThumbnailSize = 96.0f;
+// A reroute is a small box on its link: its input pin on the left edge, its output on the right.
+constexpr float kRerouteWidth = 36.0f;
+constexpr float kRerouteHeight = 20.0f;
 
 struct PinLayout {
     std::string name;

@@ -53,7 +53,7 @@ void Thumbnails::update(const Document& document, const graph::NodeRegistry& reg
     std::vector<std::string> ids;
     std::string shown;
     for (const graph::Node& node : graph.nodes)
-        if (wanted(node.id)) {
+        if (node.type != graph::kRerouteType && wanted(node.id)) {  // a reroute is drawn as a small box, no picture
             ids.push_back(node.id);
             shown += node.id + '\n';
         }

@@ -5,6 +5,7 @@ add_library(shadegraph_graph STATIC
   graph.cpp
   groups.cpp
   dissolve.cpp
+  reroute.cpp
   group_edit.cpp
   json_io.cpp
   json_locate.cpp

@@ -10,6 +10,7 @@ build-release/tests/bench/codegen_bench "$@"
 build-release/tests/bench/render_bench "$@"
 build-release/tests/bench/cache_bench "$@"  # sets up its own Mesa cache folder
 build-release/tests/bench/evaluator_bench "$@"  # its own Mesa cache folder too
+build-release/tests/bench/batch_bench "$@"  # the command line's batches, with Mesa's cache folders of its own
 build-release/tests/editor/edit_latency_bench "$@"
 bash tests/bench/idle_cpu.sh build-release/editor/shadegraph-editor  # a real window under Xvfb
 build-release/tests/editor/editor_bench "$@"

@@ -21,3 +21,13 @@ if(SHADEGRAPH_RENDER)
   target_compile_definitions(evaluator_bench PRIVATE SHADEGRAPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   target_link_libraries(evaluator_bench PRIVATE shadegraph_render benchmark::benchmark shadegraph_warnings)
 endif()
+
+# Batch throughput through the real command line (a process per run).
+if(SHADEGRAPH_RENDER)
+  add_executable(batch_bench batch_bench.cpp)
+  target_include_directories(batch_bench PRIVATE ${PROJECT_SOURCE_DIR})
+  target_compile_definitions(batch_bench PRIVATE SHADEGRAPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    SHADEGRAPH_CLI="$<TARGET_FILE:shadegraph>")
+  target_link_libraries(batch_bench PRIVATE shadegraph_random_graph benchmark::benchmark shadegraph_warnings)
+  add_dependencies(batch_bench shadegraph)
+endif()

@@ -937,6 +937,107 @@ TEST_F(EditorWindow, GGrabsAndShiftDDuplicatesAndGrabsWithRealKeys) {
     ASSERT_TRUE(x.settle());
 }
 
+// Strokes across links with the right button, as in Blender: Shift+right-drag puts a reroute on
+// each link it crosses, Ctrl+right-drag cuts them; each one undo step.
+TEST_F(EditorWindow, ShiftRightDragReroutesAndCtrlRightDragCutsLinksWithRealInput) {
+    ASSERT_TRUE(RealInput::available()) << "xdotool is not installed (Debian package xdotool; run scripts/setup.sh)";
+    std::ofstream(m_file) << R"({"format": "shadegraph", "version": 1, "nodes": [
+        {"id": "c", "type": "checker", "pos": [0, 0]},
+        {"id": "n", "type": "noise", "pos": [0, 320]},
+        {"id": "mix", "type": "mix", "pos": [420, 0], "inputs": {"a": {"link": "c.color"}, "t": {"link": "n.value"}}},
+        {"id": "out", "type": "output", "pos": [700, 0], "inputs": {"color": {"link": "mix.value"}}}]})";
+    editor::App app(*m_window, options());
+    RealInput x(app, *m_window);
+    ASSERT_TRUE(x.settle());
+    const graph::Graph& g = app.document().graph();
+    // A link's curve passes through the middle of its two pins.
+    const auto middle = [&](const char* from, const char* output, const char* to, const char* input) {
+        const ImVec2 a = *app.canvas().pinScreenPos(app.canvasContext(), from, output, true);
+        const ImVec2 b = *app.canvas().pinScreenPos(app.canvasContext(), to, input, false);
+        return ImVec2((a.x + b.x) * 0.5f, (a.y + b.y) * 0.5f);
+    };
+    const auto stroke = [&](const char* modifier, ImVec2 from, ImVec2 to) {
+        return x.run(x.moveTo(from)) && x.run({"keydown", modifier}) && x.run({"mousedown", "3"}) &&
+               x.run(x.moveTo(ImVec2((from.x + to.x) * 0.5f, (from.y + to.y) * 0.5f))) && x.run(x.moveTo(to)) &&
+               x.run({"mouseup", "3"}) && x.run({"keyup", modifier});
+    };
+    const ImVec2 a = middle("c", "color", "mix", "a");
+    const size_t nodes = g.nodes.size();
+    ASSERT_TRUE(stroke("shift", ImVec2(a.x - 10, a.y - 30), ImVec2(a.x + 10, a.y + 30)));
+    ASSERT_EQ(g.nodes.size(), nodes + 1) << "one reroute, on the one link crossed";
+    const graph::Node& reroute = g.nodes.back();
+    EXPECT_EQ(reroute.type, "reroute");
+    ASSERT_TRUE(linkOf(g, reroute.id, "in"));
+    EXPECT_EQ(*linkOf(g, reroute.id, "in"), (graph::Link{"c", "color"}));
+    EXPECT_EQ(*linkOf(g, "mix", "a"), (graph::Link{reroute.id, "out"}));
+    EXPECT_EQ(*linkOf(g, "mix", "t"), (graph::Link{"n", "value"})) << "the link not crossed is as it was";
+    EXPECT_TRUE(app.canvas().selection().count(reroute.id)) << "the new reroute is selected";
+    ASSERT_TRUE(x.run({"key", "ctrl+z"}));
+    EXPECT_EQ(g.nodes.size(), nodes) << "one undo step";
+    EXPECT_EQ(*linkOf(g, "mix", "a"), (graph::Link{"c", "color"}));
+
+    // The knife from above the first link to below the second crosses both.
+    const ImVec2 t = middle("n", "value", "mix", "t");
+    const float across = std::min(a.x, t.x);
+    ASSERT_TRUE(stroke("ctrl", ImVec2(across, std::min(a.y, t.y) - 200), ImVec2(across, std::max(a.y, t.y) + 200)));
+    EXPECT_FALSE(linkOf(g, "mix", "a"));
+    EXPECT_FALSE(linkOf(g, "mix", "t"));
+    EXPECT_EQ(*linkOf(g, "out", "color"), (graph::Link{"mix", "value"})) << "a link the knife did not cross stays";
+    ASSERT_TRUE(x.run({"key", "ctrl+z"}));
+    EXPECT_EQ(*linkOf(g, "mix", "a"), (graph::Link{"c", "color"})) << "one undo step gives both back";
+    EXPECT_EQ(*linkOf(g, "mix", "t"), (graph::Link{"n", "value"}));
+    ASSERT_TRUE(x.settle());
+}
+
+// A right click opens the canvas's context menu on what is under the mouse, with each action's
+// shortcut; Escape closes it, and the menu bar's menus too. A double click on a link puts a
+// reroute on it.
+TEST_F(EditorWindow, TheContextMenuActsOnWhatWasClickedAndEscapeClosesMenus) {
+    ASSERT_TRUE(RealInput::available()) << "xdotool is not installed (Debian package xdotool; run scripts/setup.sh)";
+    std::ofstream(m_file) << R"({"format": "shadegraph", "version": 1, "nodes": [
+        {"id": "c", "type": "checker", "pos": [0, 0]},
+        {"id": "m", "type": "multiply", "pos": [300, 0], "inputs": {"a": {"link": "c.color"}, "b": [0.5, 0.5, 0.5]}},
+        {"id": "out", "type": "output", "pos": [600, 0], "inputs": {"color": {"link": "m.value"}}}]})";
+    editor::App app(*m_window, options());
+    RealInput x(app, *m_window);
+    ASSERT_TRUE(x.settle());
+    const graph::Graph& g = app.document().graph();
+    const auto anyMenuOpen = [] { return ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId | ImGuiPopupFlags_AnyPopupLevel); };
+    // On a node: it is selected, and Mute mutes it.
+    ASSERT_TRUE(x.run(x.moveTo(*app.canvas().headerScreenPos(app.canvasContext(), "m")) + std::vector<std::string>{"click", "3"}));
+    ASSERT_TRUE(app.canvas().menuOpen());
+    EXPECT_EQ(app.canvas().selection(), (std::set<std::string>{"m"}));
+    const std::optional<editor::probe::Rect> mute = editor::probe::find("canvas/menu/Mute");
+    ASSERT_TRUE(mute) << "the menu offers Mute";
+    ASSERT_TRUE(x.run(x.moveTo(mute->center()) + std::vector<std::string>{"click", "1"}));
+    EXPECT_TRUE(g.find("m")->mute);
+    EXPECT_FALSE(app.canvas().menuOpen()) << "choosing closes the menu";
+    // On empty canvas: Escape closes it, and nothing changed.
+    const editor::probe::Rect canvas = *editor::probe::find("canvas");
+    const std::string before = graph::serializeGraph(g);
+    ASSERT_TRUE(x.run(x.moveTo(ImVec2(canvas.max.x - 40, canvas.max.y - 40)) + std::vector<std::string>{"click", "3"}));
+    ASSERT_TRUE(app.canvas().menuOpen());
+    ASSERT_TRUE(editor::probe::find("canvas/menu/Add node..."));
+    ASSERT_TRUE(x.run({"key", "Escape"}));
+    EXPECT_FALSE(app.canvas().menuOpen());
+    EXPECT_FALSE(anyMenuOpen());
+    EXPECT_EQ(graph::serializeGraph(g), before);
+    // The menu bar's File menu closes on Escape too.
+    ASSERT_TRUE(x.run(x.moveTo(editor::probe::find("menu/File")->center()) + std::vector<std::string>{"click", "1"}));
+    ASSERT_TRUE(anyMenuOpen()) << "the File menu opened";
+    ASSERT_TRUE(x.run({"key", "Escape"}));
+    EXPECT_FALSE(anyMenuOpen()) << "Escape closes it";
+    // A double click on the link from c to m puts a reroute on it.
+    const ImVec2 p = *app.canvas().pinScreenPos(app.canvasContext(), "c", "color", true);
+    const ImVec2 q = *app.canvas().pinScreenPos(app.canvasContext(), "m", "a", false);
+    const size_t nodes = g.nodes.size();
+    ASSERT_TRUE(x.run(x.moveTo(ImVec2((p.x + q.x) * 0.5f, (p.y + q.y) * 0.5f)) + std::vector<std::string>{"click", "--repeat", "2", "1"}));
+    ASSERT_EQ(g.nodes.size(), nodes + 1);
+    EXPECT_EQ(g.nodes.back().type, "reroute");
+    EXPECT_EQ(*linkOf(g, "m", "a"), (graph::Link{g.nodes.back().id, "out"}));
+    ASSERT_TRUE(x.settle());
+}
+
 // Files dropped through the X server as a file manager drops them (XDND, not xdotool): a graph
 // file is opened, a mesh file becomes the preview's mesh (one undo step), an image a texture node.
 TEST_F(EditorWindow, DroppedFilesOpenAGraphUseAMeshAndAddATexture) {
