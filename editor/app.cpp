@@ -55,7 +55,8 @@ void closeMenuOnEscape() {
 }
 
 constexpr const char* kShortcuts[][2] = {
-    {"Shift+A, Tab", "add a node (search at the cursor); Tab on a group instance enters it"},
+    {"Shift+A, Tab", "add a node (search at the cursor; the node is grabbed once placed); Tab on a group instance enters it"},
+    {"click, drag a palette entry", "place the node in view clear of the others; where it is dropped"},
     {"drag output -> input", "link; drop on empty canvas to add a node taking it"},
     {"drag from a linked input", "move or detach the link"},
     {"click, Shift/Ctrl+click, drag on empty", "select, add/toggle, box select"},
@@ -65,6 +66,7 @@ constexpr const char* kShortcuts[][2] = {
     {"G", "grab: the selection follows the mouse; click or Enter places it, Escape or right-click puts it back"},
     {"Ctrl+C, Ctrl+V", "copy, paste (as graph JSON text)"},
     {"M", "mute the selection (it passes its inputs on), or unmute it"},
+    {"H", "collapse the selection to its headers (pins at the edges), or expand it"},
     {"right-click", "the context menu of the node, link or canvas under the mouse (Escape closes it)"},
     {"Ctrl+right-drag", "cut every link the stroke crosses"},
     {"Shift+right-drag, double-click a link", "put a reroute on the links crossed (one per source), on the link"},
@@ -240,6 +242,7 @@ void App::drawPalette() {
     ImGui::TextDisabled("Nodes");
     ImGui::SetNextItemWidth(-1);
     ImGui::InputTextWithHint("##palette_filter", "filter", &m_paletteFilter);
+    probe::recordItem("palette/filter");
     std::string category;
     bool open = false;
     for (const graph::NodeDefinition* def : searchNodes(scopeTypes(), m_paletteFilter, std::nullopt)) {
@@ -251,7 +254,15 @@ void App::drawPalette() {
         }
         if (!open) continue;
         if (ImGui::Selectable(def->type.c_str())) addNodeAtCentre(*def);
-        if (ImGui::IsItemHovered() && !def->doc.empty()) ImGui::SetTooltip("%s", def->doc.c_str());
+        probe::recordItem("palette/" + def->type);
+        // Dragged onto the canvas, the node goes where it is dropped (Canvas::draw takes it).
+        if (ImGui::BeginDragDropSource()) {
+            ImGui::SetDragDropPayload(kNodeTypePayload, def->type.data(), def->type.size());
+            ImGui::TextUnformatted(def->type.c_str());
+            ImGui::EndDragDropSource();
+        } else if (ImGui::IsItemHovered() && !def->doc.empty()) {
+            ImGui::SetTooltip("%s", def->doc.c_str());
+        }
     }
     ImGui::EndChild();
 }
@@ -548,6 +559,7 @@ void App::confirmThen(std::function<void()> action) {
 
 void App::newDocument() {
     m_document = Document(starterGraph());
+    m_canvas.forgetDocument();
     m_canvas.frameAll();
     discardRecovery();
     m_status = "new graph";
@@ -568,6 +580,7 @@ void App::openFile(const std::string& path) {
         }
         m_recent.add(m_document.path());
         discardRecovery();
+        m_canvas.forgetDocument();
         m_canvas.frameAll();
         m_status = "opened " + m_document.path().filename().string();
     });
@@ -616,9 +629,16 @@ void App::exportGlsl(const std::string& path) {
 }
 
 void App::addNodeAtCentre(const graph::NodeDefinition& def) {
+    // In view, near the centre, clear of every other node (a second click never stacks them).
+    graph::Node probeNode;
+    probeNode.type = def.type;
+    const NodeLayout size = layoutNode(probeNode, &def, m_thumbnailsOn && !def.outputs.empty() && def.type != graph::kRerouteType);
+    const ImVec2 extent(size.max.x - size.min.x, size.max.y - size.min.y);
+    const std::array<double, 2> at =
+        m_canvas.freeSpot(canvasContext(), ImVec2(m_canvasCentre.x - extent.x * 0.5f, m_canvasCentre.y - extent.y * 0.5f), extent);
     std::string id;
-    executeInScope(placeNode(scopeGraph(), def, {m_canvasCentre.x - kNodeWidth * 0.5, m_canvasCentre.y - 40.0}, std::nullopt, &id));
-    m_canvas.select(id);
+    executeInScope(placeNode(scopeGraph(), def, at, std::nullopt, &id));
+    m_canvas.selectOnly(id);
 }
 
 void App::addTextureNode(const std::string& path) {

@@ -81,7 +81,7 @@ void Canvas::layoutAll(const CanvasContext& context, Layouts& layouts) const {
     for (size_t i = 0; i < nodes.size(); ++i) {
         const graph::NodeDefinition* def = context.registry.resolve(nodes[i]);
         const bool thumbnail = context.thumbnails && def && !def->outputs.empty() && thumbnailShown(nodes[i].id);
-        layoutNode(nodes[i], def, thumbnail, layouts.nodes[i]);
+        layoutNode(nodes[i], def, thumbnail, layouts.nodes[i], !m_collapsed.empty() && m_collapsed.count(nodes[i].id) > 0);
         layouts.defs[i] = def;
     }
 }
@@ -215,6 +215,31 @@ std::optional<ImVec2> Canvas::pinScreenPos(const CanvasContext& context, const s
     return std::nullopt;
 }
 
+std::array<double, 2> Canvas::freeSpot(const CanvasContext& context, ImVec2 near, ImVec2 size) const {
+    const Layouts layouts = layoutAll(context);
+    const ImVec2 viewMin = m_view.screenToGrid(m_clipMin), viewMax = m_view.screenToGrid(m_clipMax);
+    constexpr float kGap = 20.0f;  // kept clear around the new node
+    const auto clear = [&](ImVec2 p) {
+        const ImVec2 lo(p.x - kGap, p.y - kGap), hi(p.x + size.x + kGap, p.y + size.y + kGap);
+        for (const NodeLayout& l : layouts.nodes)
+            if (l.max.x > lo.x && l.min.x < hi.x && l.max.y > lo.y && l.min.y < hi.y) return false;
+        return true;
+    };
+    const auto inView = [&](ImVec2 p) {
+        return viewMax.x <= viewMin.x || (p.x >= viewMin.x && p.y >= viewMin.y && p.x + size.x <= viewMax.x && p.y + size.y <= viewMax.y);
+    };
+    // Rings of candidates around `near`, nearest first; the first clear one in view.
+    const float step = 40.0f;
+    for (int ring = 0; ring <= 24; ++ring)
+        for (int dy = -ring; dy <= ring; ++dy)
+            for (int dx = -ring; dx <= ring; ++dx) {
+                if (std::max(std::abs(dx), std::abs(dy)) != ring) continue;
+                const ImVec2 p(near.x + static_cast<float>(dx) * step, near.y + static_cast<float>(dy) * step);
+                if (inView(p) && clear(p)) return {p.x, p.y};
+            }
+    return {near.x, near.y};  // the view is full: where it was asked
+}
+
 std::optional<ImVec2> Canvas::headerScreenPos(const CanvasContext& context, const std::string& node) const {
     const Layouts layouts = layoutAll(context);
     auto found = layouts.index.find(node);
@@ -251,6 +276,19 @@ std::vector<CanvasEdit> Canvas::draw(const CanvasContext& context, ImVec2 size) 
     ImGui::InvisibleButton("canvas", size, ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonMiddle |
                                                ImGuiButtonFlags_MouseButtonRight);
     probe::recordItem("canvas");
+    // A palette entry dragged here: the node goes where it is dropped, its header under the mouse.
+    if (ImGui::BeginDragDropTarget()) {
+        if (const ImGuiPayload* payload = ImGui::AcceptDragDropPayload(kNodeTypePayload)) {
+            const std::string type(static_cast<const char*>(payload->Data), static_cast<size_t>(payload->DataSize));
+            const ImVec2 at = m_view.screenToGrid(ImGui::GetIO().MousePos);
+            std::string id;
+            if (const graph::NodeDefinition* def = context.registry.find(type)) {
+                edits.push_back({placeNode(context.graph, *def, {at.x - kNodeWidth * 0.5, at.y - kHeaderHeight * 0.5}, std::nullopt, &id), false});
+                m_selection = {id};
+            }
+        }
+        ImGui::EndDragDropTarget();
+    }
     layoutAll(context, m_layouts);
     const Layouts& layouts = m_layouts;
     applyFrame(layouts, size);
@@ -279,6 +317,7 @@ std::vector<CanvasEdit> Canvas::draw(const CanvasContext& context, ImVec2 size) 
     if (graph::CommandPtr command = m_search.draw(context.graph, context.registry, &placed)) {
         edits.push_back({std::move(command), false});
         m_selection = {placed};
+        if (m_grabPlaced && m_interaction == Interaction::Idle) startGrab({placed});
     }
     return edits;
 }
@@ -493,8 +532,10 @@ void Canvas::finishLinkDrag(const CanvasContext& context, const Layouts& layouts
     }
     if (!target && !hitNode(layouts, grid)) {
         // Dropped on empty canvas: offer the nodes that can take this link.
-        if (std::optional<graph::ValueType> type = outputType(context, m_linkFrom.node, m_linkFrom.index))
+        if (std::optional<graph::ValueType> type = outputType(context, m_linkFrom.node, m_linkFrom.index)) {
             m_search.open(grid, PendingLink{m_linkFrom.node, output, *type});
+            m_grabPlaced = false;  // it goes where the link was dropped
+        }
     }
 }
 
@@ -520,6 +561,7 @@ void Canvas::handleKeys(const CanvasContext& context, const Layouts& layouts, st
     else if (io.KeyCtrl && letterPressed(GLFW_KEY_D)) act(Action::Duplicate);
     if (io.KeyCtrl && letterPressed(GLFW_KEY_V)) act(Action::Paste);
     if (letterPressed(GLFW_KEY_M) && !io.KeyCtrl) act(Action::Mute);
+    if (letterPressed(GLFW_KEY_H) && !io.KeyCtrl && !io.KeyAlt) act(Action::Collapse);
     if (letterPressed(GLFW_KEY_F) && !io.KeyCtrl) act(Action::ViewSelected);
     if (keyPressed(ImGuiKey_Home)) act(Action::ViewAll);
     // Tab, as in Blender: into the selected group instance, or out of the group shown; else the
@@ -611,7 +653,19 @@ void Canvas::perform(Action action, const CanvasContext& context, const Layouts&
         break;
     case Action::ViewSelected: m_frameRequest = m_selection.empty() ? Frame::All : Frame::Selection; break;
     case Action::ViewAll: m_frameRequest = Frame::All; break;
-    case Action::AddNode: m_search.open(at); break;
+    case Action::AddNode:  // as in Blender, the placed node is grabbed
+        m_search.open(at);
+        m_grabPlaced = true;
+        break;
+    case Action::Collapse:
+        if (!selected.empty()) {
+            // Blender's H: collapses the selection, or expands it when all of it is collapsed.
+            const bool all = std::all_of(selected.begin(), selected.end(), [&](const std::string& id) { return m_collapsed.count(id) > 0; });
+            for (const std::string& id : selected)
+                if (all) m_collapsed.erase(id);
+                else m_collapsed.insert(id);
+        }
+        break;
     case Action::ToggleThumbnail:
         for (const std::string& id : selected)
             if (!m_hiddenThumbnails.erase(id)) m_hiddenThumbnails.insert(id);
@@ -658,6 +712,7 @@ void Canvas::drawContextMenu(const CanvasContext& context, const Layouts& layout
         item("Enter group", "Tab", Action::EnterGroup, instance && m_selection.size() == 1);
         item("Frame", "Ctrl+J", Action::FrameNodes, !context.inGroup);
         ImGui::Separator();
+        item(m_collapsed.count(node->id) ? "Expand" : "Collapse", "H", Action::Collapse);
         item(thumbnailShown(node->id) ? "Hide thumbnail" : "Show thumbnail", "", Action::ToggleThumbnail);
         item("View selected", "F", Action::ViewSelected);
     } else if (m_menu.link) {
@@ -831,15 +886,16 @@ bool Canvas::drawNode(const CanvasContext& context, const Layouts& layouts, size
         for (const PinLayout& pin : layout.inputs) draw->AddCircleFilled(m_view.gridToScreen(pin.pos), kPinRadius * z, colour);
         return true;
     }
-    // Zoomed out, the pins' labels are too small to read and most of a node's vertices.
-    const bool pinLabels = z >= 0.45f;
+    // Zoomed out, the pins' labels are too small to read and most of a node's vertices; a
+    // collapsed node has no rows for them.
+    const bool pinLabels = z >= 0.45f && !layout.collapsed;
 
     draw->AddRectFilled(add(min, ImVec2(3, 4)), add(max, ImVec2(3, 4)), IM_COL32(0, 0, 0, 70), rounding);
     // A muted node, as in Blender: a red header on a dimmed body.
     draw->AddRectFilled(min, max, node.mute ? IM_COL32(40, 34, 36, 255) : IM_COL32(48, 48, 52, 255), rounding);  // opaque: links behind stay hidden
     const ImVec2 headerMax = m_view.gridToScreen(ImVec2(layout.max.x, layout.min.y + kHeaderHeight));
     const ImU32 header = node.mute ? IM_COL32(150, 40, 40, 255) : def ? categoryColor(def->category) : IM_COL32(160, 30, 30, 255);
-    draw->AddRectFilled(min, headerMax, header, rounding, ImDrawFlags_RoundCornersTop);
+    draw->AddRectFilled(min, headerMax, header, rounding, layout.collapsed ? ImDrawFlags_RoundCornersAll : ImDrawFlags_RoundCornersTop);
     if (node.mute) probe::record("canvas/muted/" + node.id, min, max);
     draw->PushClipRect(min, ImVec2(headerMax.x - 22.0f * z, headerMax.y), true);
     std::string title = node.id == node.type || node.type.empty() ? node.id : node.id + "  " + node.type;

@@ -33,6 +33,9 @@
 
 namespace editor {
 
+// The drag-and-drop payload of a palette entry: the node type's name.
+constexpr const char* kNodeTypePayload = "shadegraph/node-type";
+
 // Screen = origin + pan + grid * zoom. Grid units are node-position units (pixels at zoom 1).
 struct CanvasView {
     ImVec2 origin;          // screen position of the canvas's top-left corner
@@ -82,15 +85,32 @@ public:
         m_selectedFrame.clear();
         m_interaction = Interaction::Idle;
     }
+    // Another document: nothing of this one's view state (selection, collapsed nodes, hidden
+    // thumbnails) may stick to the new one's nodes of the same ids.
+    void forgetDocument() {
+        clearSelection();
+        m_selectedLink.reset();
+        m_hiddenThumbnails.clear();
+        m_collapsed.clear();
+    }
     // The selected frame's id ("" for none): a click on a frame's empty part selects it.
     const std::string& selectedFrame() const { return m_selectedFrame; }
     void select(const std::string& id);  // selects only this node and frames it
+    void selectOnly(const std::string& id) {  // selects only this node; the view stays
+        m_selection = {id};
+        m_selectedLink.reset();
+    }
     void frameAll() { m_frameRequest = Frame::All; }
     const CanvasView& view() const { return m_view; }
     bool menuOpen() const { return m_menuShown; }  // the right-click context menu, as last drawn
-    bool thumbnailShown(const std::string& id) const { return !m_hiddenThumbnails.count(id); }
+    bool thumbnailShown(const std::string& id) const { return !m_hiddenThumbnails.count(id) && !m_collapsed.count(id); }
+    bool collapsed(const std::string& id) const { return m_collapsed.count(id) > 0; }
     // Whether the node was on screen in the last frame drawn (thumbnails are drawn for those only).
     bool onScreen(const std::string& id) const { return m_drawn.count(id) > 0; }
+
+    // Where a node of `size` (grid units) can go near grid point `near` (its top-left) without
+    // touching another node, in view if there is room.
+    std::array<double, 2> freeSpot(const CanvasContext& context, ImVec2 near, ImVec2 size) const;
 
     // Screen positions of a pin and of a node's header, for scripted tests that aim the mouse.
     std::optional<ImVec2> pinScreenPos(const CanvasContext& context, const std::string& node, const std::string& pin,
@@ -108,7 +128,7 @@ private:
     // What a key or the context menu asks; perform() does it, so both do the same.
     enum class Action {
         Delete, Dissolve, Copy, Paste, Duplicate, DuplicateAndGrab, Grab, Mute, FrameNodes, Group, Ungroup,
-        EnterGroup, LeaveGroup, AddNode, ViewSelected, ViewAll, ToggleThumbnail, InsertReroute
+        EnterGroup, LeaveGroup, AddNode, ViewSelected, ViewAll, Collapse, ToggleThumbnail, InsertReroute
     };
     enum class Frame { None, All, Selection };
 
@@ -199,6 +219,7 @@ private:
     std::optional<LinkRef> m_selectedLink;
     std::string m_selectedFrame;
     std::set<std::string> m_hiddenThumbnails;
+    std::set<std::string> m_collapsed;  // H: drawn as their header only (the editor's, not the file's)
 
     // DraggingNodes: the nodes moved (sorted, so merged moves match) and whether it moved yet.
     std::vector<std::string> m_dragIds;
@@ -218,6 +239,7 @@ private:
         ImVec2 grid, screen;
     } m_menu;
     bool m_openMenu = false;   // open it in this frame's draw
+    bool m_grabPlaced = false; // the search's node is grabbed once placed (Shift+A, not a dropped link)
     bool m_menuShown = false;  // it was drawn in the last frame
 
     NodeSearch m_search;

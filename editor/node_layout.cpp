@@ -9,9 +9,10 @@ NodeLayout layoutNode(const graph::Node& node, const graph::NodeDefinition* def,
     return layout;
 }
 
-void layoutNode(const graph::Node& node, const graph::NodeDefinition* def, bool thumbnail, NodeLayout& layout) {
+void layoutNode(const graph::Node& node, const graph::NodeDefinition* def, bool thumbnail, NodeLayout& layout, bool collapsed) {
     const ImVec2 origin(static_cast<float>(node.pos[0]), static_cast<float>(node.pos[1]));
     layout.min = origin;
+    layout.collapsed = false;
     if (def && def->type == graph::kRerouteType) {
         const float middle = origin.y + kRerouteHeight * 0.5f;
         layout.toggleMin = layout.toggleMax = layout.thumbnailMin = layout.thumbnailMax = ImVec2();
@@ -26,6 +27,17 @@ void layoutNode(const graph::Node& node, const graph::NodeDefinition* def, bool 
     layout.thumbnailMin = layout.thumbnailMax = ImVec2();
     layout.outputs.clear();
     layout.inputs.clear();
+    if (collapsed && def) {
+        layout.collapsed = true;
+        layout.toggleMin = layout.toggleMax = ImVec2();
+        const float middle = origin.y + kHeaderHeight * 0.5f;
+        for (size_t i = 0; i < def->outputs.size(); ++i)
+            layout.outputs.push_back({def->outputs[i].name, static_cast<int>(i), ImVec2(origin.x + kNodeWidth, middle)});
+        for (size_t i = 0; i < def->inputs.size(); ++i)
+            layout.inputs.push_back({def->inputs[i].name, static_cast<int>(i), ImVec2(origin.x, middle)});
+        layout.max = ImVec2(origin.x + kNodeWidth, origin.y + kHeaderHeight);
+        return;
+    }
     if (thumbnail) {
         const float x = origin.x + (kNodeWidth - kThumbnailSize) * 0.5f;
         layout.thumbnailMin = ImVec2(x, y + 4.0f);

@@ -33,13 +33,16 @@ struct NodeLayout {
     ImVec2 toggleMin, toggleMax;       // the header button that shows or hides the thumbnail
     std::vector<PinLayout> outputs;    // on the right edge, first rows
     std::vector<PinLayout> inputs;     // on the left edge, after the outputs
+    bool collapsed = false;            // header only, the pins at its edges without labels
     bool hasThumbnail() const { return thumbnailMax.x > thumbnailMin.x; }
 };
 
 // `def` may be null (unknown type): a header only.
 NodeLayout layoutNode(const graph::Node& node, const graph::NodeDefinition* def, bool thumbnail);
-// The same into `layout`, reusing the memory of its pin rows.
-void layoutNode(const graph::Node& node, const graph::NodeDefinition* def, bool thumbnail, NodeLayout& layout);
+// The same into `layout`, reusing the memory of its pin rows. A collapsed node (H) is its header
+// alone, its inputs together on the left edge and its outputs on the right.
+void layoutNode(const graph::Node& node, const graph::NodeDefinition* def, bool thumbnail, NodeLayout& layout,
+                bool collapsed = false);
 
 inline bool contains(ImVec2 min, ImVec2 max, ImVec2 p) { return p.x >= min.x && p.y >= min.y && p.x < max.x && p.y < max.y; }
 

@@ -36,7 +36,11 @@ int countFromEnvironment(const char* name, int fallback) {
 }
 
 fs::path scratch() {
-    static const fs::path dir = fs::temp_directory_path() / ("sg_batch_bench_" + std::to_string(::getpid()));
+    static const fs::path dir = [] {
+        fs::path d = fs::temp_directory_path() / ("sg_batch_bench_" + std::to_string(::getpid()));
+        fs::create_directories(d);
+        return d;
+    }();
     return dir;
 }
 
@@ -144,14 +148,16 @@ void BM_RandomGraphs(benchmark::State& state) {
 
 }  // namespace
 
-BENCHMARK_CAPTURE(BM_Variations, marble_encode_between_draws, std::string("marble.json"), 0)->Unit(benchmark::kSecond)->Iterations(1);
-BENCHMARK_CAPTURE(BM_Variations, marble_encode_beside, std::string("marble.json"), -1)->Unit(benchmark::kSecond)->Iterations(1);
+// Three runs each, their median reported: on this machine a whole process sometimes draws 4x
+// slower than the next one (docs/performance.md), whatever it runs.
+BENCHMARK_CAPTURE(BM_Variations, marble_encode_between_draws, std::string("marble.json"), 0)
+    ->Unit(benchmark::kSecond)->Iterations(1)->Repetitions(3)->ReportAggregatesOnly(true);
+BENCHMARK_CAPTURE(BM_Variations, marble_encode_beside, std::string("marble.json"), -1)
+    ->Unit(benchmark::kSecond)->Iterations(1)->Repetitions(3)->ReportAggregatesOnly(true);
 BENCHMARK_CAPTURE(BM_Variations, bumpy_orange_encode_between_draws, std::string("bumpy_orange.json"), 0)
-    ->Unit(benchmark::kSecond)
-    ->Iterations(1);
+    ->Unit(benchmark::kSecond)->Iterations(1)->Repetitions(3)->ReportAggregatesOnly(true);
 BENCHMARK_CAPTURE(BM_Variations, bumpy_orange_encode_beside, std::string("bumpy_orange.json"), -1)
-    ->Unit(benchmark::kSecond)
-    ->Iterations(1);
+    ->Unit(benchmark::kSecond)->Iterations(1)->Repetitions(3)->ReportAggregatesOnly(true);
 BENCHMARK(BM_RandomGraphs)->Unit(benchmark::kSecond)->Iterations(1);
 
 int main(int argc, char** argv) {

@@ -161,6 +161,7 @@ TEST_F(EditorWindow, BuildEditUndoSaveReopen) {
     ui.type("checker");
     ui.key(GLFW_KEY_ENTER);
     ASSERT_TRUE(g.find("checker")) << "the search popup did not place a checker";
+    ui.key(GLFW_KEY_ENTER);  // the new node is grabbed (as in Blender): Enter puts it down where it is
     EXPECT_EQ(g.nodes.size(), 4u);
     EXPECT_EQ(app.document().title(), "*graph.json - shadegraph");
 
@@ -491,6 +492,7 @@ TEST_F(EditorWindow, RealXEventsAddLinkUndoAndSave) {
     ASSERT_TRUE(x.run({"type", "--delay", "20", "checker"}));
     ASSERT_TRUE(x.run({"key", "Return"}));
     ASSERT_TRUE(g.find("checker")) << "Shift+A, typing and Return should have placed a checker";
+    ASSERT_TRUE(x.run({"click", "1"}));  // the new node is grabbed (as in Blender): a click puts it down
 
     // Tab opens the search too, and the keypad's Enter places.
     ASSERT_TRUE(x.run(x.moveTo(ImVec2(canvas.min.x + 420, canvas.max.y - 160))));
@@ -498,6 +500,7 @@ TEST_F(EditorWindow, RealXEventsAddLinkUndoAndSave) {
     ASSERT_TRUE(x.run({"type", "--delay", "20", "noise"}));
     ASSERT_TRUE(x.run({"key", "KP_Enter"}));
     ASSERT_TRUE(g.find("noise")) << "Tab, typing and keypad Enter should have placed a noise";
+    ASSERT_TRUE(x.run({"click", "1"}));
 
     // Drag checker.color onto shade.kd with the pointer: press, move in steps, release.
     std::optional<ImVec2> from = app.canvas().pinScreenPos(app.canvasContext(), "checker", "color", true);
@@ -546,6 +549,7 @@ TEST_F(EditorWindow, TopologyEditRecompilesWithoutFreezingTheCanvas) {
     ui.type("custom");
     ui.key(GLFW_KEY_ENTER);
     ASSERT_TRUE(g.find("custom"));
+    ui.key(GLFW_KEY_ENTER);  // puts the grabbed node down
     app.document().execute(graph::setSetting("custom", "code", graph::Json(freshCode())));
     ASSERT_TRUE(ui.settle());  // the new node's thumbnail (another shader); the preview's is unchanged
     const size_t programs = app.preview().compiledPrograms();
@@ -1035,6 +1039,114 @@ TEST_F(EditorWindow, TheContextMenuActsOnWhatWasClickedAndEscapeClosesMenus) {
     ASSERT_EQ(g.nodes.size(), nodes + 1);
     EXPECT_EQ(g.nodes.back().type, "reroute");
     EXPECT_EQ(*linkOf(g, "m", "a"), (graph::Link{g.nodes.back().id, "out"}));
+    ASSERT_TRUE(x.settle());
+}
+
+// The palette: a click places the node in view clear of every other node (two clicks never stack
+// two), a drag places it where it is dropped; Shift+A's node is grabbed once placed, as in Blender.
+TEST_F(EditorWindow, ThePaletteClicksAndDragsNodesIntoPlaceAndShiftAGrabsTheNewNode) {
+    ASSERT_TRUE(RealInput::available()) << "xdotool is not installed (Debian package xdotool; run scripts/setup.sh)";
+    std::ofstream(m_file) << R"({"format": "shadegraph", "version": 1, "nodes": [
+        {"id": "c", "type": "checker", "pos": [0, 0]},
+        {"id": "out", "type": "output", "pos": [300, 0], "inputs": {"color": {"link": "c.color"}}}]})";
+    editor::App app(*m_window, options());
+    RealInput x(app, *m_window);
+    ASSERT_TRUE(x.settle());
+    const graph::Graph& g = app.document().graph();
+    const editor::probe::Rect canvas = *editor::probe::find("canvas");
+    const auto rectOf = [&](const std::string& id) { return *app.canvas().nodeScreenRect(app.canvasContext(), id); };
+    const auto overlap = [](const std::pair<ImVec2, ImVec2>& a, const std::pair<ImVec2, ImVec2>& b) {
+        return a.first.x < b.second.x && b.first.x < a.second.x && a.first.y < b.second.y && b.first.y < a.second.y;
+    };
+    // The palette filtered to the noise node (its entry is below the fold otherwise).
+    ASSERT_TRUE(x.run(x.moveTo(editor::probe::find("palette/filter")->center()) + std::vector<std::string>{"click", "1"}));
+    ASSERT_TRUE(x.run({"type", "noise"}));
+    const std::optional<editor::probe::Rect> noise = editor::probe::find("palette/noise");
+    ASSERT_TRUE(noise) << "the palette lists noise";
+    for (int click = 0; click < 2; ++click) ASSERT_TRUE(x.run(x.moveTo(noise->center()) + std::vector<std::string>{"click", "1"}));
+    ASSERT_EQ(g.nodes.size(), 4u);
+    const float zoom = app.canvas().view().zoom;
+    for (size_t i = 0; i < g.nodes.size(); ++i) {
+        const auto r = rectOf(g.nodes[i].id);
+        EXPECT_GE(r.first.x, canvas.min.x - 1) << g.nodes[i].id << " in view";
+        EXPECT_LE(r.second.x, canvas.max.x + 1) << g.nodes[i].id << " in view";
+        EXPECT_LE(r.second.y, canvas.max.y + 1) << g.nodes[i].id << " in view";
+        for (size_t j = 0; j < i; ++j) EXPECT_FALSE(overlap(r, rectOf(g.nodes[j].id))) << g.nodes[i].id << " on " << g.nodes[j].id;
+    }
+    EXPECT_EQ(app.canvas().view().zoom, zoom) << "a click leaves the view where it was";
+
+    // A drag from the palette to a point of the canvas.
+    ASSERT_TRUE(x.run(x.moveTo(editor::probe::find("palette/filter")->center()) + std::vector<std::string>{"click", "1"}));
+    ASSERT_TRUE(x.run({"key", "ctrl+a", "BackSpace"}));
+    ASSERT_TRUE(x.run({"type", "mix"}));
+    const editor::probe::Rect mixEntry = *editor::probe::find("palette/mix");
+    const ImVec2 drop(canvas.min.x + 150, canvas.max.y - 120);
+    ASSERT_TRUE(x.run(x.moveTo(mixEntry.center()) + std::vector<std::string>{"mousedown", "1"}));
+    for (int step = 1; step <= 4; ++step) {
+        const float t = static_cast<float>(step) / 4.0f;
+        ASSERT_TRUE(x.run(x.moveTo(ImVec2(mixEntry.center().x + (drop.x - mixEntry.center().x) * t,
+                                          mixEntry.center().y + (drop.y - mixEntry.center().y) * t))));
+    }
+    ASSERT_TRUE(x.run({"mouseup", "1"}));
+    ASSERT_EQ(g.nodes.size(), 5u);
+    EXPECT_EQ(g.nodes.back().type, "mix");
+    const auto mixRect = rectOf(g.nodes.back().id);
+    EXPECT_TRUE(drop.x > mixRect.first.x && drop.x < mixRect.second.x && drop.y > mixRect.first.y && drop.y < mixRect.second.y)
+        << "the node lies under the point it was dropped on";
+
+    // Shift+A, a type, Enter: the node follows the mouse until a click.
+    const ImVec2 at(canvas.min.x + 500, canvas.min.y + 150);
+    ASSERT_TRUE(x.run(x.moveTo(at)));
+    ASSERT_TRUE(x.run({"key", "shift+a"}));
+    ASSERT_TRUE(x.run({"type", "fbm"}));
+    ASSERT_TRUE(x.run({"key", "Return"}));
+    ASSERT_EQ(g.nodes.size(), 6u);
+    const std::string placed = g.nodes.back().id;
+    EXPECT_EQ(g.nodes.back().type, "fbm");
+    const std::array<double, 2> start = g.find(placed)->pos;
+    ASSERT_TRUE(x.run(x.moveTo(ImVec2(at.x + 100, at.y + 60))));
+    ASSERT_TRUE(x.run({"click", "1"}));
+    EXPECT_NEAR(g.find(placed)->pos[0] - start[0], 100 / zoom, 3 / zoom) << "grabbed: it followed the mouse";
+    EXPECT_NEAR(g.find(placed)->pos[1] - start[1], 60 / zoom, 3 / zoom);
+    ASSERT_TRUE(x.run(x.moveTo(ImVec2(at.x + 300, at.y + 60))));
+    EXPECT_NEAR(g.find(placed)->pos[0] - start[0], 100 / zoom, 3 / zoom) << "the click placed it";
+    ASSERT_TRUE(x.settle());
+}
+
+// H collapses the selection to its headers, the pins at its edges and the links still on them;
+// H again expands it. A newly opened file starts with nothing collapsed.
+TEST_F(EditorWindow, HCollapsesTheSelectionToItsHeaderWithRealKeys) {
+    ASSERT_TRUE(RealInput::available()) << "xdotool is not installed (Debian package xdotool; run scripts/setup.sh)";
+    std::ofstream(m_file) << R"({"format": "shadegraph", "version": 1, "nodes": [
+        {"id": "c", "type": "checker", "pos": [0, 0]},
+        {"id": "m", "type": "multiply", "pos": [260, 0], "inputs": {"a": {"link": "c.color"}, "b": [0.5, 0.5, 0.5]}},
+        {"id": "out", "type": "output", "pos": [520, 0], "inputs": {"color": {"link": "m.value"}}}]})";
+    editor::App app(*m_window, options());
+    RealInput x(app, *m_window);
+    ASSERT_TRUE(x.settle());
+    const float zoom = app.canvas().view().zoom;
+    const auto height = [&] {
+        const auto r = *app.canvas().nodeScreenRect(app.canvasContext(), "m");
+        return (r.second.y - r.first.y) / zoom;
+    };
+    const float expanded = height();
+    ASSERT_TRUE(x.run(x.moveTo(*app.canvas().headerScreenPos(app.canvasContext(), "m")) + std::vector<std::string>{"click", "1"}));
+    ASSERT_TRUE(x.run({"key", "h"}));
+    EXPECT_NEAR(height(), editor::kHeaderHeight, 0.5f) << "the header alone";
+    const auto rect = *app.canvas().nodeScreenRect(app.canvasContext(), "m");
+    const ImVec2 in = *app.canvas().pinScreenPos(app.canvasContext(), "m", "a", false);
+    const ImVec2 out = *app.canvas().pinScreenPos(app.canvasContext(), "m", "value", true);
+    EXPECT_NEAR(in.x, rect.first.x, 1.0f) << "inputs on the left edge";
+    EXPECT_NEAR(out.x, rect.second.x, 1.0f) << "outputs on the right edge";
+    EXPECT_TRUE(in.y > rect.first.y && in.y < rect.second.y);
+    EXPECT_EQ(app.document().history().canUndo(), false) << "a view change, not an edit of the graph";
+    ASSERT_TRUE(x.run({"key", "h"}));
+    EXPECT_NEAR(height(), expanded, 0.5f) << "H again expands it";
+    ASSERT_TRUE(x.run({"key", "h"}));
+    EXPECT_TRUE(app.canvas().collapsed("m"));
+    ASSERT_TRUE(x.drop(editor::probe::find("canvas")->center(), {m_file.string()}));  // opens it, as File > Open does
+    x.settle();
+    EXPECT_FALSE(app.canvas().collapsed("m")) << "a file opened afresh: its nodes are not collapsed for their ids";
     ASSERT_TRUE(x.settle());
 }
 
