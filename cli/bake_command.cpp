@@ -31,14 +31,9 @@ double secondsSince(std::chrono::steady_clock::time_point start) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-struct Phases {
-    double prepare, draw, encode;
-};
-
 // What the manifest says of one baked image (render's lines, with the node in place of the camera).
 nlohmann::ordered_json bakeLine(const BakeArgs& args, const fs::path& target, int variation,
-                                const std::vector<graph::SampledValue>& sampled, const Phases& phases) {
-    const auto rounded = [](double seconds) { return std::round(seconds * 1000.0) / 1000.0; };
+                                const std::vector<graph::SampledValue>& sampled, const Timings& timings) {
     nlohmann::ordered_json line;
     line["image"] = target.string();
     line["graph"] = args.graph;
@@ -51,8 +46,7 @@ nlohmann::ordered_json bakeLine(const BakeArgs& args, const fs::path& target, in
         line["seed"] = args.seed;
         line["values"] = sampledValues(sampled);
     }
-    line["seconds"] = rounded(phases.prepare + phases.draw + phases.encode);
-    line["timings"] = {{"prepare", rounded(phases.prepare)}, {"draw", rounded(phases.draw)}, {"encode", rounded(phases.encode)}};
+    addTimings(line, timings);
     return line;
 }
 
@@ -204,7 +198,7 @@ int runBake(const BakeArgs& args) {
                                  const double encode = secondsSince(encodeStarted);
                                  std::string manifestError;
                                  if (manifest.isOpen() &&
-                                     !manifest.add(bakeLine(args, target, many ? v : -1, sampled, {prepare, draw, encode}), &manifestError)) {
+                                     !manifest.add(bakeLine(args, target, many ? v : -1, sampled, Timings{prepare, draw, encode}), &manifestError)) {
                                      std::fprintf(stderr, "%s: error: %s\n", args.graph.c_str(), manifestError.c_str());
                                      return static_cast<int>(kSystem);
                                  }

@@ -2,6 +2,7 @@
 #include "cli/manifest.h"
 
 #include <cerrno>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <fcntl.h>
@@ -48,6 +49,12 @@ std::string fileHash(const std::string& path) {
     std::stringstream bytes;
     bytes << in.rdbuf();
     return contentHash(bytes.str());
+}
+
+void addTimings(nlohmann::ordered_json& line, const Timings& timings) {
+    const auto rounded = [](double seconds) { return std::round(seconds * 1000.0) / 1000.0; };
+    line["seconds"] = rounded(timings.prepare + timings.draw + timings.encode);
+    line["timings"] = {{"prepare", rounded(timings.prepare)}, {"draw", rounded(timings.draw)}, {"encode", rounded(timings.encode)}};
 }
 
 nlohmann::ordered_json overrideValues(const std::vector<std::string>& texts) {

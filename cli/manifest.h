@@ -39,6 +39,15 @@ std::string contentHash(const std::string& bytes);
 // contentHash of the file at `path` as it is now ("" if it cannot be read).
 std::string fileHash(const std::string& path);
 
+// How long one image's phases took, in seconds.
+struct Timings {
+    double prepare = 0.0;  // load, overrides, validation, code generation
+    double draw = 0.0;     // compile (when the program is new), draw and readback
+    double encode = 0.0;   // compression and the atomic write
+};
+// Adds "seconds" (the whole) and "timings" (each phase), to the millisecond, to a manifest line.
+void addTimings(nlohmann::ordered_json& line, const Timings& timings);
+
 // The manifest's "set" object of --set texts (node.input=value), value as given.
 nlohmann::ordered_json overrideValues(const std::vector<std::string>& texts);
 // The manifest's "values" object: each sampled input's number or array of numbers.

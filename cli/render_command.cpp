@@ -146,13 +146,6 @@ std::string progressLine(size_t done, size_t total, size_t rendered, std::chrono
     return line + "  " + file;
 }
 
-// How long one image's phases took, for its manifest line.
-struct Timings {
-    double prepare = 0.0;  // load, overrides, validation, code generation
-    double draw = 0.0;     // compile (when new), draw and readback
-    double encode = 0.0;   // compression and the atomic write
-};
-
 double secondsSince(std::chrono::steady_clock::time_point start) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
@@ -184,9 +177,7 @@ nlohmann::ordered_json manifestLine(const Job& job, const RenderArgs& args, cons
         line["time"] = static_cast<double>(job.frame) / args.fps;
     }
     if (!args.shard.empty()) line["shard"] = args.shard;
-    const auto rounded = [](double seconds) { return std::round(seconds * 1000.0) / 1000.0; };
-    line["seconds"] = rounded(timings.prepare + timings.draw + timings.encode);
-    line["timings"] = {{"prepare", rounded(timings.prepare)}, {"draw", rounded(timings.draw)}, {"encode", rounded(timings.encode)}};
+    addTimings(line, timings);
     return line;
 }
 

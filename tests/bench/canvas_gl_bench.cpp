@@ -59,7 +59,9 @@ void CanvasFrameGl(benchmark::State& state) {
         editor::App app(*window, options);
         editor_test::WindowDriver ui(app);
         ui.frames(3);          // opened and framed
-        ui.settle(10.0);       // the preview; a large graph's thumbnails may still be coming
+        // The preview and the thumbnails on screen, so that the frames measured are the canvas's
+        // own and not shared with the worker drawing thumbnails (a large graph's take minutes).
+        ui.settle(state.range(0) >= 1000 ? 240.0 : 30.0);
         editor::SyntheticInput& input = ui.input();
         const ImVec2 centre(500, 500);
         input.mouse = centre;

@@ -35,7 +35,7 @@ else()
 endif()
 # RUN_SERIAL: it times UI frames while the render worker compiles; other tests' rendering would
 # compete for the same cores.
-set_tests_properties(editor_window PROPERTIES LABELS "editor;window" TIMEOUT 420 RUN_SERIAL TRUE
+set_tests_properties(editor_window PROPERTIES LABELS "editor;window" TIMEOUT 900 RUN_SERIAL TRUE
   ENVIRONMENT "LIBGL_ALWAYS_SOFTWARE=1;MESA_SHADER_CACHE_DIR=${CMAKE_CURRENT_BINARY_DIR}/mesa_shader_cache")
 
 # Benchmarks report and never fail (tests/bench holds them; built here because they need the editor).

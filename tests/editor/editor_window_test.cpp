@@ -938,6 +938,22 @@ TEST_F(EditorWindow, GGrabsAndShiftDDuplicatesAndGrabsWithRealKeys) {
     EXPECT_NEAR(g.find(copy)->pos[0], 0, 1e-6) << "Escape puts it back on top of the original";
     EXPECT_NEAR(g.find(copy)->pos[1], 0, 1e-6);
     EXPECT_NEAR(g.find("c")->pos[0], 0, 1e-9) << "the original never moved";
+
+    // Enter places a grab as a click does; a right click puts it back as Escape does. (The click
+    // on the header picks the copy, which lies on top.)
+    ASSERT_TRUE(x.run(x.moveTo(header) + std::vector<std::string>{"click", "1"}));
+    ASSERT_TRUE(x.run({"key", "g"}));
+    ASSERT_TRUE(x.run(x.moveTo(ImVec2(header.x + 80, header.y))));
+    ASSERT_TRUE(x.run({"key", "Return"}));
+    ASSERT_TRUE(x.run(x.moveTo(ImVec2(header.x + 200, header.y))));
+    EXPECT_NEAR(g.find(copy)->pos[0], 80 / zoom, 2 / zoom) << "Enter placed it";
+    const double placed = g.find(copy)->pos[0];
+    ASSERT_TRUE(x.run({"key", "g"}));
+    ASSERT_TRUE(x.run(x.moveTo(ImVec2(header.x + 260, header.y + 40))));
+    EXPECT_GT(g.find(copy)->pos[0], placed + 20 / zoom) << "it follows the mouse";
+    ASSERT_TRUE(x.run({"click", "3"}));
+    EXPECT_NEAR(g.find(copy)->pos[0], placed, 1e-6) << "a right click puts it back";
+    EXPECT_FALSE(app.canvas().menuOpen()) << "and opens no menu";
     ASSERT_TRUE(x.settle());
 }
 
