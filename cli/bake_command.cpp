@@ -27,10 +27,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-double secondsSince(std::chrono::steady_clock::time_point start) {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
 // What the manifest says of one baked image (render's lines, with the node in place of the camera).
 nlohmann::ordered_json bakeLine(const BakeArgs& args, const fs::path& target, int variation,
                                 const std::vector<graph::SampledValue>& sampled, const Timings& timings) {
@@ -128,10 +124,10 @@ int runBake(const BakeArgs& args) {
         std::fprintf(stderr, "error: no headless GL context: %s\n", error.c_str());
         return kSystem;
     }
+    if (many) fs::create_directories(args.output, ec);  // the variations' folder, and the manifest's
     Manifest manifest;
     if (args.manifest != "none") {
         const fs::path folder = many ? fs::path(args.output) : fs::absolute(args.output).parent_path();
-        if (many) fs::create_directories(args.output, ec);
         const fs::path path = args.manifest.empty() ? manifestPath(folder, 0, 1) : fs::path(args.manifest);
         if (!manifest.open(path, &error)) {
             std::fprintf(stderr, "error: %s\n", error.c_str());
@@ -180,7 +176,6 @@ int runBake(const BakeArgs& args) {
                 std::snprintf(name, sizeof name, "_v%04d", v);
                 const fs::path target =
                     many ? fs::path(args.output) / (fs::path(args.graph).stem().string() + name + extension) : fs::path(args.output);
-                if (many) fs::create_directories(args.output, ec);
                 if (!image) {
                     std::fprintf(stderr, "%s: error: %s\n", args.graph.c_str(), error.c_str());
                     status = std::max(status, static_cast<int>(renderer.lastFailureIsTheGraphs() ? kInvalid : kSystem));

@@ -3,6 +3,7 @@
 // write, after its image is in place, so a killed batch leaves a valid record of what exists.
 #pragma once
 
+#include <chrono>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -45,6 +46,10 @@ struct Timings {
     double draw = 0.0;     // compile (when the program is new), draw and readback
     double encode = 0.0;   // compression and the atomic write
 };
+// Seconds from `start` until now, for Timings.
+inline double secondsSince(std::chrono::steady_clock::time_point start) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
 // Adds "seconds" (the whole) and "timings" (each phase), to the millisecond, to a manifest line.
 void addTimings(nlohmann::ordered_json& line, const Timings& timings);
 

@@ -146,10 +146,6 @@ std::string progressLine(size_t done, size_t total, size_t rendered, std::chrono
     return line + "  " + file;
 }
 
-double secondsSince(std::chrono::steady_clock::time_point start) {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
 // What the manifest says of one finished image.
 nlohmann::ordered_json manifestLine(const Job& job, const RenderArgs& args, const graph::Sweep& sweep,
                                     const std::vector<graph::SampledValue>& sampled, const Timings& timings) {
