@@ -18,10 +18,12 @@ add_library(shadegraph_editor_lib STATIC
   file_dialog.cpp
   file_watch.cpp
   inspector.cpp
+  library_dialogs.cpp
   group_interface.cpp
   live_program.cpp
   node_layout.cpp
   node_search.cpp
+  preferences.cpp
   preview_panel.cpp
   probe.cpp
   problems_panel.cpp

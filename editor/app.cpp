@@ -54,6 +54,11 @@ void closeMenuOnEscape() {
     if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape), false)) ImGui::CloseCurrentPopup();
 }
 
+// Tab is the editor's (enter or leave a group, add a node), as in Blender: ImGui's own tabbing
+// would also put the keyboard into the last panel's first text field, where it took the shortcuts
+// that followed (Ctrl+S typed into a field). The dialogs keep theirs.
+constexpr ImGuiWindowFlags kNoTabbing = ImGuiWindowFlags_NoNavInputs;
+
 constexpr const char* kShortcuts[][2] = {
     {"Shift+A, Tab", "add a node (search at the cursor; the node is grabbed once placed); Tab on a group instance enters it"},
     {"click, drag a palette entry", "place the node in view clear of the others; where it is dropped"},
@@ -62,7 +67,8 @@ constexpr const char* kShortcuts[][2] = {
     {"click, Shift/Ctrl+click, drag on empty", "select, add/toggle, box select"},
     {"X, Delete", "delete the selected nodes (or link)"},
     {"Ctrl+X", "dissolve: delete the selection and reconnect what read it to what it passed on"},
-    {"Ctrl+D, Shift+D", "duplicate; duplicate and grab the copy"},
+    {"Ctrl+D, Shift+D", "duplicate; duplicate and grab the copy (one undo step with its placing)"},
+    {"Ctrl+Shift+click a node", "show its output in the preview (again: its next output); on the output node: the material"},
     {"G", "grab: the selection follows the mouse; click or Enter places it, Escape or right-click puts it back"},
     {"Ctrl+C, Ctrl+V", "copy, paste (as graph JSON text)"},
     {"M", "mute the selection (it passes its inputs on), or unmute it"},
@@ -72,6 +78,8 @@ constexpr const char* kShortcuts[][2] = {
     {"Shift+right-drag, double-click a link", "put a reroute on the links crossed (one per source), on the link"},
     {"Ctrl+J", "put the selection in a new frame (drag a frame to move it with its nodes)"},
     {"Ctrl+G, Alt+G", "group the selection (crossing links become its inputs and outputs), ungroup"},
+    {"Ctrl+Alt+G", "edit the selected instance's (or the shown group's) interface in the inspector"},
+    {"inspector: Save to library...", "write the group to a library folder (Edit > Preferences lists them)"},
     {"Tab (in a group)", "back out of the group (edits inside change every instance)"},
     {"F, Home", "frame the selection, frame all"},
     {"middle drag, Alt+drag, wheel", "pan, zoom about the cursor"},
@@ -92,14 +100,15 @@ std::shared_ptr<const graph::NodeRegistry> builtinTypes() {
 }  // namespace
 
 std::shared_ptr<const graph::NodeRegistry> App::libraryTypes() const {
-    return std::shared_ptr<const graph::NodeRegistry>(std::shared_ptr<const graph::NodeRegistry>(), &m_library.types());
+    return std::shared_ptr<const graph::NodeRegistry>(std::shared_ptr<const graph::NodeRegistry>(), &m_library->types());
 }
 
 App::App(Window& window, AppOptions options)
     : m_window(window),
       m_options(std::move(options)),
+      m_preferences(m_options.configDir, &m_preferencesProblem),
       m_types(builtinTypes()),
-      m_library(graph::loadLibrary(graph::librarySearchPath(m_options.libraries, std::getenv("SHADEGRAPH_LIBRARY_PATH")))),
+      m_library(std::make_unique<graph::Library>(graph::loadLibrary(librarySearchPath()))),
       m_document(starterGraph()),
       m_recent(m_options.configDir),
       m_recovery(m_options.configDir, m_options.autosaveSeconds),
@@ -114,10 +123,11 @@ App::App(Window& window, AppOptions options)
       m_preview(std::make_unique<PreviewPanel>(m_worker)),
       m_thumbnails(m_worker) {
     // Every document gets the libraries' groups; the starter graph made above did not yet.
-    Document::useLibrary(&m_library);
+    Document::useLibrary(m_library.get());
     m_document = Document(starterGraph());
     m_types = libraryTypes();
-    for (const graph::Diagnostic& d : m_library.problems) {
+    if (!m_preferencesProblem.empty()) std::fprintf(stderr, "shadegraph-editor: %s\n", m_preferencesProblem.c_str());
+    for (const graph::Diagnostic& d : m_library->problems) {
         std::fprintf(stderr, "shadegraph-editor: %s\n", d.format().c_str());
         if (d.severity == graph::Severity::Error) m_error += d.format() + "\n";
     }
@@ -139,25 +149,28 @@ CanvasContext App::canvasContext() const {
         return CanvasContext{m_scopeGraph, *m_scopeTypes, m_scopeTyping, m_noErrors, false,
                              [](const std::string&) { return AtlasImage(); }, true};
     return CanvasContext{m_document.graph(), types(), m_typing, m_preview->nodeErrors(), m_thumbnailsOn,
-                         [this](const std::string& id) { return m_thumbnails.get(id); }};
+                         [this](const std::string& id) { return m_thumbnails.get(id); }, false, m_viewed};
 }
 
 void App::refreshAnalysis() {
     if (m_analysedRevision == m_document.revision()) return;
     m_analysedRevision = m_document.revision();
     m_typing = {};
-    m_diagnostics = graph::validateGraph(m_document.graph(), m_library.types(), &m_typing, true);
-    graph::noteLibrarySearchPath(m_diagnostics, m_library);
+    m_diagnostics = graph::validateGraph(m_document.graph(), m_library->types(), &m_typing, true);
+    graph::noteLibrarySearchPath(m_diagnostics, *m_library);
     m_types = m_typing.types ? m_typing.types : libraryTypes();
     refreshScope();
 }
 
 bool App::frame(SyntheticInput* input, Screenshot* capture) {
     m_window.beginFrame(input, m_nextWait);
+    probe::beginFrame();
     const double dt = ImGui::GetIO().DeltaTime;
     handleDrops();
     checkDisk(dt);
     refreshAnalysis();
+    if (m_viewed && !canView(*m_viewed)) m_viewed.reset();  // deleted, or its output gone
+    m_preview->setViewed(m_viewed);
     m_preview->setThumbnailRoots(m_thumbnailsOn);
     m_preview->update(m_document, types());
     for (const auto& [path, error] : m_preview->takeExported()) {
@@ -179,7 +192,7 @@ bool App::frame(SyntheticInput* input, Screenshot* capture) {
     // window, which llvmpipe shades every frame; its one-pixel border stays.
     ImGui::Begin("shadegraph", nullptr, ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_MenuBar | ImGuiWindowFlags_NoMove |
                                             ImGuiWindowFlags_NoBringToFrontOnFocus | ImGuiWindowFlags_NoSavedSettings |
-                                            ImGuiWindowFlags_NoBackground);
+                                            ImGuiWindowFlags_NoBackground | kNoTabbing);
     ImGui::PopStyleVar();
     ImDrawList* backdrop = ImGui::GetWindowDrawList();
     backdrop->PushClipRectFullScreen();
@@ -202,6 +215,12 @@ bool App::frame(SyntheticInput* input, Screenshot* capture) {
     drawModals();
     ImGui::End();
     drawHelp();
+    std::string error;
+    if (m_preferencesWindow.draw(&m_preferencesOpen, m_preferences, librarySources(), *m_library, &error)) {
+        reloadLibrary();
+        m_status = "node library folders: " + m_library->describeSearchPath();
+    }
+    if (!error.empty()) m_error = error;
 
     m_recovery.tick(m_document, dt);
     prepareCrashRecovery(m_document, ImGui::GetTime());
@@ -238,7 +257,7 @@ double App::nextWait() {
 // [SECTION] Layout
 
 void App::drawPalette() {
-    ImGui::BeginChild("palette", ImVec2(m_paletteWidth, 0), true);
+    ImGui::BeginChild("palette", ImVec2(m_paletteWidth, 0), true, kNoTabbing);
     ImGui::TextDisabled("Nodes");
     ImGui::SetNextItemWidth(-1);
     ImGui::InputTextWithHint("##palette_filter", "filter", &m_paletteFilter);
@@ -260,8 +279,10 @@ void App::drawPalette() {
             ImGui::SetDragDropPayload(kNodeTypePayload, def->type.data(), def->type.size());
             ImGui::TextUnformatted(def->type.c_str());
             ImGui::EndDragDropSource();
-        } else if (ImGui::IsItemHovered() && !def->doc.empty()) {
-            ImGui::SetTooltip("%s", def->doc.c_str());
+        } else if (ImGui::IsItemHovered()) {
+            const std::string from = librarySourceOf(def->type);
+            if (!def->doc.empty() || !from.empty())
+                ImGui::SetTooltip("%s%s%s", def->doc.c_str(), !def->doc.empty() && !from.empty() ? "\n" : "", from.empty() ? "" : ("from " + from).c_str());
         }
     }
     ImGui::EndChild();
@@ -273,18 +294,19 @@ void App::drawCentre() {
     const float height = ImGui::GetContentRegionAvail().y;
     m_bottomHeight = std::clamp(m_bottomHeight, 60.0f, std::max(60.0f, height - 150.0f));
     ImGui::BeginChild("canvas_window", ImVec2(width, height - m_bottomHeight - kSplitter), false,
-                      ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse | ImGuiWindowFlags_NoMove);
+                      ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse | ImGuiWindowFlags_NoMove | kNoTabbing);
     const ImVec2 size = ImGui::GetContentRegionAvail();
     const CanvasContext context = canvasContext();
     for (CanvasEdit& edit : m_canvas.draw(context, size)) executeInScope(std::move(edit.command), edit.merge);
     handleGroupAction(m_canvas.takeGroupAction());
+    if (const std::optional<ViewRequest> view = m_canvas.takeViewRequest()) handleViewRequest(*view);
     drawBreadcrumb();
     m_canvasCentre = m_canvas.view().screenToGrid(ImVec2(m_canvas.view().origin.x + size.x * 0.5f, m_canvas.view().origin.y + size.y * 0.5f));
     ImGui::EndChild();
     ImGui::PushID("bottom");
     splitter("split_bottom", false, kSplitter, width, &m_bottomHeight, -1.0f, 60.0f, height - 150.0f);
     ImGui::PopID();
-    ImGui::BeginChild("bottom_panels", ImVec2(width, m_bottomHeight), true);
+    ImGui::BeginChild("bottom_panels", ImVec2(width, m_bottomHeight), true, kNoTabbing);
     if (ImGui::BeginTabBar("bottom_tabs")) {
         // Validation's findings; when there are none, the generator's and glslang's.
         std::vector<graph::Diagnostic> diagnostics = m_diagnostics.empty() ? m_preview->live().diagnostics() : m_diagnostics;
@@ -314,7 +336,7 @@ void App::drawCentre() {
 }
 
 void App::drawSidePanel() {
-    ImGui::BeginChild("side", ImVec2(0, 0), true);
+    ImGui::BeginChild("side", ImVec2(0, 0), true, kNoTabbing);
     ImGui::TextDisabled("Preview");
     m_preview->draw(m_document);
     ImGui::Separator();
@@ -325,11 +347,22 @@ void App::drawSidePanel() {
     else if (const graph::Group* group = inGroup() && selection.empty() ? m_document.graph().findGroup(m_entered.back().group) : nullptr) {
         // Inside a group with nothing selected: its interface. (The group may have gone this very
         // frame, by an undo from the menu: refreshScope() backs out next frame.)
+        if (ImGui::Button("Save group to library...")) m_saveGroup.open(group->name);
+        probe::recordItem("inspector/save_group");
         if (graph::CommandPtr edit = m_groupInterface.draw(m_document.graph(), *group)) m_document.execute(std::move(edit));
     }
-    else
+    else {
+        const graph::Node* node = selection.size() == 1 ? scopeGraph().find(*selection.begin()) : nullptr;
+        if (node && m_document.graph().findGroup(node->type)) {  // an instance: its group's interface is a click away
+            if (ImGui::Button("Edit interface (Ctrl+Alt+G)")) handleGroupAction(GroupAction::EditInterface);
+            probe::recordItem("inspector/edit_interface");
+            ImGui::SameLine();
+            if (ImGui::Button("Save to library...")) m_saveGroup.open(node->type);
+            probe::recordItem("inspector/save_group");
+        }
         m_inspector.draw(EditScope{scopeGraph(), [this](graph::CommandPtr c, bool merge) { executeInScope(std::move(c), merge); }},
                          scopeTypes(), selection.empty() ? std::string() : *selection.begin());
+    }
     ImGui::EndChild();
 }
 
@@ -422,6 +455,21 @@ void App::handleGroupAction(GroupAction action) {
             m_status = "editing group \"" + entered.group + "\": every instance changes (Tab leaves)";
             return;
         }
+        case GroupAction::EditInterface: {
+            // The inspector edits a group's interface when the group is shown and nothing in it is
+            // selected: into the selected instance's group, or the shown group's selection cleared.
+            const graph::Node* node = selected.size() == 1 ? scopeGraph().find(selected.front()) : nullptr;
+            if (node && m_document.graph().findGroup(node->type)) {
+                handleGroupAction(GroupAction::Enter);
+            } else if (inGroup()) {
+                m_canvas.clearSelection();
+            } else {
+                m_status = "select a group instance to edit its group's interface";
+                return;
+            }
+            m_status = "the inspector edits the interface of group \"" + m_entered.back().group + "\" (Tab leaves)";
+            return;
+        }
         case GroupAction::Leave: {
             if (!inGroup()) return;
             const std::string instance = m_entered.back().instance;
@@ -434,6 +482,86 @@ void App::handleGroupAction(GroupAction action) {
             return;
         }
     }
+}
+
+// [SECTION] Libraries
+
+LibrarySources App::librarySources() const {
+    LibrarySources sources;
+    sources.commandLine = m_options.libraries;
+    for (const std::filesystem::path& folder : graph::librarySearchPath({}, std::getenv("SHADEGRAPH_LIBRARY_PATH")))
+        sources.environment.push_back(folder.string());
+    return sources;
+}
+
+std::vector<std::filesystem::path> App::librarySearchPath() const {
+    const LibrarySources sources = librarySources();
+    std::vector<std::string> folders = sources.commandLine;
+    folders.insert(folders.end(), m_preferences.libraryFolders().begin(), m_preferences.libraryFolders().end());
+    folders.insert(folders.end(), sources.environment.begin(), sources.environment.end());
+    return graph::librarySearchPath(folders, nullptr);
+}
+
+std::string App::librarySourceOf(const std::string& type) const {
+    for (const graph::Group& g : m_library->groups)
+        if (g.name == type) return g.library;
+    for (const auto& [node, file] : m_library->nodeFiles)
+        if (node == type) return file;
+    return "";
+}
+
+void App::reloadLibrary() {
+    m_retiredLibraries.push_back(std::move(m_library));
+    m_library = std::make_unique<graph::Library>(graph::loadLibrary(librarySearchPath()));
+    Document::useLibrary(m_library.get());
+    m_document.libraryChanged();
+    m_types = libraryTypes();
+    m_analysedRevision = ~0ull;  // validated again against the new types
+    refreshAnalysis();
+}
+
+void App::saveGroupToLibrary(const std::filesystem::path& folder) {
+    const std::string name = m_saveGroup.group();
+    std::filesystem::path written;
+    std::string error;
+    if (!graph::saveGroupToLibrary(m_document.graph(), name, folder, &written, &error)) {
+        m_error = "cannot save group \"" + name + "\" to the library:\n" + error;
+        return;
+    }
+    reloadLibrary();
+    const auto loaded = std::find_if(m_library->groups.begin(), m_library->groups.end(), [&](const graph::Group& g) { return g.name == name; });
+    m_status = "saved group \"" + name + "\" to " + written.string();
+    if (loaded == m_library->groups.end() || std::filesystem::path(loaded->library) != written)
+        m_status += "; a library folder earlier on the search path has a group of that name, which wins";
+    else
+        m_status += "; the palette lists it under " + (loaded->category.empty() ? std::string("Groups") : loaded->category);
+}
+
+bool App::canView(const graph::Link& output) const {
+    const graph::Node* node = m_document.graph().find(output.node);
+    const graph::NodeDefinition* def = node ? types().resolve(*node) : nullptr;
+    return def && def->outputIndex(output.output) >= 0;
+}
+
+void App::handleViewRequest(const ViewRequest& request) {
+    if (inGroup()) {
+        m_status = "leave the group (Tab) to show a node's output: inside it, a node is every instance's";
+        return;
+    }
+    if (!request.output) {
+        if (m_viewed) m_status = "the preview shows the material";
+        m_viewed.reset();
+        return;
+    }
+    if (!canView(*request.output)) return;
+    m_viewed = request.output;
+    m_status = "the preview shows " + m_viewed->node + "." + m_viewed->output + " (Ctrl+Shift+click the output node for the material)";
+}
+
+void App::forgetDocumentView() {
+    m_canvas.forgetDocument();
+    m_canvas.frameAll();
+    m_viewed.reset();
 }
 
 void App::drawBreadcrumb() {
@@ -496,12 +624,17 @@ void App::drawMenuBar() {
         closeMenuOnEscape();
         ImGui::EndMenu();
     }
-    if (ImGui::BeginMenu("Edit")) {
+    const bool editMenu = ImGui::BeginMenu("Edit");
+    probe::recordItem("menu/Edit");
+    if (editMenu) {
         const std::string undo = "Undo " + m_document.history().undoLabel(), redo = "Redo " + m_document.history().redoLabel();
         if (ImGui::MenuItem(undo.c_str(), "Ctrl+Z", false, m_document.history().canUndo())) m_document.undo();
         if (ImGui::MenuItem(redo.c_str(), "Ctrl+Shift+Z", false, m_document.history().canRedo())) m_document.redo();
         ImGui::Separator();
         if (ImGui::MenuItem("Arrange nodes", nullptr, false, !m_document.graph().nodes.empty())) arrange();
+        ImGui::Separator();
+        if (ImGui::MenuItem("Preferences...")) m_preferencesOpen = true;
+        probe::recordItem("menu/Edit/Preferences");
         closeMenuOnEscape();
         ImGui::EndMenu();
     }
@@ -559,8 +692,7 @@ void App::confirmThen(std::function<void()> action) {
 
 void App::newDocument() {
     m_document = Document(starterGraph());
-    m_canvas.forgetDocument();
-    m_canvas.frameAll();
+    forgetDocumentView();
     discardRecovery();
     m_status = "new graph";
 }
@@ -580,8 +712,7 @@ void App::openFile(const std::string& path) {
         }
         m_recent.add(m_document.path());
         discardRecovery();
-        m_canvas.forgetDocument();
-        m_canvas.frameAll();
+        forgetDocumentView();
         m_status = "opened " + m_document.path().filename().string();
     });
 }
@@ -681,6 +812,12 @@ void App::checkDisk(double seconds) {
 }
 
 void App::drawModals() {
+    bool foldersChanged = false;
+    std::string error;
+    const std::optional<std::filesystem::path> folder = m_saveGroup.draw(*m_library, m_preferences, &foldersChanged, &error);
+    if (!error.empty()) m_error = error;
+    if (foldersChanged) reloadLibrary();
+    if (folder) saveGroupToLibrary(*folder);
     if (m_confirmRequested) {
         ImGui::OpenPopup("Unsaved changes");
         m_confirmRequested = false;

@@ -18,6 +18,8 @@
 #include "editor/file_watch.h"
 #include "editor/group_interface.h"
 #include "editor/inspector.h"
+#include "editor/library_dialogs.h"
+#include "editor/preferences.h"
 #include "editor/preview_panel.h"
 #include "editor/problems_panel.h"
 #include "editor/recent_files.h"
@@ -48,6 +50,8 @@ public:
 
     Document& document() { return m_document; }
     Canvas& canvas() { return m_canvas; }
+    // The node output the main preview shows instead of the material (Ctrl+Shift+click), if any.
+    const std::optional<graph::Link>& viewed() const { return m_viewed; }
     PreviewPanel& preview() { return *m_preview; }
     // A render the UI waits for is still on the worker (the preview's, or a thumbnail's).
     bool rendering() const;
@@ -93,10 +97,27 @@ private:
 
     Window& m_window;
     AppOptions m_options;
+    std::string m_preferencesProblem;  // a broken preferences file, said once at start-up
+    Preferences m_preferences;
     // The node types of the document: the built-in ones and its groups' (refreshAnalysis() keeps it
     // with the validation that made it; GraphTyping's definitions point into it).
     std::shared_ptr<const graph::NodeRegistry> m_types;
-    graph::Library m_library;  // the node libraries: their groups and node definitions
+    // The node libraries: their groups and node definitions, from librarySources(). A reload
+    // (the preferences' folders changed, a group saved to one) retires the old one, kept alive
+    // since registries layered over its node types may still point into it.
+    std::unique_ptr<graph::Library> m_library;
+    std::vector<std::unique_ptr<graph::Library>> m_retiredLibraries;
+    bool m_reloadLibrary = false;  // at the start of the next frame
+    LibrarySources librarySources() const;
+    // The command line's folders, the preferences', then SHADEGRAPH_LIBRARY_PATH's.
+    std::vector<std::filesystem::path> librarySearchPath() const;
+    void reloadLibrary();
+    // The library file a node type comes from, or "" for the built-in ones and the file's groups.
+    std::string librarySourceOf(const std::string& type) const;
+    PreferencesWindow m_preferencesWindow;
+    bool m_preferencesOpen = false;
+    SaveGroupDialog m_saveGroup;
+    void saveGroupToLibrary(const std::filesystem::path& folder);
     const graph::NodeRegistry& types() const { return *m_types; }
     // The libraries' node types (the built-in ones and their node definitions), owning nothing.
     std::shared_ptr<const graph::NodeRegistry> libraryTypes() const;
@@ -122,6 +143,13 @@ private:
     void executeInScope(graph::CommandPtr command, bool merge = false);
     void refreshScope();
     void handleGroupAction(GroupAction action);
+    // Ctrl+Shift+click: the node output the main preview shows instead of the material, kept
+    // while that output exists (the editor's view, not saved, forgotten with the document).
+    std::optional<graph::Link> m_viewed;
+    bool canView(const graph::Link& output) const;
+    void handleViewRequest(const ViewRequest& request);
+    // A new or opened document: the canvas's view state and the viewed output go.
+    void forgetDocumentView();
     void drawBreadcrumb();
     Document m_document;
     RecentFiles m_recent;

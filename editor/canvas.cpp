@@ -315,9 +315,10 @@ std::vector<CanvasEdit> Canvas::draw(const CanvasContext& context, ImVec2 size) 
 
     std::string placed;
     if (graph::CommandPtr command = m_search.draw(context.graph, context.registry, &placed)) {
-        edits.push_back({std::move(command), false});
+        const bool grab = m_grabPlaced && m_interaction == Interaction::Idle;
+        edits.push_back({grab ? grabbable(std::move(command), {placed}) : std::move(command), false});
         m_selection = {placed};
-        if (m_grabPlaced && m_interaction == Interaction::Idle) startGrab({placed});
+        if (grab) startGrab({placed}, true);
     }
     return edits;
 }
@@ -344,6 +345,12 @@ void Canvas::handleMouse(const CanvasContext& context, const Layouts& layouts, s
             break;
         }
         if (!ImGui::IsMouseClicked(ImGuiMouseButton_Left)) break;
+        if (io.KeyCtrl && io.KeyShift) {  // show a node's output in the preview, as Node Wrangler does
+            const std::optional<PinRef> pin = hitPin(layouts, grid);
+            if (const std::optional<std::string> id = pin ? pin->node : hitNode(layouts, grid))
+                requestView(context, layouts, *id, pin && pin->output ? pin->index : -1);
+            break;
+        }
         if (std::optional<PinRef> pin = hitPin(layouts, grid)) {
             if (pin->output) {
                 m_linkFrom = *pin;
@@ -428,7 +435,7 @@ void Canvas::handleMouse(const CanvasContext& context, const Layouts& layouts, s
     case Interaction::Grabbing:
         if (io.MouseDelta.x != 0.0f || io.MouseDelta.y != 0.0f) {
             const std::array<double, 2> delta{io.MouseDelta.x / m_view.zoom, io.MouseDelta.y / m_view.zoom};
-            edits.push_back({graph::moveNodes(m_dragIds, delta), m_dragMoved});
+            edits.push_back({graph::moveNodes(m_dragIds, delta), m_dragMoved || m_grabJoinsLastEdit});
             m_dragMoved = true;
             m_grabbed = {m_grabbed[0] + delta[0], m_grabbed[1] + delta[1]};
         }
@@ -539,9 +546,20 @@ void Canvas::finishLinkDrag(const CanvasContext& context, const Layouts& layouts
     }
 }
 
-void Canvas::startGrab(const std::vector<std::string>& ids) {
+// `command` (it adds nodes `ids`) ending in a move of them that takes the grab's moves, so that
+// adding and placing them is one undo step.
+graph::CommandPtr Canvas::grabbable(graph::CommandPtr command, const std::vector<std::string>& ids) {
+    std::vector<graph::CommandPtr> steps;
+    const std::string label = command->label();
+    steps.push_back(std::move(command));
+    steps.push_back(graph::moveNodes(ids, {0.0, 0.0}));
+    return graph::group(label, std::move(steps));
+}
+
+void Canvas::startGrab(const std::vector<std::string>& ids, bool joinsLastEdit) {
     m_dragIds = ids;
     m_dragMoved = false;
+    m_grabJoinsLastEdit = joinsLastEdit;
     m_grabbed = {0.0, 0.0};
     m_interaction = Interaction::Grabbing;
 }
@@ -554,6 +572,7 @@ void Canvas::handleKeys(const CanvasContext& context, const Layouts& layouts, st
     if (io.KeyCtrl && letterPressed(GLFW_KEY_X)) act(Action::Dissolve);
     if (io.KeyCtrl && !io.KeyAlt && letterPressed(GLFW_KEY_G)) act(Action::Group);
     if (io.KeyAlt && !io.KeyCtrl && letterPressed(GLFW_KEY_G)) act(Action::Ungroup);
+    if (io.KeyAlt && io.KeyCtrl && letterPressed(GLFW_KEY_G)) act(Action::EditInterface);
     if (io.KeyCtrl && letterPressed(GLFW_KEY_J)) act(Action::FrameNodes);
     if (io.KeyCtrl && letterPressed(GLFW_KEY_C)) act(Action::Copy);
     if (letterPressed(GLFW_KEY_G) && !io.KeyCtrl && !io.KeyAlt) act(Action::Grab);
@@ -606,6 +625,7 @@ void Canvas::perform(Action action, const CanvasContext& context, const Layouts&
     case Action::Ungroup: m_groupAction = GroupAction::Ungroup; break;
     case Action::EnterGroup: m_groupAction = GroupAction::Enter; break;
     case Action::LeaveGroup: m_groupAction = GroupAction::Leave; break;
+    case Action::EditInterface: m_groupAction = GroupAction::EditInterface; break;
     case Action::FrameNodes:
         if (!selected.empty() && !context.inGroup)
             if (graph::CommandPtr command = frameSelection(context, layouts)) edits.push_back({std::move(command), false});
@@ -635,9 +655,10 @@ void Canvas::perform(Action action, const CanvasContext& context, const Layouts&
         }
         std::vector<std::string> ids;
         if (graph::CommandPtr command = pasteNodes(context.graph, text, where, &ids)) {
-            edits.push_back({std::move(command), false});
+            const bool grabbed = grab && m_interaction == Interaction::Idle;
+            edits.push_back({grabbed ? grabbable(std::move(command), ids) : std::move(command), false});
             m_selection = std::set<std::string>(ids.begin(), ids.end());
-            if (grab && m_interaction == Interaction::Idle) startGrab(ids);
+            if (grabbed) startGrab(ids, true);
         }
         break;
     }
@@ -673,7 +694,25 @@ void Canvas::perform(Action action, const CanvasContext& context, const Layouts&
     case Action::InsertReroute:
         if (m_menu.link) insertReroutes(context, {{*m_menu.link, m_menu.screen}}, edits);
         break;
+    case Action::ViewOutput:
+        if (layouts.index.count(m_menu.node)) requestView(context, layouts, m_menu.node, -1);
+        break;
     }
+}
+
+void Canvas::requestView(const CanvasContext& context, const Layouts& layouts, const std::string& id, int output) {
+    const graph::NodeDefinition* def = layouts.defs[layouts.index.at(id)];
+    if (!def) return;
+    if (def->outputs.empty()) {  // the output node: the material again
+        m_viewRequest = ViewRequest{};
+        return;
+    }
+    if (output < 0) {
+        output = 0;
+        if (context.viewed && context.viewed->node == id)  // cycles through its outputs
+            output = (def->outputIndex(context.viewed->output) + 1) % static_cast<int>(def->outputs.size());
+    }
+    m_viewRequest = ViewRequest{graph::Link{id, def->outputs[static_cast<size_t>(output)].name}};
 }
 
 void Canvas::drawContextMenu(const CanvasContext& context, const Layouts& layouts, std::vector<CanvasEdit>& edits) {
@@ -710,11 +749,15 @@ void Canvas::drawContextMenu(const CanvasContext& context, const Layouts& layout
         item("Group", "Ctrl+G", Action::Group);
         item("Ungroup", "Alt+G", Action::Ungroup, instance && m_selection.size() == 1);
         item("Enter group", "Tab", Action::EnterGroup, instance && m_selection.size() == 1);
+        item("Edit group interface", "Ctrl+Alt+G", Action::EditInterface, instance && m_selection.size() == 1);
         item("Frame", "Ctrl+J", Action::FrameNodes, !context.inGroup);
         ImGui::Separator();
         item(m_collapsed.count(node->id) ? "Expand" : "Collapse", "H", Action::Collapse);
         item(thumbnailShown(node->id) ? "Hide thumbnail" : "Show thumbnail", "", Action::ToggleThumbnail);
         item("View selected", "F", Action::ViewSelected);
+        const bool viewed = context.viewed && context.viewed->node == node->id;
+        item(def && def->outputs.empty() ? "Show the material" : viewed && def->outputs.size() > 1 ? "Show its next output" : "Show in preview",
+             "Ctrl+Shift+click", Action::ViewOutput, def != nullptr);
     } else if (m_menu.link) {
         ImGui::TextDisabled("link into %s.%s", m_menu.link->node.c_str(), m_menu.link->input.c_str());
         ImGui::Separator();
@@ -726,6 +769,7 @@ void Canvas::drawContextMenu(const CanvasContext& context, const Layouts& layout
         item("Paste", "Ctrl+V", Action::Paste);
         item("View all", "Home", Action::ViewAll);
         if (context.inGroup) item("Leave group", "Tab", Action::LeaveGroup);
+        if (context.inGroup) item("Edit group interface", "Ctrl+Alt+G", Action::EditInterface);
         ImGui::Separator();
         hint("Cut links", "Ctrl+right-drag");
         hint("Reroute links", "Shift+right-drag");
@@ -918,8 +962,14 @@ bool Canvas::drawNode(const CanvasContext& context, const Layouts& layouts, size
     }
 
     const float labelOffset = (kRowHeight * z - fontSize) * 0.5f;
+    const bool viewed = context.viewed && context.viewed->node == node.id;
+    if (viewed) {  // what the preview shows: the node ringed in the preview's colour, and its pin
+        draw->AddRect(add(min, ImVec2(-3, -3)), add(max, ImVec2(3, 3)), kViewedColour, rounding + 3.0f, 0, 2.0f);
+        probe::record("canvas/viewed/" + node.id, min, max);
+    }
     for (const PinLayout& pin : layout.outputs) {
         const ImVec2 p = m_view.gridToScreen(pin.pos);
+        if (viewed && pin.name == context.viewed->output) draw->AddCircle(p, (kPinRadius + 4.0f) * z, kViewedColour, 0, 2.0f);
         const bool typed = typing && pin.index < static_cast<int>(typing->outputs.size());
         draw->AddCircleFilled(p, kPinRadius * z, typed ? typeColor(typing->outputs[static_cast<size_t>(pin.index)]) : IM_COL32(200, 60, 60, 255));
         if (!pinLabels) continue;

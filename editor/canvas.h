@@ -64,11 +64,19 @@ struct CanvasContext {
     std::function<AtlasImage(const std::string& node)> thumbnail;
     // The graph is a group's nodes (the editor entered the group): no frames there.
     bool inGroup = false;
+    // The node output the main preview shows instead of the material (Ctrl+Shift+click), if any.
+    std::optional<graph::Link> viewed = std::nullopt;
+};
+
+// Ctrl+Shift+click: what the user asked the main preview to show; the app decides (inside a group
+// a node stands for every instance's).
+struct ViewRequest {
+    std::optional<graph::Link> output;  // none: the material again (a click on the output node)
 };
 
 // What the user asked of groups in a frame; the app carries it out, since it changes what the
 // canvas shows (Tab) or needs the graph's types (Ctrl+G, Alt+G).
-enum class GroupAction { None, Group, Ungroup, Enter, Leave };
+enum class GroupAction { None, Group, Ungroup, Enter, Leave, EditInterface };
 
 class Canvas {
 public:
@@ -77,8 +85,12 @@ public:
 
     const std::set<std::string>& selection() const { return m_selection; }
     // Ctrl+G groups the selection, Alt+G ungroups the selected instance, Tab enters it or leaves
-    // the group shown; None when nothing was asked since the last call.
+    // the group shown, Ctrl+Alt+G edits the selected instance's (or the shown group's) interface;
+    // None when nothing was asked since the last call.
     GroupAction takeGroupAction() { return std::exchange(m_groupAction, GroupAction::None); }
+    // Ctrl+Shift+click on a node shows its output (again: its next one; on an output pin: that
+    // one), on the output node the material; none when nothing was asked since the last call.
+    std::optional<ViewRequest> takeViewRequest() { return std::exchange(m_viewRequest, std::nullopt); }
     // Nothing selected and no drag going on: the canvas is about to show another graph (Tab).
     void clearSelection() {
         m_selection.clear();
@@ -128,7 +140,8 @@ private:
     // What a key or the context menu asks; perform() does it, so both do the same.
     enum class Action {
         Delete, Dissolve, Copy, Paste, Duplicate, DuplicateAndGrab, Grab, Mute, FrameNodes, Group, Ungroup,
-        EnterGroup, LeaveGroup, AddNode, ViewSelected, ViewAll, Collapse, ToggleThumbnail, InsertReroute
+        EnterGroup, LeaveGroup, AddNode, ViewSelected, ViewAll, Collapse, ToggleThumbnail, InsertReroute, ViewOutput,
+        EditInterface
     };
     enum class Frame { None, All, Selection };
 
@@ -174,6 +187,9 @@ private:
                         std::vector<CanvasEdit>& edits);
     void perform(Action action, const CanvasContext& context, const Layouts& layouts, ImVec2 at, std::vector<CanvasEdit>& edits);
     void drawContextMenu(const CanvasContext& context, const Layouts& layouts, std::vector<CanvasEdit>& edits);
+    // Asks to view node `id`'s output `output` in the preview; -1: its first, or the next one if
+    // it is viewed already.
+    void requestView(const CanvasContext& context, const Layouts& layouts, const std::string& id, int output);
     // The topmost frame (the last drawn) under a grid point; "" if none.
     std::string frameAt(const CanvasContext& context, ImVec2 grid) const;
     // Ctrl+J: a frame around the selected nodes, which join it.
@@ -185,7 +201,9 @@ private:
 
     void handleMouse(const CanvasContext& context, const Layouts& layouts, std::vector<CanvasEdit>& edits);
     void handleKeys(const CanvasContext& context, const Layouts& layouts, std::vector<CanvasEdit>& edits);
-    void startGrab(const std::vector<std::string>& ids);
+    // With `joinsLastEdit`, its moves merge into the edit before them (made by grabbable()).
+    void startGrab(const std::vector<std::string>& ids, bool joinsLastEdit = false);
+    static graph::CommandPtr grabbable(graph::CommandPtr command, const std::vector<std::string>& ids);
     void finishLinkDrag(const CanvasContext& context, const Layouts& layouts, std::vector<CanvasEdit>& edits);
     void applyFrame(const Layouts& layouts, ImVec2 size);
 
@@ -214,7 +232,9 @@ private:
     Interaction m_interaction = Interaction::Idle;
     Frame m_frameRequest = Frame::All;
     GroupAction m_groupAction = GroupAction::None;
+    std::optional<ViewRequest> m_viewRequest;
     std::array<double, 2> m_grabbed{0.0, 0.0};  // how far the grab has moved its nodes
+    bool m_grabJoinsLastEdit = false;           // the grab places what the last edit added
     std::set<std::string> m_selection;
     std::optional<LinkRef> m_selectedLink;
     std::string m_selectedFrame;

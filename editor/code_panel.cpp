@@ -21,7 +21,7 @@ bool CodePanel::draw(const codegen::Program* program) {
     ImGui::SameLine();
     ImGui::TextDisabled("GLSL %d, %d uniforms, %d samplers", program->glslVersion, int(program->uniforms.size()),
                         int(program->samplers.size()));
-    ImGui::BeginChild("source", ImVec2(0, 0), true, ImGuiWindowFlags_HorizontalScrollbar);
+    ImGui::BeginChild("source", ImVec2(0, 0), true, ImGuiWindowFlags_HorizontalScrollbar | ImGuiWindowFlags_NoNavInputs);  // Tab is the editor's
     ImGui::TextUnformatted(source.c_str(), source.c_str() + source.size());
     ImGui::EndChild();
     return exportRequested;

@@ -55,6 +55,13 @@ void Document::useLibrary(const graph::Library* library) { g_library = library; 
 
 Document::Document(graph::Graph graph) { replace(std::move(graph), {}); }
 
+void Document::libraryChanged() {
+    if (!g_library) return;
+    for (const graph::Group& group : g_library->groups)
+        if (!m_graph.findGroup(group.name) && !(g_library->nodes && g_library->nodes->find(group.name))) m_graph.groups.push_back(group);
+    ++m_libraryChanges;
+}
+
 void Document::replace(graph::Graph graph, const std::filesystem::path& path) {
     m_graph = std::move(graph);
     if (g_library) graph::addLibraryGroups(m_graph, *g_library);

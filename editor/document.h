@@ -20,6 +20,11 @@ public:
     // not saved with it); null for none. Set once at start-up, before the first document.
     static void useLibrary(const graph::Library* library);
 
+    // The library was loaded again (its folders changed, a group was saved to it): the graph gets
+    // the library groups it lacks. Those it has stay as they are until the file is opened again:
+    // an edit in the history may hold them.
+    void libraryChanged();
+
     // Replaces the document with the file's graph; on failure keeps the current one and says why.
     bool open(const std::filesystem::path& path, std::string* error);
     // Replaces the document with an untitled `graph` that is dirty (recovered work is unsaved).
@@ -40,7 +45,7 @@ public:
     bool hasPath() const { return !m_path.empty(); }
     bool dirty() const { return !m_history.isClean(); }
     // Changes whenever the graph does (edits, undo, redo, open): what caches key on.
-    unsigned long long revision() const { return m_generation * 1000003ull + m_history.revision(); }
+    unsigned long long revision() const { return m_generation * 1000003ull + m_history.revision() + m_libraryChanges; }
     // Changes only when the whole graph is replaced (open, new, reload, recover).
     unsigned long long generation() const { return m_generation; }
 
@@ -57,6 +62,7 @@ private:
     graph::History m_history;
     std::filesystem::path m_path;
     unsigned long long m_generation = 0;  // bumped when the whole graph is replaced
+    unsigned long long m_libraryChanges = 0;
     std::filesystem::file_time_type m_diskTime{};
 };
 

@@ -7,6 +7,7 @@
 #include <imgui.h>
 #include <imgui_stdlib.h>
 
+#include "editor/probe.h"
 #include "graph/preview.h"
 
 namespace editor {
@@ -18,8 +19,15 @@ void FileDialog::open(const std::string& title, const std::filesystem::path& fol
     m_folder = std::filesystem::absolute(folder).lexically_normal();
     m_extensions = std::move(extensions);
     m_save = save;
+    m_folderOnly = false;
     m_name = name;
     m_problem.clear();
+    list();
+}
+
+void FileDialog::openFolder(const std::string& title, const std::filesystem::path& folder) {
+    open(title, folder, {}, false);
+    m_folderOnly = true;
     list();
 }
 
@@ -30,6 +38,7 @@ void FileDialog::list() {
     for (const auto& entry : std::filesystem::directory_iterator(m_folder, ec)) {
         if (entry.path().filename().string().rfind('.', 0) == 0) continue;  // hidden
         if (entry.is_directory(ec)) m_folders.push_back(entry.path());
+        else if (m_folderOnly) continue;
         else if (m_extensions.empty() || std::count(m_extensions.begin(), m_extensions.end(), graph::lowerExtension(entry.path().string())))
             m_files.push_back(entry.path());
     }
@@ -65,6 +74,9 @@ std::optional<std::string> FileDialog::draw() {
         if (std::filesystem::is_directory(typed, ec)) {
             m_folder = typed;
             list();
+            if (m_folderOnly) chosen = typed.string();  // Enter on a typed folder takes it
+        } else if (m_folderOnly) {
+            m_problem = "no such folder: " + typed.string();
         } else if (std::filesystem::is_regular_file(typed, ec) ||
                    (m_save && !typed.filename().empty() && std::filesystem::is_directory(typed.parent_path(), ec))) {
             chosen = typed.string();
@@ -94,7 +106,12 @@ std::optional<std::string> FileDialog::draw() {
         if (ImGui::InputTextWithHint("##name", "file name", &m_name, ImGuiInputTextFlags_EnterReturnsTrue) && !m_name.empty())
             chosen = (m_folder / m_name).string();
     }
-    if (ImGui::Button(m_save ? "Save" : "Open") && !m_name.empty()) chosen = (m_folder / m_name).string();
+    if (m_folderOnly) {
+        if (ImGui::Button("Use this folder")) chosen = m_folder.string();
+        probe::recordItem("file_dialog/use_folder");
+    } else if (ImGui::Button(m_save ? "Save" : "Open") && !m_name.empty()) {
+        chosen = (m_folder / m_name).string();
+    }
     ImGui::SameLine();
     if (ImGui::Button("Cancel") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) ImGui::CloseCurrentPopup();
     if (chosen) ImGui::CloseCurrentPopup();

@@ -7,6 +7,7 @@
 #include <imgui.h>
 
 #include "codegen/glsl_check.h"
+#include "editor/canvas_style.h"
 #include "editor/imgui_values.h"
 #include "editor/mesh_detail.h"
 #include "editor/probe.h"
@@ -14,6 +15,7 @@
 #include "editor/wake.h"
 #include "graph/commands.h"
 #include "graph/validate.h"
+#include "graph/view_output.h"
 
 namespace editor {
 
@@ -45,10 +47,22 @@ void dropTrailers(std::vector<graph::Diagnostic>& diagnostics) {
 
 void PreviewPanel::update(const Document& document, const graph::NodeRegistry& registry) {
     for (const RenderResult& result : m_worker.take(RenderKind::Preview)) receive(result);
-    if (document.revision() == m_programRevision && m_thumbnailRoots == m_programThumbnailRoots) return;
+    const auto sameLink = [](const std::optional<graph::Link>& a, const std::optional<graph::Link>& b) {
+        return a.has_value() == b.has_value() && (!a || (a->node == b->node && a->output == b->output));
+    };
+    if (document.revision() == m_programRevision && m_thumbnailRoots == m_programThumbnailRoots && sameLink(m_viewed, m_programViewed))
+        return;
     m_programRevision = document.revision();
     m_programThumbnailRoots = m_thumbnailRoots;
-    const graph::Graph& graph = document.graph();
+    m_programViewed = m_viewed;
+    // A viewed node output (Ctrl+Shift+click) is the graph with its output node showing it: the
+    // compiled program, the evaluator and the thumbnails' roots all draw that graph.
+    std::optional<graph::Graph> viewing;
+    std::string notViewable;
+    if (m_viewed) viewing = graph::viewingOutput(document.graph(), registry, *m_viewed, &notViewable);
+    if (viewing) m_viewedGraph = std::move(*viewing);
+    else m_programViewed.reset();
+    const graph::Graph& graph = m_programViewed ? m_viewedGraph : document.graph();
     // Two programs, each compared with its own last version (so that a value edit stays a value
     // edit): the graph's own, and the one with every node as a root that the thumbnails share.
     const LiveProgram::Change plain = m_plain.update(graph, registry);
@@ -259,6 +273,7 @@ void PreviewPanel::drawImage(Document& document, float size) {
     ImDrawList* draw = ImGui::GetWindowDrawList();
     const ImU32 white = IM_COL32(255, 255, 255, 255);
     const bool evaluatedOnScreen = m_evaluatedTicket > m_shownTicket;
+    float noteTop = min.y + 8;  // below the reason, when there is no picture
     if (live().ok() && (m_shownOk || evaluatedOnScreen)) {
         draw->AddImage(m_display.imguiId(), min, max, flippedUvMin(), flippedUvMax());
     } else if (live().ok() && m_shownTicket == 0) {
@@ -270,6 +285,19 @@ void PreviewPanel::drawImage(Document& document, float size) {
                           : !m_compileMessages.empty() ? "shader does not compile (see Problems)"
                                                        : m_renderError.c_str();
         draw->AddText(ImVec2(min.x + 8, min.y + 8), white, why);
+        noteTop += ImGui::GetTextLineHeightWithSpacing() + 6;
+    }
+    if (m_programViewed) {  // what is shown instead of the material, and how to go back
+        const std::string note = "showing " + m_programViewed->node + "." + m_programViewed->output +
+                                 "\nCtrl+Shift+click the output node\nfor the material";
+        const ImVec2 at(min.x + 8, noteTop);
+        const ImVec2 text = ImGui::CalcTextSize(note.c_str());
+        draw->PushClipRect(min, max, true);
+        draw->AddRectFilled(ImVec2(at.x - 4, at.y - 2), ImVec2(at.x + text.x + 4, at.y + text.y + 2), IM_COL32(0, 0, 0, 170), 3.0f);
+        draw->AddRect(ImVec2(at.x - 4, at.y - 2), ImVec2(at.x + text.x + 4, at.y + text.y + 2), kViewedColour, 3.0f);
+        draw->AddText(at, white, note.c_str());
+        draw->PopClipRect();
+        probe::record("preview/viewed", at, ImVec2(at.x + text.x, at.y + text.y));
     }
     // The previous picture stays until the new program is compiled and drawn on the worker.
     if (live().ok() && m_shownTicket < m_shaderTicket) {

@@ -5,6 +5,7 @@
 
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -35,6 +36,8 @@ public:
     // Whether the program is generated with every node as a root too (thumbnail_plan.h), so that
     // thumbnails are drawn with it.
     void setThumbnailRoots(bool on) { m_thumbnailRoots = on; }
+    // Shows this node output instead of the material (graph/view_output.h), or the material.
+    void setViewed(const std::optional<graph::Link>& output) { m_viewed = output; }
     // The program the preview draws, when it has the thumbnails' roots; else null.
     const codegen::Program* thumbnailProgram() const {
         return m_usingShared && m_shared.ok() ? &m_shared.program() : nullptr;
@@ -85,6 +88,9 @@ private:
     LiveProgram m_plain;   // the graph's own program
     LiveProgram m_shared;  // with every node a root too (thumbnail_plan.h)
     bool m_thumbnailRoots = false;
+    std::optional<graph::Link> m_viewed;
+    std::optional<graph::Link> m_programViewed;  // m_viewed when the programs were made
+    graph::Graph m_viewedGraph;                  // the document's graph showing it
     bool m_programThumbnailRoots = false;  // m_thumbnailRoots when the programs were made
     bool m_usingShared = false;            // live() is m_shared
     bool m_sharedRejected = false;         // glslang or the driver refused m_shared's current code

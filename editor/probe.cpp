@@ -6,19 +6,30 @@
 namespace editor::probe {
 
 namespace {
-std::map<std::string, Rect>& rects() {
-    static std::map<std::string, Rect> all;
+struct Recorded {
+    Rect rect;
+    unsigned long long frame = 0;
+};
+std::map<std::string, Recorded>& rects() {
+    static std::map<std::string, Recorded> all;
     return all;
 }
+unsigned long long g_frame = 0;
 }  // namespace
 
 void recordItem(const std::string& name) { record(name, ImGui::GetItemRectMin(), ImGui::GetItemRectMax()); }
-void record(const std::string& name, ImVec2 min, ImVec2 max) { rects()[name] = Rect{min, max}; }
+void record(const std::string& name, ImVec2 min, ImVec2 max) { rects()[name] = Recorded{Rect{min, max}, g_frame}; }
+void beginFrame() { ++g_frame; }
+
+bool drawnThisFrame(const std::string& name) {
+    auto found = rects().find(name);
+    return found != rects().end() && found->second.frame == g_frame;
+}
 
 std::optional<Rect> find(const std::string& name) {
     auto found = rects().find(name);
     if (found == rects().end()) return std::nullopt;
-    return found->second;
+    return found->second.rect;
 }
 
 }  // namespace editor::probe

@@ -18,5 +18,9 @@ struct Rect {
 void recordItem(const std::string& name);
 void record(const std::string& name, ImVec2 min, ImVec2 max);
 std::optional<Rect> find(const std::string& name);
+// Whether `name` was drawn in the frame last begun (App::frame calls beginFrame()): what find()
+// cannot tell, since it keeps a rectangle until it is drawn again.
+bool drawnThisFrame(const std::string& name);
+void beginFrame();
 
 }  // namespace editor::probe

@@ -6,6 +6,7 @@ add_library(shadegraph_graph STATIC
   groups.cpp
   dissolve.cpp
   reroute.cpp
+  view_output.cpp
   group_edit.cpp
   json_io.cpp
   json_locate.cpp

@@ -396,6 +396,8 @@ public:
         for (auto it = m_commands.rbegin(); it != m_commands.rend(); ++it) (*it)->revert(g);
     }
     std::string label() const override { return m_label; }
+    // It goes on as its last step does: a duplicate's grab moves join the duplicate (Shift+D).
+    bool mergeWith(const Command& next) override { return !m_commands.empty() && m_commands.back()->mergeWith(next); }
 
 private:
     std::string m_label;

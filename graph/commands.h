@@ -50,7 +50,9 @@ CommandPtr setNodesAndGroups(std::string label, std::vector<Node> nodes, std::ve
 // `command` applied to the nodes of group `group` (as a graph of their own) instead of the
 // graph's: how the editor edits inside a group. Every instance shows the change.
 CommandPtr inGroup(std::string group, CommandPtr command);
-// Several commands as one undo step (paste, duplicate).
+// Several commands as one undo step (paste, duplicate). A command merged into it (History's
+// merge) joins its last one, if that one takes it: a duplicate ending in a move of its nodes
+// takes a grab's moves, and the duplicate and its placing undo together.
 CommandPtr group(std::string label, std::vector<CommandPtr> commands);
 
 class History {

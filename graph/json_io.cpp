@@ -689,6 +689,37 @@ Json nodesToJson(const std::vector<Node>& nodes) {
     return out;
 }
 
+// The file's own groups (a library's are the library's to save), keyed by name.
+Json groupsToJson(const std::vector<Group>& all) {
+    Json groups = Json::object();
+    for (const Group& group : all) {
+        if (!group.library.empty()) continue;  // the library's to save
+        Json body = Json::object();
+        if (!group.category.empty()) body["category"] = group.category;
+        if (!group.doc.empty()) body["doc"] = group.doc;
+        for (const bool input : {true, false}) {
+            Json ports = Json::array();
+            for (const GroupPort& port : input ? group.inputs : group.outputs) {
+                Json p;
+                p["name"] = port.name;
+                p["type"] = std::string(typeName(port.type));
+                if (input) p["default"] = toJson(port.defaultValue);
+                Json ui = Json::object();
+                if (port.min) ui["min"] = *port.min;
+                if (port.max) ui["max"] = *port.max;
+                if (port.isColor) ui["color"] = true;
+                if (input && !ui.empty()) p["ui"] = ui;
+                if (!port.doc.empty()) p["doc"] = port.doc;
+                ports.push_back(p);
+            }
+            body[input ? "inputs" : "outputs"] = ports;
+        }
+        body["nodes"] = nodesToJson(group.nodes);
+        groups[group.name] = body;
+    }
+    return groups;
+}
+
 }  // namespace
 
 std::string serializeGraph(const Graph& g) {
@@ -718,35 +749,8 @@ std::string serializeGraph(const Graph& g) {
         p["environment"] = e;
     }
     j["preview"] = p;
-    if (std::any_of(g.groups.begin(), g.groups.end(), [](const Group& group) { return group.library.empty(); })) {
-        Json groups = Json::object();
-        for (const Group& group : g.groups) {
-            if (!group.library.empty()) continue;  // the library's to save
-            Json body = Json::object();
-            if (!group.category.empty()) body["category"] = group.category;
-            if (!group.doc.empty()) body["doc"] = group.doc;
-            for (const bool input : {true, false}) {
-                Json ports = Json::array();
-                for (const GroupPort& port : input ? group.inputs : group.outputs) {
-                    Json p;
-                    p["name"] = port.name;
-                    p["type"] = std::string(typeName(port.type));
-                    if (input) p["default"] = toJson(port.defaultValue);
-                    Json ui = Json::object();
-                    if (port.min) ui["min"] = *port.min;
-                    if (port.max) ui["max"] = *port.max;
-                    if (port.isColor) ui["color"] = true;
-                    if (input && !ui.empty()) p["ui"] = ui;
-                    if (!port.doc.empty()) p["doc"] = port.doc;
-                    ports.push_back(p);
-                }
-                body[input ? "inputs" : "outputs"] = ports;
-            }
-            body["nodes"] = nodesToJson(group.nodes);
-            groups[group.name] = body;
-        }
-        j["groups"] = groups;
-    }
+    if (std::any_of(g.groups.begin(), g.groups.end(), [](const Group& group) { return group.library.empty(); }))
+        j["groups"] = groupsToJson(g.groups);
     if (!g.frames.empty()) {
         j["frames"] = Json::array();
         for (const Frame& f : g.frames)
@@ -754,6 +758,17 @@ std::string serializeGraph(const Graph& g) {
                                    {"pos", Json::array({f.pos[0], f.pos[1]})}, {"size", Json::array({f.size[0], f.size[1]})}});
     }
     j["nodes"] = nodesToJson(g.nodes);
+    std::string out;
+    write(j, out, 0);
+    out += "\n";
+    return out;
+}
+
+std::string serializeGroupFile(const std::vector<Group>& groups) {
+    Json j;
+    j["format"] = "shadegraph";
+    j["version"] = 2;  // groups are a version 2 feature
+    j["groups"] = groupsToJson(groups);
     std::string out;
     write(j, out, 0);
     out += "\n";

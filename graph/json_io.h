@@ -31,6 +31,10 @@ LoadResult loadGraphFile(const std::filesystem::path& path);
 // The canonical text of a graph, ending in a newline.
 std::string serializeGraph(const Graph& graph);
 
+// The canonical text of a library group file (graph/library.h): the format, version 2 and
+// `groups` (any that came from a library left out).
+std::string serializeGroupFile(const std::vector<Group>& groups);
+
 // Saves the canonical text atomically (writeFileAtomically: through links, mode kept).
 bool saveGraphFile(const Graph& graph, const std::filesystem::path& path, std::string* error,
                    const AtomicWriteOptions& options = {});

@@ -7,6 +7,7 @@
 #include <set>
 #include <sstream>
 
+#include "graph/groups.h"
 #include "graph/json_io.h"
 #include "graph/validate.h"
 
@@ -87,7 +88,86 @@ void dropBrokenGroups(Library& library) {
     }
 }
 
+// `group` with its nodes' file settings absolute (resolved beside its library file, or the graph's
+// folder) and no library: how two copies of a group are compared and how one is saved elsewhere.
+Group withAbsoluteFiles(Group group, const Graph& graph) {
+    const Graph body = groupBody(graph, group);
+    for (Node& n : group.nodes) {
+        const NodeDefinition* def = NodeRegistry::builtin().find(n.type);
+        if (!def) continue;
+        for (const SettingDef& s : def->settings) {
+            const Json* value = n.setting(s.name);
+            if (s.kind != SettingDef::Kind::File || !value || !value->is_string() || value->get<std::string>().empty()) continue;
+            std::error_code ec;
+            n.setSetting(s.name, fs::absolute(resolvePath(body, value->get<std::string>()), ec).lexically_normal().generic_string());
+        }
+    }
+    group.library.clear();
+    return group;
+}
+
+// Whether the file's group and a library's are the same group (a group saved to a library from
+// this file, say): then the file's copy shadows nothing worth a warning.
+bool sameGroup(const Group& a, const Group& b, const Graph& graph) {
+    return serializeGroupFile({withAbsoluteFiles(a, graph)}) == serializeGroupFile({withAbsoluteFiles(b, graph)});
+}
+
+// `name` and the file's own groups it uses, inner ones after it.
+std::vector<const Group*> groupWithItsGroups(const Graph& graph, const Group& top) {
+    std::vector<const Group*> out{&top};
+    for (size_t k = 0; k < out.size(); ++k)
+        for (const Node& n : out[k]->nodes) {
+            const Group* inner = graph.findGroup(n.type);
+            if (inner && inner->library.empty() && std::find(out.begin(), out.end(), inner) == out.end()) out.push_back(inner);
+        }
+    return out;
+}
+
 }  // namespace
+
+bool saveGroupToLibrary(const Graph& graph, const std::string& name, const fs::path& folder, fs::path* written, std::string* error) {
+    const Group* group = graph.findGroup(name);
+    if (!group) {
+        *error = "no group \"" + name + "\" in the graph";
+        return false;
+    }
+    std::error_code ec;
+    if (!fs::is_directory(folder, ec)) {
+        *error = "the library folder " + folder.string() + " does not exist";
+        return false;
+    }
+    const fs::path base = fs::absolute(folder, ec).lexically_normal();
+    std::vector<Group> groups;
+    for (const Group* g : groupWithItsGroups(graph, *group)) {
+        Group saved = withAbsoluteFiles(*g, graph);
+        // Files inside the library folder are named relative to it, so the folder can move.
+        for (Node& n : saved.nodes)
+            for (auto& [setting, value] : n.settings) {
+                if (!value.is_string() || !fs::path(value.get<std::string>()).is_absolute()) continue;
+                const NodeDefinition* def = NodeRegistry::builtin().find(n.type);
+                const SettingDef* s = def ? def->findSetting(setting) : nullptr;
+                if (!s || s->kind != SettingDef::Kind::File) continue;
+                const fs::path relative = fs::path(value.get<std::string>()).lexically_relative(base);
+                if (!relative.empty() && *relative.begin() != "..") value = relative.generic_string();
+            }
+        groups.push_back(std::move(saved));
+    }
+    const fs::path file = base / (name + ".json");
+    if (fs::exists(file, ec)) {  // replaced only if it is a group file (an earlier save of this group)
+        const std::optional<std::string> text = readText(file);
+        const Json j = text ? Json::parse(*text, nullptr, false) : Json();
+        bool groupFile = j.is_object() && j.contains("groups");
+        if (groupFile)
+            for (const auto& item : j.items()) groupFile = groupFile && (item.key() == "groups" || item.key() == "format" || item.key() == "version");
+        if (!groupFile) {
+            *error = file.string() + " exists and is not a library group file; it was left as it is";
+            return false;
+        }
+    }
+    if (!writeFileAtomically(file, serializeGroupFile(groups), error)) return false;
+    if (written) *written = file;
+    return true;
+}
 
 std::string Library::describeSearchPath() const {
     if (searchPath.empty()) return "empty: give --library DIR or set SHADEGRAPH_LIBRARY_PATH";
@@ -190,7 +270,8 @@ std::vector<Diagnostic> addLibraryGroups(Graph& graph, const Library& library) {
                        graph.groups.end());
     for (const Group& g : library.groups) {
         if (library.nodes && library.nodes->find(g.name)) continue;
-        if (graph.findGroup(g.name)) {
+        if (const Group* own = graph.findGroup(g.name)) {
+            if (sameGroup(*own, g, graph)) continue;  // this very group: the file's copy is the one used
             Diagnostic d = problem(Severity::Warning, "group \"" + g.name + "\" is defined in the file and in the library (" + g.library +
                                                           "); the file's wins", "", "/groups/" + g.name);
             d.field = "groups";

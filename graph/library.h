@@ -37,8 +37,15 @@ Library loadLibrary(const std::vector<std::filesystem::path>& searchPath);
 
 // Gives the graph the library's groups (marked with their file: never saved with the graph) that
 // it does not define itself; a group the file defines wins over a library group of its name, with
-// a warning (returned).
+// a warning (returned) unless the two are the same group.
 std::vector<Diagnostic> addLibraryGroups(Graph& graph, const Library& library);
+
+// Saves group `name` of `graph` with the file's own groups it uses as `<folder>/<name>.json`, a
+// group file loadLibrary() reads (atomically). Its nodes' files are named relative to the folder
+// when they lie inside it, else absolutely. An existing file of that name is replaced only if it is
+// a group file. False, with *error, if the group or folder is missing or the write fails.
+bool saveGroupToLibrary(const Graph& graph, const std::string& name, const std::filesystem::path& folder,
+                        std::filesystem::path* written, std::string* error);
 
 // Unknown-type errors made to say where types were looked for (the library search path).
 void noteLibrarySearchPath(std::vector<Diagnostic>& diagnostics, const Library& library);

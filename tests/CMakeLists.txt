@@ -21,6 +21,7 @@ shadegraph_test(graph_tests graph
   graph/groups_test.cpp
   graph/dissolve_test.cpp
   graph/reroute_test.cpp
+  graph/view_output_test.cpp
   graph/group_edit_test.cpp
   graph/library_test.cpp
   graph/sweep_test.cpp

@@ -5,6 +5,7 @@ shadegraph_test(editor_tests editor
   arrange_test.cpp
   clipboard_test.cpp
   document_test.cpp
+  preferences_test.cpp
   live_program_test.cpp
   texture_preview_test.cpp
   render_worker_test.cpp

@@ -24,11 +24,13 @@
 #include <gtest/gtest.h>
 
 #include "editor/node_layout.h"
+#include "editor/preferences.h"
 #include "editor/recovery.h"
 #include "editor/screenshot.h"
 #include "editor/starter_graph.h"
 #include "graph/commands.h"
 #include "graph/json_io.h"
+#include "graph/library.h"
 #include "window_driver.h"
 
 namespace {
@@ -954,6 +956,21 @@ TEST_F(EditorWindow, GGrabsAndShiftDDuplicatesAndGrabsWithRealKeys) {
     ASSERT_TRUE(x.run({"click", "3"}));
     EXPECT_NEAR(g.find(copy)->pos[0], placed, 1e-6) << "a right click puts it back";
     EXPECT_FALSE(app.canvas().menuOpen()) << "and opens no menu";
+
+    // Shift+D and the click that places the copy are one undo step, as in Blender.
+    const size_t before = g.nodes.size();
+    ASSERT_TRUE(x.run(x.moveTo(header) + std::vector<std::string>{"click", "1"}));
+    ASSERT_TRUE(x.run({"key", "shift+d"}));
+    ASSERT_TRUE(x.run(x.moveTo(ImVec2(header.x + 120, header.y + 260))));
+    ASSERT_TRUE(x.run({"click", "1"}));
+    ASSERT_EQ(g.nodes.size(), before + 1);
+    const std::string second = g.nodes.back().id;
+    const std::array<double, 2> put = g.find(second)->pos;
+    ASSERT_TRUE(x.run({"key", "ctrl+z"}));
+    EXPECT_EQ(g.nodes.size(), before) << "one Ctrl+Z takes the placed copy away";
+    ASSERT_TRUE(x.run({"key", "ctrl+shift+z"}));
+    ASSERT_TRUE(g.find(second));
+    EXPECT_EQ(g.find(second)->pos, put) << "redo brings it back where it was placed";
     ASSERT_TRUE(x.settle());
 }
 
@@ -1126,6 +1143,11 @@ TEST_F(EditorWindow, ThePaletteClicksAndDragsNodesIntoPlaceAndShiftAGrabsTheNewN
     EXPECT_NEAR(g.find(placed)->pos[1] - start[1], 60 / zoom, 3 / zoom);
     ASSERT_TRUE(x.run(x.moveTo(ImVec2(at.x + 300, at.y + 60))));
     EXPECT_NEAR(g.find(placed)->pos[0] - start[0], 100 / zoom, 3 / zoom) << "the click placed it";
+    ASSERT_TRUE(x.run({"key", "ctrl+z"}));
+    EXPECT_FALSE(g.find(placed)) << "adding and placing it are one undo step";
+    ASSERT_TRUE(x.run({"key", "ctrl+shift+z"}));
+    ASSERT_TRUE(g.find(placed));
+    EXPECT_NEAR(g.find(placed)->pos[0] - start[0], 100 / zoom, 3 / zoom) << "redo puts it where it was placed";
     ASSERT_TRUE(x.settle());
 }
 
@@ -1163,6 +1185,129 @@ TEST_F(EditorWindow, HCollapsesTheSelectionToItsHeaderWithRealKeys) {
     ASSERT_TRUE(x.drop(editor::probe::find("canvas")->center(), {m_file.string()}));  // opens it, as File > Open does
     x.settle();
     EXPECT_FALSE(app.canvas().collapsed("m")) << "a file opened afresh: its nodes are not collapsed for their ids";
+    ASSERT_TRUE(x.settle());
+}
+
+// Ctrl+Shift+click shows a node's output in the main preview (as Node Wrangler does): the node and
+// its pin ringed, the preview saying what it shows; again on the node its next output, on an output
+// pin that output, on the output node the material again. A view, not an edit: no undo step.
+TEST_F(EditorWindow, CtrlShiftClickShowsANodesOutputInThePreviewWithRealInput) {
+    ASSERT_TRUE(RealInput::available()) << "xdotool is not installed (Debian package xdotool; run scripts/setup.sh)";
+    std::ofstream(m_file) << R"({"format": "shadegraph", "version": 1, "nodes": [
+        {"id": "c", "type": "checker", "pos": [0, 0], "inputs": {"color_a": [0.9, 0.9, 0.9], "color_b": [0.6, 0.6, 0.6]}},
+        {"id": "s", "type": "split", "pos": [0, 260], "inputs": {"v": [0.2, 0.4, 0.8, 1.0]}},
+        {"id": "m", "type": "multiply", "pos": [260, 0], "inputs": {"a": {"link": "c.color"}, "b": [0.25, 0.25, 0.25]}},
+        {"id": "out", "type": "output", "pos": [520, 0], "inputs": {"color": {"link": "m.value"}}}]})";
+    editor::App app(*m_window, options());
+    RealInput x(app, *m_window);
+    ASSERT_TRUE(x.settle());
+    const editor::probe::Rect preview = *editor::probe::find("preview/image");
+    // The mean of the preview's middle, where the mesh is: what it shows now.
+    const auto shown = [&] {
+        EXPECT_TRUE(x.settle());
+        editor::Screenshot shot;
+        app.frame(nullptr, &shot);
+        double sum = 0.0;
+        int count = 0;
+        const int r = static_cast<int>((preview.max.x - preview.min.x) * 0.15f);
+        const int cx = static_cast<int>(preview.center().x), cy = static_cast<int>(preview.center().y);
+        for (int y = cy - r; y <= cy + r; ++y)
+            for (int x0 = cx - r; x0 <= cx + r; ++x0)
+                for (int k = 0; k < 3; ++k, ++count)
+                    sum += shot.rgba[(static_cast<size_t>(y) * static_cast<size_t>(shot.width) + static_cast<size_t>(x0)) * 4 + static_cast<size_t>(k)];
+        return sum / count;
+    };
+    const auto ctrlShiftClick = [&](ImVec2 at) {
+        return x.run(x.moveTo(at) + std::vector<std::string>{"keydown", "ctrl", "keydown", "shift", "click", "1", "keyup", "shift", "keyup", "ctrl"});
+    };
+    const double material = shown();
+    EXPECT_FALSE(editor::probe::drawnThisFrame("preview/viewed"));
+
+    ASSERT_TRUE(ctrlShiftClick(*app.canvas().headerScreenPos(app.canvasContext(), "c")));
+    ASSERT_TRUE(app.viewed());
+    EXPECT_EQ(app.viewed()->node, "c");
+    EXPECT_EQ(app.viewed()->output, "color");
+    const double checker = shown();
+    EXPECT_TRUE(editor::probe::drawnThisFrame("preview/viewed")) << "the preview says what it shows";
+    EXPECT_TRUE(editor::probe::drawnThisFrame("canvas/viewed/c")) << "the viewed node is marked";
+    EXPECT_GT(checker, material + 40.0) << "the checker itself, four times the material's light";
+    EXPECT_FALSE(app.document().history().canUndo()) << "a view, not an edit";
+
+    // The split's outputs in turn: x (0.2), then y (0.4) on the next click; z (0.8) by its pin.
+    ASSERT_TRUE(ctrlShiftClick(*app.canvas().headerScreenPos(app.canvasContext(), "s")));
+    EXPECT_EQ(app.viewed()->output, "x");
+    const double sx = shown();
+    ASSERT_TRUE(ctrlShiftClick(*app.canvas().headerScreenPos(app.canvasContext(), "s")));
+    EXPECT_EQ(app.viewed()->output, "y");
+    const double sy = shown();
+    ASSERT_TRUE(ctrlShiftClick(*app.canvas().pinScreenPos(app.canvasContext(), "s", "z", true)));
+    EXPECT_EQ(app.viewed()->output, "z");
+    const double sz = shown();
+    EXPECT_LT(sx + 20.0, sy);
+    EXPECT_LT(sy + 20.0, sz) << "each output's own grey";
+
+    // The output node: the material again, pixel for pixel as before.
+    ASSERT_TRUE(ctrlShiftClick(*app.canvas().headerScreenPos(app.canvasContext(), "out")));
+    EXPECT_FALSE(app.viewed());
+    EXPECT_NEAR(shown(), material, 1.0);
+    EXPECT_FALSE(editor::probe::drawnThisFrame("preview/viewed"));
+    EXPECT_FALSE(editor::probe::drawnThisFrame("canvas/viewed/c"));
+
+    // A viewed node deleted: the material again.
+    ASSERT_TRUE(ctrlShiftClick(*app.canvas().headerScreenPos(app.canvasContext(), "c")));
+    ASSERT_TRUE(app.viewed());
+    ASSERT_TRUE(x.run(x.moveTo(*app.canvas().headerScreenPos(app.canvasContext(), "c")) + std::vector<std::string>{"click", "1", "key", "x"}));
+    EXPECT_FALSE(app.viewed()) << "its node is gone";
+    ASSERT_TRUE(x.settle());
+}
+
+// "Save group to library" from the inspector of a selected instance: a library folder added in the
+// dialog (kept in the preferences), the group written there as a group file, the library reloaded
+// (its copy and the file's are the same group: no warning). The next editor finds the folder in
+// its preferences; Edit > Preferences removes it.
+TEST_F(EditorWindow, SaveGroupToLibraryAddsAFolderToThePreferencesAndWritesTheGroupWithRealInput) {
+    ASSERT_TRUE(RealInput::available()) << "xdotool is not installed (Debian package xdotool; run scripts/setup.sh)";
+    fs::copy_file(fs::path(SHADEGRAPH_SOURCE_DIR) / "examples" / "grouped_orange.json", m_file, fs::copy_options::overwrite_existing);
+    const fs::path lib = m_dir / "lib";
+    fs::create_directories(lib);
+    {
+        editor::App app(*m_window, options());
+        RealInput x(app, *m_window);
+        ASSERT_TRUE(x.settle());
+        ASSERT_TRUE(x.run(x.moveTo(*app.canvas().headerScreenPos(app.canvasContext(), "coarse")) + std::vector<std::string>{"click", "1"}));
+        ASSERT_TRUE(editor::probe::drawnThisFrame("inspector/save_group")) << "a selected instance offers it";
+        ASSERT_TRUE(x.run(x.moveTo(centre("inspector/save_group")) + std::vector<std::string>{"click", "1"}));
+        ASSERT_TRUE(editor::probe::drawnThisFrame("save_group/add_folder")) << "the dialog is open";
+        ASSERT_TRUE(x.run(x.moveTo(centre("save_group/add_folder")) + std::vector<std::string>{"click", "1"}));
+        ASSERT_TRUE(x.run({"type", lib.string()}));
+        ASSERT_TRUE(x.run({"key", "Return"}));
+        EXPECT_EQ(editor::Preferences(m_dir / "config").libraryFolders(), std::vector<std::string>{lib.string()})
+            << "the folder is kept in the preferences";
+        ASSERT_TRUE(x.run(x.moveTo(centre("save_group/save")) + std::vector<std::string>{"click", "1"}));
+        ASSERT_TRUE(fs::exists(lib / "orange_skin.json")) << app.status();
+        EXPECT_NE(app.status().find("the palette lists it"), std::string::npos) << app.status();
+        const graph::Library read = graph::loadLibrary({lib});
+        EXPECT_TRUE(read.problems.empty());
+        ASSERT_EQ(read.groups.size(), 1u);
+        EXPECT_EQ(read.groups[0].name, "orange_skin");
+        EXPECT_FALSE(app.document().dirty()) << "saving to a library leaves the file's own copy alone";
+        ASSERT_TRUE(x.settle());
+    }
+    // A new editor: the folder from its preferences, the group in a new graph's palette.
+    editor::App app(*m_window, options());
+    RealInput x(app, *m_window);
+    ASSERT_TRUE(x.settle());
+    ASSERT_TRUE(x.run({"key", "ctrl+n"}));
+    ASSERT_TRUE(x.settle());
+    EXPECT_TRUE(app.document().graph().findGroup("orange_skin")) << "the library's group, for the new graph";
+    EXPECT_TRUE(editor::probe::drawnThisFrame("palette/orange_skin")) << "in the palette";
+    // Edit > Preferences: the folder listed, and removed.
+    ASSERT_TRUE(x.run(x.moveTo(editor::probe::find("menu/Edit")->center()) + std::vector<std::string>{"click", "1"}));
+    ASSERT_TRUE(x.run(x.moveTo(centre("menu/Edit/Preferences")) + std::vector<std::string>{"click", "1"}));
+    ASSERT_TRUE(editor::probe::drawnThisFrame("preferences/remove/0")) << "the preferences list the folder";
+    ASSERT_TRUE(x.run(x.moveTo(centre("preferences/remove/0")) + std::vector<std::string>{"click", "1"}));
+    EXPECT_TRUE(editor::Preferences(m_dir / "config").libraryFolders().empty());
+    EXPECT_FALSE(editor::probe::drawnThisFrame("preferences/remove/0"));
     ASSERT_TRUE(x.settle());
 }
 
@@ -1324,6 +1469,21 @@ TEST_F(EditorWindow, CtrlGGroupsTabEntersAndLeavesAltGUngroupsWithRealKeys) {
     ASSERT_TRUE(x.settle());
     EXPECT_FALSE(app.canvasContext().inGroup) << "Tab leaves the group";
     EXPECT_EQ(app.canvas().selection(), std::set<std::string>{"group"}) << "with the instance selected";
+    // Ctrl+Alt+G, and the inspector's button: the group shown with nothing selected, where the
+    // inspector edits its interface.
+    const std::string firstOutput = g.findGroup("group")->outputs.front().name;
+    ASSERT_TRUE(x.run({"key", "ctrl+alt+g"}));
+    EXPECT_TRUE(app.canvasContext().inGroup) << "Ctrl+Alt+G entered the instance's group";
+    EXPECT_TRUE(app.canvas().selection().empty());
+    EXPECT_TRUE(editor::probe::find("group_interface/output/" + firstOutput)) << "the inspector shows the interface";
+    ASSERT_TRUE(x.run({"key", "Tab"}));
+    ASSERT_TRUE(editor::probe::find("inspector/edit_interface")) << "a selected instance offers its interface";
+    ASSERT_TRUE(x.run(x.moveTo(centre("inspector/edit_interface")) + std::vector<std::string>{"click", "1"}));
+    EXPECT_TRUE(app.canvasContext().inGroup) << "the button entered the group";
+    EXPECT_TRUE(editor::probe::find("group_interface/output/" + firstOutput));
+    ASSERT_TRUE(x.run(x.moveTo(editor::probe::find("canvas")->center()) + std::vector<std::string>{"key", "Tab"}));
+    EXPECT_FALSE(app.canvasContext().inGroup);
+    EXPECT_FALSE(ImGui::GetIO().WantTextInput) << "Tab after a click in the inspector put the keyboard in a text field";
     ASSERT_TRUE(x.run({"key", "ctrl+s"}));
     EXPECT_EQ(readFile(m_file), graph::serializeGraph(g));
     EXPECT_NE(readFile(m_file).find("\"groups\""), std::string::npos);

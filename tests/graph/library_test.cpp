@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include "codegen/codegen.h"
 #include "graph/commands.h"
 #include "graph/json_io.h"
 #include "graph/library.h"
@@ -115,6 +116,71 @@ TEST(Library, AnEditInsideALibraryGroupMakesItTheFilesOwnWithItsTexturesFound) {
     CommandPtr late = inGroup("tex", moveNodes({"t"}, {1, 0}));
     late->apply(r.graph);
     late->revert(r.graph);
+    fs::remove_all(dir);
+}
+
+// "Save group to library": the group and the file's groups it uses as <folder>/<name>.json, read
+// back by loadLibrary; its textures inside the folder named relative to it; the same group in the
+// file and the library warns of nothing, an edited one does; what is not a group file is not
+// replaced.
+TEST(Library, AGroupSavedToALibraryLoadsFromItAsTheSameGroup) {
+    const fs::path dir = fs::temp_directory_path() / ("sg_library_save_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()));
+    fs::remove_all(dir);
+    fs::create_directories(dir / "lib");
+    LoadResult r = parseGraph(R"({"format": "shadegraph", "version": 2, "groups": {
+        "tinted": {"category": "Mine", "inputs": [{"name": "k", "type": "float", "default": 0.5}],
+                   "outputs": [{"name": "c", "type": "vec3"}],
+                   "nodes": [{"id": "gi", "type": "group_input"},
+                             {"id": "t", "type": "texture", "settings": {"file": "lib/brick.png"}},
+                             {"id": "i", "type": "inner"},
+                             {"id": "m", "type": "multiply", "inputs": {"a": {"link": "t.color"}, "b": {"link": "i.v"}}},
+                             {"id": "go", "type": "group_output", "inputs": {"c": {"link": "m.value"}}}]},
+        "inner": {"outputs": [{"name": "v", "type": "vec3"}],
+                  "nodes": [{"id": "o", "type": "group_output", "inputs": {"v": [0.5, 0.25, 1]}}]},
+        "unused": {"outputs": [{"name": "v", "type": "float"}], "nodes": [{"id": "o", "type": "group_output"}]}},
+      "nodes": [{"id": "a", "type": "tinted"}, {"id": "out", "type": "output", "inputs": {"color": {"link": "a.c"}}}]})",
+                              "", dir);
+    ASSERT_TRUE(r.ok());
+    std::ofstream(dir / "lib" / "brick.png") << "not read here";
+    fs::path written;
+    std::string error;
+    ASSERT_TRUE(saveGroupToLibrary(r.graph, "tinted", dir / "lib", &written, &error)) << error;
+    EXPECT_EQ(written, (dir / "lib" / "tinted.json").lexically_normal());
+
+    const Library library = loadLibrary({dir / "lib"});
+    for (const Diagnostic& d : library.problems) ADD_FAILURE() << d.format();
+    ASSERT_EQ(library.groups.size(), 2u) << "the group and the group it uses, not the unused one";
+    EXPECT_EQ(library.groups[0].name, "tinted");
+    EXPECT_EQ(library.groups[0].category, "Mine");
+    EXPECT_EQ(library.groups[1].name, "inner");
+    EXPECT_EQ(library.groups[0].nodes[1].setting("file")->get<std::string>(), "brick.png") << "beside the library file";
+
+    // The file keeping its copy: the same group, no warning.
+    Graph same = r.graph;
+    EXPECT_TRUE(addLibraryGroups(same, library).empty());
+    // A graph that uses the library's copy instead generates the same shader.
+    Graph fromLibrary = r.graph;
+    fromLibrary.groups.clear();
+    addLibraryGroups(fromLibrary, library);
+    const codegen::Result own = codegen::generate(r.graph, NodeRegistry::builtin());
+    const codegen::Result used = codegen::generate(fromLibrary, NodeRegistry::builtin());
+    ASSERT_TRUE(own.ok() && used.ok());
+    EXPECT_EQ(own.program.fragmentSource, used.program.fragmentSource);
+    // Edited in the file afterwards: the file's wins, with the warning.
+    Graph edited = r.graph;
+    edited.findGroup("tinted")->inputs[0].defaultValue = Value::scalar(0.75);
+    EXPECT_EQ(addLibraryGroups(edited, library).size(), 1u);
+
+    // Saved again: the file is replaced. A file of that name that is not a group file is not.
+    ASSERT_TRUE(saveGroupToLibrary(edited, "tinted", dir / "lib", &written, &error)) << error;
+    EXPECT_NE(loadLibrary({dir / "lib"}).groups[0].inputs[0].defaultValue.v[0], 0.5);
+    std::ofstream(dir / "lib" / "inner.json") << R"({"name": "inner", "outputs": []})";
+    EXPECT_FALSE(saveGroupToLibrary(r.graph, "inner", dir / "lib", &written, &error));
+    EXPECT_NE(error.find("not a library group file"), std::string::npos) << error;
+    EXPECT_FALSE(saveGroupToLibrary(r.graph, "nope", dir / "lib", &written, &error));
+    EXPECT_NE(error.find("\"nope\""), std::string::npos) << error;
+    EXPECT_FALSE(saveGroupToLibrary(r.graph, "tinted", dir / "missing", &written, &error));
+    EXPECT_NE(error.find("does not exist"), std::string::npos) << error;
     fs::remove_all(dir);
 }
 

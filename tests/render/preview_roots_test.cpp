@@ -10,6 +10,8 @@
 
 #include "codegen/codegen.h"
 #include "graph/json_io.h"
+#include "graph/view_output.h"
+#include "tests/render/evaluator_parity.h"
 #include "tests/render/gl_fixture.h"
 #include "tests/render/graph_render.h"
 #include "tests/support/test_paths.h"
@@ -119,6 +121,35 @@ TEST_F(PreviewRoots, EachTileIsItsRootDrawnAlone) {
         const auto alone = rendertest::renderer().render(program, g.preview, settings, &error);
         ASSERT_TRUE(alone) << error;
         EXPECT_EQ((*tiles)[k].pixels, alone->pixels) << "tile " << k;
+    }
+}
+
+// Ctrl+Shift+click in the editor: the graph viewing a node output draws that output as the cut
+// program (Options::root) does, compiled and evaluated alike: a float as grey (the noise), a vec3
+// (bump's normal, read through a reroute), a muted node's passed-through value, a vec2.
+TEST_F(PreviewRoots, ViewingANodeOutputDrawsItAsTheCutProgram) {
+    graph::LoadResult loaded = graph::loadGraphFile(testing_support::examplesDir() / "organised_orange.json");
+    ASSERT_TRUE(loaded.ok());
+    const graph::Graph& g = loaded.graph;
+    render::RenderSettings settings;
+    settings.width = settings.height = 48;
+    for (const graph::Link& viewed : {graph::Link{"n", "value"}, graph::Link{"bent", "out"}, graph::Link{"tint", "value"},
+                                      graph::Link{"uv", "uv"}}) {
+        std::string why, error;
+        const std::optional<graph::Graph> shown = graph::viewingOutput(g, graph::NodeRegistry::builtin(), viewed, &why);
+        ASSERT_TRUE(shown) << why;
+        const auto picture = rendertest::renderer().render(generated(*shown, {}), shown->preview, settings, &error);
+        ASSERT_TRUE(picture) << error;
+        codegen::Options cut;
+        cut.root = viewed;
+        const auto alone = rendertest::renderer().render(generated(g, cut), g.preview, settings, &error);
+        ASSERT_TRUE(alone) << error;
+        EXPECT_LT(largestDifference(*picture, *alone), kSameRounding) << viewed.node << "." << viewed.output;
+        const rendertest::Parity parity = rendertest::evaluatorParity(*shown, 48);
+        EXPECT_TRUE(parity.fallback.empty()) << parity.fallback;
+        EXPECT_GT(parity.compared, 48 * 48 / 10) << "the mesh covers some of the image";
+        EXPECT_EQ(parity.differing, 0) << viewed.node << ": " << parity.differing << " of " << parity.compared << " pixels, by up to "
+                                       << parity.worst;
     }
 }
 
