@@ -410,13 +410,15 @@ void App::handleGroupAction(GroupAction action) {
     switch (action) {
         case GroupAction::None: return;
         case GroupAction::Group: {
-            if (inGroup()) {
-                m_status = "groups inside a group are not made here yet: leave the group (Tab) to group nodes";
-                return;
-            }
             std::string name, instance, error;
             std::vector<std::string> grouped;
-            graph::CommandPtr command = graph::groupNodes(m_document.graph(), types(), selected, &name, &instance, &error, &grouped);
+            const auto group = [&](const graph::Graph& scope) {
+                return graph::groupNodes(scope, scopeTypes(), selected, &name, &instance, &error, &grouped);
+            };
+            // Inside a group, the new group's instance goes among the group's nodes (every instance
+            // of the outer group gets it).
+            graph::CommandPtr command =
+                inGroup() ? graph::withinGroup(m_document.graph(), m_entered.back().group, group, &error) : group(m_document.graph());
             if (!command) {
                 m_status = "cannot group: " + error;
                 return;
@@ -428,13 +430,15 @@ void App::handleGroupAction(GroupAction action) {
             return;
         }
         case GroupAction::Ungroup: {
-            if (inGroup() || selected.size() != 1) {
-                m_status = inGroup() ? "leave the group (Tab) to ungroup an instance" : "select one group instance to ungroup it";
+            if (selected.size() != 1) {
+                m_status = "select one group instance to ungroup it";
                 return;
             }
             std::vector<std::string> added;
             std::string error;
-            graph::CommandPtr command = graph::ungroupNode(m_document.graph(), selected.front(), &added, &error);
+            const auto ungroup = [&](const graph::Graph& scope) { return graph::ungroupNode(scope, selected.front(), &added, &error); };
+            graph::CommandPtr command =
+                inGroup() ? graph::withinGroup(m_document.graph(), m_entered.back().group, ungroup, &error) : ungroup(m_document.graph());
             if (!command) {
                 m_status = "cannot ungroup: " + error;
                 return;

@@ -63,6 +63,9 @@ CommandPtr groupNodes(const Graph& graph, const NodeRegistry& registry, const st
                 upstream.pop_back();
                 const Node* u = graph.find(id);
                 if (!u || !walked.insert(id).second) continue;
+                // Grouping inside a group: what comes through its group_input stays outside.
+                const NodeDefinition* upstreamDef = types.resolve(*u);
+                if (upstreamDef && upstreamDef->groupRole == NodeDefinition::GroupRole::Input) continue;
                 if (selected.insert(id).second) pending.push_back(id);
                 for (const auto& [name, value] : u->inputs)
                     if (const Link* l = asLink(value)) upstream.push_back(l->node);
@@ -75,6 +78,7 @@ CommandPtr groupNodes(const Graph& graph, const NodeRegistry& registry, const st
         if (!n) return fail("no node \"" + id + "\" to group");
         const NodeDefinition* def = types.resolve(*n);
         if (def && def->isOutput) return fail("the output node cannot go into a group");
+        if (def && def->groupRole == NodeDefinition::GroupRole::Input) return fail("a group's group_input cannot go into a group");
     }
 
     Group group;
@@ -196,6 +200,36 @@ CommandPtr groupNodes(const Graph& graph, const NodeRegistry& registry, const st
     if (groupName) *groupName = group.name;
     if (instanceId) *instanceId = instance;
     return setNodesAndGroups("Group nodes", std::move(nodes), std::move(groups));
+}
+
+CommandPtr withinGroup(const Graph& graph, const std::string& name, const std::function<CommandPtr(const Graph& body)>& edit,
+                       std::string* error) {
+    const Group* group = graph.findGroup(name);
+    if (!group) {
+        if (error) *error = "no group \"" + name + "\"";
+        return nullptr;
+    }
+    Group local = *group;
+    makeGroupLocal(local, graph);  // its files absolute: the nodes may move to a group of the file's
+    Graph body = groupBody(graph, local);
+    // The other groups: the edit may add one (Ctrl+G), or drop one its nodes no longer use (Alt+G).
+    for (const Group& g : graph.groups)
+        if (g.name != name) body.groups.push_back(g);
+    CommandPtr command = edit(body);
+    if (!command) return nullptr;
+    command->apply(body);
+    std::vector<Group> groups;
+    for (const Group& g : graph.groups) {
+        const bool kept = g.name == name || body.findGroup(g.name) ||
+                          std::any_of(graph.nodes.begin(), graph.nodes.end(), [&](const Node& n) { return n.type == g.name; });
+        if (!kept) continue;  // dropped by the edit, and the graph's own nodes do not use it
+        groups.push_back(g.name == name ? local : body.findGroup(g.name) ? *body.findGroup(g.name) : g);
+    }
+    for (const Group& g : body.groups)
+        if (!graph.findGroup(g.name)) groups.push_back(g);  // made by the edit
+    for (Group& g : groups)
+        if (g.name == name) g.nodes = std::move(body.nodes);
+    return setNodesAndGroups(command->label() + " in " + name, graph.nodes, std::move(groups));
 }
 
 CommandPtr ungroupNode(const Graph& graph, const std::string& id, std::vector<std::string>* added, std::string* error) {

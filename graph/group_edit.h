@@ -3,6 +3,7 @@
 // its place, linked as the instance was).
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -30,6 +31,13 @@ CommandPtr groupNodes(const Graph& graph, const NodeRegistry& registry, const st
 // group_output. A group no instance uses any more is removed. Null with *error if `id` is not an
 // instance. *added gets the ids of the nodes put in the graph.
 CommandPtr ungroupNode(const Graph& graph, const std::string& id, std::vector<std::string>* added, std::string* error);
+
+// `edit` (groupNodes or ungroupNode, say) made inside group `group`: it is given the group's nodes
+// as a graph of their own that has the graph's groups, and what it does to those nodes and groups
+// becomes one command on `graph` (the group made the file's own if it was a library's). Null, with
+// the edit's *error, when the edit gives none or the group is missing.
+CommandPtr withinGroup(const Graph& graph, const std::string& group, const std::function<CommandPtr(const Graph& body)>& edit,
+                       std::string* error);
 
 // A group's interface replaced: `inputs` and `outputs` in their new order, `inputFrom[k]` and
 // `outputFrom[k]` the name port k had before ("" for a new port). Everything that named a port

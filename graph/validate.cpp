@@ -598,8 +598,12 @@ void checkGroupDepth(const Graph& graph, std::vector<Diagnostic>& out) {
     }
 }
 
-// The interface inputs of `group` that its function inputs sample (bump's height reads them).
-std::set<std::string> sampledInterfaceInputs(const Group& group, const NodeRegistry& types) {
+using SampledInputs = std::unordered_map<std::string, std::set<std::string>>;  // group -> its sampled interface inputs
+
+// The interface inputs of `group` that its function inputs sample (bump's height reads them),
+// those of the groups inside it (`nested`) included: what a nested instance's sampled input reads
+// through this group's group_input is sampled here too.
+std::set<std::string> sampledInterfaceInputs(const Group& group, const NodeRegistry& types, const SampledInputs& nested) {
     std::set<std::string> sampled;
     auto find = [&](const std::string& id) -> const Node* {
         for (const Node& n : group.nodes)
@@ -609,8 +613,10 @@ std::set<std::string> sampledInterfaceInputs(const Group& group, const NodeRegis
     for (const Node& n : group.nodes) {
         const NodeDefinition* def = types.resolve(n);
         if (!def) continue;
+        const auto inner = nested.find(n.type);
         for (const InputDef& in : def->inputs) {
-            const InputValue* v = in.isFunction() ? n.input(in.name) : nullptr;
+            const bool sampledHere = in.isFunction() || (inner != nested.end() && inner->second.count(in.name));
+            const InputValue* v = sampledHere ? n.input(in.name) : nullptr;
             const Link* link = v ? asLink(*v) : nullptr;
             if (!link) continue;
             std::vector<Link> upstream{*link};
@@ -635,20 +641,35 @@ std::set<std::string> sampledInterfaceInputs(const Group& group, const NodeRegis
 // (a bump of it is flat). Said as a warning on the instance's input.
 void checkSampledInterfaces(const Graph& graph, const NodeRegistry& types,
                             const std::unordered_map<std::string, std::string>& paths, std::vector<Diagnostic>& out) {
-    std::unordered_map<std::string, std::set<std::string>> sampled;
-    for (const Group& g : graph.groups) sampled[g.name] = sampledInterfaceInputs(g, types);
+    SampledInputs sampled;
+    // Outer groups learn from inner ones: until nothing changes (nesting is bounded, and a cycle
+    // is an error reported elsewhere, so a few rounds at most).
+    for (bool changed = true; changed;) {
+        changed = false;
+        for (const Group& g : graph.groups) {
+            std::set<std::string> now = sampledInterfaceInputs(g, types, sampled);
+            if (now.size() != sampled[g.name].size()) changed = true;
+            sampled[g.name] = std::move(now);
+        }
+    }
     auto check = [&](const std::vector<Node>& nodes, const std::string& prefix, const std::string& pathPrefix) {
         for (size_t i = 0; i < nodes.size(); ++i) {
             auto it = sampled.find(nodes[i].type);
             if (it == sampled.end()) continue;
-            for (const auto& [name, value] : nodes[i].inputs)
-                if (asLink(value) && it->second.count(name))
+            for (const auto& [name, value] : nodes[i].inputs) {
+                const Link* link = asLink(value);
+                // Through the enclosing group's group_input: said at that group's instance, if
+                // something outside links it there.
+                const auto source = std::find_if(nodes.begin(), nodes.end(), [&](const Node& n) { return link && n.id == link->node; });
+                if (source != nodes.end() && source->type == kGroupInputType) continue;
+                if (link && it->second.count(name))
                     out.push_back({Severity::Warning,
                                    "node \"" + prefix + nodes[i].id + "\" (" + nodes[i].type + "): input \"" + name +
                                        "\" is sampled by a function input inside the group, but a value linked from outside "
                                        "is the fragment's own, not the samples' (a bump of it is flat); move the nodes "
                                        "that compute it into the group",
                                    prefix + nodes[i].id, name, pathPrefix + "/nodes/" + std::to_string(i) + "/inputs/" + name, ""});
+            }
         }
     };
     check(graph.nodes, "", "");

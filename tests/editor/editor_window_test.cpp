@@ -1465,6 +1465,24 @@ TEST_F(EditorWindow, CtrlGGroupsTabEntersAndLeavesAltGUngroupsWithRealKeys) {
     EXPECT_TRUE(inner("n")->mute) << "M inside the group mutes the group's node";
     ASSERT_TRUE(x.run({"key", "ctrl+z"}));
     EXPECT_FALSE(inner("n")->mute) << "one undo step";
+    // Ctrl+G inside the group: a group of some of its nodes, the instance among them (every
+    // instance of the outer group has it); one undo step. Alt+G there ungroups it again.
+    ASSERT_TRUE(x.run(x.moveTo(*app.canvas().headerScreenPos(app.canvasContext(), "n")) + std::vector<std::string>{"click", "1"}));
+    ASSERT_TRUE(x.run({"key", "ctrl+g"}));
+    ASSERT_EQ(g.groups.size(), 2u) << app.status();
+    EXPECT_FALSE(inner("n")) << "n went into the new group";
+    EXPECT_TRUE(inner("group_2")) << "its instance is among the group's nodes";
+    EXPECT_TRUE(app.canvasContext().graph.find("group_2")) << "and on the canvas";
+    EXPECT_EQ(app.canvas().selection(), std::set<std::string>{"group_2"});
+    ASSERT_TRUE(x.run({"key", "alt+g"}));
+    EXPECT_EQ(g.groups.size(), 1u) << app.status();
+    EXPECT_TRUE(inner("n")) << "Alt+G inside put it back";
+    ASSERT_TRUE(x.run({"key", "ctrl+z"}));
+    ASSERT_TRUE(x.run({"key", "ctrl+z"}));
+    EXPECT_EQ(g.groups.size(), 1u);
+    EXPECT_TRUE(inner("n")) << "two undo steps, back to before Ctrl+G";
+    EXPECT_FALSE(g.findGroup("group_2"));
+    ASSERT_TRUE(x.settle());
     ASSERT_TRUE(x.run({"key", "Tab"}));
     ASSERT_TRUE(x.settle());
     EXPECT_FALSE(app.canvasContext().inGroup) << "Tab leaves the group";

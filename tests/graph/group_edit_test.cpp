@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "graph/group_edit.h"
+#include "graph/groups.h"
 #include "graph/json_io.h"
 #include "graph/validate.h"
 #include "tests/support/test_paths.h"
@@ -201,6 +202,54 @@ TEST(GroupEdit, WhatCannotBeGroupedOrUngroupedSaysWhy) {
     EXPECT_FALSE(groupNodes(g, NodeRegistry::builtin(), {"ghost"}, nullptr, nullptr, &error));
     EXPECT_FALSE(ungroupNode(g, "shade", nullptr, &error));
     EXPECT_NE(error.find("not a group instance"), std::string::npos) << error;
+}
+
+// Ctrl+G and Alt+G inside a group (withinGroup): the new group's instance among the group's nodes,
+// what came through group_input an input of the new group (it stays outside), one undo step; the
+// graph's own nodes untouched; ungrouping inside puts the nodes back.
+TEST(GroupEdit, GroupingAndUngroupingInsideAGroup) {
+    Graph g = example("grouped_orange.json");
+    const std::string before = serializeGraph(g);
+    const auto types = registryWithGroups(g, NodeRegistry::builtin());
+    const NodeRegistry scopeTypes = bodyRegistry(*g.findGroup("orange_skin"), *types);
+    std::string name, instance, error;
+    std::vector<std::string> grouped;
+    CommandPtr command = withinGroup(
+        g, "orange_skin",
+        [&](const Graph& body) { return groupNodes(body, scopeTypes, {"b"}, &name, &instance, &error, &grouped); }, &error);
+    ASSERT_TRUE(command) << error;
+    EXPECT_EQ(grouped, (std::vector<std::string>{"b", "n", "uv"})) << "bump's height's nodes join; group_input does not";
+    History history;
+    history.execute(g, std::move(command));
+    EXPECT_EQ(problems(g), "");
+    const Group& skin = *g.findGroup("orange_skin");
+    const Group* inner = g.findGroup(name);
+    ASSERT_TRUE(inner);
+    std::vector<std::string> ids;
+    for (const Node& n : skin.nodes) ids.push_back(n.id);
+    EXPECT_EQ(ids, (std::vector<std::string>{"in", instance, "out"}));
+    std::vector<std::string> inputs;
+    for (const GroupPort& p : inner->inputs) inputs.push_back(p.name);
+    EXPECT_EQ(inputs, (std::vector<std::string>{"scale", "strength"})) << "the skin's inputs, through its group_input";
+    ASSERT_TRUE(g.find("coarse") && g.find("fine"));
+    EXPECT_EQ(g.find("coarse")->type, "orange_skin") << "the graph's own nodes stay";
+    EXPECT_NE(serializeGraph(g).find("\"" + name + "\": {"), std::string::npos) << "saved with the file";
+
+    std::vector<std::string> added;
+    CommandPtr ungroup = withinGroup(
+        g, "orange_skin", [&](const Graph& body) { return ungroupNode(body, instance, &added, &error); }, &error);
+    ASSERT_TRUE(ungroup) << error;
+    history.execute(g, std::move(ungroup));
+    EXPECT_EQ(problems(g), "");
+    EXPECT_FALSE(g.findGroup(name)) << "no instance uses it any more";
+    EXPECT_EQ(g.findGroup("orange_skin")->nodes.size(), 5u);
+    ASSERT_TRUE(history.undo(g));
+    ASSERT_TRUE(history.undo(g));
+    EXPECT_EQ(serializeGraph(g), before) << "each one undo step";
+    EXPECT_FALSE(withinGroup(g, "nope", [&](const Graph& body) { return ungroupNode(body, "x", &added, &error); }, &error));
+    EXPECT_FALSE(withinGroup(g, "orange_skin", [&](const Graph& body) { return groupNodes(body, scopeTypes, {"in"}, &name, &instance, &error); },
+                             &error));
+    EXPECT_NE(error.find("group_input"), std::string::npos) << error;
 }
 
 }  // namespace

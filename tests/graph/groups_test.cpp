@@ -229,6 +229,38 @@ TEST(Groups, ALinkIntoAnInputThatAFunctionInputSamplesIsAWarning) {
     EXPECT_FALSE(findMessage(constants, "is sampled")) << "a constant is the same at every sample";
 }
 
+// Nested (a group made inside a group): the inner instance's input comes through the outer
+// group's group_input, which is no outside value yet; the warning is on the outer instance, where
+// a value from outside is linked into what the inner function input samples.
+TEST(Groups, ASampledInputPassedThroughAnOuterGroupIsWarnedAtTheOuterInstance) {
+    const std::string groups = R"("bumpy": {
+        "inputs": [{"name": "uv", "type": "vec2"}],
+        "outputs": [{"name": "normal", "type": "vec3"}],
+        "nodes": [{"id": "in", "type": "group_input"},
+                  {"id": "n", "type": "noise", "inputs": {"uv": {"link": "in.uv"}}},
+                  {"id": "b", "type": "bump", "inputs": {"height": {"link": "n.value"}}},
+                  {"id": "o", "type": "group_output", "inputs": {"normal": {"link": "b.normal"}}}]},
+      "outer": {
+        "inputs": [{"name": "coords", "type": "vec2"}],
+        "outputs": [{"name": "normal", "type": "vec3"}],
+        "nodes": [{"id": "in", "type": "group_input"},
+                  {"id": "x", "type": "bumpy", "inputs": {"uv": {"link": "in.coords"}}},
+                  {"id": "o", "type": "group_output", "inputs": {"normal": {"link": "x.normal"}}}]})";
+    const auto linked = problems(grouped(groups, R"({"id": "t", "type": "uv_transform"},
+        {"id": "g", "type": "outer", "inputs": {"coords": {"link": "t.uv"}}},
+        {"id": "out", "type": "output", "inputs": {"color": {"link": "g.normal"}}})"));
+    const Diagnostic* d = findMessage(linked, "is sampled by a function input");
+    ASSERT_TRUE(d) << all(linked);
+    EXPECT_EQ(d->node, "g") << d->format();
+    EXPECT_EQ(d->field, "coords");
+    size_t warnings = 0;
+    for (const Diagnostic& w : linked) warnings += w.message.find("is sampled") != std::string::npos;
+    EXPECT_EQ(warnings, 1u) << "none inside, at g/x: " << all(linked);
+    const auto constant = problems(grouped(groups, R"({"id": "g", "type": "outer", "inputs": {"coords": [0.5, 0.5]}},
+        {"id": "out", "type": "output", "inputs": {"color": {"link": "g.normal"}}})"));
+    EXPECT_FALSE(findMessage(constant, "is sampled")) << all(constant);
+}
+
 TEST(Groups, NestingDeeperThan64IsAnErrorNotADeepRecursion) {
     // g0 uses g1 uses ... g69, in an order that a search from the first group would not see whole.
     std::string groups;

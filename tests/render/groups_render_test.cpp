@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "graph/group_edit.h"
+#include "graph/groups.h"
 #include "graph/json_io.h"
 #include "tests/render/gl_fixture.h"
 #include "tests/render/graph_render.h"
@@ -53,6 +54,24 @@ TEST_F(Groups, TheGroupedOrangeRendersAsItsFlattenedForm) {
     const auto b = rendertest::renderGraph(flat, 128);
     ASSERT_TRUE(a && b);
     expectSameImage(*a, *b, 1.0f / 512.0f);
+}
+
+// A group made inside a group (Ctrl+G after Tab): the grouped orange renders as before.
+TEST_F(Groups, AGroupMadeInsideAGroupRendersTheSamePixels) {
+    graph::Graph g = loadExample("grouped_orange.json");
+    const auto before = rendertest::renderGraph(g, 96);
+    const auto types = graph::registryWithGroups(g, graph::NodeRegistry::builtin());
+    const graph::NodeRegistry scopeTypes = graph::bodyRegistry(*g.findGroup("orange_skin"), *types);
+    std::string name, instance, error;
+    graph::CommandPtr command = graph::withinGroup(
+        g, "orange_skin", [&](const graph::Graph& body) { return graph::groupNodes(body, scopeTypes, {"b", "n"}, &name, &instance, &error); },
+        &error);
+    ASSERT_TRUE(command) << error;
+    command->apply(g);
+    ASSERT_EQ(g.groups.size(), 2u);
+    const auto after = rendertest::renderGraph(g, 96);
+    ASSERT_TRUE(before && after);
+    expectSameImage(*before, *after, 1.0f / 512.0f);
 }
 
 // One instance at the bumpy orange's values is the bumpy orange, per fragment and per vertex.
