@@ -145,9 +145,17 @@ App::~App() {
 bool App::rendering() const { return m_preview->rendering() || (m_thumbnailsOn && m_thumbnails.rendering()); }
 
 CanvasContext App::canvasContext() const {
-    if (inGroup())  // no thumbnails or badges yet: those are of the graph's nodes, by id
-        return CanvasContext{m_scopeGraph, *m_scopeTypes, m_scopeTyping, m_noErrors, false,
-                             [](const std::string&) { return AtlasImage(); }, true};
+    if (inGroup()) {  // thumbnails, badges and the viewed node of the dissolved copies (refreshScope)
+        std::optional<graph::Link> viewed;
+        if (m_viewed)
+            if (auto found = m_flatToScope.find(m_viewed->node); found != m_flatToScope.end()) viewed = graph::Link{found->second, m_viewed->output};
+        return CanvasContext{m_scopeGraph, *m_scopeTypes, m_scopeTyping, m_scopeErrors, m_thumbnailsOn && m_scopeFlat.has_value(),
+                             [this](const std::string& id) {
+                                 auto found = m_scopeToFlat.find(id);
+                                 return found == m_scopeToFlat.end() ? AtlasImage() : m_thumbnails.get(found->second);
+                             },
+                             true, viewed};
+    }
     return CanvasContext{m_document.graph(), types(), m_typing, m_preview->nodeErrors(), m_thumbnailsOn,
                          [this](const std::string& id) { return m_thumbnails.get(id); }, false, m_viewed};
 }
@@ -171,18 +179,32 @@ bool App::frame(SyntheticInput* input, Screenshot* capture) {
     refreshAnalysis();
     if (m_viewed && !canView(*m_viewed)) m_viewed.reset();  // deleted, or its output gone
     m_preview->setViewed(m_viewed);
+    m_preview->setScope(inGroup() && m_scopeFlat ? &*m_scopeFlat : nullptr, m_scopeChanges);
     m_preview->setThumbnailRoots(m_thumbnailsOn);
     m_preview->update(m_document, types());
     for (const auto& [path, error] : m_preview->takeExported()) {
         if (error.empty()) m_status = "exported " + path;
         else m_error = "cannot export " + path + ":\n" + error;
     }
+    // Inside a group, the canvas names the group's nodes and the preview their dissolved copies.
+    const auto onCanvas = [this](const std::string& id) -> const std::string* {
+        if (!inGroup()) return &id;
+        auto found = m_flatToScope.find(id);
+        return found == m_flatToScope.end() ? nullptr : &found->second;
+    };
     if (m_thumbnailsOn)
         m_thumbnails.update(
-            m_document, types(),
+            previewGraph(), m_document.revision() + m_scopeChanges, m_document.generation(), types(),
             // Only what is on screen: a large graph's thumbnails come as the view reaches them.
-            [this](const std::string& id) { return m_canvas.thumbnailShown(id) && m_canvas.onScreen(id); },
+            [&](const std::string& id) {
+                const std::string* shown = onCanvas(id);
+                return shown && m_canvas.thumbnailShown(*shown) && m_canvas.onScreen(*shown);
+            },
             m_preview->thumbnailProgram(), m_preview->evaluation());
+    m_scopeErrors.clear();
+    if (inGroup())
+        for (const auto& [id, text] : m_preview->nodeErrors())
+            if (const std::string* shown = onCanvas(id)) m_scopeErrors[*shown] = text;
 
     const ImGuiViewport* viewport = ImGui::GetMainViewport();
     ImGui::SetNextWindowPos(viewport->Pos);
@@ -396,13 +418,26 @@ void App::executeInScope(graph::CommandPtr command, bool merge) {
 void App::refreshScope() {
     // An undo or a reload may take the group away: back out to what still exists.
     while (inGroup() && !m_document.graph().findGroup(m_entered.back().group)) m_entered.pop_back();
+    ++m_scopeChanges;
+    m_scopeFlat.reset();
+    m_scopeToFlat.clear();
+    m_flatToScope.clear();
     if (!inGroup()) return;
     const graph::Group& group = *m_document.graph().findGroup(m_entered.back().group);
     m_scopeGraph = graph::groupBody(m_document.graph(), group);
     m_scopeTypes = std::make_unique<graph::NodeRegistry>(graph::bodyRegistry(group, types()));
     m_scopeTyping = {};
     graph::validateGraph(m_scopeGraph, *m_scopeTypes, &m_scopeTyping, false);  // its problems are listed with the graph's
+    // The material with the entered instances dissolved: what the preview draws meanwhile, so that
+    // the group's nodes (as the instance entered through sees them) get thumbnails and badges.
+    std::vector<std::string> path;
+    for (const EnteredGroup& entered : m_entered) path.push_back(entered.instance);
+    std::string why;
+    m_scopeFlat = graph::dissolvedAlong(m_document.graph(), path, &m_scopeToFlat, &why);
+    for (const auto& [inner, flat] : m_scopeToFlat) m_flatToScope[flat] = inner;
 }
+
+const graph::Graph& App::previewGraph() const { return inGroup() && m_scopeFlat ? *m_scopeFlat : m_document.graph(); }
 
 void App::handleGroupAction(GroupAction action) {
     const std::set<std::string>& selection = m_canvas.selection();
@@ -542,23 +577,29 @@ void App::saveGroupToLibrary(const std::filesystem::path& folder) {
 }
 
 bool App::canView(const graph::Link& output) const {
-    const graph::Node* node = m_document.graph().find(output.node);
+    const graph::Node* node = previewGraph().find(output.node);
     const graph::NodeDefinition* def = node ? types().resolve(*node) : nullptr;
     return def && def->outputIndex(output.output) >= 0;
 }
 
 void App::handleViewRequest(const ViewRequest& request) {
-    if (inGroup()) {
-        m_status = "leave the group (Tab) to show a node's output: inside it, a node is every instance's";
-        return;
-    }
     if (!request.output) {
         if (m_viewed) m_status = "the preview shows the material";
         m_viewed.reset();
         return;
     }
-    if (!canView(*request.output)) return;
-    m_viewed = request.output;
+    graph::Link output = *request.output;
+    if (inGroup()) {  // the node as the instance entered through computes it
+        auto found = m_scopeToFlat.find(output.node);
+        if (found == m_scopeToFlat.end()) {
+            m_status = m_scopeFlat ? "the group's boundary nodes have no value of their own to show"
+                                   : "a muted instance on the way in: the group's nodes are not what the preview draws";
+            return;
+        }
+        output.node = found->second;
+    }
+    if (!canView(output)) return;
+    m_viewed = output;
     m_status = "the preview shows " + m_viewed->node + "." + m_viewed->output + " (Ctrl+Shift+click the output node for the material)";
 }
 

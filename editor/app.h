@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <functional>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -134,7 +135,6 @@ private:
     std::unique_ptr<graph::NodeRegistry> m_scopeTypes;
     graph::GraphTyping m_scopeTyping;
     GroupInterfaceEditor m_groupInterface;
-    const std::map<std::string, std::string> m_noErrors;
     bool inGroup() const { return !m_entered.empty(); }
     // What the canvas, inspector and palette show and edit: the document's graph or the group's nodes.
     const graph::Graph& scopeGraph() const { return inGroup() ? m_scopeGraph : m_document.graph(); }
@@ -142,6 +142,15 @@ private:
     // Runs an edit of the scope: inside a group, on the group's nodes (every instance changes).
     void executeInScope(graph::CommandPtr command, bool merge = false);
     void refreshScope();
+    // Inside a group: the document with the entered instances dissolved (the same material), which
+    // the preview and thumbnails draw; the group's node ids to their ids in it, and back. Changed
+    // together, counted by m_scopeChanges.
+    std::optional<graph::Graph> m_scopeFlat;
+    std::map<std::string, std::string> m_scopeToFlat, m_flatToScope;
+    std::map<std::string, std::string> m_scopeErrors;  // the preview's badges, by the group's ids
+    unsigned long long m_scopeChanges = 0;
+    // What the preview draws: the document, or inside a group m_scopeFlat (when it could be made).
+    const graph::Graph& previewGraph() const;
     void handleGroupAction(GroupAction action);
     // Ctrl+Shift+click: the node output the main preview shows instead of the material, kept
     // while that output exists (the editor's view, not saved, forgotten with the document).

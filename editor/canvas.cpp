@@ -22,6 +22,12 @@ namespace editor {
 
 namespace {
 
+// Whether a node of this kind has a thumbnail: it has outputs of its own (a group_input's are the
+// instance's inputs, pictured where they come from).
+bool hasPicture(const graph::NodeDefinition* def) {
+    return def && !def->outputs.empty() && def->groupRole != graph::NodeDefinition::GroupRole::Input;
+}
+
 ImVec2 add(ImVec2 a, ImVec2 b) { return ImVec2(a.x + b.x, a.y + b.y); }
 float distanceSq(ImVec2 a, ImVec2 b) { return (a.x - b.x) * (a.x - b.x) + (a.y - b.y) * (a.y - b.y); }
 
@@ -80,7 +86,7 @@ void Canvas::layoutAll(const CanvasContext& context, Layouts& layouts) const {
     layouts.defs.resize(nodes.size());
     for (size_t i = 0; i < nodes.size(); ++i) {
         const graph::NodeDefinition* def = context.registry.resolve(nodes[i]);
-        const bool thumbnail = context.thumbnails && def && !def->outputs.empty() && thumbnailShown(nodes[i].id);
+        const bool thumbnail = context.thumbnails && hasPicture(def) && thumbnailShown(nodes[i].id);
         layoutNode(nodes[i], def, thumbnail, layouts.nodes[i], !m_collapsed.empty() && m_collapsed.count(nodes[i].id) > 0);
         layouts.defs[i] = def;
     }
@@ -948,7 +954,7 @@ bool Canvas::drawNode(const CanvasContext& context, const Layouts& layouts, size
     draw->PopClipRect();
     draw->AddRect(min, max, selected ? IM_COL32(255, 170, 60, 255) : IM_COL32(20, 20, 20, 255), rounding, 0, selected ? 2.5f : 1.0f);
 
-    if (def && !def->outputs.empty()) {
+    if (hasPicture(def)) {
         // The thumbnail toggle: a small square, filled when the thumbnail shows.
         const ImVec2 tmin = m_view.gridToScreen(layout.toggleMin), tmax = m_view.gridToScreen(layout.toggleMax);
         if (layout.hasThumbnail()) draw->AddRectFilled(tmin, tmax, IM_COL32(255, 255, 255, 140), 2.0f);

@@ -50,19 +50,22 @@ void PreviewPanel::update(const Document& document, const graph::NodeRegistry& r
     const auto sameLink = [](const std::optional<graph::Link>& a, const std::optional<graph::Link>& b) {
         return a.has_value() == b.has_value() && (!a || (a->node == b->node && a->output == b->output));
     };
-    if (document.revision() == m_programRevision && m_thumbnailRoots == m_programThumbnailRoots && sameLink(m_viewed, m_programViewed))
+    if (document.revision() == m_programRevision && m_thumbnailRoots == m_programThumbnailRoots && sameLink(m_viewed, m_programViewed) &&
+        m_scopeKey == m_programScopeKey)
         return;
     m_programRevision = document.revision();
     m_programThumbnailRoots = m_thumbnailRoots;
     m_programViewed = m_viewed;
+    m_programScopeKey = m_scopeKey;
+    const graph::Graph& source = m_scope ? *m_scope : document.graph();
     // A viewed node output (Ctrl+Shift+click) is the graph with its output node showing it: the
     // compiled program, the evaluator and the thumbnails' roots all draw that graph.
     std::optional<graph::Graph> viewing;
     std::string notViewable;
-    if (m_viewed) viewing = graph::viewingOutput(document.graph(), registry, *m_viewed, &notViewable);
+    if (m_viewed) viewing = graph::viewingOutput(source, registry, *m_viewed, &notViewable);
     if (viewing) m_viewedGraph = std::move(*viewing);
     else m_programViewed.reset();
-    const graph::Graph& graph = m_programViewed ? m_viewedGraph : document.graph();
+    const graph::Graph& graph = m_programViewed ? m_viewedGraph : source;
     // Two programs, each compared with its own last version (so that a value edit stays a value
     // edit): the graph's own, and the one with every node as a root that the thumbnails share.
     const LiveProgram::Change plain = m_plain.update(graph, registry);
@@ -117,7 +120,7 @@ void PreviewPanel::update(const Document& document, const graph::NodeRegistry& r
     }
     m_glslang = m_programGlslang;
     if (live().ok()) {
-        const std::vector<graph::Diagnostic> detached = checkDetachedCustomCode(document.graph(), registry);
+        const std::vector<graph::Diagnostic> detached = checkDetachedCustomCode(source, registry);
         m_glslang.insert(m_glslang.end(), detached.begin(), detached.end());
     }
     if (!live().ok()) {

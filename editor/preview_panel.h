@@ -38,6 +38,13 @@ public:
     void setThumbnailRoots(bool on) { m_thumbnailRoots = on; }
     // Shows this node output instead of the material (graph/view_output.h), or the material.
     void setViewed(const std::optional<graph::Link>& output) { m_viewed = output; }
+    // Draws `graph` (the same material: the document with the entered group instances dissolved,
+    // so that the group's nodes have thumbnails) in the document's place, or the document when
+    // null; `key` changes whenever that graph does. It must live until the next call.
+    void setScope(const graph::Graph* graph, unsigned long long key) {
+        m_scope = graph;
+        m_scopeKey = graph ? key : 0;
+    }
     // The program the preview draws, when it has the thumbnails' roots; else null.
     const codegen::Program* thumbnailProgram() const {
         return m_usingShared && m_shared.ok() ? &m_shared.program() : nullptr;
@@ -89,6 +96,8 @@ private:
     LiveProgram m_shared;  // with every node a root too (thumbnail_plan.h)
     bool m_thumbnailRoots = false;
     std::optional<graph::Link> m_viewed;
+    const graph::Graph* m_scope = nullptr;
+    unsigned long long m_scopeKey = 0, m_programScopeKey = 0;
     std::optional<graph::Link> m_programViewed;  // m_viewed when the programs were made
     graph::Graph m_viewedGraph;                  // the document's graph showing it
     bool m_programThumbnailRoots = false;  // m_thumbnailRoots when the programs were made

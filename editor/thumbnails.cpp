@@ -19,13 +19,13 @@ void Thumbnails::erase(std::map<std::string, Entry>::iterator entry) {
     m_entries.erase(entry);
 }
 
-void Thumbnails::update(const Document& document, const graph::NodeRegistry& registry,
-                        const std::function<bool(const std::string&)>& wanted, const codegen::Program* preview,
-                        std::shared_ptr<const codegen::PassPlan> evaluation) {
+void Thumbnails::update(const graph::Graph& graph, unsigned long long revision, unsigned long long generation,
+                        const graph::NodeRegistry& registry, const std::function<bool(const std::string&)>& wanted,
+                        const codegen::Program* preview, std::shared_ptr<const codegen::PassPlan> evaluation) {
     // Thumbnails belong to a document, not to an id: a newly opened graph with a node of the same
     // id briefly showed the previous graph's picture.
-    if (document.generation() != m_generation) {
-        m_generation = document.generation();
+    if (generation != m_generation) {
+        m_generation = generation;
         m_worker.cancel(RenderKind::Thumbnail);
         while (!m_entries.empty()) erase(m_entries.begin());
         m_staleBefore = m_lastPosted + 1;
@@ -48,7 +48,6 @@ void Thumbnails::update(const Document& document, const graph::NodeRegistry& reg
     for (const auto& [id, entry] : m_entries)
         if (orphaned(entry)) m_revision = ~0ull;
 
-    const graph::Graph& graph = document.graph();
     // Nodes whose thumbnail was switched on (or off) count as a change too.
     std::vector<std::string> ids;
     std::string shown;
@@ -57,8 +56,8 @@ void Thumbnails::update(const Document& document, const graph::NodeRegistry& reg
             ids.push_back(node.id);
             shown += node.id + '\n';
         }
-    if (document.revision() == m_revision && shown == m_shown) return;
-    m_revision = document.revision();
+    if (revision == m_revision && shown == m_shown) return;
+    m_revision = revision;
     m_shown = std::move(shown);
     // Entries stay while their node exists, on screen or not: a node scrolled back into view shows
     // its picture at once, and is redrawn only if its key changed meanwhile.

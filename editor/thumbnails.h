@@ -30,7 +30,15 @@ public:
     // not built yet.
     void update(const Document& document, const graph::NodeRegistry& registry,
                 const std::function<bool(const std::string&)>& wanted, const codegen::Program* preview,
-                std::shared_ptr<const codegen::PassPlan> evaluation = nullptr);
+                std::shared_ptr<const codegen::PassPlan> evaluation = nullptr) {
+        update(document.graph(), document.revision(), document.generation(), registry, wanted, preview, std::move(evaluation));
+    }
+    // The same for a graph the preview shows in the document's place (inside a group, the
+    // document with the entered instances dissolved): `revision` changes whenever it does, and
+    // `generation` is the document's.
+    void update(const graph::Graph& graph, unsigned long long revision, unsigned long long generation,
+                const graph::NodeRegistry& registry, const std::function<bool(const std::string&)>& wanted,
+                const codegen::Program* preview, std::shared_ptr<const codegen::PassPlan> evaluation);
     // The node's thumbnail, or none if it has none yet (or its cut graph does not compile).
     AtlasImage get(const std::string& node) const;
     // Thumbnails asked for and not received yet.

@@ -202,6 +202,38 @@ CommandPtr groupNodes(const Graph& graph, const NodeRegistry& registry, const st
     return setNodesAndGroups("Group nodes", std::move(nodes), std::move(groups));
 }
 
+std::optional<Graph> dissolvedAlong(const Graph& graph, const std::vector<std::string>& path,
+                                    std::map<std::string, std::string>* inner, std::string* error) {
+    Graph flat = graph;
+    for (Group& group : flat.groups) makeGroupLocal(group, flat);  // the files' paths, absolute
+    std::map<std::string, std::string> ids;  // the current level's node ids -> ids in `flat`
+    for (const Node& n : flat.nodes) ids[n.id] = n.id;
+    for (const std::string& step : path) {
+        const auto at = ids.find(step);
+        const Node* instance = at == ids.end() ? nullptr : flat.find(at->second);
+        const Group* group = instance ? flat.findGroup(instance->type) : nullptr;
+        if (!group) {
+            if (error) *error = "no group instance \"" + step + "\" on the path";
+            return std::nullopt;
+        }
+        if (instance->mute) {
+            if (error) *error = "group instance \"" + step + "\" is muted";
+            return std::nullopt;
+        }
+        std::vector<std::string> innerIds;  // in the order ungroupNode() adds them
+        for (const Node& n : group->nodes)
+            if (n.type != kGroupInputType && n.type != kGroupOutputType) innerIds.push_back(n.id);
+        std::vector<std::string> added;
+        CommandPtr ungroup = ungroupNode(flat, instance->id, &added, error);
+        if (!ungroup || added.size() != innerIds.size()) return std::nullopt;
+        ungroup->apply(flat);
+        ids.clear();
+        for (size_t k = 0; k < added.size(); ++k) ids[innerIds[k]] = added[k];
+    }
+    if (inner) *inner = std::move(ids);
+    return flat;
+}
+
 CommandPtr withinGroup(const Graph& graph, const std::string& name, const std::function<CommandPtr(const Graph& body)>& edit,
                        std::string* error) {
     const Group* group = graph.findGroup(name);

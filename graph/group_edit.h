@@ -4,6 +4,8 @@
 #pragma once
 
 #include <functional>
+#include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -38,6 +40,14 @@ CommandPtr ungroupNode(const Graph& graph, const std::string& id, std::vector<st
 // the edit's *error, when the edit gives none or the group is missing.
 CommandPtr withinGroup(const Graph& graph, const std::string& group, const std::function<CommandPtr(const Graph& body)>& edit,
                        std::string* error);
+
+// The graph with the instances along `path` dissolved in turn (path[0] a node of the graph,
+// path[k] a node of path[k-1]'s group): the same material, with the innermost group's nodes as
+// nodes of the graph (how the editor shows their thumbnails while inside that group). *inner gets
+// each of those nodes' ids (the boundary's aside) -> its id in the result. Null, with *error, if an
+// instance on the path is missing or muted (a muted instance passes an input on instead).
+std::optional<Graph> dissolvedAlong(const Graph& graph, const std::vector<std::string>& path,
+                                    std::map<std::string, std::string>* inner, std::string* error);
 
 // A group's interface replaced: `inputs` and `outputs` in their new order, `inputFrom[k]` and
 // `outputFrom[k]` the name port k had before ("" for a new port). Everything that named a port

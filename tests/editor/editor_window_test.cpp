@@ -1454,6 +1454,21 @@ TEST_F(EditorWindow, CtrlGGroupsTabEntersAndLeavesAltGUngroupsWithRealKeys) {
     app.frame(nullptr, &shot);
     std::string error;
     ASSERT_TRUE(editor::writeScreenshotPng(std::string(EDITOR_TEST_OUTPUT_DIR) + "/inside_group.png", shot, &error)) << error;
+    // Inside, the group's nodes have thumbnails (of the instance entered through) and
+    // Ctrl+Shift+click shows one's output in the preview; leaving the group shows the material.
+    EXPECT_TRUE(app.canvasContext().thumbnails);
+    EXPECT_TRUE(app.canvasContext().thumbnail("n")) << "the noise inside has its picture";
+    EXPECT_TRUE(app.canvasContext().thumbnail("bump"));
+    EXPECT_FALSE(app.canvasContext().thumbnail("group_input")) << "the boundary has none";
+    ASSERT_TRUE(x.run(x.moveTo(*app.canvas().headerScreenPos(app.canvasContext(), "n")) +
+                      std::vector<std::string>{"keydown", "ctrl", "keydown", "shift", "click", "1", "keyup", "shift", "keyup", "ctrl"}));
+    ASSERT_TRUE(app.viewed()) << app.status();
+    ASSERT_TRUE(x.settle());
+    EXPECT_TRUE(editor::probe::drawnThisFrame("preview/viewed"));
+    EXPECT_TRUE(editor::probe::drawnThisFrame("canvas/viewed/n")) << "ringed on the group's canvas";
+    ASSERT_TRUE(x.run(x.moveTo(*app.canvas().headerScreenPos(app.canvasContext(), "group_output")) +
+                      std::vector<std::string>{"keydown", "ctrl", "keydown", "shift", "click", "1", "keyup", "shift", "keyup", "ctrl"}));
+    EXPECT_FALSE(app.viewed()) << "the group's output node: the material again";
     ASSERT_TRUE(x.run(x.moveTo(*app.canvas().headerScreenPos(app.canvasContext(), "n")) + std::vector<std::string>{"click", "1"}));
     ASSERT_TRUE(x.run({"key", "m"}));
     auto inner = [&](const std::string& id) -> const graph::Node* {

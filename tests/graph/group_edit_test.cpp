@@ -252,4 +252,38 @@ TEST(GroupEdit, GroupingAndUngroupingInsideAGroup) {
     EXPECT_NE(error.find("group_input"), std::string::npos) << error;
 }
 
+// What the editor previews inside a group: the instances along the path dissolved, each of the
+// innermost group's nodes mapped to its copy; a missing or muted instance on the path refused.
+TEST(GroupEdit, DissolvedAlongAPathMapsTheInnermostGroupsNodes) {
+    Graph g = example("grouped_orange.json");
+    std::map<std::string, std::string> inner;
+    std::string error;
+    const std::optional<Graph> flat = dissolvedAlong(g, {"fine"}, &inner, &error);
+    ASSERT_TRUE(flat) << error;
+    EXPECT_EQ(problems(*flat), "");
+    EXPECT_EQ(inner.size(), 3u) << "uv, n and b; not the boundary";
+    for (const auto& [id, copy] : inner) EXPECT_TRUE(flat->find(copy)) << id << " -> " << copy;
+    EXPECT_FALSE(flat->find("fine")) << "the instance is dissolved";
+    ASSERT_TRUE(flat->find("coarse")) << "the other instance stays";
+    EXPECT_EQ(asConstant(*flat->find(inner.at("n"))->input("scale"))->v[0], 60.0) << "with this instance's values";
+    // Nested: into a group made inside orange_skin, through the coarse instance.
+    const auto types = registryWithGroups(g, NodeRegistry::builtin());
+    const NodeRegistry scopeTypes = bodyRegistry(*g.findGroup("orange_skin"), *types);
+    std::string name, instance;
+    CommandPtr command = withinGroup(
+        g, "orange_skin", [&](const Graph& body) { return groupNodes(body, scopeTypes, {"n"}, &name, &instance, &error); }, &error);
+    ASSERT_TRUE(command) << error;
+    command->apply(g);
+    const std::optional<Graph> deep = dissolvedAlong(g, {"coarse", instance}, &inner, &error);
+    ASSERT_TRUE(deep) << error;
+    ASSERT_EQ(inner.count("n"), 1u);
+    EXPECT_EQ(asConstant(*deep->find(inner.at("n"))->input("scale"))->v[0], 8.0) << "coarse's scale, through two boundaries";
+    EXPECT_EQ(problems(*deep), "");
+    EXPECT_FALSE(dissolvedAlong(g, {"nope"}, &inner, &error));
+    EXPECT_NE(error.find("\"nope\""), std::string::npos);
+    g.find("coarse")->mute = true;
+    EXPECT_FALSE(dissolvedAlong(g, {"coarse"}, &inner, &error));
+    EXPECT_NE(error.find("muted"), std::string::npos);
+}
+
 }  // namespace
