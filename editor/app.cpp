@@ -59,6 +59,8 @@ void closeMenuOnEscape() {
 // that followed (Ctrl+S typed into a field). The dialogs keep theirs.
 constexpr ImGuiWindowFlags kNoTabbing = ImGuiWindowFlags_NoNavInputs;
 
+const ImVec4 kLibraryEntryColour(0.55f, 0.85f, 0.75f, 1.0f);  // palette entries from a node library
+
 constexpr const char* kShortcuts[][2] = {
     {"Shift+A, Tab", "add a node (search at the cursor; the node is grabbed once placed); Tab on a group instance enters it"},
     {"click, drag a palette entry", "place the node in view clear of the others; where it is dropped"},
@@ -294,7 +296,11 @@ void App::drawPalette() {
             ImGui::PopStyleColor();
         }
         if (!open) continue;
+        // A library's entries in its colour: where a studio's own nodes are (the tooltip names the file).
+        const bool fromLibrary = !librarySourceOf(def->type).empty();
+        if (fromLibrary) ImGui::PushStyleColor(ImGuiCol_Text, kLibraryEntryColour);
         if (ImGui::Selectable(def->type.c_str())) addNodeAtCentre(*def);
+        if (fromLibrary) ImGui::PopStyleColor();
         probe::recordItem("palette/" + def->type);
         // Dragged onto the canvas, the node goes where it is dropped (Canvas::draw takes it).
         if (ImGui::BeginDragDropSource()) {
@@ -306,6 +312,11 @@ void App::drawPalette() {
             if (!def->doc.empty() || !from.empty())
                 ImGui::SetTooltip("%s%s%s", def->doc.c_str(), !def->doc.empty() && !from.empty() ? "\n" : "", from.empty() ? "" : ("from " + from).c_str());
         }
+    }
+    if (!m_library->searchPath.empty() || !m_library->groups.empty()) {
+        ImGui::Separator();
+        ImGui::TextColored(kLibraryEntryColour, "%zu library types", m_library->groups.size() + m_library->nodeFiles.size());
+        if (ImGui::IsItemHovered()) ImGui::SetTooltip("from %s\n(Edit > Preferences)", m_library->describeSearchPath().c_str());
     }
     ImGui::EndChild();
 }
