@@ -75,6 +75,29 @@ TEST(Cli, ValidateGoodAndBad) {
     EXPECT_NE(m.output.find("malformed.json:5:"), std::string::npos) << m.output;
 }
 
+// Each bad case of groups and libraries (issue 11): exit 1, the file, the instance or group, the field.
+TEST(Cli, ValidateNamesEachGroupProblemWithItsFileInstanceAndField) {
+    struct Case {
+        const char* file;
+        std::vector<std::string> said;
+    };
+    const std::vector<Case> cases = {
+        {"group_uses_itself.json", {"group \"a\" uses itself: \"a\" -> \"b\" -> \"a\"", "[at /groups/a/nodes]"}},
+        {"group_unknown_port.json", {"node \"g\" (grp): unknown input \"b\"", "[at /nodes/0/inputs/b]", "unknown output \"w\" of node \"g\""}},
+        {"group_builtin_name.json", {"group \"noise\" has the name of a built-in node type", "[at /groups/noise]"}},
+        {"group_type_mismatch.json", {"in group \"grp\" (at \"g\"): node \"o\" (group_output): input \"v\" expects float, got vec3",
+                                      "[at /groups/grp/nodes/1/inputs/v/link]"}},
+        {"group_no_output.json", {"in group \"grp\" (at \"g\"): the group has no group_output node", "[at /groups/grp/nodes]"}},
+        {"group_missing_library.json", {"unknown node type \"studio_marble\"", "library search path: " + example("library"), "[at /nodes/0/type]"}},
+    };
+    for (const Case& c : cases) {
+        CliRun r = run("validate --library " + example("library") + " " + bad(c.file));
+        EXPECT_EQ(r.code, 1) << c.file << "\n" << r.output;
+        EXPECT_NE(r.output.find(bad(c.file) + ":"), std::string::npos) << "names the file: " << r.output;
+        for (const std::string& text : c.said) EXPECT_NE(r.output.find(text), std::string::npos) << c.file << ": " << text << "\n" << r.output;
+    }
+}
+
 TEST(Cli, MissingFileIsInvalidInput) {
     CliRun r = run("validate /no/such/graph.json");
     EXPECT_EQ(r.code, 1);
