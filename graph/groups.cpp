@@ -113,9 +113,8 @@ std::unordered_map<std::string, std::string> groupPaths(const Graph& graph) {
     return paths;
 }
 
-void makeGroupLocal(Group& group, const Graph& graph) {
-    if (group.library.empty()) return;
-    const Graph body = groupBody(graph, group);  // its files resolve beside the library file
+void makeFilesAbsolute(Group& group, const Graph& graph) {
+    const Graph body = groupBody(graph, group);  // a library group's files resolve beside its library file
     for (Node& n : group.nodes) {
         const NodeDefinition* def = NodeRegistry::builtin().find(n.type);
         if (!def) continue;
@@ -126,6 +125,11 @@ void makeGroupLocal(Group& group, const Graph& graph) {
             n.setSetting(s.name, std::filesystem::absolute(resolvePath(body, value->get<std::string>()), ec).lexically_normal().generic_string());
         }
     }
+}
+
+void makeGroupLocal(Group& group, const Graph& graph) {
+    if (group.library.empty()) return;
+    makeFilesAbsolute(group, graph);
     group.library.clear();
 }
 

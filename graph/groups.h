@@ -38,6 +38,9 @@ Graph groupBody(const Graph& graph, const Group& group);
 // it are named. A group that no instance reaches is named by its own name.
 std::unordered_map<std::string, std::string> groupPaths(const Graph& graph);
 
+// Its nodes' file settings made absolute: resolved beside its library file, or the graph's folder.
+void makeFilesAbsolute(Group& group, const Graph& graph);
+
 // Makes a library group the file's own (an edit in it, which the file then saves): no library,
 // and its relative file settings (textures beside the library file) made absolute.
 void makeGroupLocal(Group& group, const Graph& graph);

@@ -88,20 +88,10 @@ void dropBrokenGroups(Library& library) {
     }
 }
 
-// `group` with its nodes' file settings absolute (resolved beside its library file, or the graph's
-// folder) and no library: how two copies of a group are compared and how one is saved elsewhere.
+// `group` with its nodes' file settings absolute and no library: how two copies of a group are
+// compared and how one is saved elsewhere.
 Group withAbsoluteFiles(Group group, const Graph& graph) {
-    const Graph body = groupBody(graph, group);
-    for (Node& n : group.nodes) {
-        const NodeDefinition* def = NodeRegistry::builtin().find(n.type);
-        if (!def) continue;
-        for (const SettingDef& s : def->settings) {
-            const Json* value = n.setting(s.name);
-            if (s.kind != SettingDef::Kind::File || !value || !value->is_string() || value->get<std::string>().empty()) continue;
-            std::error_code ec;
-            n.setSetting(s.name, fs::absolute(resolvePath(body, value->get<std::string>()), ec).lexically_normal().generic_string());
-        }
-    }
+    makeFilesAbsolute(group, graph);
     group.library.clear();
     return group;
 }

@@ -5,17 +5,14 @@
 
 #include "graph/dissolve.h"
 #include "graph/json_io.h"
+#include "tests/support/graph_text.h"
 #include "graph/validate.h"
 
 namespace {
 
 using namespace graph;
 
-Graph parse(const std::string& nodes) {
-    LoadResult r = parseGraph(R"({"format": "shadegraph", "version": 1, "nodes": [)" + nodes + "]}");
-    EXPECT_TRUE(r.ok());
-    return r.graph;
-}
+Graph parse(const std::string& nodes) { return testing_support::graphOfNodes(nodes); }
 
 CommandPtr dissolve(const Graph& g, const std::vector<std::string>& ids, std::string* error = nullptr) {
     GraphTyping typing;
@@ -23,10 +20,7 @@ CommandPtr dissolve(const Graph& g, const std::vector<std::string>& ids, std::st
     return dissolveNodes(g, typing, ids, error);
 }
 
-const Link* linkOf(const Graph& g, const std::string& node, const std::string& input) {
-    const InputValue* v = g.find(node) ? g.find(node)->input(input) : nullptr;
-    return v ? asLink(*v) : nullptr;
-}
+using testing_support::linkOf;
 
 const char* kChain = R"(
     {"id": "c", "type": "checker"},

@@ -4,6 +4,7 @@
 
 #include "codegen/codegen.h"
 #include "graph/json_io.h"
+#include "tests/support/graph_text.h"
 #include "graph/reroute.h"
 #include "graph/validate.h"
 
@@ -11,16 +12,9 @@ namespace {
 
 using namespace graph;
 
-Graph parse(const std::string& nodes) {
-    LoadResult r = parseGraph(R"({"format": "shadegraph", "version": 1, "nodes": [)" + nodes + "]}");
-    EXPECT_TRUE(r.ok());
-    return r.graph;
-}
+Graph parse(const std::string& nodes) { return testing_support::graphOfNodes(nodes); }
 
-const Link* linkOf(const Graph& g, const std::string& node, const std::string& input) {
-    const InputValue* v = g.find(node) ? g.find(node)->input(input) : nullptr;
-    return v ? asLink(*v) : nullptr;
-}
+using testing_support::linkOf;
 
 const char* kFanOut = R"(
     {"id": "c", "type": "checker"},

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "graph/json_io.h"
+#include "tests/support/graph_text.h"
 #include "graph/validate.h"
 #include "graph/view_output.h"
 
@@ -10,11 +11,7 @@ namespace {
 
 using namespace graph;
 
-Graph parse(const std::string& nodes) {
-    LoadResult r = parseGraph(R"({"format": "shadegraph", "version": 1, "nodes": [)" + nodes + "]}");
-    EXPECT_TRUE(r.ok());
-    return r.graph;
-}
+Graph parse(const std::string& nodes) { return testing_support::graphOfNodes(nodes); }
 
 const char* kGlass = R"(
     {"id": "n", "type": "noise"},
