@@ -240,7 +240,7 @@ bool App::frame(SyntheticInput* input, Screenshot* capture) {
     ImGui::End();
     drawHelp();
     std::string error;
-    if (m_preferencesWindow.draw(&m_preferencesOpen, m_preferences, librarySources(), *m_library, &error)) {
+    if (m_preferencesOpen && m_preferencesWindow.draw(&m_preferencesOpen, m_preferences, librarySources(), *m_library, &error)) {
         reloadLibrary();
         m_status = "node library folders: " + m_library->describeSearchPath();
     }

@@ -47,10 +47,7 @@ void dropTrailers(std::vector<graph::Diagnostic>& diagnostics) {
 
 void PreviewPanel::update(const Document& document, const graph::NodeRegistry& registry) {
     for (const RenderResult& result : m_worker.take(RenderKind::Preview)) receive(result);
-    const auto sameLink = [](const std::optional<graph::Link>& a, const std::optional<graph::Link>& b) {
-        return a.has_value() == b.has_value() && (!a || (a->node == b->node && a->output == b->output));
-    };
-    if (document.revision() == m_programRevision && m_thumbnailRoots == m_programThumbnailRoots && sameLink(m_viewed, m_programViewed) &&
+    if (document.revision() == m_programRevision && m_thumbnailRoots == m_programThumbnailRoots && m_viewed == m_programViewed &&
         m_scopeKey == m_programScopeKey)
         return;
     m_programRevision = document.revision();
