@@ -39,6 +39,7 @@ add_library(shadegraph_editor_lib STATIC
   thumbnails.cpp
   wake.cpp
   window.cpp
+  worker_context.cpp
 )
 target_include_directories(shadegraph_editor_lib PUBLIC ${PROJECT_SOURCE_DIR} /usr/include/imgui/backends)
 # imgui.pc names libstb only under Requires; the font rasteriser and stb_image_write live there.

@@ -114,14 +114,8 @@ App::App(Window& window, AppOptions options)
       m_document(starterGraph()),
       m_recent(m_options.configDir),
       m_recovery(m_options.configDir, m_options.autosaveSeconds),
-      m_renderContext(m_window.createOffscreenContext(&m_renderContextError)),
-      m_worker([this](bool enter, std::string* error) {
-          if (!m_renderContext) {
-              if (error) *error = m_renderContextError;
-              return false;
-          }
-          return m_renderContext->makeCurrent(enter, error);
-      }),
+      m_workerContext(m_window),
+      m_worker([this](bool enter, std::string* error) { return m_workerContext.enter(enter, error); }),
       m_preview(std::make_unique<PreviewPanel>(m_worker)),
       m_thumbnails(m_worker) {
     // Every document gets the libraries' groups; the starter graph made above did not yet.

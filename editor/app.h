@@ -28,6 +28,7 @@
 #include "editor/render_worker.h"
 #include "editor/thumbnails.h"
 #include "editor/window.h"
+#include "editor/worker_context.h"
 
 namespace editor {
 
@@ -166,8 +167,7 @@ private:
     FileWatch m_watch;
 
     // Renders happen on the worker's thread and context; the panels below post to it.
-    std::string m_renderContextError;
-    std::unique_ptr<OffscreenContext> m_renderContext;
+    WorkerContext m_workerContext;
     RenderWorker m_worker;
 
     Canvas m_canvas;

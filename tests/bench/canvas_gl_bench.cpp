@@ -3,10 +3,17 @@
 // view pans so that no frame looks like the one before. 200, 1,000 and 10,000 nodes, framed as the
 // editor frames a graph it opens. The render worker meanwhile draws the thumbnails that come on
 // screen, on the other core, as it would for a user. Reports and never fails.
+//
+// EditFrames (issue 10's "no UI frame blocked"): the same editor on every example and on grids of
+// 200 and 1,000 nodes, a topology edit (the node feeding the output muted, then unmuted by undo)
+// and every frame until the preview and the thumbnails show it, timed: the worst frame is what a
+// user feels as a stall.
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <time.h>
 #include <unistd.h>
@@ -16,8 +23,10 @@
 
 #include "editor/app.h"
 #include "editor/window.h"
+#include "graph/commands.h"
 #include "graph/json_io.h"
 #include "tests/bench/graph_factory.h"
+#include "tests/support/test_paths.h"
 #include "window_driver.h"
 
 namespace {
@@ -91,10 +100,91 @@ void CanvasFrameGl(benchmark::State& state) {
 }
 BENCHMARK(CanvasFrameGl)->Arg(3)->Arg(200)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond)->Iterations(120)->UseRealTime();
 
+// The node linked into the output node's first linked input: the edit that changes the picture.
+std::string nodeFeedingTheOutput(const graph::Graph& graph) {
+    for (const graph::Node& n : graph.nodes) {
+        if (n.type != "output") continue;
+        for (const auto& [name, value] : n.inputs)
+            if (const graph::Link* link = graph::asLink(value)) return link->node;
+    }
+    return "";
+}
+
+// Opens `file` in the real editor, waits for its pictures, then `steps` times mutes the node feeding
+// the output (or undoes that) and runs frames until the preview and the thumbnails are current.
+void runEdits(benchmark::State& state, const fs::path& file, int steps) {
+    const fs::path dir = fs::temp_directory_path() / ("shadegraph_edit_frames_" + std::to_string(::getpid()));
+    fs::create_directories(dir / "config");
+    std::string error;
+    std::unique_ptr<editor::Window> window = editor::Window::create(1600, 1000, &error);
+    if (!window) {
+        state.SkipWithError(("no window (run under xvfb-run): " + error).c_str());
+        return;
+    }
+    window->setVsync(false);
+    std::vector<double> wall, cpu;
+    double toPicture = 0.0;
+    {
+        editor::AppOptions options;
+        options.file = file.string();
+        options.configDir = dir / "config";
+        editor::App app(*window, options);
+        editor_test::WindowDriver ui(app);
+        ui.frames(3);
+        if (!ui.settle(120.0)) return state.SkipWithError("the first pictures took over 2 minutes");
+        const std::string fed = nodeFeedingTheOutput(app.document().graph());
+        if (fed.empty()) return state.SkipWithError("no node feeds the output");
+        for (auto _ : state) {
+            for (int step = 0; step < steps; ++step) {
+                ui.frameSeconds().clear();
+                ui.frameCpuSeconds().clear();
+                if (step % 2 == 0) app.document().execute(graph::setMute({fed}, true));
+                else app.document().undo();
+                const auto start = std::chrono::steady_clock::now();
+                if (!ui.settle(120.0)) return state.SkipWithError("an edit's pictures took over 2 minutes");
+                toPicture += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+                wall.insert(wall.end(), ui.frameSeconds().begin(), ui.frameSeconds().end());
+                cpu.insert(cpu.end(), ui.frameCpuSeconds().begin(), ui.frameCpuSeconds().end());
+            }
+        }
+    }
+    window.reset();
+    fs::remove_all(dir);
+    if (wall.empty()) return;
+    const double runs = static_cast<double>(state.iterations()) * steps;
+    std::vector<double> sorted = wall;
+    std::sort(sorted.begin(), sorted.end());
+    state.counters["worst_frame_ms"] = sorted.back() * 1e3;
+    state.counters["median_frame_ms"] = sorted[sorted.size() / 2] * 1e3;
+    state.counters["worst_ui_cpu_ms"] = *std::max_element(cpu.begin(), cpu.end()) * 1e3;
+    state.counters["frames_over_33ms"] =
+        static_cast<double>(std::count_if(wall.begin(), wall.end(), [](double s) { return s > 0.033; }));
+    state.counters["edit_to_pictures_ms"] = toPicture / runs * 1e3;
+}
+
+void EditFramesExample(benchmark::State& state, const std::string& file) {
+    runEdits(state, testing_support::examplesDir() / file, 6);
+}
+
+void EditFramesGrid(benchmark::State& state) {
+    const fs::path file = fs::temp_directory_path() / ("shadegraph_edit_grid_" + std::to_string(::getpid()) + ".json");
+    std::string error;
+    if (!graph::saveGraphFile(bench::gridGraph(static_cast<int>(state.range(0))), file, &error))
+        return state.SkipWithError(error.c_str());
+    runEdits(state, file, 2);
+    fs::remove(file);
+}
+BENCHMARK(EditFramesGrid)->Arg(200)->Arg(1000)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
+
 }  // namespace
 
 int main(int argc, char** argv) {
     setenv("LIBGL_ALWAYS_SOFTWARE", "1", 0);  // as on CI: llvmpipe
+    for (const std::string& file : testing_support::exampleFiles())
+        benchmark::RegisterBenchmark(("EditFrames/" + testing_support::testName(file)).c_str(), EditFramesExample, file)
+            ->Unit(benchmark::kMillisecond)
+            ->Iterations(1)
+            ->UseRealTime();
     benchmark::Initialize(&argc, argv);
     benchmark::RunSpecifiedBenchmarks();
     benchmark::Shutdown();
