@@ -13,6 +13,7 @@ add_library(shadegraph_editor_lib STATIC
   code_panel.cpp
   crash_recovery.cpp
   display_texture.cpp
+  draw_callbacks.cpp
   document.cpp
   edit_tracker.cpp
   file_dialog.cpp

@@ -11,6 +11,7 @@
 #include <GLFW/glfw3.h>
 
 #include "editor/canvas_style.h"
+#include "editor/draw_callbacks.h"
 #include "editor/clipboard.h"
 #include "editor/probe.h"
 #include "graph/dissolve.h"
@@ -314,8 +315,12 @@ std::vector<CanvasEdit> Canvas::draw(const CanvasContext& context, ImVec2 size) 
     drawLinks(context, layouts, draw);
     m_drawn.clear();
     AtlasImage solid;
+    // An overview's nodes are opaque rectangles and thumbnails drawn smaller than they are.
+    const bool overview = m_view.zoom < kOverviewZoom;
+    if (overview) beginOpaqueNearest(draw);
     for (size_t i = 0; i < context.graph.nodes.size(); ++i)
         if (drawNode(context, layouts, i, draw, solid)) m_drawn.insert(context.graph.nodes[i].id);
+    if (overview) endOpaqueNearest(draw);
     drawDragFeedback(context, layouts, draw);
     draw->PopClipRect();
 
@@ -852,9 +857,12 @@ void Canvas::applyFrame(const Layouts& layouts, ImVec2 size) {
 
 void Canvas::drawGrid(ImDrawList* draw, ImVec2 size) const {
     const ImVec2 o = m_view.origin;
-    draw->AddRectFilled(o, add(o, size), IM_COL32(32, 32, 36, 255));
-    const float step = 32.0f * m_view.zoom;
-    if (step < 6.0f) return;
+    addClearedRect(draw, o, add(o, size), IM_COL32(32, 32, 36, 255));
+    // Zoomed out, every second line (and so on) goes, as in Blender: a line every few pixels is
+    // noise, and at 1,000 nodes it was a third of the window's pixels drawn again.
+    float step = 32.0f * m_view.zoom;
+    if (step <= 0.0f) return;
+    while (step < 16.0f) step *= 2.0f;
     const ImU32 line = IM_COL32(50, 50, 56, 255);
     for (float x = std::fmod(m_view.pan.x, step); x < size.x; x += step) draw->AddLine(ImVec2(o.x + x, o.y), ImVec2(o.x + x, o.y + size.y), line);
     for (float y = std::fmod(m_view.pan.y, step); y < size.y; y += step) draw->AddLine(ImVec2(o.x, o.y + y), ImVec2(o.x + size.x, o.y + y), line);
@@ -1043,11 +1051,28 @@ void Canvas::drawNodeOverview(const CanvasContext& context, const Layouts& layou
         draw->PopTextureID();
     };
     const ImVec2 min = m_view.gridToScreen(layout.min), max = m_view.gridToScreen(layout.max);
-    rect(min, max, node.mute ? IM_COL32(40, 34, 36, 255) : IM_COL32(48, 48, 52, 255));
     const ImVec2 headerMax = m_view.gridToScreen(ImVec2(layout.max.x, std::min(layout.max.y, layout.min.y + kHeaderHeight)));
     rect(min, headerMax, node.mute ? IM_COL32(150, 40, 40, 255) : def ? categoryColor(def->category) : IM_COL32(160, 30, 30, 255));
+    // The body around the header and the thumbnail, not under them: llvmpipe shades every
+    // covered pixel, and these are most of an overview's pixels.
+    const ImU32 body = node.mute ? IM_COL32(40, 34, 36, 255) : IM_COL32(48, 48, 52, 255);
+    const ImVec2 bodyMin(min.x, headerMax.y);
+    if (image) {
+        const ImVec2 tmin = m_view.gridToScreen(layout.thumbnailMin), tmax = m_view.gridToScreen(layout.thumbnailMax);
+        rect(bodyMin, ImVec2(max.x, tmin.y), body);
+        rect(ImVec2(min.x, tmin.y), ImVec2(tmin.x, tmax.y), body);
+        rect(ImVec2(tmax.x, tmin.y), ImVec2(max.x, tmax.y), body);
+        rect(ImVec2(min.x, tmax.y), max, body);
+    } else {
+        rect(bodyMin, max, body);
+    }
     if (node.mute) probe::record("canvas/muted/" + node.id, min, max);
-    if (m_selection.count(node.id)) draw->AddRect(min, max, IM_COL32(255, 170, 60, 255), 0.0f, 0, 2.0f);
+    if (m_selection.count(node.id)) {  // not anti-aliased: drawn without blending
+        const ImDrawListFlags flags = draw->Flags;
+        draw->Flags &= ~ImDrawListFlags_AntiAliasedLines;
+        draw->AddRect(min, max, IM_COL32(255, 170, 60, 255), 0.0f, 0, 2.0f);
+        draw->Flags = flags;
+    }
     if (image) draw->AddImage(image.texture, m_view.gridToScreen(layout.thumbnailMin), m_view.gridToScreen(layout.thumbnailMax), image.uvMin, image.uvMax);
     if (context.errors.count(node.id)) rect(ImVec2(max.x - 8, min.y), ImVec2(max.x, min.y + 8), IM_COL32(220, 40, 40, 255));
 }

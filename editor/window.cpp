@@ -12,6 +12,7 @@
 #include <imgui_internal.h>
 
 #include "editor/display_texture.h"
+#include "editor/draw_callbacks.h"
 #include "editor/wake.h"
 
 namespace editor {
@@ -118,6 +119,7 @@ std::unique_ptr<OffscreenContext> Window::createOffscreenContext(std::string* er
 
 Window::~Window() {
     setWakeHandler(nullptr);
+    releaseDrawCallbackObjects();
     ImGui_ImplOpenGL3_Shutdown();
     ImGui_ImplGlfw_Shutdown();
     ImGui::DestroyContext();
@@ -164,6 +166,8 @@ uint64_t drawSignature(const ImDrawData* data, int width, int height) {
             mix(&cmd.VtxOffset, sizeof cmd.VtxOffset);
             mix(&cmd.IdxOffset, sizeof cmd.IdxOffset);
             mix(&cmd.ElemCount, sizeof cmd.ElemCount);
+            mix(&cmd.UserCallback, sizeof cmd.UserCallback);
+            mix(&cmd.UserCallbackData, sizeof cmd.UserCallbackData);
         }
     }
     return hash;

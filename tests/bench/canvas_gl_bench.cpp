@@ -10,6 +10,7 @@
 // user feels as a stall.
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -45,6 +46,30 @@ size_t drawCommands() {
     size_t count = 0;
     for (int i = 0; data && i < data->CmdListsCount; ++i) count += static_cast<size_t>(data->CmdLists[i]->CmdBuffer.Size);
     return count;
+}
+
+// The pixels the last frame's triangles cover (clipped to their scissor rectangles), in window areas:
+// llvmpipe shades each of them, so this is the frame's fragment work.
+double coveredAreas() {
+    const ImDrawData* data = ImGui::GetDrawData();
+    if (!data) return 0.0;
+    double area = 0.0;
+    for (int l = 0; l < data->CmdListsCount; ++l) {
+        const ImDrawList* list = data->CmdLists[l];
+        for (const ImDrawCmd& cmd : list->CmdBuffer) {
+            if (cmd.UserCallback) continue;
+            for (unsigned i = 0; i + 2 < cmd.ElemCount; i += 3) {
+                const ImVec2 a = list->VtxBuffer[list->IdxBuffer[cmd.IdxOffset + i] + cmd.VtxOffset].pos;
+                const ImVec2 b = list->VtxBuffer[list->IdxBuffer[cmd.IdxOffset + i + 1] + cmd.VtxOffset].pos;
+                const ImVec2 c = list->VtxBuffer[list->IdxBuffer[cmd.IdxOffset + i + 2] + cmd.VtxOffset].pos;
+                // A triangle's area, bounded by its clip rectangle's (enough for a rectangle's halves).
+                const double tri = 0.5 * std::abs((b.x - a.x) * (c.y - a.y) - (c.x - a.x) * (b.y - a.y));
+                const double clip = std::max(0.0f, cmd.ClipRect.z - cmd.ClipRect.x) * std::max(0.0f, cmd.ClipRect.w - cmd.ClipRect.y);
+                area += std::min(tri, clip);
+            }
+        }
+    }
+    return area / (static_cast<double>(data->DisplaySize.x) * data->DisplaySize.y);
 }
 
 void CanvasFrameGl(benchmark::State& state) {
@@ -87,6 +112,7 @@ void CanvasFrameGl(benchmark::State& state) {
             app.frame(&input);
             commands = drawCommands();
         }
+        state.counters["covered_areas"] = coveredAreas();
         input.buttons[2] = false;
         ui.frames(1);
         // Every thread's CPU (llvmpipe's rasterizer threads, the worker's while it still draws
