@@ -3,7 +3,7 @@
 // Every ImGui triangle is shaded with a filtered texture lookup and blending; on llvmpipe that
 // is most of a frame (about 18 ms per window area on this 2-core machine: docs/performance.md).
 // So large opaque areas are cleared instead of shaded, and the overview's rectangles and
-// thumbnails are drawn without blending and with nearest sampling, which give the same pixels there.
+// thumbnails are drawn without blending and with nearest sampling.
 #pragma once
 
 #include <imgui.h>
@@ -15,8 +15,9 @@ namespace editor {
 void addClearedRect(ImDrawList* draw, ImVec2 min, ImVec2 max, ImU32 colour);
 
 // Between the two, the list's commands are drawn with blending off and nearest sampling: for
-// opaque rectangles (a white texel's colour) and images drawn at their size or smaller, where
-// neither changes a pixel. Anti-aliased lines and text are not for in between.
+// opaque rectangles (a white texel's colour: the same pixels) and images drawn much smaller than
+// they are (bilinear filtering without mipmaps is little better there). Anti-aliased lines and
+// text are not for in between.
 void beginOpaqueNearest(ImDrawList* draw);
 void endOpaqueNearest(ImDrawList* draw);
 
