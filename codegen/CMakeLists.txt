@@ -3,6 +3,7 @@ add_library(shadegraph_codegen STATIC
   codegen.cpp
   glsl_check.cpp
   pass_plan.cpp
+  program.cpp
   source_map.cpp
   text.cpp
 )

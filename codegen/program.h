@@ -81,4 +81,8 @@ struct Program {
     std::vector<std::string> previewRoots;
 };
 
+// Whether the program reads the time uniform (a `time` node, or custom code that names u_time):
+// its picture changes as time goes on, so the editor animates it.
+bool usesTime(const Program& program);
+
 }  // namespace codegen

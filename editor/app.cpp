@@ -177,6 +177,7 @@ bool App::frame(SyntheticInput* input, Screenshot* capture) {
     m_preview->setViewed(m_viewed);
     m_preview->setScope(inGroup() && m_scopeFlat ? &*m_scopeFlat : nullptr, m_scopeChanges);
     m_preview->setThumbnailRoots(m_thumbnailsOn);
+    m_preview->setShown(!m_window.hidden());
     m_preview->update(m_document, types());
     for (const auto& [path, error] : m_preview->takeExported()) {
         if (error.empty()) m_status = "exported " + path;

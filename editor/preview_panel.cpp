@@ -107,6 +107,9 @@ void PreviewPanel::update(const Document& document, const graph::NodeRegistry& r
     m_evaluationFallback = planned.fallback;
     m_evaluation = planned.ok() ? std::make_shared<const codegen::PassPlan>(std::move(planned.plan)) : nullptr;
     if (m_lastChange == LiveProgram::Change::Shaders) {
+        const bool usesTime = live().ok() && codegen::usesTime(live().program());
+        if (usesTime != m_usesTime) holdTime();
+        m_usesTime = usesTime;
         m_programChanged = true;
         if (useShared) {
             m_programGlslang = std::move(sharedGlslang);
@@ -225,16 +228,29 @@ void PreviewPanel::render(const Document& document, int size) {
     // draws before the preview) is posted next frame, with its program.
     if (!live().ok()) return;
     const double now = ImGui::GetTime();
+    if (animating() && m_playStart < 0.0) m_playStart = now;
     const bool changed = m_programChanged || m_programRevision != m_postedRevision || size != m_postedSize;
     bool draft = false;
     if (changed) {
         // A change soon after the previous one is a drag (a slider, the orbit): a draft keeps up.
         draft = !m_programChanged && now - m_lastChangeTime < kDraftWindow;
         m_lastChangeTime = now;
-    } else if (!(m_postedDraft && now - m_lastChangeTime >= kDraftWindow)) {
-        // Nothing new, or a draft whose drag may still go on: its full picture is due then.
-        if (m_postedDraft) requestFrameWithin(kDraftWindow - (now - m_lastChangeTime));
+    } else if (m_postedDraft && now - m_lastChangeTime >= kDraftWindow) {
+        // A draft whose drag has ended: its full picture is due.
+    } else if (m_postedDraft) {
+        requestFrameWithin(kDraftWindow - (now - m_lastChangeTime));  // the drag may still go on
         return;
+    } else if (animating() && time() != m_postedTime) {
+        // The next frame once the last one is on screen (the worker is never handed a backlog),
+        // and no sooner than the frame rate says.
+        if (m_shownTicket < m_postedTicket) return;  // the worker wakes the loop when it is there
+        const double wait = m_postedAt + 1.0 / kAnimationFps - now;
+        if (wait > 0.0) {
+            requestFrameWithin(wait);
+            return;
+        }
+    } else {
+        return;  // nothing new
     }
     m_postedRevision = m_programRevision;
     m_postedSize = size;
@@ -248,9 +264,35 @@ void PreviewPanel::render(const Document& document, int size) {
     // Half the size in each direction: a quarter of the fragments. The multisampling stays, since
     // llvmpipe JIT-compiles a shader again for another sample count.
     job.settings = settingsFor(graph, draft ? std::max(64, size / 2) : size, kPreviewSamples);
+    job.time = time();
+    m_postedTime = job.time;
+    m_postedAt = now;
     m_postedTicket = m_worker.post(std::move(job));
+    if (changed) m_changeTicket = m_postedTicket;
     if (m_programChanged) m_shaderTicket = m_postedTicket;
     m_programChanged = false;
+}
+
+double PreviewPanel::time() const {
+    if (!animating() || m_playStart < 0.0) return m_playedTime;
+    return m_playedTime + (ImGui::GetTime() - m_playStart);
+}
+
+void PreviewPanel::holdTime() {
+    m_playedTime = time();  // paused at the time shown, or playing on from it
+    m_playStart = -1.0;
+}
+
+void PreviewPanel::setPlaying(bool playing) {
+    if (playing == m_playing) return;
+    holdTime();
+    m_playing = playing;
+}
+
+void PreviewPanel::setShown(bool shown) {
+    if (shown == m_shown) return;
+    holdTime();
+    m_shown = shown;
 }
 
 void PreviewPanel::draw(Document& document) {
@@ -347,6 +389,20 @@ void PreviewPanel::drawControls(Document& document) {
         }
     };
 
+    if (m_usesTime) {
+        bool playing = m_playing;
+        if (ImGui::Checkbox("animate", &playing)) setPlaying(playing);
+        probe::recordItem("preview/animate");
+        ImGui::SameLine();
+        ImGui::Text("time %.2f s", time());
+        probe::recordItem("preview/time");
+        ImGui::SameLine();
+        if (ImGui::SmallButton("restart")) {
+            m_playedTime = 0.0;
+            m_playStart = -1.0;
+        }
+        probe::recordItem("preview/restart");
+    }
     ImGui::PushItemWidth(ImGui::GetContentRegionAvail().x * 0.5f);
     // The built-in meshes, the mesh file in use (by its name), and a way to choose another.
     const std::string shownMesh = graph::isMeshFile(preview.mesh) ? std::filesystem::path(preview.mesh).filename().string()
@@ -477,6 +533,7 @@ bool PreviewPanel::exportImage(const Document& document, const std::string& path
     job.settings = settingsFor(graph, size, 4);
     job.settings.detail = namedDetail(graph);  // a file to keep: the mesh `shadegraph render` draws
     job.exportPath = path;
+    job.time = time();  // the frame on screen
     m_worker.post(std::move(job));
     return true;
 }

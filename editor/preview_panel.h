@@ -70,7 +70,21 @@ public:
     // How many distinct programs the preview compiled so far: a parameter edit must not add one.
     size_t compiledPrograms() const { return m_worker.previewPrograms(); }
     // Whether the image shown is older than the graph and scene, or a draft: a render is on its way.
-    bool rendering() const { return m_postedTicket > m_shownTicket || m_postedDraft; }
+    // An animation's next frame does not count.
+    bool rendering() const { return m_changeTicket > m_shownTicket || m_postedDraft; }
+
+    // A program that reads `time` animates while the window is shown (not iconified) and the
+    // user has not paused it: the time runs from when it started to play, a frame is posted as
+    // soon as the last one is on screen, at most kAnimationFps a second. Otherwise the editor
+    // draws nothing new and sleeps.
+    void setShown(bool shown);
+    bool usesTime() const { return m_usesTime; }
+    // A render posted is not on screen yet (an animation's frame included).
+    bool frameInFlight() const { return m_postedTicket > m_shownTicket; }
+    bool animating() const { return m_usesTime && m_playing && m_shown; }
+    void setPlaying(bool playing);
+    // The seconds the `time` node gives now.
+    double time() const;
     // Whether the last render asked for is a draft (half size, during a drag).
     bool draft() const { return m_postedDraft; }
     // Worker seconds of the render shown (a new program's include its compile and JIT).
@@ -88,6 +102,8 @@ private:
     // Posts a render when the program, the scene or the size changed since the last post.
     void render(const Document& document, int size);
     void receive(const RenderResult& result);
+    // Keeps the time where it is while whether it runs changes (the three conditions of animating()).
+    void holdTime();
     void rebuildNodeErrors();
     std::vector<graph::Diagnostic> checkDetachedCustomCode(const graph::Graph& graph, const graph::NodeRegistry& registry);
 
@@ -121,6 +137,15 @@ private:
     static constexpr double kOrbitDegrees = 120.0;  // a drag across the whole preview
     bool m_postedDraft = false;
     double m_lastChangeTime = -1.0;
+    static constexpr double kAnimationFps = 30.0;
+    bool m_usesTime = false;
+    bool m_playing = true;
+    bool m_shown = true;
+    double m_playedTime = 0.0;          // the time at m_playStart (or while paused)
+    double m_playStart = -1.0;          // ImGui::GetTime() when it last started playing; < 0: not yet
+    double m_postedTime = -1.0;         // the time of the last render posted
+    double m_postedAt = -1.0;           // ImGui::GetTime() of that post
+    unsigned long long m_changeTicket = 0;  // the newest render posted for a change, not a new frame
     unsigned long long m_postedTicket = 0;  // the newest render asked for
     unsigned long long m_shownTicket = 0;   // the render on screen (results older than it are dropped)
     unsigned long long m_shaderTicket = 0;  // the newest render asked for with a new program

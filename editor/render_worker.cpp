@@ -313,6 +313,10 @@ void RenderWorker::run() {
             m_inHand = slot;
             m_inHandCancelled = false;
             lock.unlock();
+            if (haveContext) {
+                preview->setTime(job.job.time);
+                thumbnails->setTime(job.job.time);
+            }
 
             if (haveContext && job.job.kind == RenderKind::Preview && job.job.evaluation &&
                 !preview->programs().contains(job.job.program)) {

@@ -59,6 +59,7 @@ struct RenderJob {
     // graph) and their picture posted, then the program compiled, unless a newer preview waits.
     std::shared_ptr<const codegen::PassPlan> evaluation;
     std::string exportPath;  // Export: written there (PNG, EXR or JPEG by extension)
+    double time = 0.0;       // seconds for the `time` node (u_time)
 };
 
 constexpr const char* kEvaluatedNode = "(evaluated)";

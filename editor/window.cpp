@@ -223,6 +223,10 @@ Screenshot Window::capture() const {
 
 void Window::position(int* x, int* y) const { glfwGetWindowPos(m_window, x, y); }
 
+bool Window::hidden() const {
+    return glfwGetWindowAttrib(m_window, GLFW_ICONIFIED) != 0 || glfwGetWindowAttrib(m_window, GLFW_VISIBLE) == 0;
+}
+
 bool Window::closeRequested() const { return glfwWindowShouldClose(m_window); }
 void Window::cancelClose() { glfwSetWindowShouldClose(m_window, GLFW_FALSE); }
 void Window::setVsync(bool on) { glfwSwapInterval(on ? 1 : 0); }

@@ -68,6 +68,8 @@ public:
     // The client area's top-left corner on the screen (for tests that send real X events).
     void position(int* x, int* y) const;
 
+    // Minimised or hidden: nothing drawn is seen.
+    bool hidden() const;
     bool closeRequested() const;
     void cancelClose();
     void setTitle(const std::string& title);

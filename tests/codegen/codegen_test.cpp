@@ -440,4 +440,26 @@ TEST(Codegen, ManyUniformsArePackedIntoOneArray) {
     EXPECT_TRUE(small.program.packedArray.empty()) << "small graphs keep readable plain uniforms";
 }
 
+// The editor animates a program that reads time: a time node, or custom code naming u_time; the
+// declaration every program has (shaders/lib/scene.glsl) does not count, nor a longer name.
+TEST(UsesTime, ATimeNodeOrCustomCodeReadingUTimeAndNothingElse) {
+    EXPECT_FALSE(codegen::usesTime(compile(R"(
+        {"id": "n", "type": "noise"},
+        {"id": "out", "type": "output", "inputs": {"color": {"link": "n.value"}}})").program));
+    EXPECT_TRUE(codegen::usesTime(compile(R"(
+        {"id": "t", "type": "time"},
+        {"id": "s", "type": "sin", "inputs": {"x": {"link": "t.value"}}},
+        {"id": "out", "type": "output", "inputs": {"color": {"link": "s.value"}}})").program));
+    EXPECT_FALSE(codegen::usesTime(compile(R"(
+        {"id": "t", "type": "time"},
+        {"id": "out", "type": "output", "inputs": {"color": [1, 0, 0]}})").program))
+        << "a time node that feeds nothing is not in the program";
+    EXPECT_TRUE(codegen::usesTime(compile(R"(
+        {"id": "c", "type": "custom", "settings": {"code": "void pulse(out float v) {\n    v = fract(u_time);\n}\n"}},
+        {"id": "out", "type": "output", "inputs": {"color": {"link": "c.v"}}})").program));
+    EXPECT_FALSE(codegen::usesTime(compile(R"(
+        {"id": "c", "type": "custom", "settings": {"code": "void pulse(out float v) {\n    float u_times = 2.0;\n    v = u_times;\n}\n"}},
+        {"id": "out", "type": "output", "inputs": {"color": {"link": "c.v"}}})").program));
+}
+
 }  // namespace

@@ -332,6 +332,69 @@ TEST_F(EditorWindow, AnIdleEditorWaitsForEvents) {
     EXPECT_GE(frames, 2) << "the idle loop still ticks (file watch, autosave)";
 }
 
+// A graph that reads `time` plays in the preview, as Godot's and Blender's previews do, its time
+// beside a box to pause it: unticked (a real click), the picture holds and the editor sleeps again.
+TEST_F(EditorWindow, AGraphThatReadsTimeAnimatesUntilPausedWithRealInput) {
+    ASSERT_TRUE(RealInput::available()) << "xdotool is not installed (Debian package xdotool; run scripts/setup.sh)";
+    {
+        editor::App still(*m_window, options());  // the starter graph reads no time
+        ASSERT_TRUE(WindowDriver(still).settle());
+        EXPECT_FALSE(still.preview().usesTime());
+        EXPECT_FALSE(editor::probe::drawnThisFrame("preview/animate"));
+    }
+    editor::AppOptions o = options();
+    o.file = (fs::path(SHADEGRAPH_SOURCE_DIR) / "examples" / "waves.json").string();
+    editor::App app(*m_window, o);
+    RealInput x(app, *m_window);
+    ASSERT_TRUE(x.settle()) << "an animation's frames must not count as a render on its way";
+    ASSERT_TRUE(app.preview().usesTime());
+    ASSERT_TRUE(app.preview().animating());
+    ASSERT_TRUE(editor::probe::drawnThisFrame("preview/animate"));
+    const editor::probe::Rect preview = *editor::probe::find("preview/image");
+    const auto picture = [&] {
+        editor::Screenshot shot;
+        app.frame(nullptr, &shot);
+        std::vector<unsigned char> pixels;
+        for (int y = static_cast<int>(preview.min.y); y < static_cast<int>(preview.max.y); ++y)
+            for (int x0 = static_cast<int>(preview.min.x); x0 < static_cast<int>(preview.max.x); ++x0)
+                for (int k = 0; k < 3; ++k)
+                    pixels.push_back(shot.rgba[(static_cast<size_t>(y) * static_cast<size_t>(shot.width) + static_cast<size_t>(x0)) * 4 + static_cast<size_t>(k)]);
+        return pixels;
+    };
+    // The real loop (no synthetic input) for `seconds`: the frames it drew.
+    const auto loop = [&](double seconds) {
+        int frames = 0;
+        const auto start = std::chrono::steady_clock::now();
+        while (std::chrono::steady_clock::now() - start < std::chrono::duration<double>(seconds)) {
+            app.frame();
+            ++frames;
+        }
+        return frames;
+    };
+    const std::vector<unsigned char> first = picture();
+    const double t0 = app.preview().time();
+    EXPECT_GE(loop(1.5), 4) << "a playing animation draws frames without input";
+    EXPECT_GT(app.preview().time(), t0 + 1.0);
+    EXPECT_NE(picture(), first) << "the waves should have moved";
+
+    ASSERT_TRUE(x.run(x.moveTo(centre("preview/animate")) + std::vector<std::string>{"click", "1"}));
+    EXPECT_FALSE(app.preview().animating());
+    for (int i = 0; i < 500 && app.preview().frameInFlight(); ++i) app.frame();  // the last frame lands
+    const std::vector<unsigned char> held = picture();
+    const double paused = app.preview().time();
+    EXPECT_LE(loop(2.0), 10) << "paused, the editor should sleep between events";
+    EXPECT_EQ(app.preview().time(), paused);
+    EXPECT_EQ(picture(), held) << "paused, the picture should hold";
+
+    ASSERT_TRUE(x.run(x.moveTo(centre("preview/restart")) + std::vector<std::string>{"click", "1"}));
+    EXPECT_EQ(app.preview().time(), 0.0);
+    ASSERT_TRUE(x.run(x.moveTo(centre("preview/animate")) + std::vector<std::string>{"click", "1"}));
+    EXPECT_TRUE(app.preview().animating());
+    loop(0.5);
+    EXPECT_GT(app.preview().time(), 0.2);
+    EXPECT_LT(app.preview().time(), 5.0) << "played on from the restart, not from before the pause";
+}
+
 // A texture node's inspector (with its picture) is taller than the side panel: the scrollbar it
 // brings must not change the preview's size, which rendered the preview again every frame (90%
 // of a core) while the scrollbar came and went.
