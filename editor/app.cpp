@@ -976,11 +976,29 @@ void App::drawModals() {
 
     if (!m_error.empty()) ImGui::OpenPopup("Error");
     if (ImGui::BeginPopupModal("Error", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
-        ImGui::TextUnformatted(m_error.c_str());
+        // A file with many problems names them all: past most of the window they scroll, so
+        // that OK stays on screen (it ran off the bottom with a few hundred).
+        const ImVec2 text = ImGui::CalcTextSize(m_error.c_str());
+        const ImVec2 screen = ImGui::GetMainViewport()->Size;
+        const ImVec2 limit(screen.x * 0.75f, screen.y * 0.6f);
+        if (text.x > limit.x || text.y > limit.y) {
+            const ImGuiStyle& style = ImGui::GetStyle();
+            const float margin = 2.0f * style.WindowPadding.x + style.ScrollbarSize;
+            ImGui::BeginChild("error_text", ImVec2(std::min(text.x + margin, limit.x), std::min(text.y + margin, limit.y)), true,
+                              ImGuiWindowFlags_HorizontalScrollbar);
+            ImGui::TextUnformatted(m_error.c_str());
+            ImGui::EndChild();
+        } else {
+            ImGui::TextUnformatted(m_error.c_str());
+        }
         if (ImGui::Button("OK")) {
             m_error.clear();
             ImGui::CloseCurrentPopup();
         }
+        probe::recordItem("error/ok");
+        ImGui::SameLine();
+        if (ImGui::Button("Copy")) ImGui::SetClipboardText(m_error.c_str());
+        probe::recordItem("error/copy");
         ImGui::EndPopup();
     }
 }

@@ -332,6 +332,26 @@ TEST_F(EditorWindow, AnIdleEditorWaitsForEvents) {
     EXPECT_GE(frames, 2) << "the idle loop still ticks (file watch, autosave)";
 }
 
+// Opening a file with hundreds of problems: the message names them all and scrolls, and its OK
+// button stays on screen (it ran off the bottom), where a real click closes it.
+TEST_F(EditorWindow, AnErrorNamingHundredsOfProblemsKeepsItsOkButtonOnScreen) {
+    ASSERT_TRUE(RealInput::available()) << "xdotool is not installed (Debian package xdotool; run scripts/setup.sh)";
+    std::string nodes;
+    for (int i = 0; i < 300; ++i)  // each a link written as a bare string: one error apiece
+        nodes += std::string(i ? "," : "") + R"({"id": "n)" + std::to_string(i) + R"(", "type": "one_minus", "inputs": {"x": "nowhere.value"}})";
+    std::ofstream(m_file) << R"({"format": "shadegraph", "version": 1, "nodes": [)" + nodes + "]}";
+    editor::App app(*m_window, options());
+    RealInput x(app, *m_window);
+    for (int i = 0; i < 5; ++i) app.frame();
+    const std::optional<editor::probe::Rect> ok = editor::probe::find("error/ok");
+    ASSERT_TRUE(ok) << "the error was not shown";
+    EXPECT_GE(ok->min.y, 0.0f);
+    EXPECT_LE(ok->max.y, 1000.0f) << "the OK button is off the bottom of the window";
+    EXPECT_LE(ok->max.x, 1600.0f);
+    ASSERT_TRUE(x.run(x.moveTo(ok->center()) + std::vector<std::string>{"click", "1"}));
+    EXPECT_FALSE(editor::probe::drawnThisFrame("error/ok")) << "OK did not close the error";
+}
+
 // A graph that reads `time` plays in the preview, as Godot's and Blender's previews do, its time
 // beside a box to pause it: unticked (a real click), the picture holds and the editor sleeps again.
 TEST_F(EditorWindow, AGraphThatReadsTimeAnimatesUntilPausedWithRealInput) {
