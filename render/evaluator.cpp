@@ -127,6 +127,13 @@ std::optional<Image> Evaluator::drawThumbnail(GLuint texture, graph::ValueType t
     return image;
 }
 
+size_t Evaluator::peakBytes() const {
+    const size_t pixels = static_cast<size_t>(m_width) * static_cast<size_t>(m_height);
+    const size_t floatTexture = pixels * 16;  // RGBA32F
+    return floatTexture * (kGBufferTargets + 1 + m_peakValues) + pixels * 4 /* depth */ +
+           static_cast<size_t>(m_thumbnailSize) * static_cast<size_t>(m_thumbnailSize) * 16;
+}
+
 void Evaluator::releaseTextures() {
     if (m_gbufferFbo) glDeleteFramebuffers(1, &m_gbufferFbo);
     if (m_passFbo) glDeleteFramebuffers(1, &m_passFbo);
@@ -246,11 +253,14 @@ bool Evaluator::draw(const codegen::PassPlan& plan, const graph::Preview& previe
 
     const float aspect = static_cast<float>(m_width) / static_cast<float>(m_height);
     std::vector<GLuint> values(static_cast<size_t>(plan.valueCount), 0);
+    size_t live = 0;
+    m_peakValues = 0;
     auto release = [&](size_t p) {  // values whose last reader was pass p go back to the pool
         for (size_t v = 0; v < values.size(); ++v)
             if (plan.lastRead[v] == static_cast<int>(p) && values[v] && static_cast<int>(v) != plan.result) {
                 m_freeValues.push_back(values[v]);
                 values[v] = 0;
+                --live;
             }
     };
     glBindFramebuffer(GL_FRAMEBUFFER, m_passFbo);
@@ -285,6 +295,7 @@ bool Evaluator::draw(const codegen::PassPlan& plan, const graph::Preview& previe
         // Targets first: binding a texture to attach it would unbind a sampler's.
         const GLuint target = takeValueTexture();
         values[static_cast<size_t>(pass.target)] = target;
+        m_peakValues = std::max(m_peakValues, ++live);
         glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, target, 0);
         setUniforms(program, pass.program);
         setSceneUniforms(program, preview, aspect, m_renderer.time());

@@ -56,6 +56,12 @@ public:
     Image readGBuffer(GBufferTarget target) const;
 
     int passesDrawn() const { return m_passesDrawn; }  // in the last draw()
+    // The most value textures (each width x height RGBA float) that held a value at once in the
+    // last draw(): intermediate values go back to the pool after their last reader.
+    size_t peakValueTextures() const { return m_peakValues; }
+    // The GPU memory the last draw() held at its peak: the G-buffer and its depth, the result and
+    // the peak of value textures, in bytes.
+    size_t peakBytes() const;
 
 private:
     bool ensureGBuffer(const graph::Preview& preview, const RenderSettings& settings, std::string* error);
@@ -78,6 +84,7 @@ private:
     GLuint m_thumbnailFbo = 0, m_thumbnail = 0;
     int m_thumbnailSize = 0;
     int m_passesDrawn = 0;
+    size_t m_peakValues = 0;
 };
 
 }  // namespace render

@@ -72,12 +72,14 @@ void BM_Evaluator(benchmark::State& state, const std::string& example) {
     settings.detail = render::MeshDetail::Medium;  // the editor's preview mesh up to 600 px
     Timing cold, steady;
     std::vector<double> editMs, editPlanMs, compiledMs;
-    size_t passes = 0;
+    size_t passes = 0, peakValues = 0, peakBytes = 0;
     for (auto _ : state) {
         render::Renderer renderer;
         render::Evaluator evaluator(renderer);
         cold = evaluate(evaluator, g, settings);
         steady = evaluate(evaluator, g, settings);  // a parameter edit: the same passes again
+        peakValues = evaluator.peakValueTextures();
+        peakBytes = evaluator.peakBytes();
         passes = codegen::planPasses(g, graph::NodeRegistry::builtin()).plan.passes.size();
         render::RenderSettings compiledSettings = settings;
         compiledSettings.samples = 4;
@@ -99,6 +101,8 @@ void BM_Evaluator(benchmark::State& state, const std::string& example) {
         }
     }
     state.counters["passes"] = static_cast<double>(passes);
+    state.counters["peak_values"] = static_cast<double>(peakValues);  // value textures at once
+    state.counters["peak_mb"] = static_cast<double>(peakBytes) / (1 << 20);
     state.counters["cold_ms"] = cold.planMs + cold.drawMs;
     state.counters["warm_ms"] = steady.planMs + steady.drawMs;
     state.counters["warm_plan_ms"] = steady.planMs;

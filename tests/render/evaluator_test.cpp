@@ -161,6 +161,57 @@ TEST_F(EvaluatorShowsNodes, ABrokenNodeThatFeedsNothingSpoilsOnlyItsThumbnail) {
     EXPECT_NE(error.find("node \"broken\""), std::string::npos) << error;
 }
 
+// Issue 10's memory bound: intermediate values go back to the pool after their last reader, so a
+// graph of 399 nodes (a balanced tree of adds over 200 noises, the most the editor evaluates)
+// needs a handful of value textures at once, and the whole evaluator at a 512^2 preview stays far
+// under 256 MB. The peak is the same at any size; drawn at 64^2 to keep the test quick.
+TEST_F(EvaluatorShowsNodes, AWideGraphHoldsAFewValueTexturesAtOnce) {
+    graph::Graph g;
+    std::vector<std::string> level;
+    for (int i = 0; i < 200; ++i) {
+        graph::Node n;
+        n.id = "n" + std::to_string(i);
+        n.type = "noise";
+        n.setInput("scale", graph::Value::scalar(1.0 + i));
+        g.nodes.push_back(n);
+        level.push_back(n.id);
+    }
+    for (int k = 0; level.size() > 1; ++k) {
+        std::vector<std::string> next;
+        for (size_t i = 0; i + 1 < level.size(); i += 2) {
+            graph::Node add;
+            add.id = "a" + std::to_string(k) + "_" + std::to_string(i / 2);
+            add.type = "add";
+            add.setInput("a", graph::Link{level[i], "value"});
+            add.setInput("b", graph::Link{level[i + 1], "value"});
+            g.nodes.push_back(add);
+            next.push_back(add.id);
+        }
+        if (level.size() % 2) next.push_back(level.back());
+        level = next;
+    }
+    graph::Node out;
+    out.id = "out";
+    out.type = "output";
+    out.setInput("color", graph::Link{level.front(), "value"});
+    g.nodes.push_back(out);
+    ASSERT_EQ(g.nodes.size(), 400u);
+    const codegen::PassPlanResult planned = codegen::planPasses(g, graph::NodeRegistry::builtin());
+    ASSERT_TRUE(planned.ok()) << planned.fallback;
+    render::RenderSettings settings;
+    settings.width = settings.height = 64;
+    std::string error;
+    ASSERT_TRUE(rendertest::evaluator().draw(planned.plan, g.preview, settings, &error)) << error;
+    EXPECT_EQ(rendertest::evaluator().passesDrawn(), 400);
+    // Depth first: a subtree's value waits for its sibling's, about log2(200) + 2 of them.
+    EXPECT_LE(rendertest::evaluator().peakValueTextures(), 12u);
+    const size_t bytes = rendertest::evaluator().peakBytes();
+    const size_t at512 = bytes * (512 * 512) / (64 * 64);  // every texture scales with the pixels
+    EXPECT_LT(at512, 256u << 20) << at512 / (1 << 20) << " MB";
+    RecordProperty("peak_value_textures", static_cast<int>(rendertest::evaluator().peakValueTextures()));
+    RecordProperty("megabytes_at_512", static_cast<int>(at512 >> 20));
+}
+
 INSTANTIATE_TEST_SUITE_P(Examples, EvaluatorThumbnails,
                          ::testing::Values("organised_orange.json", "textured_material.json", "marble.json"),
                          [](const auto& info) { return testing_support::testName(info.param); });
