@@ -11,8 +11,8 @@
 #include <GLFW/glfw3.h>
 
 #include "editor/canvas_style.h"
-#include "editor/draw_callbacks.h"
 #include "editor/clipboard.h"
+#include "editor/draw_callbacks.h"
 #include "editor/probe.h"
 #include "graph/dissolve.h"
 #include "graph/reroute.h"

@@ -240,9 +240,9 @@ void PreviewPanel::render(const Document& document, int size) {
     } else if (m_postedDraft) {
         requestFrameWithin(kDraftWindow - (now - m_lastChangeTime));  // the drag may still go on
         return;
-    } else if (animating() && time() != m_postedTime) {
+    } else if (m_usesTime && time() != m_postedTime) {
         // The next frame once the last one is on screen (the worker is never handed a backlog),
-        // and no sooner than the frame rate says.
+        // and no sooner than the frame rate says; paused, the one frame of a restart.
         if (m_shownTicket < m_postedTicket) return;  // the worker wakes the loop when it is there
         const double wait = m_postedAt + 1.0 / kAnimationFps - now;
         if (wait > 0.0) {

@@ -408,6 +408,8 @@ TEST_F(EditorWindow, AGraphThatReadsTimeAnimatesUntilPausedWithRealInput) {
 
     ASSERT_TRUE(x.run(x.moveTo(centre("preview/restart")) + std::vector<std::string>{"click", "1"}));
     EXPECT_EQ(app.preview().time(), 0.0);
+    for (int i = 0; i < 500 && app.preview().frameInFlight(); ++i) app.frame();
+    EXPECT_NE(picture(), held) << "paused, a restart should still show the picture at time 0";
     ASSERT_TRUE(x.run(x.moveTo(centre("preview/animate")) + std::vector<std::string>{"click", "1"}));
     EXPECT_TRUE(app.preview().animating());
     loop(0.5);
