@@ -2,6 +2,7 @@
 #include "render/egl_context.h"
 
 #include <cstdio>
+#include <mutex>
 
 #include <epoxy/egl.h>
 #include <epoxy/gl.h>
@@ -16,6 +17,17 @@ std::string eglErrorText(const char* what) {
     char buf[96];
     std::snprintf(buf, sizeof buf, "%s failed (EGL error 0x%04x)", what, static_cast<unsigned>(eglGetError()));
     return buf;
+}
+
+// Contexts alive on the surfaceless display: EGL gives every caller the same one, and
+// eglTerminate ends it for all of them.
+std::mutex& displayUsersMutex() {
+    static std::mutex mutex;
+    return mutex;
+}
+int& displayUsers() {
+    static int users = 0;
+    return users;
 }
 
 }  // namespace
@@ -49,7 +61,11 @@ std::unique_ptr<EglContext> EglContext::create(std::string* error) {
         setError(error, eglErrorText("eglInitialize"));
         return nullptr;
     }
-    context->m_display = display;  // from here on the destructor terminates the display
+    {
+        std::lock_guard<std::mutex> lock(displayUsersMutex());
+        ++displayUsers();
+    }
+    context->m_display = display;  // from here on the destructor releases the display
 
     if (!epoxy_has_egl_extension(display, "EGL_KHR_no_config_context") &&
         !epoxy_has_egl_extension(display, "EGL_MESA_configless_context")) {
@@ -86,7 +102,10 @@ EglContext::~EglContext() {
     if (!m_display) return;
     eglMakeCurrent(m_display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
     if (m_context) eglDestroyContext(m_display, m_context);
-    eglTerminate(m_display);
+    // The display is the process's one surfaceless display: terminated with its last context, or
+    // it would take another thread's current context with it.
+    std::lock_guard<std::mutex> lock(displayUsersMutex());
+    if (--displayUsers() == 0) eglTerminate(m_display);
 }
 
 bool EglContext::makeCurrent(std::string* error) {

@@ -6,10 +6,10 @@
 
 namespace render {
 
-// Owns an EGL display and a config-less, surface-less GL context. Rendering goes into FBOs.
-// libepoxy resolves every GL and EGL entry point, so nothing else must load GL. One per
-// process at a time: EGL hands every caller the same surfaceless display, and destroying a
-// context terminates it.
+// Owns a config-less, surface-less GL context on EGL's surfaceless display. Rendering goes into
+// FBOs. libepoxy resolves every GL and EGL entry point, so nothing else must load GL. EGL hands
+// every caller the same display: it is terminated when its last context goes (two editor
+// windows' render workers each hold one).
 class EglContext {
 public:
     // Creates the context and makes it current on this thread. On failure returns nullptr and
