@@ -31,6 +31,7 @@ add_library(shadegraph_editor_lib STATIC
   recent_files.cpp
   recovery.cpp
   render_worker.cpp
+  shader_check.cpp
   screenshot.cpp
   splitter.cpp
   starter_graph.cpp

@@ -2,6 +2,7 @@
 #include "editor/app.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -138,7 +139,12 @@ App::~App() {
     discardRecovery();
 }
 
-bool App::rendering() const { return m_preview->rendering() || (m_thumbnailsOn && m_thumbnails.rendering()); }
+bool App::rendering() const { return m_preview->rendering() || m_preview->checking() || (m_thumbnailsOn && m_thumbnails.rendering()); }
+
+double App::thumbnailTime() const {
+    const double time = m_preview->time();
+    return m_preview->animating() ? std::floor(time * kThumbnailFps) / kThumbnailFps : time;
+}
 
 CanvasContext App::canvasContext() const {
     if (inGroup()) {  // thumbnails, badges and the viewed node of the dissolved copies (refreshScope)
@@ -197,7 +203,7 @@ bool App::frame(SyntheticInput* input, Screenshot* capture) {
                 const std::string* shown = onCanvas(id);
                 return shown && m_canvas.thumbnailShown(*shown) && m_canvas.onScreen(*shown);
             },
-            m_preview->thumbnailProgram(), m_preview->evaluation());
+            m_preview->thumbnailProgram(), m_preview->evaluation(), thumbnailTime());
     m_scopeErrors.clear();
     if (inGroup())
         for (const auto& [id, text] : m_preview->nodeErrors())

@@ -55,7 +55,8 @@ public:
     // The node output the main preview shows instead of the material (Ctrl+Shift+click), if any.
     const std::optional<graph::Link>& viewed() const { return m_viewed; }
     PreviewPanel& preview() { return *m_preview; }
-    // A render the UI waits for is still on the worker (the preview's, or a thumbnail's).
+    // A render the UI waits for is still on the worker (the preview's, or a thumbnail's), or
+    // glslang's verdict on the preview's program has not come.
     bool rendering() const;
     // What the canvas was drawn with this frame (for tests to locate pins).
     CanvasContext canvasContext() const;
@@ -67,6 +68,10 @@ public:
 
 private:
     void refreshAnalysis();
+    // The time the thumbnails of nodes that read it show: the preview's, in steps of
+    // 1/kThumbnailFps while it plays (each step is an atlas draw on the worker, between the
+    // preview's frames).
+    double thumbnailTime() const;
     void drawMenuBar();
     void drawPalette();
     void drawCentre();
@@ -179,6 +184,7 @@ private:
     bool m_helpOpen = false;
     bool m_quit = false;
     static constexpr int kSettleFrames = 3;
+    static constexpr double kThumbnailFps = 2.0;
     static constexpr double kIdleWaitSeconds = 1.0;
     int m_settleFrames = kSettleFrames;
     double m_nextWait = 0.0;

@@ -47,6 +47,9 @@ void dropTrailers(std::vector<graph::Diagnostic>& diagnostics) {
 
 void PreviewPanel::update(const Document& document, const graph::NodeRegistry& registry) {
     for (const RenderResult& result : m_worker.take(RenderKind::Preview)) receive(result);
+    if (std::optional<ShaderCheck::Verdict> verdict = m_check.take(); verdict && verdict->ticket == m_checkTicket) {
+        receive(std::move(*verdict));
+    }
     if (document.revision() == m_programRevision && m_thumbnailRoots == m_programThumbnailRoots && m_viewed == m_programViewed &&
         m_scopeKey == m_programScopeKey)
         return;
@@ -73,19 +76,8 @@ void PreviewPanel::update(const Document& document, const graph::NodeRegistry& r
         shared = m_shared.update(graph, registry, options);
         if (shared == LiveProgram::Change::Shaders) m_sharedRejected = false;  // new code: worth a try
     }
-    bool useShared = !options.roots.empty() && m_shared.ok() && !m_sharedRejected;
-    std::vector<graph::Diagnostic> sharedGlslang;
-    if (useShared && (shared == LiveProgram::Change::Shaders || !m_usingShared)) {
-        // A couple of ms in-process (glslang is laxer than Mesa: the driver's verdict still comes).
-        sharedGlslang = codegen::checkWithGlslang(m_shared.program(), graph);
-        dropTrailers(sharedGlslang);
-        // The roots bring in code that does not feed the output (a broken custom node on its own):
-        // the preview goes on without them, and the thumbnails make programs of their own.
-        if (!sharedGlslang.empty()) {
-            m_sharedRejected = true;
-            useShared = false;
-        }
-    }
+    // Taken on trust until glslang's verdict comes (receive(Verdict)), which may refuse it.
+    const bool useShared = !options.roots.empty() && m_shared.ok() && !m_sharedRejected;
     m_lastChange = useShared != m_usingShared ? LiveProgram::Change::Shaders : useShared ? shared : plain;
     m_usingShared = useShared;
     // Under a millisecond for the examples (docs/performance.md): while a new program compiles,
@@ -111,18 +103,18 @@ void PreviewPanel::update(const Document& document, const graph::NodeRegistry& r
         if (usesTime != m_usesTime) holdTime();
         m_usesTime = usesTime;
         m_programChanged = true;
-        if (useShared) {
-            m_programGlslang = std::move(sharedGlslang);
+        // The previous verdict stays on the nodes until this one comes (no badge flickers off
+        // and on while a broken node is edited).
+        m_checkTicket = 0;
+        if (live().ok()) {
+            m_checkTicket = m_check.post(live().program(), graph);
+            m_checkingShared = m_usingShared;
         } else {
-            m_programGlslang = m_plain.ok() ? codegen::checkWithGlslang(m_plain.program(), graph) : std::vector<graph::Diagnostic>();
-            dropTrailers(m_programGlslang);
+            m_programGlslang.clear();
         }
     }
-    m_glslang = m_programGlslang;
-    if (live().ok()) {
-        const std::vector<graph::Diagnostic> detached = checkDetachedCustomCode(source, registry);
-        m_glslang.insert(m_glslang.end(), detached.begin(), detached.end());
-    }
+    m_detachedGlslang = live().ok() ? checkDetachedCustomCode(source, registry) : std::vector<graph::Diagnostic>();
+    joinShaderDiagnostics();
     if (!live().ok()) {
         // Nothing to render: the fallback shows at once, and renders still on their way are dropped.
         m_shownTicket = m_postedTicket;
@@ -131,6 +123,27 @@ void PreviewPanel::update(const Document& document, const graph::NodeRegistry& r
         m_compileMessages.clear();
     }
     rebuildNodeErrors();
+}
+
+void PreviewPanel::receive(ShaderCheck::Verdict verdict) {
+    m_checkTicket = 0;
+    dropTrailers(verdict.diagnostics);
+    if (m_checkingShared && !verdict.diagnostics.empty()) {
+        // The roots bring in code that does not feed the output (a broken custom node on its own):
+        // the preview goes on without them (update() regenerates now, and checks that program),
+        // and the thumbnails make programs of their own.
+        m_sharedRejected = true;
+        m_programRevision = ~0ull;
+        return;
+    }
+    m_programGlslang = std::move(verdict.diagnostics);
+    joinShaderDiagnostics();
+    rebuildNodeErrors();
+}
+
+void PreviewPanel::joinShaderDiagnostics() {
+    m_glslang = m_programGlslang;
+    m_glslang.insert(m_glslang.end(), m_detachedGlslang.begin(), m_detachedGlslang.end());
 }
 
 // A custom node that does not (yet) feed the output is not in the program, so glslang has not seen
@@ -203,7 +216,10 @@ void PreviewPanel::receive(const RenderResult& result) {
         m_display.upload(result.rgba.data(), result.width, result.height);
         return;
     }
-    if (!result.ok && !result.compileError.messages.empty() && m_usingShared && result.ticket >= m_shaderTicket) {
+    // A failed render of a program since replaced says nothing about the current one (the roots'
+    // program glslang has refused since it was posted, say): the next picture is on its way.
+    if (!result.ok && result.ticket < m_shaderTicket) return;
+    if (!result.ok && !result.compileError.messages.empty() && m_usingShared) {
         // The driver rejects what glslang let through, in code the roots brought in: the preview
         // goes on with the graph's own program (update() regenerates now).
         m_sharedRejected = true;

@@ -16,6 +16,7 @@
 #include "editor/file_dialog.h"
 #include "editor/live_program.h"
 #include "editor/render_worker.h"
+#include "editor/shader_check.h"
 #include "graph/node_registry.h"
 
 namespace editor {
@@ -53,8 +54,8 @@ public:
     // cannot be evaluated.
     const std::shared_ptr<const codegen::PassPlan>& evaluation() const { return m_evaluation; }
     // glslang's errors in the current program, each on its node (with the line in a custom node's
-    // code), and in custom nodes that do not feed the output yet: known as soon as the graph
-    // changed, before the driver's compile on the worker.
+    // code), and in custom nodes that do not feed the output yet: known a few ms after the graph
+    // changed (ShaderCheck's thread), well before the driver's compile on the worker.
     const std::vector<graph::Diagnostic>& shaderDiagnostics() const { return m_glslang; }
     // Warnings from the last picture's render (a texture's anisotropy clamped to the driver's).
     const std::vector<graph::Diagnostic>& renderNotes() const { return m_renderNotes; }
@@ -72,6 +73,9 @@ public:
     // Whether the image shown is older than the graph and scene, or a draft: a render is on its way.
     // An animation's next frame does not count.
     bool rendering() const { return m_changeTicket > m_shownTicket || m_postedDraft; }
+    // glslang's verdict on the current program has not come yet (shaderDiagnostics() holds the
+    // previous program's meanwhile).
+    bool checking() const { return m_checkTicket != 0; }
 
     // A program that reads `time` animates while the window is shown (not iconified) and the
     // user has not paused it: the time runs from when it started to play, a frame is posted as
@@ -102,6 +106,9 @@ private:
     // Posts a render when the program, the scene or the size changed since the last post.
     void render(const Document& document, int size);
     void receive(const RenderResult& result);
+    void receive(ShaderCheck::Verdict verdict);
+    // m_glslang from the program's verdict and the detached custom nodes'.
+    void joinShaderDiagnostics();
     // Keeps the time where it is while whether it runs changes (the three conditions of animating()).
     void holdTime();
     void rebuildNodeErrors();
@@ -160,6 +167,10 @@ private:
     std::string m_renderError;
     std::vector<graph::Diagnostic> m_glslang;
     std::vector<graph::Diagnostic> m_programGlslang;  // glslang's errors in the program itself
+    std::vector<graph::Diagnostic> m_detachedGlslang;  // and in custom nodes outside it
+    ShaderCheck m_check;
+    unsigned long long m_checkTicket = 0;  // the check of live()'s current program; 0: none on its way
+    bool m_checkingShared = false;         // that program is m_shared's
     // glslang's errors per cut graph of an unconnected custom node (see checkDetachedCustomCode)
     std::map<std::string, std::vector<graph::Diagnostic>> m_detachedVerdicts;
     std::vector<render::ShaderMessage> m_compileMessages;

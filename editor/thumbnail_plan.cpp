@@ -2,6 +2,7 @@
 #include "editor/thumbnail_plan.h"
 
 #include <cstdio>
+#include <optional>
 #include <unordered_map>
 #include <utility>
 
@@ -11,8 +12,61 @@
 
 namespace editor {
 
-std::vector<unsigned long long> upstreamHashes(const graph::Graph& graph) {
+namespace {
+
+// Whether a node's own code reads the time; conservative: a mention of u_time anywhere counts.
+// Each definition is looked at once per call of upstreamHashes.
+class TimeReaders {
+public:
+    TimeReaders(const graph::Graph& graph, const graph::NodeRegistry& registry) : m_graph(graph), m_registry(registry) {}
+
+    bool reads(const graph::Node& node, int depth = 0) {
+        if (const graph::Group* group = m_graph.findGroup(node.type)) {
+            if (depth > 16) return false;  // nested past any sane graph (a cycle of groups is invalid anyway)
+            for (const graph::Node& inner : group->nodes)
+                if (reads(inner, depth + 1)) return true;
+            return false;
+        }
+        if (const graph::Json* code = node.setting("code"); code && code->is_string() && namesTime(code->get<std::string>()))
+            return true;
+        const graph::NodeDefinition* def = m_registry.resolve(node);
+        if (!def) return false;
+        auto known = m_known.find(def);
+        if (known != m_known.end()) return known->second;
+        bool found = namesTime(def->glsl) || namesTime(def->function);
+        for (const graph::OutputDef& output : def->outputs) found = found || output.expr.find("{{@time}}") != std::string::npos;
+        m_known.emplace(def, found);
+        return found;
+    }
+
+private:
+    static bool namesTime(const std::string& code) { return code.find("u_time") != std::string::npos; }
+
+    const graph::Graph& m_graph;
+    const graph::NodeRegistry& m_registry;
+    std::unordered_map<const graph::NodeDefinition*, bool> m_known;
+};
+
+// The scene in text form: a light or mesh change redraws every thumbnail.
+std::string sceneKey(const graph::Graph& graph) {
+    graph::Graph scene;
+    scene.preview = graph.preview;
+    scene.shading = graph.shading;
+    return graph::serializeGraph(scene);
+}
+
+std::string hex(unsigned long long x) {
+    char text[17];
+    std::snprintf(text, sizeof text, "%016llx", x);
+    return text;
+}
+
+}  // namespace
+
+std::vector<unsigned long long> upstreamHashes(const graph::Graph& graph, const graph::NodeRegistry* registry, double time) {
     const size_t n = graph.nodes.size();
+    std::optional<TimeReaders> timeReaders;
+    if (registry) timeReaders.emplace(graph, *registry);
     std::unordered_map<std::string, size_t> index;
     index.reserve(n);
     for (size_t i = 0; i < n; ++i) index.emplace(graph.nodes[i].id, i);
@@ -54,6 +108,7 @@ std::vector<unsigned long long> upstreamHashes(const graph::Graph& graph) {
             graph::Fnv1a h;
             h.add(node.type).add("\n").addBytesOf(node.mute);
             if (graph.findGroup(node.type)) h.addBytesOf(groups);
+            if (timeReaders && timeReaders->reads(node)) h.add("\ntime=").addBytesOf(time);
             for (const auto& [name, value] : node.inputs) {
                 h.add("\n").add(name).add("=");
                 if (const graph::Value* constant = graph::asConstant(value)) {
@@ -74,24 +129,6 @@ std::vector<unsigned long long> upstreamHashes(const graph::Graph& graph) {
     return hashes;
 }
 
-namespace {
-
-// The scene in text form: a light or mesh change redraws every thumbnail.
-std::string sceneKey(const graph::Graph& graph) {
-    graph::Graph scene;
-    scene.preview = graph.preview;
-    scene.shading = graph.shading;
-    return graph::serializeGraph(scene);
-}
-
-std::string hex(unsigned long long x) {
-    char text[17];
-    std::snprintf(text, sizeof text, "%016llx", x);
-    return text;
-}
-
-}  // namespace
-
 std::vector<graph::Link> thumbnailRoots(const graph::Graph& graph, const graph::NodeRegistry& registry) {
     std::vector<graph::Link> roots;
     for (const graph::Node& node : graph.nodes)
@@ -102,8 +139,8 @@ std::vector<graph::Link> thumbnailRoots(const graph::Graph& graph, const graph::
 }
 
 std::vector<ThumbnailItem> thumbnailKeys(const graph::Graph& graph, const graph::NodeRegistry& registry,
-                                         const std::vector<std::string>& nodes) {
-    const std::vector<unsigned long long> hashes = upstreamHashes(graph);
+                                         const std::vector<std::string>& nodes, double time) {
+    const std::vector<unsigned long long> hashes = upstreamHashes(graph, &registry, time);
     std::unordered_map<std::string, size_t> index;
     for (size_t i = 0; i < graph.nodes.size(); ++i) index.emplace(graph.nodes[i].id, i);
     const std::string scene = sceneKey(graph);

@@ -40,9 +40,10 @@ std::vector<graph::Link> thumbnailRoots(const graph::Graph& graph, const graph::
 constexpr size_t kMaxThumbnailRoots = 256;
 
 // The thumbnails of `nodes` that exist and have an output, with their keys: cheap (no codegen),
-// so that only those whose key changed are planned.
+// so that only those whose key changed are planned. The keys of nodes that read `time` (theirs or
+// upstream) hold `time`, the seconds they are drawn at.
 std::vector<ThumbnailItem> thumbnailKeys(const graph::Graph& graph, const graph::NodeRegistry& registry,
-                                         const std::vector<std::string>& nodes);
+                                         const std::vector<std::string>& nodes, double time = 0.0);
 
 // Programs for `items`: the preview's current program when it was generated with thumbnailRoots,
 // else the graph cut at each node (its first output), with shape-only sources.
@@ -50,7 +51,10 @@ ThumbnailPlan planThumbnails(const graph::Graph& graph, const graph::NodeRegistr
                              std::vector<ThumbnailItem> items, const codegen::Program* preview);
 
 // Per node of `graph`, a hash of what its value depends on: its type, mute, settings and constants
-// and those of every node upstream of it (function inputs too), never positions or frames.
-std::vector<unsigned long long> upstreamHashes(const graph::Graph& graph);
+// and those of every node upstream of it (function inputs too), never positions or frames. With
+// `registry`, a node that reads time (a `time` node, custom code naming u_time, an instance of a
+// group holding either) hashes `time` too, and so every node downstream of it.
+std::vector<unsigned long long> upstreamHashes(const graph::Graph& graph, const graph::NodeRegistry* registry = nullptr,
+                                               double time = 0.0);
 
 }  // namespace editor

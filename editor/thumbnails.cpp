@@ -21,7 +21,7 @@ void Thumbnails::erase(std::map<std::string, Entry>::iterator entry) {
 
 void Thumbnails::update(const graph::Graph& graph, unsigned long long revision, unsigned long long generation,
                         const graph::NodeRegistry& registry, const std::function<bool(const std::string&)>& wanted,
-                        const codegen::Program* preview, std::shared_ptr<const codegen::PassPlan> evaluation) {
+                        const codegen::Program* preview, std::shared_ptr<const codegen::PassPlan> evaluation, double time) {
     // Thumbnails belong to a document, not to an id: a newly opened graph with a node of the same
     // id briefly showed the previous graph's picture.
     if (generation != m_generation) {
@@ -56,9 +56,13 @@ void Thumbnails::update(const graph::Graph& graph, unsigned long long revision, 
             ids.push_back(node.id);
             shown += node.id + '\n';
         }
-    if (revision == m_revision && shown == m_shown) return;
+    // A new time alone waits for the batch on its way: posted as often as the time changes (an
+    // animation), batches would each drop the last one's rest, and the last nodes never be drawn.
+    const bool sameGraph = revision == m_revision && shown == m_shown;
+    if (sameGraph && (time == m_time || inFlight())) return;
     m_revision = revision;
     m_shown = std::move(shown);
+    m_time = time;
     // Entries stay while their node exists, on screen or not: a node scrolled back into view shows
     // its picture at once, and is redrawn only if its key changed meanwhile.
     std::set<std::string> existing;
@@ -67,7 +71,7 @@ void Thumbnails::update(const graph::Graph& graph, unsigned long long revision, 
         if (existing.count(it->first)) ++it;
         else erase(it++);
     }
-    std::vector<ThumbnailItem> items = thumbnailKeys(graph, registry, ids);
+    std::vector<ThumbnailItem> items = thumbnailKeys(graph, registry, ids, time);
     std::set<std::string> wantedNow;
     for (auto& [id, entry] : m_entries) entry.wanted = false;
     bool changed = false;
@@ -100,6 +104,7 @@ void Thumbnails::update(const graph::Graph& graph, unsigned long long revision, 
     // program again for another one.
     job.settings.samples = plan.shared ? kPreviewSamples : 1;
     job.sharedProgram = plan.shared;
+    job.time = time;
     if (plan.shared) job.evaluation = std::move(evaluation);
     std::set<std::string> inBatch;
     for (const ThumbnailItem& item : plan.items) inBatch.insert(item.node);
@@ -108,6 +113,7 @@ void Thumbnails::update(const graph::Graph& graph, unsigned long long revision, 
     // Even with nothing in it: it drops what is left of the batch in hand, stale now.
     const unsigned long long ticket = m_worker.post(std::move(job));
     m_lastPosted = ticket;
+    if (sameGraph) m_clockTicket = ticket;
     for (auto& [id, entry] : m_entries) {
         // Off screen, nothing is on its way for it (the batch in hand goes): asked for again when back.
         entry.postedKey = wantedNow.count(id) ? entry.key : std::string();
@@ -121,10 +127,13 @@ AtlasImage Thumbnails::get(const std::string& node) const {
     return m_atlas.image(found->second.cell);
 }
 
-bool Thumbnails::rendering() const {
+bool Thumbnails::inFlight() const {
     for (const auto& [id, entry] : m_entries)
         if (entry.postedTicket > entry.shownTicket) return true;
     return false;
 }
+
+// A clock's batch is only posted with nothing else on its way, and any later batch is newer.
+bool Thumbnails::rendering() const { return m_lastPosted != m_clockTicket && inFlight(); }
 
 }  // namespace editor

@@ -19,8 +19,8 @@ bool workerOnWindowDisplay() {
     return choice && std::strcmp(choice, "window") == 0;
 }
 
-}  // namespace
-
+// Lowers the calling thread's scheduling priority (nice `increment` more): threads it starts
+// afterwards inherit it. False where the system refuses.
 bool lowerThreadPriority(int increment) {
     // On Linux a nice value belongs to a thread: PRIO_PROCESS with a thread id sets that thread's.
     const id_t thread = static_cast<id_t>(::syscall(SYS_gettid));
@@ -29,6 +29,8 @@ bool lowerThreadPriority(int increment) {
     if (now == -1 && errno != 0) return false;
     return ::setpriority(PRIO_PROCESS, thread, now + increment) == 0;
 }
+
+}  // namespace
 
 WorkerContext::WorkerContext(Window& window) {
     m_useEgl = !workerOnWindowDisplay() && render::EglContext::platformAvailable();

@@ -30,19 +30,11 @@ public:
     // the UI's frames come first on a busy machine; then creates or makes current the context.
     bool enter(bool enter, std::string* error);
 
-    // "its own EGL display" or "a hidden window on the editor's display" (also where the EGL
-    // context failed on the worker's thread): for the log and tests.
-    const char* kind() const { return m_useEgl ? "its own EGL display" : "a hidden window on the editor's display"; }
-
 private:
     bool m_useEgl = false;
     std::unique_ptr<render::EglContext> m_egl;  // made and destroyed on the worker's thread
     std::unique_ptr<OffscreenContext> m_glfw;
     std::string m_glfwError;
 };
-
-// Lowers the calling thread's scheduling priority (nice `increment` more): threads it starts
-// afterwards inherit it. False where the system refuses.
-bool lowerThreadPriority(int increment);
 
 }  // namespace editor

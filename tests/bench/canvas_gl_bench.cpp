@@ -126,16 +126,6 @@ void CanvasFrameGl(benchmark::State& state) {
 }
 BENCHMARK(CanvasFrameGl)->Arg(3)->Arg(200)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond)->Iterations(120)->UseRealTime();
 
-// The node linked into the output node's first linked input: the edit that changes the picture.
-std::string nodeFeedingTheOutput(const graph::Graph& graph) {
-    for (const graph::Node& n : graph.nodes) {
-        if (n.type != "output") continue;
-        for (const auto& [name, value] : n.inputs)
-            if (const graph::Link* link = graph::asLink(value)) return link->node;
-    }
-    return "";
-}
-
 // Opens `file` in the real editor, waits for its pictures, then `steps` times mutes the node feeding
 // the output (or undoes that) and runs frames until the preview and the thumbnails are current.
 void runEdits(benchmark::State& state, const fs::path& file, int steps) {
@@ -158,8 +148,9 @@ void runEdits(benchmark::State& state, const fs::path& file, int steps) {
         editor_test::WindowDriver ui(app);
         ui.frames(3);
         if (!ui.settle(120.0)) return state.SkipWithError("the first pictures took over 2 minutes");
-        const std::string fed = nodeFeedingTheOutput(app.document().graph());
-        if (fed.empty()) return state.SkipWithError("no node feeds the output");
+        const graph::Node* feeding = bench::feedingTheOutput(app.document().graph());
+        if (!feeding) return state.SkipWithError("no node feeds the output");
+        const std::string fed = feeding->id;
         for (auto _ : state) {
             for (int step = 0; step < steps; ++step) {
                 ui.frameSeconds().clear();

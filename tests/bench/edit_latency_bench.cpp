@@ -27,6 +27,7 @@
 #include "editor/thumbnail_plan.h"
 #include "graph/json_io.h"
 #include "render/egl_context.h"
+#include "tests/bench/graph_factory.h"
 
 namespace {
 
@@ -151,15 +152,6 @@ private:
     editor::RenderWorker m_worker;
 };
 
-// The node feeding the output's colour, which the edits mute and unmute (a topology edit: the
-// shader changes); nothing if the output's colour is not linked.
-graph::Node* feedingTheOutput(graph::Graph& g) {
-    for (graph::Node& n : g.nodes)
-        if (n.type == "output")
-            if (const graph::InputValue* v = n.input("color"); v && graph::asLink(*v)) return g.find(graph::asLink(*v)->node);
-    return nullptr;
-}
-
 // A constant input of some node: what a slider edits.
 std::pair<graph::Node*, std::string> aSlider(graph::Graph& g) {
     for (graph::Node& n : g.nodes) {
@@ -177,7 +169,7 @@ void EditToPicture(benchmark::State& state, Edit edit) {
     state.SetLabel(file.stem().string());
     graph::LoadResult loaded = graph::loadGraphFile(file);
     graph::Graph g = loaded.graph;
-    graph::Node* muted = feedingTheOutput(g);
+    graph::Node* muted = bench::feedingTheOutput(g);
     auto [slider, input] = aSlider(g);
     if (!loaded.ok() || (edit != Edit::Parameter && !muted) || (edit == Edit::Parameter && !slider)) {
         state.SkipWithError("nothing to edit in this example");
@@ -254,7 +246,7 @@ void EditToAllPictures(benchmark::State& state, ThumbnailPrograms mode, Where wh
     state.SetLabel(file.stem().string());
     graph::LoadResult loaded = graph::loadGraphFile(file);
     graph::Graph g = loaded.graph;
-    graph::Node* feeder = where == Where::Output ? feedingTheOutput(g) : mostDependedOn(g);
+    graph::Node* feeder = where == Where::Output ? bench::feedingTheOutput(g) : mostDependedOn(g);
     if (!loaded.ok() || !feeder) {
         state.SkipWithError("nothing to edit in this example");
         return;

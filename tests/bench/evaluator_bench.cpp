@@ -23,6 +23,7 @@
 #include "render/evaluator.h"
 #include "render/renderer.h"
 #include "tests/bench/bench_gl.h"
+#include "tests/bench/graph_factory.h"
 
 namespace {
 
@@ -34,16 +35,6 @@ double msSince(Clock::time_point start) { return std::chrono::duration<double, s
 double median(std::vector<double> v) {
     std::sort(v.begin(), v.end());
     return v.empty() ? 0.0 : v[v.size() / 2];
-}
-
-// The node whose output the output node's colour reads.
-graph::Node* feedingOutput(graph::Graph& g) {
-    for (graph::Node& n : g.nodes) {
-        if (n.type != "output") continue;
-        const graph::InputValue* color = n.input("color");
-        if (const graph::Link* link = color ? graph::asLink(*color) : nullptr) return g.find(link->node);
-    }
-    return nullptr;
 }
 
 struct Timing {
@@ -84,7 +75,7 @@ void BM_Evaluator(benchmark::State& state, const std::string& example) {
         render::RenderSettings compiledSettings = settings;
         compiledSettings.samples = 4;
         for (int step = 0; step < 6; ++step) {
-            graph::Node* fed = feedingOutput(g);
+            graph::Node* fed = bench::feedingTheOutput(g);
             if (!fed) break;
             fed->mute = !fed->mute;
             g.name = example + " edit " + std::to_string(step);

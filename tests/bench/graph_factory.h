@@ -1,12 +1,24 @@
-// Large graphs for benchmarks: a chain and a wide random DAG of math nodes into one output.
+// Graphs for benchmarks: a chain and a wide random DAG of math nodes into one output, a grid;
+// and the node their topology edits mute and unmute.
 #pragma once
 
 #include <random>
 #include <string>
+#include <utility>
 
 #include "graph/graph.h"
 
 namespace bench {
+
+// The node the output node's colour reads: muting it changes the shader and the picture. Null if
+// the colour is not linked.
+inline const graph::Node* feedingTheOutput(const graph::Graph& g) {
+    for (const graph::Node& n : g.nodes)
+        if (n.type == "output")
+            if (const graph::InputValue* v = n.input("color"); v && graph::asLink(*v)) return g.find(graph::asLink(*v)->node);
+    return nullptr;
+}
+inline graph::Node* feedingTheOutput(graph::Graph& g) { return const_cast<graph::Node*>(feedingTheOutput(std::as_const(g))); }
 
 // n `sin`/`add`/`multiply` nodes, each fed by the one before, into an output node.
 inline graph::Graph chainGraph(int n) {

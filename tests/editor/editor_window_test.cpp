@@ -354,6 +354,8 @@ TEST_F(EditorWindow, AnErrorNamingHundredsOfProblemsKeepsItsOkButtonOnScreen) {
 
 // A graph that reads `time` plays in the preview, as Godot's and Blender's previews do, its time
 // beside a box to pause it: unticked (a real click), the picture holds and the editor sleeps again.
+// The thumbnails of the nodes that read time show the same time (following it twice a second
+// while it plays).
 TEST_F(EditorWindow, AGraphThatReadsTimeAnimatesUntilPausedWithRealInput) {
     ASSERT_TRUE(RealInput::available()) << "xdotool is not installed (Debian package xdotool; run scripts/setup.sh)";
     {
@@ -405,11 +407,32 @@ TEST_F(EditorWindow, AGraphThatReadsTimeAnimatesUntilPausedWithRealInput) {
     EXPECT_LE(loop(2.0), 10) << "paused, the editor should sleep between events";
     EXPECT_EQ(app.preview().time(), paused);
     EXPECT_EQ(picture(), held) << "paused, the picture should hold";
+    // The middle of a node's thumbnail on screen.
+    const auto thumbnail = [&](const std::string& id) {
+        editor::Screenshot shot;
+        app.frame(nullptr, &shot);
+        const graph::Node* node = app.document().graph().find(id);
+        const editor::CanvasView& view = app.canvas().view();
+        const ImVec2 c = view.gridToScreen(ImVec2(static_cast<float>(node->pos[0]) + editor::kNodeWidth * 0.5f,
+                                                  static_cast<float>(node->pos[1]) + editor::kHeaderHeight + 4.0f + editor::kThumbnailSize * 0.5f));
+        const int r = static_cast<int>(editor::kThumbnailSize * 0.3f * view.zoom);
+        std::vector<unsigned char> pixels;
+        for (int y = static_cast<int>(c.y) - r; y <= static_cast<int>(c.y) + r; ++y)
+            for (int x0 = static_cast<int>(c.x) - r; x0 <= static_cast<int>(c.x) + r; ++x0)
+                for (int k = 0; k < 3; ++k)
+                    pixels.push_back(shot.rgba[(static_cast<size_t>(y) * static_cast<size_t>(shot.width) + static_cast<size_t>(x0)) * 4 + static_cast<size_t>(k)]);
+        return pixels;
+    };
+    ASSERT_TRUE(x.settle());  // the thumbnails at the paused time
+    const std::vector<unsigned char> wavePaused = thumbnail("wave"), uvPaused = thumbnail("uv");
 
     ASSERT_TRUE(x.run(x.moveTo(centre("preview/restart")) + std::vector<std::string>{"click", "1"}));
     EXPECT_EQ(app.preview().time(), 0.0);
     for (int i = 0; i < 500 && app.preview().frameInFlight(); ++i) app.frame();
     EXPECT_NE(picture(), held) << "paused, a restart should still show the picture at time 0";
+    ASSERT_TRUE(x.settle());
+    EXPECT_NE(thumbnail("wave"), wavePaused) << "the thumbnail of a node downstream of time shows the preview's time";
+    EXPECT_EQ(thumbnail("uv"), uvPaused) << "a thumbnail that reads no time is not redrawn";
     ASSERT_TRUE(x.run(x.moveTo(centre("preview/animate")) + std::vector<std::string>{"click", "1"}));
     EXPECT_TRUE(app.preview().animating());
     loop(0.5);
@@ -795,9 +818,10 @@ TEST_F(EditorWindow, ARealLinkDragReachesThePreviewWithinASecond) {
 }
 
 // A custom node whose code does not compile: glslang's error is on the node (a red badge, the
-// message on hover) and in the Problems tab with the line in the node's code from the frame after
-// the edit, before the driver's compile on the worker has said anything; then the driver agrees.
-TEST_F(EditorWindow, BrokenCustomCodeGetsABadgeAndAProblemBeforeTheDriverCompiles) {
+// message on hover) and in the Problems tab with the line in the node's code as soon as glslang's
+// thread has checked the program (a few ms, ahead of the driver's compile on the worker, though
+// that is not asserted: either may come first); then the driver agrees.
+TEST_F(EditorWindow, BrokenCustomCodeGetsGlslangsBadgeAndProblemThenTheDriverAgrees) {
     editor::App app(*m_window, options());
     WindowDriver ui(app);
     ASSERT_TRUE(ui.settle());
@@ -807,8 +831,8 @@ TEST_F(EditorWindow, BrokenCustomCodeGetsABadgeAndAProblemBeforeTheDriverCompile
     steps.push_back(graph::addNode(custom));
     steps.push_back(graph::connect("tint", "c", "shade", "kd"));
     app.document().execute(graph::group("add a broken tint", std::move(steps)));
-    ui.frames(1);  // regenerates, checks with glslang, posts to the worker (whose results come next frame)
-    EXPECT_TRUE(app.preview().compileMessages().empty()) << "the driver's verdict cannot be in yet";
+    ui.frames(1);  // regenerates, posts the program to glslang's thread and to the worker
+    ASSERT_TRUE(ui.framesUntil([&] { return !app.preview().checking(); })) << "glslang's verdict never came";
 
     const std::map<std::string, std::string>& errors = app.preview().nodeErrors();
     ASSERT_TRUE(errors.count("tint")) << "no badge text for the broken node";
@@ -863,14 +887,26 @@ TEST_F(EditorWindow, BrokenCustomCodeThatFeedsNothingStillGetsItsBadge) {
     ASSERT_TRUE(ui.settle());
     const graph::Node custom = customNode("loose", {0, 260}, "void loose(float a, out float b) {\n    b = a * missing_value;\n}\n");
     app.document().execute(graph::addNode(custom));
-    ui.frames(1);
+    // The thumbnails' program (every node a root) brings the code in: glslang refuses it, and
+    // the graph's own program, checked next, leaves the node out, whose code is checked alone.
+    // The refused program's failed compile on the worker must never reach the screen.
+    bool failureShown = false;
+    auto watch = [&] { failureShown |= !app.preview().compileMessages().empty() || !app.preview().renderError().empty(); };
+    ASSERT_TRUE(ui.framesUntil([&] {
+        watch();
+        return !app.preview().checking() && app.preview().nodeErrors().count("loose");
+    })) << "no badge text for the unconnected broken node";
     const std::map<std::string, std::string>& errors = app.preview().nodeErrors();
-    ASSERT_TRUE(errors.count("loose")) << "no badge text for the unconnected broken node";
     EXPECT_NE(errors.at("loose").find("code line 2"), std::string::npos) << errors.at("loose");
     EXPECT_NE(errors.at("loose").find("missing_value"), std::string::npos) << errors.at("loose");
     bool listed = false;
     for (const editor::Problem& p : app.problems()) listed |= p.node == "loose" && p.text.find("code line 2") != std::string::npos;
     EXPECT_TRUE(listed) << "no problem entry for the unconnected broken node";
+    ASSERT_TRUE(ui.framesUntil([&] {
+        watch();
+        return !app.rendering();
+    }, 30.0));
+    EXPECT_FALSE(failureShown) << "a failed compile of the thumbnails' program was shown";
     ASSERT_TRUE(ui.settle());
     EXPECT_TRUE(app.preview().compileMessages().empty()) << "the program itself does not contain the node";
     EXPECT_TRUE(app.preview().renderError().empty()) << app.preview().renderError();
@@ -883,7 +919,7 @@ TEST_F(EditorWindow, BrokenCustomCodeThatFeedsNothingStillGetsItsBadge) {
 
     // Fixed code: the badge goes, and the thumbnails are drawn with the preview's program again.
     app.document().execute(graph::setSetting("loose", "code", graph::Json("void loose(float a, out float b) {\n    b = a * 2.0;\n}\n")));
-    ui.frames(1);
+    ASSERT_TRUE(ui.framesUntil([&] { return !app.preview().checking(); }));
     EXPECT_FALSE(app.preview().nodeErrors().count("loose"));
     ASSERT_NE(app.preview().thumbnailProgram(), nullptr);
     const std::vector<std::string>& roots = app.preview().thumbnailProgram()->previewRoots;

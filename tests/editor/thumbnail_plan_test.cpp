@@ -3,6 +3,7 @@
 
 #include "codegen/codegen.h"
 #include "editor/thumbnail_plan.h"
+#include "graph/groups.h"
 #include "graph/json_io.h"
 
 namespace {
@@ -63,6 +64,36 @@ TEST(UpstreamHashes, ACycleEnds) {
     Graph g = parsed(R"({"id": "a", "type": "add", "inputs": {"a": {"link": "b.value"}}},
                         {"id": "b", "type": "add", "inputs": {"a": {"link": "a.value"}}})");
     EXPECT_EQ(editor::upstreamHashes(g).size(), 2u);
+}
+
+// While the preview plays, the thumbnails of what reads `time` follow it, and only those: a
+// `time` node, custom code naming u_time, an instance of a group that holds a `time` node, and
+// everything downstream of them.
+TEST(ThumbnailKeys, OnlyWhatReadsTimeChangesWithIt) {
+    LoadResult r = parseGraph(R"({"format": "shadegraph", "version": 2, "name": "t",
+        "groups": {"pulse": {"inputs": [], "outputs": [{"name": "v", "type": "float"}], "nodes": [
+            {"id": "t", "type": "time"},
+            {"id": "out", "type": "group_output", "inputs": {"v": {"link": "t.value"}}}]}},
+        "nodes": [
+        {"id": "t", "type": "time"},
+        {"id": "wave", "type": "sin", "inputs": {"x": {"link": "t.value"}}},
+        {"id": "ticks", "type": "custom", "settings": {"code": "void ticks(out float v) { v = fract(u_time); }"}},
+        {"id": "still", "type": "custom", "settings": {"code": "void still(out float v) { v = 0.5; }"}},
+        {"id": "p", "type": "pulse"},
+        {"id": "alone", "type": "checker", "inputs": {"scale": 4}},
+        {"id": "out", "type": "output", "inputs": {"color": {"link": "alone.color"}}}]})");
+    ASSERT_TRUE(r.ok()) << (r.diagnostics.empty() ? "" : r.diagnostics[0].format());
+    const std::vector<std::string> ids = {"t", "wave", "ticks", "still", "p", "alone"};
+    const std::shared_ptr<const NodeRegistry> types = registryWithGroups(r.graph, NodeRegistry::builtin());  // as the editor's
+    const auto at0 = editor::thumbnailKeys(r.graph, *types, ids, 0.0);
+    const auto at1 = editor::thumbnailKeys(r.graph, *types, ids, 1.5);
+    ASSERT_EQ(at0.size(), ids.size());
+    ASSERT_EQ(at1.size(), ids.size());
+    for (size_t i = 0; i < ids.size(); ++i) {
+        const bool readsTime = ids[i] == "t" || ids[i] == "wave" || ids[i] == "ticks" || ids[i] == "p";
+        EXPECT_EQ(at0[i].key != at1[i].key, readsTime) << ids[i];
+    }
+    EXPECT_EQ(editor::thumbnailKeys(r.graph, *types, ids, 1.5)[1].key, at1[1].key) << "the same time, the same key";
 }
 
 TEST(ThumbnailPlan, FromThePreviewsProgramEveryRootIsATileOfIt) {

@@ -38,6 +38,17 @@ public:
         clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
         return static_cast<double>(t.tv_sec) + static_cast<double>(t.tv_nsec) * 1e-9;
     }
+    // Runs frames until `done()` holds; false if that took over `seconds`.
+    template <typename Done>
+    bool framesUntil(Done done, double seconds = 10.0) {
+        const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+        do {
+            frames(1);
+            if (done()) return true;
+            std::this_thread::sleep_for(std::chrono::milliseconds(1));
+        } while (std::chrono::steady_clock::now() < deadline);
+        return false;
+    }
     // Runs frames until the preview and the thumbnails show what the graph is now (the worker
     // renders them on its thread), then one more to draw them; false if that took over `seconds`.
     bool settle(double seconds = 30.0) {
