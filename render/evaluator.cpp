@@ -255,9 +255,16 @@ bool Evaluator::draw(const codegen::PassPlan& plan, const graph::Preview& previe
     std::vector<GLuint> values(static_cast<size_t>(plan.valueCount), 0);
     size_t live = 0;
     m_peakValues = 0;
-    auto release = [&](size_t p) {  // values whose last reader was pass p go back to the pool
-        for (size_t v = 0; v < values.size(); ++v)
-            if (plan.lastRead[v] == static_cast<int>(p) && values[v] && static_cast<int>(v) != plan.result) {
+    // Per pass, the values whose last reader it is: they go back to the pool after it.
+    std::vector<std::vector<size_t>> lastReadBy(plan.passes.size());
+    for (size_t v = 0; v < values.size() && v < plan.lastRead.size(); ++v) {
+        const int p = plan.lastRead[v];
+        if (p >= 0 && static_cast<size_t>(p) < lastReadBy.size() && static_cast<int>(v) != plan.result)
+            lastReadBy[static_cast<size_t>(p)].push_back(v);
+    }
+    auto release = [&](size_t p) {
+        for (size_t v : lastReadBy[p])
+            if (values[v]) {
                 m_freeValues.push_back(values[v]);
                 values[v] = 0;
                 --live;

@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <unistd.h>
@@ -102,6 +103,64 @@ void BM_Evaluator(benchmark::State& state, const std::string& example) {
     state.counters["compiled_edit_ms"] = median(compiledMs);
 }
 
+// What a kind of pass no one has drawn yet costs (what warming the kinds at start-up would save):
+// per built-in node type, blinn_phong_sphere with one node of that type added (its inputs at their
+// defaults, as the palette adds it) and shown, as for its thumbnail: the first evaluation, which
+// compiles and JIT-compiles the new node's pass, against the same evaluation again. Run it alone
+// (--benchmark_filter=NewKind) for a Mesa cache that the examples have not filled.
+void BM_NewKind(benchmark::State& state) {
+    if (!bench::glContext()) return state.SkipWithError("no EGL");
+    const graph::Graph base = graph::loadGraphFile(fs::path(SHADEGRAPH_SOURCE_DIR) / "examples" / "blinn_phong_sphere.json").graph;
+    render::RenderSettings settings;
+    settings.samples = 1;
+    settings.detail = render::MeshDetail::Medium;
+    std::vector<double> extraMs;
+    std::vector<std::pair<double, std::string>> byType;
+    for (auto _ : state) {
+        render::Renderer renderer;
+        render::Evaluator evaluator(renderer);
+        std::string error;
+        const codegen::PassPlanResult first = codegen::planPasses(base, graph::NodeRegistry::builtin());
+        if (!first.ok() || !evaluator.draw(first.plan, base.preview, settings, &error)) return state.SkipWithError(error.c_str());
+        for (const std::string& type : graph::NodeRegistry::builtin().typeNames()) {
+            graph::Graph g = base;
+            graph::Node node;
+            node.id = "new_kind";
+            node.type = type;
+            g.nodes.push_back(node);
+            const codegen::PassPlanResult planned = codegen::planPasses(g, graph::NodeRegistry::builtin(), {"new_kind"});
+            if (!planned.ok() || planned.plan.shown.empty()) continue;  // needs a file, code or links to be drawn
+            // A pass that feeds nothing is drawn for its thumbnail only.
+            render::EvaluatedThumbnails thumbnail;
+            thumbnail.nodes = {"new_kind"};
+            auto start = Clock::now();
+            if (!evaluator.draw(planned.plan, g.preview, settings, &error, &thumbnail)) continue;
+            glFinish();
+            const double newMs = msSince(start);
+            start = Clock::now();
+            evaluator.draw(planned.plan, g.preview, settings, &error, &thumbnail);
+            glFinish();
+            const double againMs = msSince(start);
+            extraMs.push_back(newMs - againMs);
+            byType.emplace_back(newMs - againMs, type);
+        }
+    }
+    std::sort(extraMs.begin(), extraMs.end());
+    if (extraMs.empty()) return state.SkipWithError("no node type could be drawn");
+    double total = 0.0;
+    for (double ms : extraMs) total += ms;
+    state.counters["types"] = static_cast<double>(extraMs.size());
+    state.counters["new_kind_min_ms"] = extraMs.front();
+    state.counters["new_kind_median_ms"] = extraMs[extraMs.size() / 2];
+    state.counters["new_kind_max_ms"] = extraMs.back();
+    state.counters["all_kinds_ms"] = total;  // what warming every type's palette kind would take
+    std::sort(byType.rbegin(), byType.rend());
+    std::string slowest = "slowest:";
+    for (size_t k = 0; k < byType.size() && k < 4; ++k)
+        slowest += " " + byType[k].second + " " + std::to_string(static_cast<int>(byType[k].first)) + " ms";
+    state.SetLabel(slowest);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -118,6 +177,7 @@ int main(int argc, char** argv) {
         benchmark::RegisterBenchmark(("BM_Evaluator/" + example).c_str(), BM_Evaluator, example)
             ->Iterations(1)
             ->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark("BM_NewKind", BM_NewKind)->Iterations(1)->Unit(benchmark::kMillisecond);
     benchmark::Initialize(&argc, argv);
     benchmark::RunSpecifiedBenchmarks();
     benchmark::Shutdown();

@@ -64,6 +64,16 @@ ImVec2 centre(const std::string& probeName) {
     return rect ? rect->center() : ImVec2(0, 0);
 }
 
+// The RGB bytes of `shot` in the rectangle [x0, x1) x [y0, y1) (screen pixels, rows top-down).
+std::vector<unsigned char> rgbIn(const editor::Screenshot& shot, int x0, int y0, int x1, int y1) {
+    std::vector<unsigned char> rgb;
+    for (int y = y0; y < y1; ++y)
+        for (int x = x0; x < x1; ++x)
+            for (int k = 0; k < 3; ++k)
+                rgb.push_back(shot.rgba[(static_cast<size_t>(y) * static_cast<size_t>(shot.width) + static_cast<size_t>(x)) * 4 + static_cast<size_t>(k)]);
+    return rgb;
+}
+
 std::vector<std::string> operator+(std::vector<std::string> a, const std::vector<std::string>& b) {
     a.insert(a.end(), b.begin(), b.end());
     return a;
@@ -376,12 +386,8 @@ TEST_F(EditorWindow, AGraphThatReadsTimeAnimatesUntilPausedWithRealInput) {
     const auto picture = [&] {
         editor::Screenshot shot;
         app.frame(nullptr, &shot);
-        std::vector<unsigned char> pixels;
-        for (int y = static_cast<int>(preview.min.y); y < static_cast<int>(preview.max.y); ++y)
-            for (int x0 = static_cast<int>(preview.min.x); x0 < static_cast<int>(preview.max.x); ++x0)
-                for (int k = 0; k < 3; ++k)
-                    pixels.push_back(shot.rgba[(static_cast<size_t>(y) * static_cast<size_t>(shot.width) + static_cast<size_t>(x0)) * 4 + static_cast<size_t>(k)]);
-        return pixels;
+        return rgbIn(shot, static_cast<int>(preview.min.x), static_cast<int>(preview.min.y), static_cast<int>(preview.max.x),
+                     static_cast<int>(preview.max.y));
     };
     // The real loop (no synthetic input) for `seconds`: the frames it drew.
     const auto loop = [&](double seconds) {
@@ -416,12 +422,8 @@ TEST_F(EditorWindow, AGraphThatReadsTimeAnimatesUntilPausedWithRealInput) {
         const ImVec2 c = view.gridToScreen(ImVec2(static_cast<float>(node->pos[0]) + editor::kNodeWidth * 0.5f,
                                                   static_cast<float>(node->pos[1]) + editor::kHeaderHeight + 4.0f + editor::kThumbnailSize * 0.5f));
         const int r = static_cast<int>(editor::kThumbnailSize * 0.3f * view.zoom);
-        std::vector<unsigned char> pixels;
-        for (int y = static_cast<int>(c.y) - r; y <= static_cast<int>(c.y) + r; ++y)
-            for (int x0 = static_cast<int>(c.x) - r; x0 <= static_cast<int>(c.x) + r; ++x0)
-                for (int k = 0; k < 3; ++k)
-                    pixels.push_back(shot.rgba[(static_cast<size_t>(y) * static_cast<size_t>(shot.width) + static_cast<size_t>(x0)) * 4 + static_cast<size_t>(k)]);
-        return pixels;
+        const int x0 = static_cast<int>(c.x), y0 = static_cast<int>(c.y);
+        return rgbIn(shot, x0 - r, y0 - r, x0 + r + 1, y0 + r + 1);
     };
     ASSERT_TRUE(x.settle());  // the thumbnails at the paused time
     const std::vector<unsigned char> wavePaused = thumbnail("wave"), uvPaused = thumbnail("uv");
@@ -1328,15 +1330,12 @@ TEST_F(EditorWindow, CtrlShiftClickShowsANodesOutputInThePreviewWithRealInput) {
         EXPECT_TRUE(x.settle());
         editor::Screenshot shot;
         app.frame(nullptr, &shot);
-        double sum = 0.0;
-        int count = 0;
         const int r = static_cast<int>((preview.max.x - preview.min.x) * 0.15f);
         const int cx = static_cast<int>(preview.center().x), cy = static_cast<int>(preview.center().y);
-        for (int y = cy - r; y <= cy + r; ++y)
-            for (int x0 = cx - r; x0 <= cx + r; ++x0)
-                for (int k = 0; k < 3; ++k, ++count)
-                    sum += shot.rgba[(static_cast<size_t>(y) * static_cast<size_t>(shot.width) + static_cast<size_t>(x0)) * 4 + static_cast<size_t>(k)];
-        return sum / count;
+        const std::vector<unsigned char> rgb = rgbIn(shot, cx - r, cy - r, cx + r + 1, cy + r + 1);
+        double sum = 0.0;
+        for (unsigned char c : rgb) sum += c;
+        return sum / static_cast<double>(rgb.size());
     };
     const auto ctrlShiftClick = [&](ImVec2 at) {
         return x.run(x.moveTo(at) + std::vector<std::string>{"keydown", "ctrl", "keydown", "shift", "click", "1", "keyup", "shift", "keyup", "ctrl"});
