@@ -195,7 +195,9 @@ bool App::frame(SyntheticInput* input, Screenshot* capture) {
         auto found = m_flatToScope.find(id);
         return found == m_flatToScope.end() ? nullptr : &found->second;
     };
-    if (m_thumbnailsOn)
+    // Not planned from a program glslang may still refuse (the preview then switches to one
+    // without the roots, and a batch planned with the refused one would fail whole).
+    if (m_thumbnailsOn && !m_preview->checking())
         m_thumbnails.update(
             previewGraph(), m_document.revision() + m_scopeChanges, m_document.generation(), types(),
             // Only what is on screen: a large graph's thumbnails come as the view reaches them.

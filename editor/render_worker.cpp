@@ -272,8 +272,12 @@ void RenderWorker::run() {
             m_inHandCancelled = false;
             std::vector<ThumbnailItem> leftover;
             held.unlock();
+            // Drawn in the middle of a preview job: at the batch's time, not the preview's.
+            const double previewTime = preview->time();
+            preview->setTime(batch.job.time);
             std::vector<RenderResult> results =
                 evaluateThumbnails(batch.job, batch.nextThumbnail, *thumbnailEvaluator, leftover);
+            preview->setTime(previewTime);
             held.lock();
             const bool cancelled = m_inHandCancelled;
             m_inHand = hand;

@@ -22,10 +22,13 @@ public:
 
     bool reads(const graph::Node& node, int depth = 0) {
         if (const graph::Group* group = m_graph.findGroup(node.type)) {
+            auto known = m_groups.find(group->name);
+            if (known != m_groups.end()) return known->second;
             if (depth > 16) return false;  // nested past any sane graph (a cycle of groups is invalid anyway)
-            for (const graph::Node& inner : group->nodes)
-                if (reads(inner, depth + 1)) return true;
-            return false;
+            bool found = false;
+            for (const graph::Node& inner : group->nodes) found = found || reads(inner, depth + 1);
+            m_groups.emplace(group->name, found);
+            return found;
         }
         if (const graph::Json* code = node.setting("code"); code && code->is_string() && namesTime(code->get<std::string>()))
             return true;
@@ -35,6 +38,10 @@ public:
         if (known != m_known.end()) return known->second;
         bool found = namesTime(def->glsl) || namesTime(def->function);
         for (const graph::OutputDef& output : def->outputs) found = found || output.expr.find("{{@time}}") != std::string::npos;
+        for (const graph::InputDef& input : def->inputs) {  // an input defaulting to the time, or sampled at it
+            found = found || input.contextDefault == "time";
+            for (const std::string& sample : input.samples) found = found || sample.find("{{@time}}") != std::string::npos;
+        }
         m_known.emplace(def, found);
         return found;
     }
@@ -45,6 +52,7 @@ private:
     const graph::Graph& m_graph;
     const graph::NodeRegistry& m_registry;
     std::unordered_map<const graph::NodeDefinition*, bool> m_known;
+    std::unordered_map<std::string, bool> m_groups;  // by group name
 };
 
 // The scene in text form: a light or mesh change redraws every thumbnail.

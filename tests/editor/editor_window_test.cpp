@@ -10,6 +10,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <set>
 #include <sstream>
@@ -425,7 +426,7 @@ TEST_F(EditorWindow, AGraphThatReadsTimeAnimatesUntilPausedWithRealInput) {
         const int x0 = static_cast<int>(c.x), y0 = static_cast<int>(c.y);
         return rgbIn(shot, x0 - r, y0 - r, x0 + r + 1, y0 + r + 1);
     };
-    ASSERT_TRUE(x.settle());  // the thumbnails at the paused time
+    ASSERT_TRUE(x.settle());  // the thumbnails at the paused time (after 2 s paused, long since in)
     const std::vector<unsigned char> wavePaused = thumbnail("wave"), uvPaused = thumbnail("uv");
 
     ASSERT_TRUE(x.run(x.moveTo(centre("preview/restart")) + std::vector<std::string>{"click", "1"}));
@@ -433,7 +434,14 @@ TEST_F(EditorWindow, AGraphThatReadsTimeAnimatesUntilPausedWithRealInput) {
     for (int i = 0; i < 500 && app.preview().frameInFlight(); ++i) app.frame();
     EXPECT_NE(picture(), held) << "paused, a restart should still show the picture at time 0";
     ASSERT_TRUE(x.settle());
-    EXPECT_NE(thumbnail("wave"), wavePaused) << "the thumbnail of a node downstream of time shows the preview's time";
+    // The time's own batches are not what settle() waits for (as the preview's frames are not).
+    const auto waited = [&](const std::function<bool()>& done) {
+        const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+        while (!done() && std::chrono::steady_clock::now() < deadline) app.frame();
+        return done();
+    };
+    EXPECT_TRUE(waited([&] { return thumbnail("wave") != wavePaused; }))
+        << "the thumbnail of a node downstream of time shows the preview's time";
     EXPECT_EQ(thumbnail("uv"), uvPaused) << "a thumbnail that reads no time is not redrawn";
     ASSERT_TRUE(x.run(x.moveTo(centre("preview/animate")) + std::vector<std::string>{"click", "1"}));
     EXPECT_TRUE(app.preview().animating());
@@ -914,6 +922,16 @@ TEST_F(EditorWindow, BrokenCustomCodeThatFeedsNothingStillGetsItsBadge) {
     EXPECT_TRUE(app.preview().renderError().empty()) << app.preview().renderError();
     EXPECT_EQ(app.preview().thumbnailProgram(), nullptr)
         << "the preview's program leaves out the thumbnails' roots, which would bring the broken code in";
+    // A shader-changing edit meanwhile: the roots' program is tried again and refused again, and
+    // the new node's thumbnail still comes, not planned with the program glslang refuses.
+    graph::Node extra;
+    extra.id = "extra";
+    extra.type = "checker";
+    extra.pos = {40, 300};  // beside "loose", on screen
+    app.document().execute(graph::addNode(extra));
+    ASSERT_TRUE(ui.settle());
+    EXPECT_EQ(app.preview().thumbnailProgram(), nullptr);
+    EXPECT_TRUE(app.canvasContext().thumbnail("extra")) << "the new node's thumbnail never came";
     app.document().execute(graph::setInput("shade", "shininess", graph::Value::scalar(12)));
     ui.frames(1);
     EXPECT_EQ(app.preview().lastChange(), editor::LiveProgram::Change::Uniforms)
