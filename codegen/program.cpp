@@ -9,8 +9,8 @@ namespace {
 
 bool identifierChar(char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_'; }
 
-// Whether `source` reads u_time anywhere but in its declaration (shaders/lib/scene.glsl declares it
-// in every program).
+}  // namespace
+
 bool readsTime(std::string_view source) {
     constexpr std::string_view name = "u_time";
     constexpr std::string_view declaration = "uniform float ";
@@ -23,8 +23,6 @@ bool readsTime(std::string_view source) {
     }
     return false;
 }
-
-}  // namespace
 
 bool usesTime(const Program& program) { return readsTime(program.fragmentSource) || readsTime(program.vertexSource); }
 

@@ -4,6 +4,7 @@
 
 #include <array>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "graph/value_type.h"
@@ -84,5 +85,8 @@ struct Program {
 // Whether the program reads the time uniform (a `time` node, or custom code that names u_time):
 // its picture changes as time goes on, so the editor animates it.
 bool usesTime(const Program& program);
+// Whether GLSL `source` (a program's, a node's, custom code) names u_time anywhere but in its
+// declaration (shaders/lib/scene.glsl declares it in every program).
+bool readsTime(std::string_view source);
 
 }  // namespace codegen

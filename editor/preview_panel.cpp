@@ -108,7 +108,6 @@ void PreviewPanel::update(const Document& document, const graph::NodeRegistry& r
         m_checkTicket = 0;
         if (live().ok()) {
             m_checkTicket = m_check.post(live().program(), graph);
-            m_checkingShared = m_usingShared;
         } else {
             m_programGlslang.clear();
         }
@@ -128,7 +127,8 @@ void PreviewPanel::update(const Document& document, const graph::NodeRegistry& r
 void PreviewPanel::receive(ShaderCheck::Verdict verdict) {
     m_checkTicket = 0;
     dropTrailers(verdict.diagnostics);
-    if (m_checkingShared && !verdict.diagnostics.empty()) {
+    // The verdict is on live()'s program: a change of program posts a new check.
+    if (m_usingShared && !verdict.diagnostics.empty()) {
         // The roots bring in code that does not feed the output (a broken custom node on its own):
         // the preview goes on without them (update() regenerates now, and checks that program),
         // and the thumbnails make programs of their own.

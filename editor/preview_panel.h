@@ -55,7 +55,8 @@ public:
     const std::shared_ptr<const codegen::PassPlan>& evaluation() const { return m_evaluation; }
     // glslang's errors in the current program, each on its node (with the line in a custom node's
     // code), and in custom nodes that do not feed the output yet: known a few ms after the graph
-    // changed (ShaderCheck's thread), well before the driver's compile on the worker.
+    // changed (ShaderCheck's thread); the driver's compile and JIT of a new program take tens to
+    // hundreds of ms.
     const std::vector<graph::Diagnostic>& shaderDiagnostics() const { return m_glslang; }
     // Warnings from the last picture's render (a texture's anisotropy clamped to the driver's).
     const std::vector<graph::Diagnostic>& renderNotes() const { return m_renderNotes; }
@@ -170,7 +171,6 @@ private:
     std::vector<graph::Diagnostic> m_detachedGlslang;  // and in custom nodes outside it
     ShaderCheck m_check;
     unsigned long long m_checkTicket = 0;  // the check of live()'s current program; 0: none on its way
-    bool m_checkingShared = false;         // that program is m_shared's
     // glslang's errors per cut graph of an unconnected custom node (see checkDetachedCustomCode)
     std::map<std::string, std::vector<graph::Diagnostic>> m_detachedVerdicts;
     std::vector<render::ShaderMessage> m_compileMessages;

@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "codegen/codegen.h"
+#include "codegen/program.h"
 #include "graph/fnv1a.h"
 #include "graph/json_io.h"
 
@@ -14,8 +15,8 @@ namespace editor {
 
 namespace {
 
-// Whether a node's own code reads the time; conservative: a mention of u_time anywhere counts.
-// Each definition is looked at once per call of upstreamHashes.
+// Whether a node's own code reads the time (codegen::readsTime on its GLSL), or a context
+// default or sample does. Each definition and group is looked at once per call of upstreamHashes.
 class TimeReaders {
 public:
     TimeReaders(const graph::Graph& graph, const graph::NodeRegistry& registry) : m_graph(graph), m_registry(registry) {}
@@ -30,13 +31,13 @@ public:
             m_groups.emplace(group->name, found);
             return found;
         }
-        if (const graph::Json* code = node.setting("code"); code && code->is_string() && namesTime(code->get<std::string>()))
+        if (const graph::Json* code = node.setting("code"); code && code->is_string() && codegen::readsTime(code->get<std::string>()))
             return true;
         const graph::NodeDefinition* def = m_registry.resolve(node);
         if (!def) return false;
         auto known = m_known.find(def);
         if (known != m_known.end()) return known->second;
-        bool found = namesTime(def->glsl) || namesTime(def->function);
+        bool found = codegen::readsTime(def->glsl) || codegen::readsTime(def->function);
         for (const graph::OutputDef& output : def->outputs) found = found || output.expr.find("{{@time}}") != std::string::npos;
         for (const graph::InputDef& input : def->inputs) {  // an input defaulting to the time, or sampled at it
             found = found || input.contextDefault == "time";
@@ -47,8 +48,6 @@ public:
     }
 
 private:
-    static bool namesTime(const std::string& code) { return code.find("u_time") != std::string::npos; }
-
     const graph::Graph& m_graph;
     const graph::NodeRegistry& m_registry;
     std::unordered_map<const graph::NodeDefinition*, bool> m_known;

@@ -59,8 +59,8 @@ public:
     // The most value textures (each width x height RGBA float) that held a value at once in the
     // last draw(): intermediate values go back to the pool after their last reader.
     size_t peakValueTextures() const { return m_peakValues; }
-    // The GPU memory the last draw() held at its peak: the G-buffer and its depth, the result and
-    // the peak of value textures, in bytes.
+    // The GPU memory the last draw() held at its peak: the G-buffer and its depth, the result, the
+    // peak of value textures and the thumbnail texture (if one was ever drawn), in bytes.
     size_t peakBytes() const;
 
 private:

@@ -114,8 +114,7 @@ void BM_NewKind(benchmark::State& state) {
     render::RenderSettings settings;
     settings.samples = 1;
     settings.detail = render::MeshDetail::Medium;
-    std::vector<double> extraMs;
-    std::vector<std::pair<double, std::string>> byType;
+    std::vector<std::pair<double, std::string>> extraMs;  // per type: ms, type
     for (auto _ : state) {
         render::Renderer renderer;
         render::Evaluator evaluator(renderer);
@@ -141,23 +140,23 @@ void BM_NewKind(benchmark::State& state) {
             evaluator.draw(planned.plan, g.preview, settings, &error, &thumbnail);
             glFinish();
             const double againMs = msSince(start);
-            extraMs.push_back(newMs - againMs);
-            byType.emplace_back(newMs - againMs, type);
+            extraMs.emplace_back(newMs - againMs, type);
         }
     }
-    std::sort(extraMs.begin(), extraMs.end());
     if (extraMs.empty()) return state.SkipWithError("no node type could be drawn");
+    std::sort(extraMs.begin(), extraMs.end());
     double total = 0.0;
-    for (double ms : extraMs) total += ms;
+    for (const auto& [ms, type] : extraMs) total += ms;
     state.counters["types"] = static_cast<double>(extraMs.size());
-    state.counters["new_kind_min_ms"] = extraMs.front();
-    state.counters["new_kind_median_ms"] = extraMs[extraMs.size() / 2];
-    state.counters["new_kind_max_ms"] = extraMs.back();
+    state.counters["new_kind_min_ms"] = extraMs.front().first;
+    state.counters["new_kind_median_ms"] = extraMs[extraMs.size() / 2].first;
+    state.counters["new_kind_max_ms"] = extraMs.back().first;
     state.counters["all_kinds_ms"] = total;  // what warming every type's palette kind would take
-    std::sort(byType.rbegin(), byType.rend());
     std::string slowest = "slowest:";
-    for (size_t k = 0; k < byType.size() && k < 4; ++k)
-        slowest += " " + byType[k].second + " " + std::to_string(static_cast<int>(byType[k].first)) + " ms";
+    for (size_t k = 0; k < extraMs.size() && k < 4; ++k) {
+        const auto& [ms, type] = extraMs[extraMs.size() - 1 - k];
+        slowest += " " + type + " " + std::to_string(static_cast<int>(ms)) + " ms";
+    }
     state.SetLabel(slowest);
 }
 

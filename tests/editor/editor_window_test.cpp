@@ -123,6 +123,12 @@ public:
         m_app.frame();
         return !m_app.rendering();
     }
+    // The real loop until `done()` holds (what settle() does not wait for: the clock's thumbnails).
+    bool framesUntil(const std::function<bool()>& done, double seconds = 20.0) {
+        const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+        while (!done() && std::chrono::steady_clock::now() < deadline) m_app.frame();
+        return done();
+    }
 
 private:
     editor::App& m_app;
@@ -435,12 +441,7 @@ TEST_F(EditorWindow, AGraphThatReadsTimeAnimatesUntilPausedWithRealInput) {
     EXPECT_NE(picture(), held) << "paused, a restart should still show the picture at time 0";
     ASSERT_TRUE(x.settle());
     // The time's own batches are not what settle() waits for (as the preview's frames are not).
-    const auto waited = [&](const std::function<bool()>& done) {
-        const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
-        while (!done() && std::chrono::steady_clock::now() < deadline) app.frame();
-        return done();
-    };
-    EXPECT_TRUE(waited([&] { return thumbnail("wave") != wavePaused; }))
+    EXPECT_TRUE(x.framesUntil([&] { return thumbnail("wave") != wavePaused; }))
         << "the thumbnail of a node downstream of time shows the preview's time";
     EXPECT_EQ(thumbnail("uv"), uvPaused) << "a thumbnail that reads no time is not redrawn";
     ASSERT_TRUE(x.run(x.moveTo(centre("preview/animate")) + std::vector<std::string>{"click", "1"}));
