@@ -57,6 +57,57 @@ NodeDefinition passInput(ValueType t, size_t slot) {
     return d;
 }
 
+std::string choiceType(ValueType t, size_t slot, const std::string& context) {
+    return "sg_pass_choice_" + std::string(graph::typeName(t)) + "_" + std::to_string(slot) +
+           (context.empty() ? "" : "_" + context);
+}
+
+// Input `slot` of a node whose pass does not depend on which inputs are linked: the value in
+// texture slot `slot` if the pass's uniform bits say it is linked, else the node's own value,
+// which defaults as the node's input does (to a constant, or to context value `context`).
+NodeDefinition passChoice(ValueType t, size_t slot, const std::string& context) {
+    NodeDefinition d;
+    d.type = choiceType(t, slot, context);
+    graph::InputDef in;
+    in.name = "value";
+    in.type.fixed = t;
+    in.defaultValue.size = graph::componentCount(t);
+    in.contextDefault = context;
+    d.inputs.push_back(in);
+    graph::OutputDef out;
+    out.name = "value";
+    out.type.fixed = t;
+    const std::string k = std::to_string(slot);
+    const std::string own = t == ValueType::Vec4   ? "{{value}}"
+                            : t == ValueType::Vec3 ? "vec4({{value}}, 0.0)"
+                            : t == ValueType::Vec2 ? "vec4({{value}}, 0.0, 0.0)"
+                                                   : "vec4({{value}})";
+    out.expr = "sg_pass_input(sg_pass_in" + k + ", " + k + ", " + own + ")" + swizzle(t);
+    d.outputs.push_back(out);
+    return d;
+}
+
+// `v` as a value of type `to`, converted as graph::coercion() converts it in GLSL: a choice's
+// uniform has its input's type whatever the constant's shape, so that the shape is not part of
+// the kind either.
+graph::Value coerced(graph::Value v, ValueType to) {
+    const int n = graph::componentCount(to);
+    for (int c = v.size; c < n; ++c) v.v[c] = v.size == 1 ? v.v[0] : c == 3 ? 1.0 : 0.0;
+    for (int c = n; c < 4; ++c) v.v[c] = 0.0;
+    v.size = n;
+    return v;
+}
+
+// Whether node `node`'s pass reads every input through a choice (its kind independent of which
+// inputs are linked): not a muted node, whose output passes on a linked input first, nor one
+// with more inputs and samples than texture slots.
+bool readsThroughChoices(const graph::Node& node, const NodeDefinition& def) {
+    if (node.mute && !def.isOutput) return false;
+    size_t slots = def.inputs.size();
+    for (const graph::InputDef& in : def.inputs) slots += in.samples.size();
+    return slots <= kPassInputSlots;
+}
+
 // The root of a pass: writes its input as the pixel's value.
 NodeDefinition passOutput(ValueType t) {
     NodeDefinition d;
@@ -202,10 +253,18 @@ private:
         graph::Node n = source;
         n.id = "n";
         Options options = passOptions();
+        const bool choices = readsThroughChoices(source, *def);
+        if (choices) pass.inputs.assign(def->inputs.size(), -1);  // slot k for input k
         for (size_t k = 0; k < def->inputs.size(); ++k) {
             const graph::InputDef& in = def->inputs[k];
             const graph::InputValue* v = source.input(in.name);
-            if (!v || !graph::asLink(*v)) continue;
+            const bool linked = v && graph::asLink(*v);
+            if (choices && !in.isFunction()) {
+                g.nodes.push_back(choiceNode(pass, node, k, linked ? nullptr : v, texcoord));
+                n.setInput(in.name, graph::Link{g.nodes.back().id, "value"});
+                continue;
+            }
+            if (!linked) continue;
             const graph::LinkTarget& t = m_typing.link(node, k);
             const ValueType type = m_typing.outputType(static_cast<size_t>(t.node), static_cast<size_t>(t.output));
             if (!in.isFunction()) {
@@ -226,7 +285,36 @@ private:
         }
         g.nodes.insert(g.nodes.begin(), std::move(n));
         if (output >= 0) g.nodes.push_back(sinkNode(m_typing.outputType(node, static_cast<size_t>(output)), pass.output));
-        return schedule(std::move(pass), g, options);
+        const int target = schedule(std::move(pass), g, options);
+        if (target >= 0 && choices) {
+            // A choice's uniform holds the node's input's value: named so, as the node's own are.
+            for (UniformInfo& u : m_result.plan.passes.back().program.uniforms)
+                if (u.input == "value" && u.node.size() > 1 && u.node[0] == 'c') {
+                    u.input = def->inputs[std::stoul(u.node.substr(1))].name;
+                    u.node = "n";
+                }
+        }
+        return target;
+    }
+
+    // The choice that input k of `node` reads through in its pass: the linked value bound to slot
+    // k, or (`constant` or the input's default) the node's own value.
+    graph::Node choiceNode(Pass& pass, size_t node, size_t k, const graph::InputValue* constant, int texcoord) {
+        const graph::InputDef& in = m_typing.definitions[node]->inputs[k];
+        const ValueType want = m_typing.inputType(node, k);
+        graph::Node c;
+        c.id = "c" + std::to_string(k);
+        c.type = choiceType(want, k, in.contextDefault);
+        if (const graph::LinkTarget& t = m_typing.link(node, k); t.node >= 0) {
+            pass.inputs[k] = known(static_cast<size_t>(t.node), t.output, texcoord);
+            if (m_typing.outputType(static_cast<size_t>(t.node), static_cast<size_t>(t.output)) == ValueType::Float)
+                pass.scalarInputs |= 1u << k;
+        } else if (constant) {
+            c.setInput("value", coerced(*graph::asConstant(*constant), want));
+        } else if (in.contextDefault.empty()) {
+            c.setInput("value", coerced(in.defaultValue, want));
+        }
+        return c;
     }
 
     // A sample's coordinate (sample `code % 64` of function input `code / 64`, code = -2 - slot):
@@ -362,6 +450,19 @@ PassPlanResult planPasses(const graph::Graph& graph, const graph::NodeRegistry& 
             for (size_t s = 0; s < def->inputs[k].samples.size(); ++s)
                 passDefinitions.push_back(sampleCoordinate(*def, k, s));
     }
+    std::map<std::string, bool> chosen;
+    for (size_t i = 0; i < flat.nodes.size(); ++i) {
+        const NodeDefinition* def = typing.definitions[i];
+        if (!def || !typing.typed[i] || !readsThroughChoices(flat.nodes[i], *def)) continue;
+        for (size_t k = 0; k < def->inputs.size(); ++k) {
+            if (def->inputs[k].isFunction()) continue;
+            const ValueType want = typing.inputType(i, k);
+            const std::string& context = def->inputs[k].contextDefault;
+            bool& made = chosen[choiceType(want, k, context)];
+            if (!made) passDefinitions.push_back(passChoice(want, k, context));
+            made = true;
+        }
+    }
     const graph::NodeRegistry passTypes = graph::NodeRegistry::layered(*types, std::move(passDefinitions));
 
     size_t output = flat.nodes.size();
@@ -389,7 +490,8 @@ PassPlanResult planPasses(const graph::Graph& graph, const graph::NodeRegistry& 
     PassPlan& plan = result.plan;
     plan.lastRead.assign(static_cast<size_t>(plan.valueCount), -1);
     for (size_t p = 0; p < plan.passes.size(); ++p) {
-        for (int v : plan.passes[p].inputs) plan.lastRead[static_cast<size_t>(v)] = static_cast<int>(p);
+        for (int v : plan.passes[p].inputs)
+            if (v >= 0) plan.lastRead[static_cast<size_t>(v)] = static_cast<int>(p);
         if (int v = plan.passes[p].texcoord; v >= 0) plan.lastRead[static_cast<size_t>(v)] = static_cast<int>(p);
     }
     for (size_t p = 0; p < plan.passes.size(); ++p) {

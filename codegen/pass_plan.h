@@ -1,8 +1,10 @@
 // The live evaluator's schedule (DESIGN.md, "Live preview"): a graph as full-screen passes, one
 // per node output, each a program generated from the node's own definition with its linked inputs
 // read from the textures earlier passes wrote. A program depends on the node's kind (type, input
-// types, which inputs are linked, settings that change code), not on the graph, so a topology
-// edit needs no new program: a renderer keyed by source (render/program_cache.h) has them all.
+// types, settings that change code, mute), not on the graph, so a topology edit needs no new
+// program: a renderer keyed by source (render/program_cache.h) has them all. Which inputs are
+// linked is not part of the kind either: every input of a node reads slot k or its own value, as
+// uniform bits say, so linking into a node draws with the program it had (one warm kind per type).
 #pragma once
 
 #include <string>
@@ -16,6 +18,8 @@
 namespace codegen {
 
 // Textures a pass may read for its node's linked inputs (sg_pass_in0..15 in shaders/lib/pass/).
+// A node with more inputs than this (counting each sample of a function input) has a kind per
+// set of linked inputs.
 constexpr size_t kPassInputSlots = 16;
 // Past this many passes a graph is left to its compiled program: nested function inputs multiply
 // the passes (each sample runs its subgraph again), and planning costs some 20 us a pass.
@@ -26,7 +30,10 @@ constexpr size_t kMaxPasses = 2048;
 // holding a float in .x, a vec2 in .xy, a vec3 in .xyz.
 struct Pass {
     Program program;          // generated with Options::pass; its uniforms hold the node's values
-    std::vector<int> inputs;  // the value bound to sg_pass_in<k>
+    // The value bound to sg_pass_in<k>; -1 where input k is not linked and the node's own value
+    // (a uniform, or a context value such as the texture coordinate) is read instead.
+    std::vector<int> inputs;
+    unsigned scalarInputs = 0;  // bit k: sg_pass_in<k> holds a float, broadcast when read as a vector
     int texcoord = -1;        // the value bound to sg_pass_texcoord; -1 for the G-buffer's own
     int target = -1;
     std::string node;         // the node (id in the graph with its groups dissolved) it draws

@@ -141,7 +141,8 @@ void Evaluator::releaseTextures() {
     glDeleteTextures(kGBufferTargets, m_gbuffer);
     if (!m_freeValues.empty()) glDeleteTextures(static_cast<GLsizei>(m_freeValues.size()), m_freeValues.data());
     if (m_result) glDeleteTextures(1, &m_result);
-    m_gbufferFbo = m_passFbo = m_gbufferDepth = m_result = 0;
+    if (m_unlinked) glDeleteTextures(1, &m_unlinked);
+    m_gbufferFbo = m_passFbo = m_gbufferDepth = m_result = m_unlinked = 0;
     for (GLuint& t : m_gbuffer) t = 0;
     m_freeValues.clear();
     m_gbufferKey.clear();
@@ -178,6 +179,7 @@ bool Evaluator::ensureGBuffer(const graph::Preview& preview, const RenderSetting
         m_height = settings.height;
         for (GLuint& t : m_gbuffer) t = makeFloatTexture(m_width, m_height);
         m_result = makeFloatTexture(m_width, m_height);
+        m_unlinked = makeFloatTexture(1, 1);
         glGenRenderbuffers(1, &m_gbufferDepth);
         glBindRenderbuffer(GL_RENDERBUFFER, m_gbufferDepth);
         glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, m_width, m_height);
@@ -315,11 +317,19 @@ bool Evaluator::draw(const codegen::PassPlan& plan, const graph::Preview& previe
         bindUnit(program, "sg_pass_texcoord", kTexcoordUnit,
                  pass.texcoord < 0 ? m_gbuffer[static_cast<int>(GBufferTarget::Texcoord)]
                                    : values[static_cast<size_t>(pass.texcoord)]);
+        GLint linked = 0;
         for (size_t k = 0; k < pass.inputs.size(); ++k) {
             const std::string name = "sg_pass_in" + std::to_string(k);
+            // An unlinked slot is a sampler the program still names (and llvmpipe still reads, in
+            // the branch not taken): a 1x1 texture, so that the read stays in the cache.
+            const int value = pass.inputs[k];
+            if (value >= 0) linked |= 1 << k;
             bindUnit(program, name.c_str(), kInputUnit + static_cast<GLint>(k),
-                     values[static_cast<size_t>(pass.inputs[k])]);
+                     value >= 0 ? values[static_cast<size_t>(value)] : m_unlinked);
         }
+        if (const GLint at = glGetUniformLocation(program, "sg_pass_linked_inputs"); at >= 0) glUniform1i(at, linked);
+        if (const GLint at = glGetUniformLocation(program, "sg_pass_scalar_inputs"); at >= 0)
+            glUniform1i(at, static_cast<GLint>(pass.scalarInputs));
         if (!ok) break;
         glDrawArrays(GL_TRIANGLES, 0, 3);
         ++m_passesDrawn;

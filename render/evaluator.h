@@ -81,6 +81,7 @@ private:
     GLuint m_emptyVao = 0;  // core profile draws need a VAO; the pass triangle has no attributes
     std::vector<GLuint> m_freeValues;  // value textures not holding a live value
     GLuint m_result = 0;
+    GLuint m_unlinked = 0;  // 1x1, bound to the input slots of a pass that are not linked
     GLuint m_thumbnailFbo = 0, m_thumbnail = 0;
     int m_thumbnailSize = 0;
     int m_passesDrawn = 0;

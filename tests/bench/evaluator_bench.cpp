@@ -103,6 +103,30 @@ void BM_Evaluator(benchmark::State& state, const std::string& example) {
     state.counters["compiled_edit_ms"] = median(compiledMs);
 }
 
+// The evaluator's draw of an example whose passes are all built (a parameter edit's), timed over
+// many draws: what a change to the passes' code costs per draw.
+void BM_EvaluatorDraw(benchmark::State& state, const std::string& example) {
+    if (!bench::glContext()) return state.SkipWithError("no EGL");
+    const graph::Graph g = graph::loadGraphFile(fs::path(SHADEGRAPH_SOURCE_DIR) / "examples" / example).graph;
+    const codegen::PassPlanResult planned = codegen::planPasses(g, graph::NodeRegistry::builtin());
+    if (!planned.ok()) return state.SkipWithError("not evaluated");
+    render::RenderSettings settings;
+    settings.samples = 1;
+    settings.detail = render::MeshDetail::Medium;
+    render::Renderer renderer;
+    render::Evaluator evaluator(renderer);
+    std::string error;
+    if (!evaluator.draw(planned.plan, g.preview, settings, &error)) return state.SkipWithError(error.c_str());
+    glFinish();
+    for (auto _ : state) {
+        const auto start = Clock::now();
+        evaluator.draw(planned.plan, g.preview, settings, &error);
+        glFinish();
+        state.SetIterationTime(msSince(start) / 1000.0);
+    }
+    state.counters["passes"] = static_cast<double>(planned.plan.passes.size());
+}
+
 // What a kind of pass no one has drawn yet costs (what warming the kinds at start-up would save):
 // per built-in node type, blinn_phong_sphere with one node of that type added (its inputs at their
 // defaults, as the palette adds it) and shown, as for its thumbnail: the first evaluation, which
@@ -175,6 +199,11 @@ int main(int argc, char** argv) {
     for (const std::string& example : examples)
         benchmark::RegisterBenchmark(("BM_Evaluator/" + example).c_str(), BM_Evaluator, example)
             ->Iterations(1)
+            ->Unit(benchmark::kMillisecond);
+    for (const std::string& example : examples)
+        benchmark::RegisterBenchmark(("BM_EvaluatorDraw/" + example).c_str(), BM_EvaluatorDraw, example)
+            ->UseManualTime()
+            ->MinTime(0.5)
             ->Unit(benchmark::kMillisecond);
     benchmark::RegisterBenchmark("BM_NewKind", BM_NewKind)->Iterations(1)->Unit(benchmark::kMillisecond);
     benchmark::Initialize(&argc, argv);

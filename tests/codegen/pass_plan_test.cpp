@@ -85,7 +85,11 @@ TEST(PassPlan, AFunctionInputsSubgraphRunsOncePerSampleAtItsCoordinate) {
     // A value is read only after it is written, and freed after its last reader.
     std::vector<int> writtenAt(static_cast<size_t>(r.plan.valueCount), -1);
     for (size_t p = 0; p < r.plan.passes.size(); ++p) {
-        for (int v : r.plan.passes[p].inputs) EXPECT_GE(writtenAt[static_cast<size_t>(v)], 0);
+        for (int v : r.plan.passes[p].inputs) {
+            if (v >= 0) {
+                EXPECT_GE(writtenAt[static_cast<size_t>(v)], 0);
+            }
+        }
         writtenAt[static_cast<size_t>(r.plan.passes[p].target)] = static_cast<int>(p);
     }
     for (int v = 0; v < r.plan.valueCount; ++v)
@@ -124,6 +128,69 @@ TEST(PassPlan, AValueEditChangesUniformsAndATopologyEditNoNewKindOfProgram) {
     ASSERT_TRUE(first.ok() && second.ok());
     EXPECT_EQ(sources(first.plan), sources(second.plan));
     EXPECT_EQ(first.plan.passes.size(), 4u);
+}
+
+// The source of `node`'s pass (its first) in `plan`.
+std::string passSource(const codegen::PassPlan& plan, const std::string& node) {
+    for (const codegen::Pass& p : plan.passes)
+        if (p.node == node) return p.program.fragmentSource;
+    return "";
+}
+
+TEST(PassPlan, LinkingIntoANodeOrUnlinkingItNeedsNoNewKindOfProgram) {
+    // Blinn-Phong with its inputs at their defaults, then with its diffuse and specular colours
+    // linked (a vec3, and a float broadcast to a vec3).
+    const codegen::PassPlanResult alone = codegen::planPasses(parsed(R"(
+        {"id": "shade", "type": "blinn_phong", "inputs": {"kd": [0.8, 0.2, 0.1]}},
+        {"id": "out", "type": "output", "inputs": {"color": {"link": "shade.color"}}})"), NodeRegistry::builtin());
+    const codegen::PassPlanResult linked = codegen::planPasses(parsed(R"(
+        {"id": "c", "type": "checker", "inputs": {"scale": 4}},
+        {"id": "f", "type": "fresnel"},
+        {"id": "shade", "type": "blinn_phong", "inputs": {"kd": {"link": "c.color"}, "ks": {"link": "f.value"}}},
+        {"id": "out", "type": "output", "inputs": {"color": {"link": "shade.color"}, "alpha": {"link": "f.value"}}})"),
+        NodeRegistry::builtin());
+    for (const codegen::PassPlanResult* r : {&alone, &linked}) {
+        ASSERT_TRUE(r->ok()) << r->fallback;
+    }
+    ASSERT_NE(passSource(alone.plan, "shade"), "");
+    EXPECT_EQ(passSource(linked.plan, "shade"), passSource(alone.plan, "shade"));
+    EXPECT_EQ(passSource(linked.plan, "out"), passSource(alone.plan, "out"));
+
+    // What differs is data: the slots bound, and which of them hold a float.
+    const codegen::Pass* shade = nullptr;
+    for (const codegen::Pass& p : linked.plan.passes)
+        if (p.node == "shade") shade = &p;
+    const graph::NodeDefinition* def = NodeRegistry::builtin().find("blinn_phong");
+    ASSERT_TRUE(shade && def);
+    const size_t kd = static_cast<size_t>(def->inputIndex("kd"));
+    const size_t ks = static_cast<size_t>(def->inputIndex("ks"));
+    ASSERT_EQ(shade->inputs.size(), def->inputs.size());
+    for (size_t k = 0; k < shade->inputs.size(); ++k) {
+        EXPECT_EQ(shade->inputs[k] >= 0, k == kd || k == ks) << def->inputs[k].name;
+    }
+    EXPECT_EQ(shade->scalarInputs, 1u << ks) << "fresnel's float";
+
+    // A generic input: a float constant, a vec3 constant and a linked float are one kind, the
+    // constant held at the input's type.
+    auto added = [](const std::string& b) {
+        return codegen::planPasses(parsed(R"({"id": "c", "type": "checker"}, {"id": "f", "type": "fresnel"},
+            {"id": "a", "type": "add", "inputs": {"a": {"link": "c.color"}, "b": )" + b + R"(}},
+            {"id": "out", "type": "output", "inputs": {"color": {"link": "a.value"}}})"), NodeRegistry::builtin());
+    };
+    const codegen::PassPlanResult scalar = added("0.5"), vector = added("[0.1, 0.2, 0.3]"),
+                                  linkedFloat = added(R"({"link": "f.value"})");
+    for (const codegen::PassPlanResult* r : {&scalar, &vector, &linkedFloat}) {
+        ASSERT_TRUE(r->ok()) << r->fallback;
+    }
+    ASSERT_NE(passSource(scalar.plan, "a"), "");
+    EXPECT_EQ(passSource(vector.plan, "a"), passSource(scalar.plan, "a"));
+    EXPECT_EQ(passSource(linkedFloat.plan, "a"), passSource(scalar.plan, "a"));
+    for (const codegen::Pass& p : scalar.plan.passes)
+        if (p.node == "a") {
+            ASSERT_NE(uniformOf(p, "b"), nullptr);
+            EXPECT_EQ(uniformOf(p, "b")->type, graph::ValueType::Vec3);
+            EXPECT_EQ(uniformOf(p, "b")->value[2], 0.5f) << "broadcast, as the compiled program's coercion does";
+        }
 }
 
 TEST(PassPlan, GroupsAreEvaluatedAsTheirNodesAndPerVertexShadingFallsBack) {

@@ -24,6 +24,11 @@ uniform sampler2D sg_pass_in12;
 uniform sampler2D sg_pass_in13;
 uniform sampler2D sg_pass_in14;
 uniform sampler2D sg_pass_in15;
+// Bit k: input k's slot holds a linked value (else the node's own value is read); that value is a
+// float, broadcast when read as a vector as the compiled program's coercion does. Uniforms, so
+// that linking into a node needs no new program.
+uniform int sg_pass_linked_inputs;
+uniform int sg_pass_scalar_inputs;
 out vec4 sg_frag_color;
 
 ivec2 sg_pixel;
@@ -42,6 +47,16 @@ void sg_init_context() {
     sg_tangent = texelFetch(sg_gbuffer_tangent, sg_pixel, 0).xyz;
     sg_bitangent = texelFetch(sg_gbuffer_bitangent, sg_pixel, 0).xyz;
     sg_view_dir = normalize(-sg_position);
+}
+
+// Input `slot` of a node: the value in its texture if it is linked, else the node's own value
+// `own` (widened to a vec4). A value texture holds a float as (x, 0, 0, 1), a vec2 as (x, y, 0, 1),
+// a vec3 as (x, y, z, 1): a swizzle of that is graph::coercion's truncation or widening, except a
+// float's broadcast. A branch, not a select: an unlinked input fetches nothing.
+vec4 sg_pass_input(sampler2D s, int slot, vec4 own) {
+    if ((sg_pass_linked_inputs & (1 << slot)) == 0) return own;
+    vec4 v = texelFetch(s, sg_pixel, 0);
+    return (sg_pass_scalar_inputs & (1 << slot)) != 0 ? vec4(v.x) : v;
 }
 
 void sg_emit(vec4 color) { sg_frag_color = color; }
