@@ -30,6 +30,7 @@ add_library(shadegraph_editor_lib STATIC
   problems_panel.cpp
   recent_files.cpp
   recovery.cpp
+  pass_warming.cpp
   render_worker.cpp
   shader_check.cpp
   screenshot.cpp

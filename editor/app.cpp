@@ -128,6 +128,8 @@ App::App(Window& window, AppOptions options)
         std::fprintf(stderr, "shadegraph-editor: %s\n", d.format().c_str());
         if (d.severity == graph::Severity::Error) m_error += d.format() + "\n";
     }
+    // The first edits of any new node draw without a compile (pass_warming.h).
+    m_worker.warm(graph::NodeRegistry::builtin().typeNames());
     m_recoverable = m_recovery.pending();
     installCrashRecovery(m_recovery.file());
     if (!m_options.file.empty()) openFile(m_options.file);

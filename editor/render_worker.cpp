@@ -9,6 +9,7 @@
 #include <memory>
 #include <optional>
 
+#include "editor/pass_warming.h"
 #include "editor/wake.h"
 #include "render/evaluator.h"
 #include "render/image_output.h"
@@ -225,6 +226,20 @@ bool RenderWorker::idle() const {
     return !m_busy && m_pending.empty();
 }
 
+void RenderWorker::warm(std::vector<std::string> types) {
+    {
+        std::lock_guard<std::mutex> lock(m_mutex);
+        m_warmTypes = std::move(types);
+        m_warmed = 0;
+    }
+    m_wake.notify_one();
+}
+
+size_t RenderWorker::warmed() const {
+    std::lock_guard<std::mutex> lock(m_mutex);
+    return m_warmed;
+}
+
 size_t RenderWorker::previewPrograms() const {
     std::lock_guard<std::mutex> lock(m_mutex);
     return m_previewPrograms;
@@ -254,6 +269,7 @@ void RenderWorker::run() {
         // On the preview's renderer (its program cache): one at the preview's size, one at the
         // thumbnails' (each keeps a G-buffer and value textures of its size).
         std::unique_ptr<render::Evaluator> evaluator, thumbnailEvaluator;
+        std::unique_ptr<render::Evaluator> warmer;  // tiny, while warm() has types left
         if (haveContext) {
             preview = std::make_unique<render::Renderer>();
             thumbnails = std::make_unique<render::Renderer>();
@@ -303,10 +319,35 @@ void RenderWorker::run() {
             result.error = "no GL context for rendering: " + contextError;
             return result;
         };
+        // Draws `type`'s warming graph on the preview's renderer: its passes' programs built and
+        // JIT-compiled as the preview's evaluator will draw them (only the size differs).
+        auto warmKind = [&](const std::string& type) {
+            const std::optional<WarmingGraph> w = warmingGraph(type, graph::NodeRegistry::builtin());
+            if (!w) return;
+            if (!warmer) warmer = std::make_unique<render::Evaluator>(*preview);
+            render::RenderSettings settings;
+            settings.width = settings.height = 16;
+            settings.samples = 1;
+            settings.detail = render::MeshDetail::Thumbnail;
+            render::EvaluatedThumbnails thumbnail;
+            thumbnail.size = 4;
+            thumbnail.nodes = {kWarmedNode};
+            std::string error;
+            warmer->draw(w->plan, w->graph.preview, settings, &error, &thumbnail);
+        };
         std::unique_lock<std::mutex> lock(m_mutex);
         for (;;) {
-            m_wake.wait(lock, [this] { return m_stop || !m_pending.empty(); });
+            m_wake.wait(lock, [this] { return m_stop || !m_pending.empty() || m_warmed < m_warmTypes.size(); });
             if (m_stop) break;
+            if (m_pending.empty()) {  // nothing asked for: warm one kind
+                const std::string type = m_warmTypes[m_warmed];
+                lock.unlock();
+                if (haveContext) warmKind(type);
+                lock.lock();
+                if (m_warmed < m_warmTypes.size() && m_warmTypes[m_warmed] == type) ++m_warmed;
+                if (m_warmed == m_warmTypes.size()) warmer.reset();
+                continue;
+            }
             auto next = std::min_element(m_pending.begin(), m_pending.end(), [](const auto& a, const auto& b) {
                 return std::make_pair(a.first.first, a.second.ticket) < std::make_pair(b.first.first, b.second.ticket);
             });

@@ -106,8 +106,16 @@ public:
     // Finished results of `kind` not taken yet, oldest first; of each (kind, node) only the newest
     // is kept.
     std::vector<RenderResult> take(RenderKind kind);
-    // Nothing pending and nothing in hand (results may still wait to be taken).
+    // Nothing pending and nothing in hand (results may still wait to be taken). Warming does not
+    // count: it gives way to any job.
     bool idle() const;
+    // Node types whose evaluator passes (editor/pass_warming.h) are built while nothing is
+    // pending, one type at a time, so that a job posted meanwhile waits for one at most (up to some
+    // 400 ms on llvmpipe with an empty Mesa cache; a few ms once the cache holds it). Replaces the
+    // types not warmed yet.
+    void warm(std::vector<std::string> types);
+    // Of the types warm() named, how many are done (drawn, or found not drawable alone).
+    size_t warmed() const;
     // Programs the preview's renderer has built (compiled and linked, or failed) so far.
     size_t previewPrograms() const;
     // Jobs rendered so far (coalesced ones are not).
@@ -134,6 +142,8 @@ private:
     size_t m_previewPrograms = 0;
     size_t m_rendered = 0;
     bool m_busy = false;
+    std::vector<std::string> m_warmTypes;  // warm()'s; [0, m_warmed) done
+    size_t m_warmed = 0;
     Slot m_inHand;                   // the slot of the job in hand
     bool m_inHandCancelled = false;  // cancel() named it: a batch stops at its next draw
     bool m_stop = false;

@@ -17,6 +17,7 @@
 #include "editor/starter_graph.h"
 #include "editor/thumbnail_plan.h"
 #include "graph/commands.h"
+#include "graph/json_io.h"
 #include "render/egl_context.h"
 
 namespace {
@@ -158,6 +159,48 @@ TEST_F(RenderWorkerTest, ANewShadersPreviewIsEvaluatedFirstThenCompiled) {
     const std::vector<editor::RenderResult> again = worker->take(editor::RenderKind::Preview);
     ASSERT_EQ(again.size(), 1u);
     EXPECT_FALSE(again[0].evaluated);
+}
+
+// While nothing is asked for, the worker builds each node type's evaluator pass as the palette adds
+// it. A graph of warmed types, linked as no graph was before, is then evaluated without building a
+// program: of the programs the preview's renderer holds afterwards, only the compiled one is new.
+TEST_F(RenderWorkerTest, WarmedNodeTypesAreEvaluatedWithoutANewProgram) {
+    std::unique_ptr<editor::RenderWorker> worker = makeWorker();
+    auto parsed = [](const std::string& nodes) {
+        graph::LoadResult r = graph::parseGraph(R"({"format": "shadegraph", "version": 1, "name": "w", "nodes": [)" + nodes + "]}");
+        EXPECT_TRUE(r.ok());
+        return r.graph;
+    };
+    auto evaluatedJob = [&](const graph::Graph& g) {
+        editor::RenderJob job = previewJob(g);
+        const codegen::PassPlanResult planned = codegen::planPasses(g, graph::NodeRegistry::builtin());
+        EXPECT_TRUE(planned.ok()) << planned.fallback;
+        job.evaluation = std::make_shared<const codegen::PassPlan>(planned.plan);
+        return job;
+    };
+    // "texture" cannot be drawn without a file: counted as done, not drawn.
+    const std::vector<std::string> types = {"checker", "fresnel", "blinn_phong", "texture"};
+    worker->warm(types);
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+    while (worker->warmed() < types.size() && std::chrono::steady_clock::now() < deadline)
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    ASSERT_EQ(worker->warmed(), types.size());
+    // A first graph, so that previewPrograms() counts what warming built.
+    worker->post(evaluatedJob(parsed(R"({"id": "out", "type": "output"})")));
+    ASSERT_TRUE(waitIdle(*worker));
+    worker->take(editor::RenderKind::Preview);
+    const size_t before = worker->previewPrograms();
+
+    worker->post(evaluatedJob(parsed(R"({"id": "c", "type": "checker", "inputs": {"scale": 3}},
+        {"id": "f", "type": "fresnel", "inputs": {"f0": 0.2}},
+        {"id": "s", "type": "blinn_phong", "inputs": {"kd": {"link": "c.color"}, "ks": {"link": "f.value"}}},
+        {"id": "out", "type": "output", "inputs": {"color": {"link": "s.color"}, "alpha": {"link": "f.value"}}})")));
+    ASSERT_TRUE(waitIdle(*worker));
+    const std::vector<editor::RenderResult> results = worker->take(editor::RenderKind::Preview);
+    ASSERT_EQ(results.size(), 2u);
+    EXPECT_TRUE(results[0].evaluated);
+    EXPECT_TRUE(results[0].ok) << results[0].error;
+    EXPECT_EQ(worker->previewPrograms(), before + 1) << "the compiled program alone: every pass was warm";
 }
 
 // The thumbnails waiting for the preview's program come from the evaluator before its compile:
