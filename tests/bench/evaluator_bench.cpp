@@ -184,6 +184,66 @@ void BM_NewKind(benchmark::State& state) {
     state.SetLabel(slowest);
 }
 
+// A new node linked into the diffuse colour (kd) of blinn_phong_sphere's shading node, per built-in
+// type whose first output can feed it: that evaluation's extra cost over the same evaluation again.
+// Linking into a node does not change its kind of pass (codegen/pass_plan.h), so what is left is
+// the new node's own pass: compiled then (`warmed` false), or warmed beforehand as the editor's
+// render worker does at start-up by drawing the node as the palette adds it (`warmed` true).
+void BM_LinkNewNode(benchmark::State& state, bool warmed) {
+    if (!bench::glContext()) return state.SkipWithError("no EGL");
+    const graph::Graph base = graph::loadGraphFile(fs::path(SHADEGRAPH_SOURCE_DIR) / "examples" / "blinn_phong_sphere.json").graph;
+    render::RenderSettings settings;
+    settings.samples = 1;
+    settings.detail = render::MeshDetail::Medium;
+    std::vector<std::pair<double, std::string>> extraMs;  // per type: ms, type
+    for (auto _ : state) {
+        render::Renderer renderer;
+        render::Evaluator evaluator(renderer);
+        std::string error;
+        const codegen::PassPlanResult first = codegen::planPasses(base, graph::NodeRegistry::builtin());
+        if (!first.ok() || !evaluator.draw(first.plan, base.preview, settings, &error)) return state.SkipWithError(error.c_str());
+        for (const std::string& type : graph::NodeRegistry::builtin().typeNames()) {
+            const graph::NodeDefinition* def = graph::NodeRegistry::builtin().find(type);
+            if (!def || def->outputs.empty() || def->isOutput) continue;
+            graph::Graph g = base;
+            graph::Node node;
+            node.id = "new_node";
+            node.type = type;
+            g.nodes.push_back(node);
+            if (warmed) {
+                const codegen::PassPlanResult palette = codegen::planPasses(g, graph::NodeRegistry::builtin(), {"new_node"});
+                if (!palette.ok() || palette.plan.shown.empty()) continue;
+                render::EvaluatedThumbnails thumbnail;
+                thumbnail.nodes = {"new_node"};
+                evaluator.draw(palette.plan, g.preview, settings, &error, &thumbnail);
+            }
+            bench::feedingTheOutput(g)->setInput("kd", graph::Link{"new_node", def->outputs.front().name});
+            const codegen::PassPlanResult linked = codegen::planPasses(g, graph::NodeRegistry::builtin());
+            if (!linked.ok()) continue;  // its output cannot feed a colour, or it needs a file, code or links
+            auto start = Clock::now();
+            if (!evaluator.draw(linked.plan, g.preview, settings, &error)) continue;
+            glFinish();
+            const double newMs = msSince(start);
+            start = Clock::now();
+            evaluator.draw(linked.plan, g.preview, settings, &error);
+            glFinish();
+            extraMs.emplace_back(newMs - msSince(start), type);
+        }
+    }
+    if (extraMs.empty()) return state.SkipWithError("no node type could be linked");
+    std::sort(extraMs.begin(), extraMs.end());
+    state.counters["types"] = static_cast<double>(extraMs.size());
+    state.counters["extra_min_ms"] = extraMs.front().first;
+    state.counters["extra_median_ms"] = extraMs[extraMs.size() / 2].first;
+    state.counters["extra_max_ms"] = extraMs.back().first;
+    std::string slowest = "slowest:";
+    for (size_t k = 0; k < extraMs.size() && k < 3; ++k) {
+        const auto& [ms, type] = extraMs[extraMs.size() - 1 - k];
+        slowest += " " + type + " " + std::to_string(static_cast<int>(ms)) + " ms";
+    }
+    state.SetLabel(slowest);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -206,6 +266,9 @@ int main(int argc, char** argv) {
             ->MinTime(0.5)
             ->Unit(benchmark::kMillisecond);
     benchmark::RegisterBenchmark("BM_NewKind", BM_NewKind)->Iterations(1)->Unit(benchmark::kMillisecond);
+    // Not warmed first: warming fills the Mesa cache the other would find.
+    benchmark::RegisterBenchmark("BM_LinkNewNode/not_warmed", BM_LinkNewNode, false)->Iterations(1)->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark("BM_LinkNewNode/warmed", BM_LinkNewNode, true)->Iterations(1)->Unit(benchmark::kMillisecond);
     benchmark::Initialize(&argc, argv);
     benchmark::RunSpecifiedBenchmarks();
     benchmark::Shutdown();
