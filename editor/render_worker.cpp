@@ -320,13 +320,18 @@ void RenderWorker::run() {
             return result;
         };
         // Draws `type`'s warming graph on the preview's renderer: its passes' programs built and
-        // JIT-compiled as the preview's evaluator will draw them (only the size differs).
-        auto warmKind = [&](const std::string& type) {
+        // JIT-compiled as the preview's evaluator will draw them. Tiny, but with the preview's
+        // textures' power-of-two-ness, which llvmpipe compiles a program again for (a pass warmed
+        // at 16x16 still cost 170 ms at 417x417, one warmed at 15x15 nothing; evaluator_bench
+        // LinkNewNode).
+        auto warmKind = [&](const std::string& type, int previewWidth, int previewHeight) {
             const std::optional<WarmingGraph> w = warmingGraph(type, graph::NodeRegistry::builtin());
             if (!w) return;
             if (!warmer) warmer = std::make_unique<render::Evaluator>(*preview);
+            auto powerOfTwo = [](int n) { return n > 0 && (n & (n - 1)) == 0; };
             render::RenderSettings settings;
-            settings.width = settings.height = 16;
+            settings.width = powerOfTwo(previewWidth) ? 16 : 15;
+            settings.height = powerOfTwo(previewHeight) ? 16 : 15;
             settings.samples = 1;
             settings.detail = render::MeshDetail::Thumbnail;
             render::EvaluatedThumbnails thumbnail;
@@ -335,6 +340,7 @@ void RenderWorker::run() {
             std::string error;
             warmer->draw(w->plan, w->graph.preview, settings, &error, &thumbnail);
         };
+        int previewWidth = 0, previewHeight = 0;  // the last preview's, which warming matches
         std::unique_lock<std::mutex> lock(m_mutex);
         for (;;) {
             m_wake.wait(lock, [this] { return m_stop || !m_pending.empty() || m_warmed < m_warmTypes.size(); });
@@ -342,8 +348,10 @@ void RenderWorker::run() {
             if (m_pending.empty()) {  // nothing asked for: warm one kind
                 const std::string type = m_warmTypes[m_warmed];
                 lock.unlock();
-                if (haveContext) warmKind(type);
+                const size_t programs = haveContext ? preview->programs().size() : 0;
+                if (haveContext) warmKind(type, previewWidth, previewHeight);
                 lock.lock();
+                if (haveContext) m_warmPrograms += preview->programs().size() - programs;
                 if (m_warmed < m_warmTypes.size() && m_warmTypes[m_warmed] == type) ++m_warmed;
                 if (m_warmed == m_warmTypes.size()) warmer.reset();
                 continue;
@@ -363,6 +371,10 @@ void RenderWorker::run() {
                 thumbnails->setTime(job.job.time);
             }
 
+            if (job.job.kind == RenderKind::Preview) {
+                previewWidth = job.job.settings.width;
+                previewHeight = job.job.settings.height;
+            }
             if (haveContext && job.job.kind == RenderKind::Preview && job.job.evaluation &&
                 !preview->programs().contains(job.job.program)) {
                 // A new shader: the evaluator's picture now, the compiled one after its compile and
@@ -396,7 +408,7 @@ void RenderWorker::run() {
                                                   : failed(job.job);
                 result.ticket = job.ticket;
                 lock.lock();
-                if (haveContext) m_previewPrograms = preview->programs().size();
+                if (haveContext) m_previewPrograms = preview->programs().size() - m_warmPrograms;
                 finish(std::move(result));
                 m_busy = false;
                 continue;
@@ -435,7 +447,7 @@ void RenderWorker::run() {
                 k += count;
                 lock.lock();
                 for (RenderResult& result : results) finish(std::move(result));
-                if (haveContext) m_previewPrograms = preview->programs().size();
+                if (haveContext) m_previewPrograms = preview->programs().size() - m_warmPrograms;
                 // Done, cancelled, or a newer batch waits.
                 if (m_stop || k == batch.thumbnails.size() || m_inHandCancelled || m_pending.count(slot)) break;
                 const bool urgent = std::any_of(m_pending.begin(), m_pending.end(),

@@ -116,7 +116,8 @@ public:
     void warm(std::vector<std::string> types);
     // Of the types warm() named, how many are done (drawn, or found not drawable alone).
     size_t warmed() const;
-    // Programs the preview's renderer has built (compiled and linked, or failed) so far.
+    // Programs the preview's renderer has built (compiled and linked, or failed) for jobs so far;
+    // warming's are not counted.
     size_t previewPrograms() const;
     // Jobs rendered so far (coalesced ones are not).
     size_t rendered() const;
@@ -144,6 +145,7 @@ private:
     bool m_busy = false;
     std::vector<std::string> m_warmTypes;  // warm()'s; [0, m_warmed) done
     size_t m_warmed = 0;
+    size_t m_warmPrograms = 0;  // the programs warming built in the preview's renderer
     Slot m_inHand;                   // the slot of the job in hand
     bool m_inHandCancelled = false;  // cancel() named it: a batch stops at its next draw
     bool m_stop = false;

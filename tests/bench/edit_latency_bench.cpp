@@ -145,6 +145,8 @@ public:
         return ok;
     }
 
+    editor::RenderWorker& worker() { return m_worker; }
+
 private:
     std::map<std::string, std::string> m_shownKeys;  // per node, the key of its thumbnail on show
     std::unique_ptr<render::EglContext> m_context;  // the worker thread's
@@ -288,7 +290,23 @@ void EditToAllPictures(benchmark::State& state, ThumbnailPrograms mode, Where wh
     state.counters["nodes"] = static_cast<double>(g.nodes.size());
 }
 
+// The editor's warming at start-up (editor/pass_warming.h): every built-in type's evaluator pass
+// built on a new worker, from warm() until warmed() names them all. Run it alone, with
+// MESA_SHADER_CACHE_DIR a new folder for the first time on a machine.
+void Warming(benchmark::State& state) {
+    const std::vector<std::string> types = graph::NodeRegistry::builtin().typeNames();
+    for (auto _ : state) {
+        Preview preview;
+        const auto start = std::chrono::steady_clock::now();
+        preview.worker().warm(types);
+        while (preview.worker().warmed() < types.size()) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+        state.SetIterationTime(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    }
+    state.counters["types"] = static_cast<double>(types.size());
+}
+
 void registerAll() {
+    benchmark::RegisterBenchmark("Warming", Warming)->Unit(benchmark::kMillisecond)->Iterations(3)->UseManualTime();
     const struct {
         const char* name;
         Edit edit;

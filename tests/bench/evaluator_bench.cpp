@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <string>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -189,16 +190,19 @@ void BM_NewKind(benchmark::State& state) {
 // Linking into a node does not change its kind of pass (codegen/pass_plan.h), so what is left is
 // the new node's own pass: compiled then (`warmed` false), or warmed beforehand as the editor's
 // render worker does at start-up by drawing the node as the palette adds it (`warmed` true).
-void BM_LinkNewNode(benchmark::State& state, bool warmed) {
+void BM_LinkNewNode(benchmark::State& state, bool warmed, int size, int warmSize) {
     if (!bench::glContext()) return state.SkipWithError("no EGL");
     const graph::Graph base = graph::loadGraphFile(fs::path(SHADEGRAPH_SOURCE_DIR) / "examples" / "blinn_phong_sphere.json").graph;
     render::RenderSettings settings;
     settings.samples = 1;
     settings.detail = render::MeshDetail::Medium;
+    settings.width = settings.height = size;
+    render::RenderSettings warmSettings = settings;
+    warmSettings.width = warmSettings.height = warmSize;
     std::vector<std::pair<double, std::string>> extraMs;  // per type: ms, type
     for (auto _ : state) {
         render::Renderer renderer;
-        render::Evaluator evaluator(renderer);
+        render::Evaluator evaluator(renderer), warmer(renderer);
         std::string error;
         const codegen::PassPlanResult first = codegen::planPasses(base, graph::NodeRegistry::builtin());
         if (!first.ok() || !evaluator.draw(first.plan, base.preview, settings, &error)) return state.SkipWithError(error.c_str());
@@ -215,7 +219,7 @@ void BM_LinkNewNode(benchmark::State& state, bool warmed) {
                 if (!palette.ok() || palette.plan.shown.empty()) continue;
                 render::EvaluatedThumbnails thumbnail;
                 thumbnail.nodes = {"new_node"};
-                evaluator.draw(palette.plan, g.preview, settings, &error, &thumbnail);
+                warmer.draw(palette.plan, g.preview, warmSettings, &error, &thumbnail);
             }
             bench::feedingTheOutput(g)->setInput("kd", graph::Link{"new_node", def->outputs.front().name});
             const codegen::PassPlanResult linked = codegen::planPasses(g, graph::NodeRegistry::builtin());
@@ -267,8 +271,13 @@ int main(int argc, char** argv) {
             ->Unit(benchmark::kMillisecond);
     benchmark::RegisterBenchmark("BM_NewKind", BM_NewKind)->Iterations(1)->Unit(benchmark::kMillisecond);
     // Not warmed first: warming fills the Mesa cache the other would find.
-    benchmark::RegisterBenchmark("BM_LinkNewNode/not_warmed", BM_LinkNewNode, false)->Iterations(1)->Unit(benchmark::kMillisecond);
-    benchmark::RegisterBenchmark("BM_LinkNewNode/warmed", BM_LinkNewNode, true)->Iterations(1)->Unit(benchmark::kMillisecond);
+    for (const auto& [name, warmed, size, warmSize] : {std::make_tuple("not_warmed/512", false, 512, 512),
+                                                        std::make_tuple("warmed/512/at_512", true, 512, 512),
+                                                        std::make_tuple("warmed/417/at_16", true, 417, 16), std::make_tuple("warmed/417/at_15", true, 417, 15),
+                                                        std::make_tuple("warmed/417/at_417", true, 417, 417)})
+        benchmark::RegisterBenchmark((std::string("BM_LinkNewNode/") + name).c_str(), BM_LinkNewNode, warmed, size, warmSize)
+            ->Iterations(1)
+            ->Unit(benchmark::kMillisecond);
     benchmark::Initialize(&argc, argv);
     benchmark::RunSpecifiedBenchmarks();
     benchmark::Shutdown();
