@@ -306,7 +306,7 @@ void Warming(benchmark::State& state) {
 }
 
 void registerAll() {
-    benchmark::RegisterBenchmark("Warming", Warming)->Unit(benchmark::kMillisecond)->Iterations(3)->UseManualTime();
+    benchmark::RegisterBenchmark("Warming", Warming)->Unit(benchmark::kMillisecond)->Iterations(1)->UseManualTime();
     const struct {
         const char* name;
         Edit edit;
