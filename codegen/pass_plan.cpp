@@ -253,22 +253,25 @@ private:
         graph::Node n = source;
         n.id = "n";
         Options options = passOptions();
+        // Two programs for a node that reads through choices: `g` with its linked inputs read from
+        // their slots (the kind of these links), `generic` through choices (the kind of any links).
         const bool choices = readsThroughChoices(source, *def);
         if (choices) pass.inputs.assign(def->inputs.size(), -1);  // slot k for input k
+        graph::Graph generic = frame();
+        graph::Node viaChoices = n;
         for (size_t k = 0; k < def->inputs.size(); ++k) {
             const graph::InputDef& in = def->inputs[k];
             const graph::InputValue* v = source.input(in.name);
             const bool linked = v && graph::asLink(*v);
             if (choices && !in.isFunction()) {
-                g.nodes.push_back(choiceNode(pass, node, k, linked ? nullptr : v, texcoord));
-                n.setInput(in.name, graph::Link{g.nodes.back().id, "value"});
-                continue;
+                generic.nodes.push_back(choiceNode(pass, node, k, linked ? nullptr : v, texcoord));
+                viaChoices.setInput(in.name, graph::Link{generic.nodes.back().id, "value"});
             }
             if (!linked) continue;
             const graph::LinkTarget& t = m_typing.link(node, k);
             const ValueType type = m_typing.outputType(static_cast<size_t>(t.node), static_cast<size_t>(t.output));
             if (!in.isFunction()) {
-                const size_t slot = bind(pass, known(static_cast<size_t>(t.node), t.output, texcoord));
+                const size_t slot = choices ? k : bind(pass, known(static_cast<size_t>(t.node), t.output, texcoord));
                 g.nodes.push_back(sourceNode(type, slot));
                 n.setInput(in.name, graph::Link{g.nodes.back().id, "value"});
                 continue;
@@ -282,13 +285,19 @@ private:
                 arguments.push_back(std::string(c.prefix) + fetch(slot, type) + std::string(c.suffix));
             }
             n.clearInput(in.name);
+            viaChoices.clearInput(in.name);
         }
         g.nodes.insert(g.nodes.begin(), std::move(n));
-        if (output >= 0) g.nodes.push_back(sinkNode(m_typing.outputType(node, static_cast<size_t>(output)), pass.output));
-        const int target = schedule(std::move(pass), g, options);
+        generic.nodes.insert(generic.nodes.begin(), std::move(viaChoices));
+        if (output >= 0) {
+            const graph::Node sink = sinkNode(m_typing.outputType(node, static_cast<size_t>(output)), pass.output);
+            g.nodes.push_back(sink);
+            generic.nodes.push_back(sink);
+        }
+        const int target = schedule(std::move(pass), g, options, choices ? &generic : nullptr);
         if (target >= 0 && choices) {
             // A choice's uniform holds the node's input's value: named so, as the node's own are.
-            for (UniformInfo& u : m_result.plan.passes.back().program.uniforms)
+            for (UniformInfo& u : m_result.plan.passes.back().generic.uniforms)
                 if (u.input == "value" && u.node.size() > 1 && u.node[0] == 'c') {
                     u.input = def->inputs[std::stoul(u.node.substr(1))].name;
                     u.node = "n";
@@ -382,7 +391,7 @@ private:
         return s;
     }
 
-    int schedule(Pass pass, const graph::Graph& g, const Options& options) {
+    int schedule(Pass pass, const graph::Graph& g, const Options& options, const graph::Graph* generic = nullptr) {
         if (m_result.plan.passes.size() >= kMaxPasses) {
             fallback("more than " + std::to_string(kMaxPasses) + " passes");
             return -1;
@@ -401,6 +410,10 @@ private:
             return -1;
         }
         pass.program = std::move(generated.program);
+        if (generic) {
+            Result viaChoices = generate(*generic, m_types, options);
+            if (viaChoices.ok()) pass.generic = std::move(viaChoices.program);
+        }
         pass.target = m_result.plan.valueCount++;
         m_result.plan.passes.push_back(std::move(pass));
         return m_result.plan.passes.back().target;

@@ -2,9 +2,10 @@
 // per node output, each a program generated from the node's own definition with its linked inputs
 // read from the textures earlier passes wrote. A program depends on the node's kind (type, input
 // types, settings that change code, mute), not on the graph, so a topology edit needs no new
-// program: a renderer keyed by source (render/program_cache.h) has them all. Which inputs are
-// linked is not part of the kind either: every input of a node reads slot k or its own value, as
-// uniform bits say, so linking into a node draws with the program it had (one warm kind per type).
+// program: a renderer keyed by source (render/program_cache.h) has them all. A pass also has a
+// generic program whose kind does not include which inputs are linked: every input reads slot k or
+// the node's own value, as uniform bits say, so linking into a node can draw at once with a program
+// built before (one per type, warmed at start-up), if slower, while its own kind is built.
 #pragma once
 
 #include <string>
@@ -30,6 +31,11 @@ constexpr size_t kMaxPasses = 2048;
 // holding a float in .x, a vec2 in .xy, a vec3 in .xyz.
 struct Pass {
     Program program;          // generated with Options::pass; its uniforms hold the node's values
+    // The same pass with every input read through a choice (a slot or the node's own value, as
+    // the uniform bits sg_pass_linked_inputs and sg_pass_scalar_inputs say): one program for any
+    // links into the node, drawn while `program` is not built. Empty for a node that has none
+    // (a muted one, or one with more inputs than slots).
+    Program generic;
     // The value bound to sg_pass_in<k>; -1 where input k is not linked and the node's own value
     // (a uniform, or a context value such as the texture coordinate) is read instead.
     std::vector<int> inputs;

@@ -270,6 +270,12 @@ void RenderWorker::run() {
         // thumbnails' (each keeps a G-buffer and value textures of its size).
         std::unique_ptr<render::Evaluator> evaluator, thumbnailEvaluator;
         std::unique_ptr<render::Evaluator> warmer;  // tiny, while warm() has types left
+        // Passes the evaluators drew with their generic program: their own ones are built while
+        // nothing is pending (they draw faster; the next evaluation of these links uses them).
+        std::vector<codegen::Pass> unbuilt;
+        auto collectUnbuilt = [&](render::Evaluator& from) {
+            for (codegen::Pass& pass : from.takeUnbuilt()) unbuilt.push_back(std::move(pass));
+        };
         if (haveContext) {
             preview = std::make_unique<render::Renderer>();
             thumbnails = std::make_unique<render::Renderer>();
@@ -293,6 +299,7 @@ void RenderWorker::run() {
             preview->setTime(batch.job.time);
             std::vector<RenderResult> results =
                 evaluateThumbnails(batch.job, batch.nextThumbnail, *thumbnailEvaluator, leftover);
+            collectUnbuilt(*thumbnailEvaluator);
             preview->setTime(previewTime);
             held.lock();
             const bool cancelled = m_inHandCancelled;
@@ -324,36 +331,51 @@ void RenderWorker::run() {
         // textures' power-of-two-ness, which llvmpipe compiles a program again for (a pass warmed
         // at 16x16 still cost 170 ms at 417x417, one warmed at 15x15 nothing; evaluator_bench
         // LinkNewNode).
-        auto warmKind = [&](const std::string& type, int previewWidth, int previewHeight) {
-            const std::optional<WarmingGraph> w = warmingGraph(type, graph::NodeRegistry::builtin());
-            if (!w) return;
-            if (!warmer) warmer = std::make_unique<render::Evaluator>(*preview);
+        int previewWidth = 0, previewHeight = 0;  // the last preview's, which warming matches
+        auto warmSettings = [&] {
             auto powerOfTwo = [](int n) { return n > 0 && (n & (n - 1)) == 0; };
             render::RenderSettings settings;
             settings.width = powerOfTwo(previewWidth) ? 16 : 15;
             settings.height = powerOfTwo(previewHeight) ? 16 : 15;
             settings.samples = 1;
             settings.detail = render::MeshDetail::Thumbnail;
+            return settings;
+        };
+        auto warmKind = [&](const std::string& type) {
+            const std::optional<WarmingGraph> w = warmingGraph(type, graph::NodeRegistry::builtin());
+            if (!w) return;
+            if (!warmer) warmer = std::make_unique<render::Evaluator>(*preview);
             render::EvaluatedThumbnails thumbnail;
             thumbnail.size = 4;
             thumbnail.nodes = {kWarmedNode};
             std::string error;
-            warmer->draw(w->plan, w->graph.preview, settings, &error, &thumbnail);
+            warmer->draw(w->plan, w->graph.preview, warmSettings(), &error, &thumbnail);
         };
-        int previewWidth = 0, previewHeight = 0;  // the last preview's, which warming matches
+        auto buildOwn = [&](const codegen::Pass& pass) {
+            if (preview->programs().contains(pass.program)) return;
+            if (!warmer) warmer = std::make_unique<render::Evaluator>(*preview);
+            std::string error;
+            warmer->buildOwnProgram(pass, graph::Preview(), warmSettings(), &error);
+        };
         std::unique_lock<std::mutex> lock(m_mutex);
         for (;;) {
-            m_wake.wait(lock, [this] { return m_stop || !m_pending.empty() || m_warmed < m_warmTypes.size(); });
+            m_wake.wait(lock, [&] {
+                return m_stop || !m_pending.empty() || !unbuilt.empty() || m_warmed < m_warmTypes.size();
+            });
             if (m_stop) break;
-            if (m_pending.empty()) {  // nothing asked for: warm one kind
-                const std::string type = m_warmTypes[m_warmed];
+            if (m_pending.empty()) {  // nothing asked for: one pass's own program, or one type warmed
+                const bool own = !unbuilt.empty();
+                const codegen::Pass pass = own ? std::move(unbuilt.back()) : codegen::Pass();
+                if (own) unbuilt.pop_back();
+                const std::string type = own ? "" : m_warmTypes[m_warmed];
                 lock.unlock();
                 const size_t programs = haveContext ? preview->programs().size() : 0;
-                if (haveContext) warmKind(type, previewWidth, previewHeight);
+                if (haveContext && own) buildOwn(pass);
+                if (haveContext && !own) warmKind(type);
                 lock.lock();
                 if (haveContext) m_warmPrograms += preview->programs().size() - programs;
-                if (m_warmed < m_warmTypes.size() && m_warmTypes[m_warmed] == type) ++m_warmed;
-                if (m_warmed == m_warmTypes.size()) warmer.reset();
+                if (!own && m_warmed < m_warmTypes.size() && m_warmTypes[m_warmed] == type) ++m_warmed;
+                if (unbuilt.empty() && m_warmed == m_warmTypes.size()) warmer.reset();
                 continue;
             }
             auto next = std::min_element(m_pending.begin(), m_pending.end(), [](const auto& a, const auto& b) {
@@ -380,6 +402,7 @@ void RenderWorker::run() {
                 // A new shader: the evaluator's picture now, the compiled one after its compile and
                 // JIT, unless a newer preview has come meanwhile (this one is stale then).
                 RenderResult evaluated = evaluateJob(job.job, *evaluator);
+                collectUnbuilt(*evaluator);
                 evaluated.ticket = job.ticket;
                 lock.lock();
                 finish(std::move(evaluated));

@@ -234,6 +234,32 @@ bool Evaluator::ensureGBuffer(const graph::Preview& preview, const RenderSetting
     return true;
 }
 
+bool Evaluator::buildOwnProgram(const codegen::Pass& pass, const graph::Preview& preview, const RenderSettings& settings,
+                                std::string* error) {
+    // Two passes: the generic program writes a value (from constants), the own one reads it in
+    // every slot it links, so that its draw binds textures as a real evaluation does.
+    codegen::PassPlan plan;
+    codegen::Pass zero = pass;
+    std::fill(zero.inputs.begin(), zero.inputs.end(), -1);
+    zero.texcoord = -1;
+    zero.target = 0;
+    codegen::Pass own = pass;
+    own.generic = codegen::Program();
+    for (int& v : own.inputs)
+        if (v >= 0) v = 0;
+    own.texcoord = -1;
+    own.target = 1;
+    plan.passes = {std::move(zero), std::move(own)};
+    plan.valueCount = 2;
+    plan.result = 1;
+    plan.resultPasses = 2;
+    plan.lastRead = {1, -1};
+    std::vector<codegen::Pass> unbuilt = std::move(m_unbuilt);  // the zero pass's own is not asked for
+    const bool drawn = draw(plan, preview, settings, error);
+    m_unbuilt = std::move(unbuilt);
+    return drawn;
+}
+
 bool Evaluator::draw(const codegen::PassPlan& plan, const graph::Preview& preview, const RenderSettings& settings,
                      std::string* error, EvaluatedThumbnails* thumbnails) {
     m_passesDrawn = 0;
@@ -295,7 +321,15 @@ bool Evaluator::draw(const codegen::PassPlan& plan, const graph::Preview& previe
     for (size_t p = 0; p < passes && ok; ++p) {
         const codegen::Pass& pass = plan.passes[p];
         ProgramError programError;
-        const GLuint program = m_renderer.programs().get(pass.program, &programError);
+        // The pass's own program if it is built, else its generic one (built once for every
+        // graph, warmed at start-up) rather than a compile now; the own one is left to build later.
+        const bool own = pass.generic.fragmentSource.empty() || m_renderer.programs().contains(pass.program);
+        const codegen::Program& drawn = own ? pass.program : pass.generic;
+        if (!own && std::none_of(m_unbuilt.begin(), m_unbuilt.end(), [&](const codegen::Pass& u) {
+                return u.program.fragmentSource == pass.program.fragmentSource;
+            }))
+            m_unbuilt.push_back(pass);
+        const GLuint program = m_renderer.programs().get(drawn, &programError);
         if (!program) {
             setError(error, "node \"" + pass.node + "\": its evaluator pass does not build: " + programError.summary());
             ok = false;
@@ -306,9 +340,9 @@ bool Evaluator::draw(const codegen::PassPlan& plan, const graph::Preview& previe
         values[static_cast<size_t>(pass.target)] = target;
         m_peakValues = std::max(m_peakValues, ++live);
         glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, target, 0);
-        setUniforms(program, pass.program);
+        setUniforms(program, drawn);
         setSceneUniforms(program, preview, aspect, m_renderer.time());
-        if (!m_renderer.bindSamplers(program, pass.program, preview, error)) ok = false;
+        if (!m_renderer.bindSamplers(program, drawn, preview, error)) ok = false;
         bindUnit(program, "sg_gbuffer_position", kGBufferUnit, m_gbuffer[static_cast<int>(GBufferTarget::Position)]);
         bindUnit(program, "sg_gbuffer_normal", kGBufferUnit + 1, m_gbuffer[static_cast<int>(GBufferTarget::Normal)]);
         bindUnit(program, "sg_gbuffer_tangent", kGBufferUnit + 2, m_gbuffer[static_cast<int>(GBufferTarget::Tangent)]);

@@ -51,6 +51,14 @@ public:
     std::optional<Image> render(const codegen::PassPlan& plan, const graph::Preview& preview,
                                 const RenderSettings& settings, std::string* error);
 
+    // The passes draw() drew with their generic program since their own was not built (each
+    // kind once), for the caller to build when it has time; taken, they are forgotten.
+    std::vector<codegen::Pass> takeUnbuilt() { return std::move(m_unbuilt); }
+    // Builds `pass`'s own program and JIT-compiles it with a draw at settings' size, its inputs
+    // reading zeros: afterwards draw() uses it rather than the generic one.
+    bool buildOwnProgram(const codegen::Pass& pass, const graph::Preview& preview, const RenderSettings& settings,
+                         std::string* error);
+
     GLuint resultTexture() const { return m_result; }
     // A G-buffer target of the last draw, read back (alpha 1 where the mesh covers the pixel).
     Image readGBuffer(GBufferTarget target) const;
@@ -85,6 +93,7 @@ private:
     GLuint m_thumbnailFbo = 0, m_thumbnail = 0;
     int m_thumbnailSize = 0;
     int m_passesDrawn = 0;
+    std::vector<codegen::Pass> m_unbuilt;
     size_t m_peakValues = 0;
 };
 

@@ -105,8 +105,9 @@ void BM_Evaluator(benchmark::State& state, const std::string& example) {
 }
 
 // The evaluator's draw of an example whose passes are all built (a parameter edit's), timed over
-// many draws: what a change to the passes' code costs per draw.
-void BM_EvaluatorDraw(benchmark::State& state, const std::string& example) {
+// many draws: what a change to the passes' code costs per draw. With `own`, every pass's own
+// program (the kind of its links), else the generic ones (the first draw after a link).
+void BM_EvaluatorDraw(benchmark::State& state, const std::string& example, bool own) {
     if (!bench::glContext()) return state.SkipWithError("no EGL");
     const graph::Graph g = graph::loadGraphFile(fs::path(SHADEGRAPH_SOURCE_DIR) / "examples" / example).graph;
     const codegen::PassPlanResult planned = codegen::planPasses(g, graph::NodeRegistry::builtin());
@@ -118,6 +119,8 @@ void BM_EvaluatorDraw(benchmark::State& state, const std::string& example) {
     render::Evaluator evaluator(renderer);
     std::string error;
     if (!evaluator.draw(planned.plan, g.preview, settings, &error)) return state.SkipWithError(error.c_str());
+    for (const codegen::Pass& pass : evaluator.takeUnbuilt())
+        if (own) evaluator.buildOwnProgram(pass, g.preview, settings, &error);
     glFinish();
     for (auto _ : state) {
         const auto start = Clock::now();
@@ -264,11 +267,13 @@ int main(int argc, char** argv) {
         benchmark::RegisterBenchmark(("BM_Evaluator/" + example).c_str(), BM_Evaluator, example)
             ->Iterations(1)
             ->Unit(benchmark::kMillisecond);
-    for (const std::string& example : examples)
-        benchmark::RegisterBenchmark(("BM_EvaluatorDraw/" + example).c_str(), BM_EvaluatorDraw, example)
-            ->UseManualTime()
-            ->MinTime(0.5)
-            ->Unit(benchmark::kMillisecond);
+    for (const bool own : {true, false})
+        for (const std::string& example : examples)
+            benchmark::RegisterBenchmark(("BM_EvaluatorDraw/" + std::string(own ? "own/" : "generic/") + example).c_str(),
+                                         BM_EvaluatorDraw, example, own)
+                ->UseManualTime()
+                ->MinTime(0.5)
+                ->Unit(benchmark::kMillisecond);
     benchmark::RegisterBenchmark("BM_NewKind", BM_NewKind)->Iterations(1)->Unit(benchmark::kMillisecond);
     // Not warmed first: warming fills the Mesa cache the other would find.
     for (const auto& [name, warmed, size, warmSize] : {std::make_tuple("not_warmed/512", false, 512, 512),

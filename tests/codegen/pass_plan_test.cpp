@@ -130,14 +130,14 @@ TEST(PassPlan, AValueEditChangesUniformsAndATopologyEditNoNewKindOfProgram) {
     EXPECT_EQ(first.plan.passes.size(), 4u);
 }
 
-// The source of `node`'s pass (its first) in `plan`.
+// The source of the generic program of `node`'s pass (its first) in `plan`.
 std::string passSource(const codegen::PassPlan& plan, const std::string& node) {
     for (const codegen::Pass& p : plan.passes)
-        if (p.node == node) return p.program.fragmentSource;
+        if (p.node == node) return p.generic.fragmentSource;
     return "";
 }
 
-TEST(PassPlan, LinkingIntoANodeOrUnlinkingItNeedsNoNewKindOfProgram) {
+TEST(PassPlan, LinkingIntoANodeOrUnlinkingItKeepsItsGenericProgram) {
     // Blinn-Phong with its inputs at their defaults, then with its diffuse and specular colours
     // linked (a vec3, and a float broadcast to a vec3).
     const codegen::PassPlanResult alone = codegen::planPasses(parsed(R"(
@@ -187,9 +187,13 @@ TEST(PassPlan, LinkingIntoANodeOrUnlinkingItNeedsNoNewKindOfProgram) {
     EXPECT_EQ(passSource(linkedFloat.plan, "a"), passSource(scalar.plan, "a"));
     for (const codegen::Pass& p : scalar.plan.passes)
         if (p.node == "a") {
-            ASSERT_NE(uniformOf(p, "b"), nullptr);
-            EXPECT_EQ(uniformOf(p, "b")->type, graph::ValueType::Vec3);
-            EXPECT_EQ(uniformOf(p, "b")->value[2], 0.5f) << "broadcast, as the compiled program's coercion does";
+            const codegen::UniformInfo* b = nullptr;
+            for (const codegen::UniformInfo& u : p.generic.uniforms)
+                if (u.input == "b") b = &u;
+            ASSERT_NE(b, nullptr);
+            EXPECT_EQ(b->type, graph::ValueType::Vec3);
+            EXPECT_EQ(b->value[2], 0.5f) << "broadcast, as the compiled program's coercion does";
+            EXPECT_NE(p.program.fragmentSource, p.generic.fragmentSource) << "its own program reads b's float";
         }
 }
 

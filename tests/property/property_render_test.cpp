@@ -39,7 +39,8 @@ TEST_F(PropertyRender, TheEvaluatorDrawsTheCompiledProgramsPixelsOnRandomGraphs)
         const graph::Graph g = proptest::randomGraph(seed, options);
         const proptest::KeepOnFailure keep("evaluator_parity", seed, g);
         SCOPED_TRACE(proptest::rerunHint(seed));
-        const rendertest::Parity parity = rendertest::evaluatorParity(g, 48);
+        // Every pass's own program too for a quarter of the graphs: each builds a program per kind.
+        const rendertest::Parity parity = rendertest::evaluatorParity(g, 48, seed % 4 == 0);
         if (g.shading == graph::Shading::Vertex) {
             EXPECT_FALSE(parity.fallback.empty());
             continue;

@@ -50,7 +50,7 @@ std::vector<bool> comparablePixels(render::Evaluator& e) {
     return comparable(e.readGBuffer(render::GBufferTarget::Position), e.readGBuffer(render::GBufferTarget::Texcoord));
 }
 
-Parity evaluatorParity(const graph::Graph& g, int size) {
+Parity evaluatorParity(const graph::Graph& g, int size, bool ownPrograms) {
     Parity parity;
     const codegen::PassPlanResult planned = codegen::planPasses(g, graph::NodeRegistry::builtin());
     for (const graph::Diagnostic& d : planned.diagnostics) EXPECT_NE(d.severity, graph::Severity::Error) << d.format();
@@ -68,29 +68,37 @@ Parity evaluatorParity(const graph::Graph& g, int size) {
     std::string error;
     const auto expected = renderer().render(compiled.program, graph::scenePreview(g), settings, &error);
     EXPECT_TRUE(expected) << error;
-    const auto evaluated = evaluator().render(planned.plan, graph::scenePreview(g), settings, &error);
-    EXPECT_TRUE(evaluated) << error;
-    if (!expected || !evaluated) return parity;
-    EXPECT_EQ(evaluator().passesDrawn(), parity.passes);
-
-    const std::vector<bool> mask = comparablePixels(evaluator());
-    double total = 0.0;
-    for (int y = 0; y < size; ++y)
-        for (int x = 0; x < size; ++x) {
-            if (!mask[static_cast<size_t>(y * size + x)]) continue;
-            const auto a = expected->at(x, y), b = evaluated->at(x, y);
-            double d = 0.0;
-            // As an image shows them (the golden images are 8-bit): values past [0, 1], where a
-            // graph's arithmetic overflows, are the same white or black either way.
-            for (int c = 0; c < 4; ++c)
-                d = std::max(d, std::fabs(std::clamp(static_cast<double>(a[c]), 0.0, 1.0) -
-                                          std::clamp(static_cast<double>(b[c]), 0.0, 1.0)));
-            ++parity.compared;
-            total += d;
-            parity.worst = std::max(parity.worst, d);
-            if (d > kSameRounding) ++parity.differing;
-        }
-    parity.mean = parity.compared ? total / parity.compared : 0.0;
+    if (!expected) return parity;
+    evaluator().takeUnbuilt();  // earlier tests' passes (a broken node's among them)
+    for (int round = 0; round < (ownPrograms ? 2 : 1); ++round) {
+        const auto evaluated = evaluator().render(planned.plan, graph::scenePreview(g), settings, &error);
+        EXPECT_TRUE(evaluated) << error;
+        if (!evaluated) return parity;
+        EXPECT_EQ(evaluator().passesDrawn(), parity.passes);
+        const std::vector<bool> mask = comparablePixels(evaluator());
+        int compared = 0, differing = 0;
+        double total = 0.0;
+        for (int y = 0; y < size; ++y)
+            for (int x = 0; x < size; ++x) {
+                if (!mask[static_cast<size_t>(y * size + x)]) continue;
+                const auto a = expected->at(x, y), b = evaluated->at(x, y);
+                double d = 0.0;
+                // As an image shows them (the golden images are 8-bit): values past [0, 1], where a
+                // graph's arithmetic overflows, are the same white or black either way.
+                for (int c = 0; c < 4; ++c)
+                    d = std::max(d, std::fabs(std::clamp(static_cast<double>(a[c]), 0.0, 1.0) -
+                                              std::clamp(static_cast<double>(b[c]), 0.0, 1.0)));
+                ++compared;
+                total += d;
+                parity.worst = std::max(parity.worst, d);
+                if (d > kSameRounding) ++differing;
+            }
+        parity.compared = compared;
+        parity.differing = std::max(parity.differing, differing);
+        parity.mean = std::max(parity.mean, compared ? total / compared : 0.0);
+        for (const codegen::Pass& pass : evaluator().takeUnbuilt())
+            EXPECT_TRUE(evaluator().buildOwnProgram(pass, graph::scenePreview(g), settings, &error)) << error;
+    }
     return parity;
 }
 

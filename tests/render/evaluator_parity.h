@@ -28,8 +28,10 @@ render::Evaluator& evaluator();
 // continuous in texture coordinate and position, so that the two paths are meant to agree there.
 std::vector<bool> comparablePixels(render::Evaluator& evaluator);
 
-// Renders `graph` both ways at size x size; fails the test on any error.
-Parity evaluatorParity(const graph::Graph& graph, int size);
+// Renders `graph` both ways at size x size; fails the test on any error. The evaluator draws the
+// passes' programs as it finds them (the generic program where a pass's own is not built), then,
+// with `ownPrograms`, again with every pass's own program built; the figures are the worse.
+Parity evaluatorParity(const graph::Graph& graph, int size, bool ownPrograms = true);
 
 // The graph has a node that takes screen-space derivatives of a value (antialiased checker and
 // stripes, texture lookups' level of detail), where the two may differ by design.
