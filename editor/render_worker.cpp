@@ -240,6 +240,11 @@ size_t RenderWorker::warmed() const {
     return m_warmed;
 }
 
+size_t RenderWorker::ownProgramsBuilt() const {
+    std::lock_guard<std::mutex> lock(m_mutex);
+    return m_ownProgramsBuilt;
+}
+
 size_t RenderWorker::previewPrograms() const {
     std::lock_guard<std::mutex> lock(m_mutex);
     return m_previewPrograms;
@@ -374,6 +379,7 @@ void RenderWorker::run() {
                 if (haveContext && !own) warmKind(type);
                 lock.lock();
                 if (haveContext) m_warmPrograms += preview->programs().size() - programs;
+                if (haveContext && own && preview->programs().size() > programs) ++m_ownProgramsBuilt;
                 if (!own && m_warmed < m_warmTypes.size() && m_warmTypes[m_warmed] == type) ++m_warmed;
                 if (unbuilt.empty() && m_warmed == m_warmTypes.size()) warmer.reset();
                 continue;

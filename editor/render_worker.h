@@ -116,6 +116,9 @@ public:
     void warm(std::vector<std::string> types);
     // Of the types warm() named, how many are done (drawn, or found not drawable alone).
     size_t warmed() const;
+    // Passes drawn with their generic program whose own program was built afterwards, while
+    // nothing was pending (codegen::Pass::generic).
+    size_t ownProgramsBuilt() const;
     // Programs the preview's renderer has built (compiled and linked, or failed) for jobs so far;
     // warming's are not counted.
     size_t previewPrograms() const;
@@ -146,6 +149,7 @@ private:
     std::vector<std::string> m_warmTypes;  // warm()'s; [0, m_warmed) done
     size_t m_warmed = 0;
     size_t m_warmPrograms = 0;  // the programs warming built in the preview's renderer
+    size_t m_ownProgramsBuilt = 0;
     Slot m_inHand;                   // the slot of the job in hand
     bool m_inHandCancelled = false;  // cancel() named it: a batch stops at its next draw
     bool m_stop = false;

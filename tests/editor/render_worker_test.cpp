@@ -190,6 +190,14 @@ TEST_F(RenderWorkerTest, WarmedNodeTypesAreEvaluatedWithoutANewProgram) {
     ASSERT_TRUE(waitIdle(*worker));
     worker->take(editor::RenderKind::Preview);
     const size_t before = worker->previewPrograms();
+    auto waitForOwnPrograms = [&](size_t count) {
+        const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+        while (worker->ownProgramsBuilt() < count && std::chrono::steady_clock::now() < deadline)
+            std::this_thread::sleep_for(std::chrono::milliseconds(10));
+        std::this_thread::sleep_for(std::chrono::milliseconds(200));  // and no more come
+        return worker->ownProgramsBuilt();
+    };
+    ASSERT_EQ(waitForOwnPrograms(1), 1u) << "the output's own program, built while nothing was pending";
 
     worker->post(evaluatedJob(parsed(R"({"id": "c", "type": "checker", "inputs": {"scale": 3}},
         {"id": "f", "type": "fresnel", "inputs": {"f0": 0.2}},
@@ -201,6 +209,9 @@ TEST_F(RenderWorkerTest, WarmedNodeTypesAreEvaluatedWithoutANewProgram) {
     EXPECT_TRUE(results[0].evaluated);
     EXPECT_TRUE(results[0].ok) << results[0].error;
     EXPECT_EQ(worker->previewPrograms(), before + 1) << "the compiled program alone: every pass was warm";
+
+    // Then, with nothing pending, each pass's own program (the kind of these links, faster to draw).
+    EXPECT_EQ(waitForOwnPrograms(5), 5u) << "checker's, fresnel's, blinn_phong's and the linked output's";
 }
 
 // The thumbnails waiting for the preview's program come from the evaluator before its compile:
