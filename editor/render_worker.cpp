@@ -277,8 +277,10 @@ void RenderWorker::run() {
         std::unique_ptr<render::Evaluator> warmer;  // tiny, while warm() has types left
         // Passes the evaluators drew with their generic program: their own ones are built while
         // nothing is pending (they draw faster; the next evaluation of these links uses them).
+        // A new preview's replace those of earlier graphs, which an edit since may have undone.
         std::vector<codegen::Pass> unbuilt;
-        auto collectUnbuilt = [&](render::Evaluator& from) {
+        auto collectUnbuilt = [&](render::Evaluator& from, bool newGraph) {
+            if (newGraph) unbuilt.clear();
             for (codegen::Pass& pass : from.takeUnbuilt()) unbuilt.push_back(std::move(pass));
         };
         if (haveContext) {
@@ -304,7 +306,7 @@ void RenderWorker::run() {
             preview->setTime(batch.job.time);
             std::vector<RenderResult> results =
                 evaluateThumbnails(batch.job, batch.nextThumbnail, *thumbnailEvaluator, leftover);
-            collectUnbuilt(*thumbnailEvaluator);
+            collectUnbuilt(*thumbnailEvaluator, false);
             preview->setTime(previewTime);
             held.lock();
             const bool cancelled = m_inHandCancelled;
@@ -408,7 +410,7 @@ void RenderWorker::run() {
                 // A new shader: the evaluator's picture now, the compiled one after its compile and
                 // JIT, unless a newer preview has come meanwhile (this one is stale then).
                 RenderResult evaluated = evaluateJob(job.job, *evaluator);
-                collectUnbuilt(*evaluator);
+                collectUnbuilt(*evaluator, true);
                 evaluated.ticket = job.ticket;
                 lock.lock();
                 finish(std::move(evaluated));
