@@ -1,8 +1,8 @@
 // The live evaluator's schedule (DESIGN.md, "Live preview"): a graph as full-screen passes, one
 // per node output, each a program generated from the node's own definition with its linked inputs
 // read from the textures earlier passes wrote. A program depends on the node's kind (type, input
-// types, settings that change code, mute), not on the graph, so a topology edit needs no new
-// program: a renderer keyed by source (render/program_cache.h) has them all. A pass also has a
+// types, which inputs are linked, settings that change code, mute), not on the graph, so a
+// renderer keyed by source (render/program_cache.h) builds it once for every graph. A pass also has a
 // generic program whose kind does not include which inputs are linked: every input reads slot k or
 // the node's own value, as uniform bits say, so linking into a node can draw at once with a program
 // built before (one per type, warmed at start-up), if slower, while its own kind is built.
@@ -19,11 +19,12 @@
 namespace codegen {
 
 // Textures a pass may read for its node's linked inputs (sg_pass_in0..15 in shaders/lib/pass/).
-// A node with more inputs than this (counting each sample of a function input) has a kind per
-// set of linked inputs.
+// A node with more inputs than this (counting each sample of a function input) has no generic
+// program.
 constexpr size_t kPassInputSlots = 16;
 // Past this many passes a graph is left to its compiled program: nested function inputs multiply
-// the passes (each sample runs its subgraph again), and planning costs some 20 us a pass.
+// the passes (each sample runs its subgraph again), and planning costs some 30-50 us a pass
+// (two programs each, its own and the generic one).
 constexpr size_t kMaxPasses = 2048;
 
 // One full-screen pass: `program` draws one value (a node's output, or a texture coordinate a

@@ -1,12 +1,14 @@
 // Kinds of evaluator pass built while the render worker has nothing else to do (DESIGN.md, "Live
-// preview": a program per node type, warmed at start-up). A pass's program does not depend on
-// which of its node's inputs are linked (codegen/pass_plan.h), so a node type's kind as the
-// palette adds it covers the links made to it afterwards: a new node's first edits draw at once
-// instead of waiting 5-380 ms for llvmpipe to compile and JIT its pass.
+// preview": a program per node type, warmed at start-up). A pass's generic program does not
+// depend on which of its node's inputs are linked (codegen/pass_plan.h), so a node type's pass as
+// the palette adds it covers the links made to it afterwards: a new node's first edits draw at
+// once instead of waiting 5-380 ms for llvmpipe to compile and JIT its pass. It does depend on the
+// input types, so a type with a type parameter (add, mix) is warmed with floats and with vec3s;
+// a link of another type into it (a vec2, a vec4) is still a compile.
 #pragma once
 
-#include <optional>
 #include <string>
+#include <vector>
 
 #include "codegen/pass_plan.h"
 #include "graph/graph.h"
@@ -14,16 +16,18 @@
 
 namespace editor {
 
-// A graph that shows one node of `type` with its inputs at their defaults, as the palette adds it,
-// beside an output reading nothing: what warming draws for that type. Nothing for a type that
-// cannot be drawn so (it needs a file, code or links; a group).
+// A graph that shows one node of `type` beside an output reading nothing, and its passes: what
+// warming draws for that type.
 struct WarmingGraph {
     graph::Graph graph;
     codegen::PassPlan plan;
 };
-std::optional<WarmingGraph> warmingGraph(const std::string& type, const graph::NodeRegistry& registry);
+// The node with its inputs at their defaults, as the palette adds it, and for a type with a type
+// parameter also with vec3s in its parameter's inputs. None for a type that cannot be drawn so (it
+// needs a file, code or links; a group).
+std::vector<WarmingGraph> warmingGraphs(const std::string& type, const graph::NodeRegistry& registry);
 
-// The node id warmingGraph() gives its node: the thumbnail its evaluation draws.
+// The node id warmingGraphs() give their node: the thumbnail its evaluation draws.
 constexpr const char* kWarmedNode = "warmed";
 
 }  // namespace editor

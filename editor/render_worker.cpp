@@ -274,7 +274,7 @@ void RenderWorker::run() {
         // On the preview's renderer (its program cache): one at the preview's size, one at the
         // thumbnails' (each keeps a G-buffer and value textures of its size).
         std::unique_ptr<render::Evaluator> evaluator, thumbnailEvaluator;
-        std::unique_ptr<render::Evaluator> warmer;  // tiny, while warm() has types left
+        std::unique_ptr<render::Evaluator> warmer;  // tiny: warming, and own programs built while idle
         // Passes the evaluators drew with their generic program: their own ones are built while
         // nothing is pending (they draw faster; the next evaluation of these links uses them).
         // A new preview's replace those of earlier graphs, which an edit since may have undone.
@@ -349,14 +349,15 @@ void RenderWorker::run() {
             return settings;
         };
         auto warmKind = [&](const std::string& type) {
-            const std::optional<WarmingGraph> w = warmingGraph(type, graph::NodeRegistry::builtin());
-            if (!w) return;
-            if (!warmer) warmer = std::make_unique<render::Evaluator>(*preview);
-            render::EvaluatedThumbnails thumbnail;
-            thumbnail.size = 4;
-            thumbnail.nodes = {kWarmedNode};
-            std::string error;
-            warmer->draw(w->plan, w->graph.preview, warmSettings(), &error, &thumbnail);
+            for (const WarmingGraph& w : warmingGraphs(type, graph::NodeRegistry::builtin())) {
+                if (!warmer) warmer = std::make_unique<render::Evaluator>(*preview);
+                render::EvaluatedThumbnails thumbnail;
+                thumbnail.size = 4;
+                thumbnail.nodes = {kWarmedNode};
+                std::string error;
+                warmer->draw(w.plan, w.graph.preview, warmSettings(), &error, &thumbnail);
+                warmer->takeUnbuilt();  // the warming graph's own programs are not the user's
+            }
         };
         auto buildOwn = [&](const codegen::Pass& pass) {
             if (preview->programs().contains(pass.program)) return;

@@ -111,16 +111,16 @@ public:
     bool idle() const;
     // Node types whose evaluator passes (editor/pass_warming.h) are built while nothing is
     // pending, one type at a time, so that a job posted meanwhile waits for one at most (up to some
-    // 400 ms on llvmpipe with an empty Mesa cache; a few ms once the cache holds it). Replaces the
-    // types not warmed yet.
+    // 400 ms on llvmpipe with an empty Mesa cache; a few ms once the cache holds it). Replaces an
+    // earlier list, warmed or not, and starts again from its first type.
     void warm(std::vector<std::string> types);
     // Of the types warm() named, how many are done (drawn, or found not drawable alone).
     size_t warmed() const;
-    // Passes drawn with their generic program whose own program was built afterwards, while
-    // nothing was pending (codegen::Pass::generic).
+    // Passes drawn with their generic program whose own program was built (or failed to build)
+    // afterwards, while nothing was pending (codegen::Pass::generic).
     size_t ownProgramsBuilt() const;
     // Programs the preview's renderer has built (compiled and linked, or failed) for jobs so far;
-    // warming's are not counted.
+    // those built while nothing was pending (warming, own programs) are not counted.
     size_t previewPrograms() const;
     // Jobs rendered so far (coalesced ones are not).
     size_t rendered() const;
@@ -148,7 +148,7 @@ private:
     bool m_busy = false;
     std::vector<std::string> m_warmTypes;  // warm()'s; [0, m_warmed) done
     size_t m_warmed = 0;
-    size_t m_warmPrograms = 0;  // the programs warming built in the preview's renderer
+    size_t m_warmPrograms = 0;  // the programs built in the preview's renderer while nothing was pending
     size_t m_ownProgramsBuilt = 0;
     Slot m_inHand;                   // the slot of the job in hand
     bool m_inHandCancelled = false;  // cancel() named it: a batch stops at its next draw

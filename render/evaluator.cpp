@@ -179,7 +179,11 @@ bool Evaluator::ensureGBuffer(const graph::Preview& preview, const RenderSetting
         m_height = settings.height;
         for (GLuint& t : m_gbuffer) t = makeFloatTexture(m_width, m_height);
         m_result = makeFloatTexture(m_width, m_height);
-        m_unlinked = makeFloatTexture(1, 1);
+        // As small as can be with the value textures' power-of-two-ness (llvmpipe compiles a
+        // program again for a sampler's other kind: linking a slot bound to a 1x1 texture cost
+        // blinn_phong's generic pass 340 ms at 417x417), so that linking the slot costs no compile.
+        auto powerOfTwo = [](int n) { return (n & (n - 1)) == 0; };
+        m_unlinked = makeFloatTexture(powerOfTwo(m_width) ? 1 : 3, powerOfTwo(m_height) ? 1 : 3);
         glGenRenderbuffers(1, &m_gbufferDepth);
         glBindRenderbuffer(GL_RENDERBUFFER, m_gbufferDepth);
         glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, m_width, m_height);
@@ -254,9 +258,13 @@ bool Evaluator::buildOwnProgram(const codegen::Pass& pass, const graph::Preview&
     plan.result = 1;
     plan.resultPasses = 2;
     plan.lastRead = {1, -1};
-    std::vector<codegen::Pass> unbuilt = std::move(m_unbuilt);  // the zero pass's own is not asked for
+    // The zero pass's own program is not asked for.
+    std::vector<codegen::Pass> unbuilt = takeUnbuilt();
+    std::unordered_set<size_t> sources;
+    for (const codegen::Pass& p : unbuilt) sources.insert(std::hash<std::string>()(p.program.fragmentSource));
     const bool drawn = draw(plan, preview, settings, error);
     m_unbuilt = std::move(unbuilt);
+    m_unbuiltSources = std::move(sources);
     return drawn;
 }
 
@@ -324,12 +332,15 @@ bool Evaluator::draw(const codegen::PassPlan& plan, const graph::Preview& previe
         // The pass's own program if it is built, else its generic one (built once for every
         // graph, warmed at start-up) rather than a compile now; the own one is left to build later.
         const bool own = pass.generic.fragmentSource.empty() || m_renderer.programs().contains(pass.program);
-        const codegen::Program& drawn = own ? pass.program : pass.generic;
-        if (!own && std::none_of(m_unbuilt.begin(), m_unbuilt.end(), [&](const codegen::Pass& u) {
-                return u.program.fragmentSource == pass.program.fragmentSource;
-            }))
+        const codegen::Program* drawnProgram = own ? &pass.program : &pass.generic;
+        GLuint program = m_renderer.programs().get(*drawnProgram, &programError);
+        if (!program && !own) {  // a generic program that does not build: the pass's own, now
+            drawnProgram = &pass.program;
+            program = m_renderer.programs().get(pass.program, &programError);
+        } else if (!own && m_unbuiltSources.insert(std::hash<std::string>()(pass.program.fragmentSource)).second) {
             m_unbuilt.push_back(pass);
-        const GLuint program = m_renderer.programs().get(drawn, &programError);
+        }
+        const codegen::Program& drawn = *drawnProgram;
         if (!program) {
             setError(error, "node \"" + pass.node + "\": its evaluator pass does not build: " + programError.summary());
             ok = false;
@@ -355,7 +366,7 @@ bool Evaluator::draw(const codegen::PassPlan& plan, const graph::Preview& previe
         for (size_t k = 0; k < pass.inputs.size(); ++k) {
             const std::string name = "sg_pass_in" + std::to_string(k);
             // An unlinked slot is a sampler the program still names (and llvmpipe still reads, in
-            // the branch not taken): a 1x1 texture, so that the read stays in the cache.
+            // the branch not taken): a tiny texture, so that the read stays in the cache.
             const int value = pass.inputs[k];
             if (value >= 0) linked |= 1 << k;
             bindUnit(program, name.c_str(), kInputUnit + static_cast<GLint>(k),

@@ -6,6 +6,7 @@
 
 #include <optional>
 #include <string>
+#include <unordered_set>
 #include <vector>
 
 #include <epoxy/gl.h>
@@ -53,9 +54,12 @@ public:
 
     // The passes draw() drew with their generic program since their own was not built (each
     // kind once), for the caller to build when it has time; taken, they are forgotten.
-    std::vector<codegen::Pass> takeUnbuilt() { return std::move(m_unbuilt); }
-    // Builds `pass`'s own program and JIT-compiles it with a draw at settings' size, its inputs
-    // reading zeros: afterwards draw() uses it rather than the generic one.
+    std::vector<codegen::Pass> takeUnbuilt() {
+        m_unbuiltSources.clear();
+        return std::move(m_unbuilt);
+    }
+    // Builds `pass`'s own program and JIT-compiles it with a draw at settings' size, its linked
+    // inputs reading what its generic program draws: afterwards draw() uses it.
     bool buildOwnProgram(const codegen::Pass& pass, const graph::Preview& preview, const RenderSettings& settings,
                          std::string* error);
 
@@ -89,11 +93,12 @@ private:
     GLuint m_emptyVao = 0;  // core profile draws need a VAO; the pass triangle has no attributes
     std::vector<GLuint> m_freeValues;  // value textures not holding a live value
     GLuint m_result = 0;
-    GLuint m_unlinked = 0;  // 1x1, bound to the input slots of a pass that are not linked
+    GLuint m_unlinked = 0;  // 1x1 or 3x3, bound to the input slots of a pass that are not linked
     GLuint m_thumbnailFbo = 0, m_thumbnail = 0;
     int m_thumbnailSize = 0;
     int m_passesDrawn = 0;
     std::vector<codegen::Pass> m_unbuilt;
+    std::unordered_set<size_t> m_unbuiltSources;  // hashes of their own programs' fragment sources
     size_t m_peakValues = 0;
 };
 

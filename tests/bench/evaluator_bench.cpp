@@ -188,7 +188,7 @@ void BM_NewKind(benchmark::State& state) {
     state.SetLabel(slowest);
 }
 
-// A new node linked into the diffuse colour (kd) of blinn_phong_sphere's shading node, per built-in
+// A new node linked into the specular colour (ks, a constant until then) of blinn_phong_sphere's shading node, per built-in
 // type whose first output can feed it: that evaluation's extra cost over the same evaluation again.
 // Linking into a node does not change its kind of pass (codegen/pass_plan.h), so what is left is
 // the new node's own pass: compiled then (`warmed` false), or warmed beforehand as the editor's
@@ -224,7 +224,7 @@ void BM_LinkNewNode(benchmark::State& state, bool warmed, int size, int warmSize
                 thumbnail.nodes = {"new_node"};
                 warmer.draw(palette.plan, g.preview, warmSettings, &error, &thumbnail);
             }
-            bench::feedingTheOutput(g)->setInput("kd", graph::Link{"new_node", def->outputs.front().name});
+            bench::feedingTheOutput(g)->setInput("ks", graph::Link{"new_node", def->outputs.front().name});
             const codegen::PassPlanResult linked = codegen::planPasses(g, graph::NodeRegistry::builtin());
             if (!linked.ok()) continue;  // its output cannot feed a colour, or it needs a file, code or links
             auto start = Clock::now();

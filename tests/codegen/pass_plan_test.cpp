@@ -193,7 +193,9 @@ TEST(PassPlan, LinkingIntoANodeOrUnlinkingItKeepsItsGenericProgram) {
             ASSERT_NE(b, nullptr);
             EXPECT_EQ(b->type, graph::ValueType::Vec3);
             EXPECT_EQ(b->value[2], 0.5f) << "broadcast, as the compiled program's coercion does";
-            EXPECT_NE(p.program.fragmentSource, p.generic.fragmentSource) << "its own program reads b's float";
+            const codegen::UniformInfo* own = uniformOf(p, "b");
+            ASSERT_NE(own, nullptr);
+            EXPECT_EQ(own->type, graph::ValueType::Float) << "its own program reads the float, as the compiled one";
         }
 }
 

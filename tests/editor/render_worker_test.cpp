@@ -179,13 +179,13 @@ TEST_F(RenderWorkerTest, WarmedNodeTypesAreEvaluatedWithoutANewProgram) {
         return job;
     };
     // "texture" cannot be drawn without a file: counted as done, not drawn.
-    const std::vector<std::string> types = {"checker", "fresnel", "blinn_phong", "texture"};
+    const std::vector<std::string> types = {"checker", "fresnel", "blinn_phong", "add", "texture"};
     worker->warm(types);
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
     while (worker->warmed() < types.size() && std::chrono::steady_clock::now() < deadline)
         std::this_thread::sleep_for(std::chrono::milliseconds(10));
     ASSERT_EQ(worker->warmed(), types.size());
-    // A first graph, so that previewPrograms() counts what warming built.
+    // A first graph: previewPrograms() is brought up to date after a job (without what warming built).
     worker->post(evaluatedJob(parsed(R"({"id": "out", "type": "output"})")));
     ASSERT_TRUE(waitIdle(*worker));
     worker->take(editor::RenderKind::Preview);
@@ -199,9 +199,11 @@ TEST_F(RenderWorkerTest, WarmedNodeTypesAreEvaluatedWithoutANewProgram) {
     };
     ASSERT_EQ(waitForOwnPrograms(1), 1u) << "the output's own program, built while nothing was pending";
 
+    // add's type parameter is a vec3 here (a colour linked in): warmed too.
     worker->post(evaluatedJob(parsed(R"({"id": "c", "type": "checker", "inputs": {"scale": 3}},
         {"id": "f", "type": "fresnel", "inputs": {"f0": 0.2}},
-        {"id": "s", "type": "blinn_phong", "inputs": {"kd": {"link": "c.color"}, "ks": {"link": "f.value"}}},
+        {"id": "a", "type": "add", "inputs": {"a": {"link": "c.color"}, "b": 0.1}},
+        {"id": "s", "type": "blinn_phong", "inputs": {"kd": {"link": "a.value"}, "ks": {"link": "f.value"}}},
         {"id": "out", "type": "output", "inputs": {"color": {"link": "s.color"}, "alpha": {"link": "f.value"}}})")));
     ASSERT_TRUE(waitIdle(*worker));
     const std::vector<editor::RenderResult> results = worker->take(editor::RenderKind::Preview);
@@ -211,7 +213,7 @@ TEST_F(RenderWorkerTest, WarmedNodeTypesAreEvaluatedWithoutANewProgram) {
     EXPECT_EQ(worker->previewPrograms(), before + 1) << "the compiled program alone: every pass was warm";
 
     // Then, with nothing pending, each pass's own program (the kind of these links, faster to draw).
-    EXPECT_EQ(waitForOwnPrograms(5), 5u) << "checker's, fresnel's, blinn_phong's and the linked output's";
+    EXPECT_EQ(waitForOwnPrograms(6), 6u) << "checker's, fresnel's, add's, blinn_phong's and the linked output's";
 }
 
 // The thumbnails waiting for the preview's program come from the evaluator before its compile:

@@ -52,7 +52,8 @@ void sg_init_context() {
 // Input `slot` of a node: the value in its texture if it is linked, else the node's own value
 // `own` (widened to a vec4). A value texture holds a float as (x, 0, 0, 1), a vec2 as (x, y, 0, 1),
 // a vec3 as (x, y, z, 1): a swizzle of that is graph::coercion's truncation or widening, except a
-// float's broadcast. A branch, not a select: an unlinked input fetches nothing.
+// float's broadcast. llvmpipe fetches on both sides of the branch (it masks lanes): an unlinked
+// slot is bound to a tiny texture, so that the fetch stays in the cache.
 vec4 sg_pass_input(sampler2D s, int slot, vec4 own) {
     if ((sg_pass_linked_inputs & (1 << slot)) == 0) return own;
     vec4 v = texelFetch(s, sg_pixel, 0);
