@@ -6,6 +6,7 @@
 
 #include <map>
 #include <optional>
+#include <set>
 #include <tuple>
 
 #include "codegen/codegen.h"
@@ -463,7 +464,7 @@ PassPlanResult planPasses(const graph::Graph& graph, const graph::NodeRegistry& 
             for (size_t s = 0; s < def->inputs[k].samples.size(); ++s)
                 passDefinitions.push_back(sampleCoordinate(*def, k, s));
     }
-    std::map<std::string, bool> chosen;
+    std::set<std::string> chosen;
     for (size_t i = 0; i < flat.nodes.size(); ++i) {
         const NodeDefinition* def = typing.definitions[i];
         if (!def || !typing.typed[i] || !readsThroughChoices(flat.nodes[i], *def)) continue;
@@ -471,9 +472,7 @@ PassPlanResult planPasses(const graph::Graph& graph, const graph::NodeRegistry& 
             if (def->inputs[k].isFunction()) continue;
             const ValueType want = typing.inputType(i, k);
             const std::string& context = def->inputs[k].contextDefault;
-            bool& made = chosen[choiceType(want, k, context)];
-            if (!made) passDefinitions.push_back(passChoice(want, k, context));
-            made = true;
+            if (chosen.insert(choiceType(want, k, context)).second) passDefinitions.push_back(passChoice(want, k, context));
         }
     }
     const graph::NodeRegistry passTypes = graph::NodeRegistry::layered(*types, std::move(passDefinitions));

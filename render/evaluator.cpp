@@ -258,10 +258,9 @@ bool Evaluator::buildOwnProgram(const codegen::Pass& pass, const graph::Preview&
     plan.result = 1;
     plan.resultPasses = 2;
     plan.lastRead = {1, -1};
-    // The zero pass's own program is not asked for.
-    std::vector<codegen::Pass> unbuilt = takeUnbuilt();
-    std::unordered_set<size_t> sources;
-    for (const codegen::Pass& p : unbuilt) sources.insert(std::hash<std::string>()(p.program.fragmentSource));
+    // The zero pass's own program is not asked for: the list is put back as it was.
+    std::vector<codegen::Pass> unbuilt = std::move(m_unbuilt);
+    std::unordered_set<size_t> sources = std::move(m_unbuiltSources);
     const bool drawn = draw(plan, preview, settings, error);
     m_unbuilt = std::move(unbuilt);
     m_unbuiltSources = std::move(sources);
