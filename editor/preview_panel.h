@@ -71,6 +71,7 @@ public:
     LiveProgram::Change lastChange() const { return m_lastChange; }
     // How many distinct programs the preview compiled so far: a parameter edit must not add one.
     size_t compiledPrograms() const { return m_worker.previewPrograms(); }
+    bool warming() const { return m_worker.warming(); }  // RenderWorker::warming
     // Whether the image shown is older than the graph and scene, or a draft: a render is on its way.
     // An animation's next frame does not count.
     bool rendering() const { return m_changeTicket > m_shownTicket || m_postedDraft; }

@@ -240,6 +240,11 @@ size_t RenderWorker::warmed() const {
     return m_warmed;
 }
 
+bool RenderWorker::warming() const {
+    std::lock_guard<std::mutex> lock(m_mutex);
+    return m_warmed < m_warmTypes.size();
+}
+
 size_t RenderWorker::ownProgramsBuilt() const {
     std::lock_guard<std::mutex> lock(m_mutex);
     return m_ownProgramsBuilt;

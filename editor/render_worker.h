@@ -116,6 +116,8 @@ public:
     void warm(std::vector<std::string> types);
     // Of the types warm() named, how many are done (drawn, or found not drawable alone).
     size_t warmed() const;
+    // warm() has types left: a job meanwhile may build a pass's generic program itself.
+    bool warming() const;
     // Passes drawn with their generic program whose own program was built (or failed to build)
     // afterwards, while nothing was pending (codegen::Pass::generic).
     size_t ownProgramsBuilt() const;

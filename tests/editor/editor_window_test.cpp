@@ -673,6 +673,8 @@ TEST_F(EditorWindow, TopologyEditRecompilesWithoutFreezingTheCanvas) {
     ui.key(GLFW_KEY_ENTER);  // puts the grabbed node down
     app.document().execute(graph::setSetting("custom", "code", graph::Json(freshCode())));
     ASSERT_TRUE(ui.settle());  // the new node's thumbnail (another shader); the preview's is unchanged
+    // Warming done first: until then the edit's evaluation may build a pass's generic program.
+    ASSERT_TRUE(ui.framesUntil([&] { return !app.preview().warming(); }, 120.0));
     const size_t programs = app.preview().compiledPrograms();
     const ImVec2 centre = editor::probe::find("preview/image")->center();
     auto pixel = [&](const editor::Screenshot& shot) {
