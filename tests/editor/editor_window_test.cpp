@@ -724,6 +724,11 @@ TEST_F(EditorWindow, TopologyEditRecompilesWithoutFreezingTheCanvas) {
         return m;
     };
 
+    editor::Screenshot beforeShot;
+    app.frame(&ui.input(), &beforeShot);
+    const std::array<int, 3> before = pixel(beforeShot);  // the orange sphere
+    ASSERT_GT(before[0], before[2] + 60);
+
     // The edit: link custom.result into the shader's kd by dragging.
     std::optional<ImVec2> from = app.canvas().pinScreenPos(app.canvasContext(), "custom", "result", true);
     std::optional<ImVec2> to = app.canvas().pinScreenPos(app.canvasContext(), "shade", "kd", false);
@@ -739,7 +744,11 @@ TEST_F(EditorWindow, TopologyEditRecompilesWithoutFreezingTheCanvas) {
     ASSERT_EQ(linkOf(g, "shade", "kd")->node, "custom");
     Measured first = measure();
     EXPECT_GE(first.wall.size(), 5u) << "the frame loop should have kept running while the shader compiled";
-    EXPECT_GT(first.during[0], first.during[2] + 60) << "while compiling, the preview should keep its previous (orange) picture";
+    // While the shader compiles the preview shows its previous (orange) picture, or already the
+    // evaluator's new (pink) one when every pass it needs is built: never anything else.
+    const bool orange = first.during[0] > first.during[2] + 60, pink = first.during[2] > first.during[1] + 40;
+    EXPECT_TRUE(orange || pink) << "the first frame after the edit: " << first.during[0] << ", " << first.during[1]
+                                << ", " << first.during[2];
     EXPECT_EQ(app.preview().compiledPrograms(), programs + 1);
     EXPECT_TRUE(app.preview().compileMessages().empty());
 
@@ -767,7 +776,7 @@ TEST_F(EditorWindow, TopologyEditRecompilesWithoutFreezingTheCanvas) {
     editor::Screenshot shot;
     app.frame(&ui.input(), &shot);
     const std::array<int, 3> after = pixel(shot);
-    EXPECT_GT(after[2], first.during[2] + 60) << "blue: " << first.during[2] << " before, " << after[2] << " after";
+    EXPECT_GT(after[2], before[2] + 60) << "blue: " << before[2] << " before, " << after[2] << " after";
     EXPECT_GT(after[2], after[1] + 40);
 }
 
