@@ -1,7 +1,8 @@
 // Each pass is the code generator's own output for a small graph: the node (as "n"), a source
 // node per linked input that reads its texture, and a sink that writes the chosen output. So a
-// pass computes exactly what the node computes in the compiled program, coercions, mute and
-// custom code included, from the one definition.
+// pass computes exactly what the node computes in the compiled program, coercions and custom
+// code included, from the one definition. A muted node or a reroute has no pass of its own: its
+// output is the value it passes on (passedInput), as in the compiled program.
 #include "codegen/pass_plan.h"
 
 #include <map>
@@ -100,13 +101,33 @@ graph::Value coerced(graph::Value v, ValueType to) {
 }
 
 // Whether node `node`'s pass reads every input through a choice (its kind independent of which
-// inputs are linked): not a muted node, whose output passes on a linked input first, nor one
-// with more inputs and samples than texture slots.
+// inputs are linked): not a muted node, which has no pass of its own (passedInput), nor one with
+// more inputs and samples than texture slots.
 bool readsThroughChoices(const graph::Node& node, const NodeDefinition& def) {
     if (node.mute && !def.isOutput) return false;
     size_t slots = def.inputs.size();
     for (const graph::InputDef& in : def.inputs) slots += in.samples.size();
     return slots <= kPassInputSlots;
+}
+
+constexpr int kComputed = -2;  // passedInput(): an output the node computes
+constexpr int kZero = -1;      // passedInput(): a muted output with no input of its type, a zero
+
+// What output `output` of node `i` passes on instead of computing it, as the compiled program does
+// (codegen's pass-throughs): a muted node's first input of the output's type, a linked one first
+// (kZero if none; never a function input), an alias output's input (reroute's); else kComputed.
+int passedInput(const graph::Graph& g, const graph::GraphTyping& typing, size_t i, int output) {
+    const NodeDefinition* d = typing.definitions[i];
+    if (output < 0 || !d || d->isOutput) return kComputed;
+    const size_t k = static_cast<size_t>(output);
+    if (!g.nodes[i].mute) return d->outputs[k].alias.empty() ? kComputed : d->inputIndex(d->outputs[k].alias);
+    int unlinked = kZero;
+    for (size_t in = 0; in < d->inputs.size(); ++in) {
+        if (d->inputs[in].isFunction() || typing.inputType(i, in) != typing.outputType(i, k)) continue;
+        if (typing.link(i, in).node >= 0) return static_cast<int>(in);
+        if (unlinked == kZero) unlinked = static_cast<int>(in);
+    }
+    return unlinked;
 }
 
 // The root of a pass: writes its input as the pixel's value.
@@ -156,19 +177,16 @@ Options passOptions() {
     return o;
 }
 
-// The graph with every group instance replaced by its group's nodes, deepest last.
+// The graph with every group instance but the muted ones replaced by its group's nodes, deepest last.
 bool dissolveGroups(graph::Graph& graph, std::string* error) {
     for (graph::Group& group : graph.groups)
         if (!group.library.empty()) graph::makeGroupLocal(group, graph);  // its textures' paths, made absolute
     for (size_t guard = 0; guard < 100000; ++guard) {
         const graph::Node* instance = nullptr;
+        // A muted instance stays: it passes an input on, as a muted node does (passedInput).
         for (const graph::Node& n : graph.nodes)
-            if (graph.findGroup(n.type)) instance = &n;
+            if (!n.mute && graph.findGroup(n.type)) instance = &n;
         if (!instance) return true;
-        if (instance->mute) {  // passes an input through, as the compiled program does: not dissolved
-            *error = "node \"" + instance->id + "\" is a muted group instance";
-            return false;
-        }
         graph::CommandPtr ungroup = graph::ungroupNode(graph, instance->id, nullptr, error);
         if (!ungroup) return false;
         ungroup->apply(graph);
@@ -214,6 +232,12 @@ private:
         const auto [node, slot, texcoord] = request;
         const NodeDefinition* def = m_typing.definitions[node];
         const graph::Node& source = m_graph.nodes[node];
+        if (const int in = slot <= -2 ? kComputed : passedInput(m_graph, m_typing, node, slot); in != kComputed) {
+            const graph::LinkTarget* t = in >= 0 ? &m_typing.link(node, static_cast<size_t>(in)) : nullptr;
+            if (t && t->node >= 0 && !m_values.count(Key{static_cast<size_t>(t->node), t->output, texcoord}))
+                return Key{static_cast<size_t>(t->node), t->output, texcoord};
+            return std::nullopt;
+        }
         for (size_t k = 0; k < def->inputs.size(); ++k) {
             const graph::InputDef& in = def->inputs[k];
             const graph::InputValue* v = source.input(in.name);
@@ -242,6 +266,7 @@ private:
     // The pass of a node output whose inputs are all scheduled.
     int buildValue(const Key& key) {
         const auto [node, output, texcoord] = key;
+        if (const int in = passedInput(m_graph, m_typing, node, output); in != kComputed) return passOn(key, in);
         const graph::Node& source = m_graph.nodes[node];
         const NodeDefinition* def = m_typing.definitions[node];
         Pass pass;
@@ -304,6 +329,47 @@ private:
                     u.node = "n";
                 }
         }
+        return target;
+    }
+
+    // Output `output` of a node that passes input `in` on (or kZero): the linked value itself where
+    // it has the output's type, else a pass of one choice (the linked value coerced, or the input's
+    // own value): a program per type and context default, whatever the node, so muting draws at once.
+    int passOn(const Key& key, int in) {
+        const auto [node, output, texcoord] = key;
+        const graph::Node& source = m_graph.nodes[node];
+        const NodeDefinition* def = m_typing.definitions[node];
+        const ValueType type = m_typing.outputType(node, static_cast<size_t>(output));
+        const graph::InputDef* input = in >= 0 ? &def->inputs[static_cast<size_t>(in)] : nullptr;
+        Pass pass;
+        pass.texcoord = texcoord;
+        pass.node = source.id;
+        pass.output = def->outputs[static_cast<size_t>(output)].name;
+        pass.type = type;
+        pass.inputs = {-1};
+        graph::Node choice;
+        choice.id = "n";
+        choice.type = choiceType(type, 0, input ? input->contextDefault : "");
+        const graph::LinkTarget* t = input ? &m_typing.link(node, static_cast<size_t>(in)) : nullptr;
+        const graph::InputValue* v = input ? source.input(input->name) : nullptr;
+        if (t && t->node >= 0) {
+            const int value = known(static_cast<size_t>(t->node), t->output, texcoord);
+            const ValueType from = m_typing.outputType(static_cast<size_t>(t->node), static_cast<size_t>(t->output));
+            if (from == type) return value;  // the same value: no pass
+            pass.inputs[0] = value;
+            if (from == ValueType::Float) pass.scalarInputs = 1;
+        } else if (const graph::Value* constant = v ? graph::asConstant(*v) : nullptr) {
+            choice.setInput("value", coerced(*constant, type));
+        } else if (!input || input->contextDefault.empty()) {
+            graph::Value zero;
+            choice.setInput("value", coerced(input ? input->defaultValue : zero, type));
+        }
+        graph::Graph g = frame();
+        g.nodes = {choice, sinkNode(type, "value")};
+        const int target = schedule(std::move(pass), g, passOptions());
+        if (target >= 0 && input)  // the choice's uniform holds the node's input's value: named so
+            for (UniformInfo& u : m_result.plan.passes.back().program.uniforms)
+                if (u.node == "n" && u.input == "value") u.input = input->name;
         return target;
     }
 
@@ -465,14 +531,19 @@ PassPlanResult planPasses(const graph::Graph& graph, const graph::NodeRegistry& 
                 passDefinitions.push_back(sampleCoordinate(*def, k, s));
     }
     std::set<std::string> chosen;
+    auto choose = [&](ValueType t, size_t slot, const std::string& context) {
+        if (chosen.insert(choiceType(t, slot, context)).second) passDefinitions.push_back(passChoice(t, slot, context));
+    };
     for (size_t i = 0; i < flat.nodes.size(); ++i) {
         const NodeDefinition* def = typing.definitions[i];
-        if (!def || !typing.typed[i] || !readsThroughChoices(flat.nodes[i], *def)) continue;
+        if (!def || !typing.typed[i]) continue;
+        for (size_t k = 0; k < def->outputs.size(); ++k)
+            if (const int in = passedInput(flat, typing, i, static_cast<int>(k)); in != kComputed)
+                choose(typing.outputType(i, k), 0, in >= 0 ? def->inputs[static_cast<size_t>(in)].contextDefault : "");
+        if (!readsThroughChoices(flat.nodes[i], *def)) continue;
         for (size_t k = 0; k < def->inputs.size(); ++k) {
             if (def->inputs[k].isFunction()) continue;
-            const ValueType want = typing.inputType(i, k);
-            const std::string& context = def->inputs[k].contextDefault;
-            if (chosen.insert(choiceType(want, k, context)).second) passDefinitions.push_back(passChoice(want, k, context));
+            choose(typing.inputType(i, k), k, def->inputs[k].contextDefault);
         }
     }
     const graph::NodeRegistry passTypes = graph::NodeRegistry::layered(*types, std::move(passDefinitions));

@@ -1,7 +1,7 @@
 // The live evaluator's schedule (DESIGN.md, "Live preview"): a graph as full-screen passes, one
 // per node output, each a program generated from the node's own definition with its linked inputs
 // read from the textures earlier passes wrote. A program depends on the node's kind (type, input
-// types, which inputs are linked, settings that change code, mute), not on the graph, so a
+// types, which inputs are linked, settings that change code), not on the graph, so a
 // renderer keyed by source (render/program_cache.h) builds it once for every graph. A pass also has a
 // generic program whose kind does not include which inputs are linked: every input reads slot k or
 // the node's own value, as uniform bits say, so linking into a node can draw at once with a program
@@ -35,7 +35,8 @@ struct Pass {
     // The same pass with every input read through a choice (a slot or the node's own value, as
     // the uniform bits sg_pass_linked_inputs and sg_pass_scalar_inputs say): one program for any
     // links into the node, drawn while `program` is not built. Empty for a node that has none
-    // (a muted one, or one with more inputs than slots).
+    // (one with more inputs than slots), and for a muted node's pass, whose `program` is one
+    // choice of the value it passes on: a program per value type whatever the node.
     Program generic;
     // The value bound to sg_pass_in<k>; -1 where input k is not linked and the node's own value
     // (a uniform, or a context value such as the texture coordinate) is read instead.
@@ -70,7 +71,7 @@ struct PassPlanResult {
     PassPlan plan;
     std::vector<graph::Diagnostic> diagnostics;  // the graph's own errors (as validateGraph gives them)
     // Why the graph cannot be evaluated by passes and needs its compiled program (per-vertex
-    // shading, a muted group instance, a node with more linked inputs than kPassInputSlots, more
+    // shading, a node with more linked inputs than kPassInputSlots, more
     // than kMaxPasses passes); "" if it can.
     std::string fallback;
     bool ok() const { return !graph::hasErrors(diagnostics) && fallback.empty(); }

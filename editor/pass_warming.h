@@ -3,8 +3,8 @@
 // depend on which of its node's inputs are linked (codegen/pass_plan.h), so a node type's pass as
 // the palette adds it covers the links made to it afterwards: a new node's first edits draw at
 // once instead of waiting 5-380 ms for llvmpipe to compile and JIT its pass. It does depend on the
-// input types, so a type with a type parameter (add, mix) is warmed with floats and with vec3s;
-// a link of another type into it (a vec2, a vec4) is still a compile.
+// input types, so a type with a type parameter (add, mix) is warmed with each value type. A muted
+// node's pass is a choice of the value it passes on (a program per value type): warmed muted too.
 #pragma once
 
 #include <string>
@@ -23,8 +23,8 @@ struct WarmingGraph {
     codegen::PassPlan plan;
 };
 // The node with its inputs at their defaults, as the palette adds it, and for a type with a type
-// parameter also with vec3s in its parameter's inputs. None for a type that cannot be drawn so (it
-// needs a file, code or links; a group).
+// parameter also with vec3s, then vec2s and vec4s in its parameter's inputs; each also muted. None
+// for a type that cannot be drawn so (it needs a file, code or links; a group).
 std::vector<WarmingGraph> warmingGraphs(const std::string& type, const graph::NodeRegistry& registry);
 
 // The node id warmingGraphs() give their node: the thumbnail its evaluation draws.

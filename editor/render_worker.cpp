@@ -8,6 +8,7 @@
 #include <cmath>
 #include <memory>
 #include <optional>
+#include <utility>
 
 #include "editor/pass_warming.h"
 #include "editor/wake.h"
@@ -353,8 +354,15 @@ void RenderWorker::run() {
             settings.detail = render::MeshDetail::Thumbnail;
             return settings;
         };
+        // False if a job came before every graph was drawn: the type is warmed again later (what
+        // is drawn is cached by then), so that a job waits for one graph at most.
         auto warmKind = [&](const std::string& type) {
+            bool first = true;
             for (const WarmingGraph& w : warmingGraphs(type, graph::NodeRegistry::builtin())) {
+                if (!std::exchange(first, false)) {
+                    std::lock_guard<std::mutex> pending(m_mutex);
+                    if (!m_pending.empty() || m_stop) return false;
+                }
                 if (!warmer) warmer = std::make_unique<render::Evaluator>(*preview);
                 render::EvaluatedThumbnails thumbnail;
                 thumbnail.size = 4;
@@ -363,6 +371,7 @@ void RenderWorker::run() {
                 warmer->draw(w.plan, w.graph.preview, warmSettings(), &error, &thumbnail);
                 warmer->takeUnbuilt();  // the warming graph's own programs are not the user's
             }
+            return true;
         };
         auto buildOwn = [&](const codegen::Pass& pass) {
             if (preview->programs().contains(pass.program)) return;
@@ -384,11 +393,11 @@ void RenderWorker::run() {
                 lock.unlock();
                 const size_t programs = haveContext ? preview->programs().size() : 0;
                 if (haveContext && own) buildOwn(pass);
-                if (haveContext && !own) warmKind(type);
+                const bool warmedAll = !own && (!haveContext || warmKind(type));
                 lock.lock();
                 if (haveContext) m_warmPrograms += preview->programs().size() - programs;
                 if (haveContext && own && preview->programs().size() > programs) ++m_ownProgramsBuilt;
-                if (!own && m_warmed < m_warmTypes.size() && m_warmTypes[m_warmed] == type) ++m_warmed;
+                if (warmedAll && m_warmed < m_warmTypes.size() && m_warmTypes[m_warmed] == type) ++m_warmed;
                 if (unbuilt.empty() && m_warmed == m_warmTypes.size()) warmer.reset();
                 continue;
             }

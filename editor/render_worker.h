@@ -110,8 +110,9 @@ public:
     // count: it gives way to any job.
     bool idle() const;
     // Node types whose evaluator passes (editor/pass_warming.h) are built while nothing is
-    // pending, one type at a time, so that a job posted meanwhile waits for one at most (up to some
-    // 400 ms on llvmpipe with an empty Mesa cache; a few ms once the cache holds it). Replaces an
+    // pending, one warming graph at a time, so that a job posted meanwhile waits for one at most
+    // (up to some 400 ms on llvmpipe with an empty Mesa cache; a few ms once the cache holds it);
+    // a type a job cut short is warmed again from its first graph, cached by then. Replaces an
     // earlier list, warmed or not, and starts again from its first type.
     void warm(std::vector<std::string> types);
     // Of the types warm() named, how many are done (drawn, or found not drawable alone).

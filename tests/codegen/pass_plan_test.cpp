@@ -219,20 +219,99 @@ TEST(PassPlan, GroupsAreEvaluatedAsTheirNodesAndPerVertexShadingFallsBack) {
     }
     EXPECT_EQ(shown.plan.resultPasses, r.plan.passes.size()) << "the output's passes first, the shown ones after";
 
-    // A muted instance passes an input through, which dissolving it would not: the compiled program's.
+    // A muted instance passes an input on as a muted node does: it is not dissolved, none of its
+    // nodes is drawn.
     Graph muted = grouped.graph;
+    std::string mutedId;
     for (Node& n : muted.nodes)
         if (muted.findGroup(n.type)) {
             n.mute = true;
+            mutedId = n.id;
             break;
         }
     const codegen::PassPlanResult mutedPlan = codegen::planPasses(muted, NodeRegistry::builtin());
-    EXPECT_NE(mutedPlan.fallback.find("muted group instance"), std::string::npos) << mutedPlan.fallback;
+    ASSERT_TRUE(mutedPlan.ok()) << mutedPlan.fallback;
+    EXPECT_LT(mutedPlan.plan.passes.size(), r.plan.passes.size());
+    for (const codegen::Pass& p : mutedPlan.plan.passes)
+        EXPECT_NE(p.node.rfind(mutedId + "/", 0), 0u) << "a node of the muted instance is drawn: " << p.node;
 
     const codegen::PassPlanResult vertex =
         codegen::planPasses(parsed(kBumpy, R"("shading": "vertex", )"), NodeRegistry::builtin());
     EXPECT_FALSE(vertex.ok());
     EXPECT_NE(vertex.fallback.find("per-vertex"), std::string::npos);
+}
+
+// A muted node or a reroute computes nothing: its output is the value it passes on (the compiled
+// program's pass-through), so muting or unmuting needs no program of a new kind. Where that value
+// is linked and of the output's type it is the upstream value itself; else one choice pass, whose
+// program depends only on the value's type (and context default), not on the node.
+TEST(PassPlan, AMutedNodeOrARerouteHasNoProgramOfItsOwn) {
+    const Graph linked = parsed(R"(
+        {"id": "c", "type": "checker"},
+        {"id": "r", "type": "reroute", "inputs": {"in": {"link": "c.color"}}},
+        {"id": "tint", "type": "multiply", "mute": true, "inputs": {"a": [0.5, 0.5, 0.5], "b": {"link": "r.out"}}},
+        {"id": "out", "type": "output", "inputs": {"color": {"link": "tint.value"}}})");
+    const codegen::PassPlanResult a = codegen::planPasses(linked, NodeRegistry::builtin(), {"c", "r", "tint"});
+    ASSERT_TRUE(a.ok()) << a.fallback;
+    ASSERT_EQ(a.plan.passes.size(), 2u) << "checker's and the output's";
+    EXPECT_EQ(a.plan.passes[0].node, "c");
+    ASSERT_EQ(a.plan.shown.size(), 3u);
+    EXPECT_EQ(a.plan.shown[1].value, a.plan.shown[0].value) << "the reroute shows the checker's value";
+    EXPECT_EQ(a.plan.shown[2].value, a.plan.shown[0].value) << "so does the muted multiply";
+
+    auto mutedAlone = [](const std::string& type, const std::string& inputs) {
+        return parsed(R"({"id": "tint", "type": ")" + type + R"(", "mute": true, "inputs": {)" + inputs + R"(}},
+            {"id": "out", "type": "output", "inputs": {"color": {"link": "tint.value"}}})");
+    };
+    const codegen::PassPlanResult own =
+        codegen::planPasses(mutedAlone("multiply", R"("a": [0.5, 0.25, 1], "b": [2, 2, 2])"), NodeRegistry::builtin());
+    ASSERT_TRUE(own.ok()) << own.fallback;
+    ASSERT_EQ(own.plan.passes.size(), 2u);
+    const codegen::Pass& choice = own.plan.passes[0];
+    EXPECT_EQ(choice.node, "tint");
+    EXPECT_EQ(choice.inputs, std::vector<int>{-1}) << "the input's own value, not a slot";
+    const codegen::UniformInfo* u = uniformOf(choice, "a");
+    ASSERT_NE(u, nullptr) << "a's value is the pass's uniform, named as the node's input";
+    EXPECT_EQ(u->type, ValueType::Vec3);
+    EXPECT_EQ(u->value, (std::array<float, 4>{0.5f, 0.25f, 1.0f, 0.0f}));
+    const codegen::PassPlanResult other =
+        codegen::planPasses(mutedAlone("add", R"("a": [0.1, 0.2, 0.3])"), NodeRegistry::builtin());
+    ASSERT_TRUE(other.ok()) << other.fallback;
+    EXPECT_EQ(other.plan.passes[0].program.fragmentSource, choice.program.fragmentSource)
+        << "the same program for another muted node of the type";
+
+    // A float linked into a vec3 input: broadcast through the same program's slot.
+    const codegen::PassPlanResult coerced = codegen::planPasses(
+        parsed(R"({"id": "n", "type": "noise"},
+            {"id": "tint", "type": "multiply", "mute": true, "inputs": {"a": {"link": "n.value"}, "b": [1, 1, 1]}},
+            {"id": "out", "type": "output", "inputs": {"color": {"link": "tint.value"}}})"),
+        NodeRegistry::builtin());
+    ASSERT_TRUE(coerced.ok()) << coerced.fallback;
+    ASSERT_EQ(coerced.plan.passes.size(), 3u);
+    EXPECT_EQ(coerced.plan.passes[1].inputs, std::vector<int>{coerced.plan.passes[0].target});
+    EXPECT_EQ(coerced.plan.passes[1].scalarInputs, 1u);
+    EXPECT_EQ(coerced.plan.passes[1].program.fragmentSource, choice.program.fragmentSource);
+
+    // No input of the output's type (split's outputs are floats, its input a vec3): a zero.
+    const codegen::PassPlanResult zero = codegen::planPasses(
+        parsed(R"({"id": "c", "type": "color"},
+            {"id": "s", "type": "split", "mute": true, "inputs": {"v": {"link": "c.color"}}},
+            {"id": "v", "type": "combine", "inputs": {"x": {"link": "s.x"}, "y": {"link": "s.y"}, "z": 1}},
+            {"id": "out", "type": "output", "inputs": {"color": {"link": "v.value"}}})"),
+        NodeRegistry::builtin());
+    ASSERT_TRUE(zero.ok()) << zero.fallback;
+    for (const codegen::Pass& p : zero.plan.passes) EXPECT_NE(p.node, "c") << "the colour feeds nothing now";
+    size_t zeros = 0;
+    for (const codegen::Pass& p : zero.plan.passes)
+        if (p.node == "s") {
+            ++zeros;
+            EXPECT_EQ(p.type, ValueType::Float);
+            for (const codegen::UniformInfo& v : p.program.uniforms) EXPECT_EQ(v.value, (std::array<float, 4>{}));
+        }
+    EXPECT_EQ(zeros, 2u) << "x and y";
+    for (const codegen::Pass& p : own.plan.passes) EXPECT_TRUE(p.generic.fragmentSource.empty() || p.node == "out");
+    for (const std::string& source : sources(zero.plan)) EXPECT_EQ(codegen::glslangLog(source, codegen::Stage::Fragment), "");
+    for (const std::string& source : sources(coerced.plan)) EXPECT_EQ(codegen::glslangLog(source, codegen::Stage::Fragment), "");
 }
 
 // The evaluator's memory: values live from their pass to their last reader, so a long chain holds

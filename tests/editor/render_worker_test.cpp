@@ -167,7 +167,7 @@ TEST_F(RenderWorkerTest, ANewShadersPreviewIsEvaluatedFirstThenCompiled) {
 TEST_F(RenderWorkerTest, WarmedNodeTypesAreEvaluatedWithoutANewProgram) {
     std::unique_ptr<editor::RenderWorker> worker = makeWorker();
     auto parsed = [](const std::string& nodes) {
-        graph::LoadResult r = graph::parseGraph(R"({"format": "shadegraph", "version": 1, "name": "w", "nodes": [)" + nodes + "]}");
+        graph::LoadResult r = graph::parseGraph(R"({"format": "shadegraph", "version": 2, "name": "w", "nodes": [)" + nodes + "]}");
         EXPECT_TRUE(r.ok());
         return r.graph;
     };
@@ -200,11 +200,14 @@ TEST_F(RenderWorkerTest, WarmedNodeTypesAreEvaluatedWithoutANewProgram) {
     ASSERT_EQ(waitForOwnPrograms(1), 1u) << "the output's own program, built while nothing was pending";
 
     // add's type parameter is a vec3 here (a colour linked in): warmed too.
-    worker->post(evaluatedJob(parsed(R"({"id": "c", "type": "checker", "inputs": {"scale": 3}},
-        {"id": "f", "type": "fresnel", "inputs": {"f0": 0.2}},
+    auto linked = [&](const std::string& fresnelMuted) {
+        return parsed(R"({"id": "c", "type": "checker", "inputs": {"scale": 3}},
+        {"id": "f", "type": "fresnel", )" + fresnelMuted + R"("inputs": {"f0": 0.2}},
         {"id": "a", "type": "add", "inputs": {"a": {"link": "c.color"}, "b": 0.1}},
         {"id": "s", "type": "blinn_phong", "inputs": {"kd": {"link": "a.value"}, "ks": {"link": "f.value"}}},
-        {"id": "out", "type": "output", "inputs": {"color": {"link": "s.color"}, "alpha": {"link": "f.value"}}})")));
+        {"id": "out", "type": "output", "inputs": {"color": {"link": "s.color"}, "alpha": {"link": "f.value"}}})");
+    };
+    worker->post(evaluatedJob(linked("")));
     ASSERT_TRUE(waitIdle(*worker));
     const std::vector<editor::RenderResult> results = worker->take(editor::RenderKind::Preview);
     ASSERT_EQ(results.size(), 2u);
@@ -214,6 +217,16 @@ TEST_F(RenderWorkerTest, WarmedNodeTypesAreEvaluatedWithoutANewProgram) {
 
     // Then, with nothing pending, each pass's own program (the kind of these links, faster to draw).
     EXPECT_EQ(waitForOwnPrograms(6), 6u) << "checker's, fresnel's, add's, blinn_phong's and the linked output's";
+
+    // A muted fresnel passes its f0 on: a float's choice, warmed with fresnel muted.
+    const size_t beforeMute = worker->previewPrograms();
+    worker->post(evaluatedJob(linked(R"("mute": true, )")));
+    ASSERT_TRUE(waitIdle(*worker));
+    const std::vector<editor::RenderResult> muted = worker->take(editor::RenderKind::Preview);
+    ASSERT_EQ(muted.size(), 2u);
+    EXPECT_TRUE(muted[0].evaluated && muted[0].ok) << muted[0].error;
+    EXPECT_EQ(worker->previewPrograms(), beforeMute + 1) << "the compiled program alone";
+    EXPECT_EQ(waitForOwnPrograms(6), 6u) << "a muted node's pass is its own program already";
 }
 
 // The thumbnails waiting for the preview's program come from the evaluator before its compile:

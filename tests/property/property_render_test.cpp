@@ -28,11 +28,13 @@ TEST_F(PropertyRender, MesaCompilesLinksAndDrawsRandomGraphs) {
 
 // The live evaluator draws what the compiled program draws, on random graphs without the nodes
 // that take screen-space derivatives (checker, stripes, texture: there the two differ by design
-// where triangles are a few pixels wide; evaluator_test.cpp bounds that on the examples).
+// where triangles are a few pixels wide; evaluator_test.cpp bounds that on the examples), some
+// of their nodes muted.
 TEST_F(PropertyRender, TheEvaluatorDrawsTheCompiledProgramsPixelsOnRandomGraphs) {
     const int count = proptest::propertyCount();
     proptest::GeneratorOptions options;
     options.excludedTypes = {"checker", "stripes", "texture"};
+    options.muteChance = 0.15;  // a muted node passes its value on without a pass of its own
     int compared = 0;
     for (int k = 0; k < count; ++k) {
         const uint64_t seed = proptest::firstSeed() + static_cast<uint64_t>(k);

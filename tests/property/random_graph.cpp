@@ -101,7 +101,7 @@ struct Source {
 
 class Generator {
 public:
-    Generator(uint64_t seed, const GeneratorOptions& options) : m_rng(seed), m_options(options) {}
+    Generator(uint64_t seed, const GeneratorOptions& options) : m_seed(seed), m_rng(seed), m_options(options) {}
 
     Graph run() {
         m_graph.baseDir = std::filesystem::path(SHADEGRAPH_SOURCE_DIR) / "examples";
@@ -122,6 +122,11 @@ public:
             addNode(*def);
         }
         gatherAndOutput();
+        if (m_options.muteChance > 0.0) {
+            Rng mutes(m_seed ^ 0x6d75746564ull);
+            for (Node& n : m_graph.nodes)
+                if (n.type != "output" && mutes.chance(m_options.muteChance)) n.mute = true;
+        }
         return std::move(m_graph);
     }
 
@@ -316,6 +321,7 @@ private:
         m_graph.nodes.insert(m_graph.nodes.begin() + static_cast<long>(at), std::move(out));
     }
 
+    uint64_t m_seed;
     Rng m_rng;
     GeneratorOptions m_options;
     const NodeRegistry& m_registry = NodeRegistry::builtin();

@@ -34,6 +34,9 @@ struct GeneratorOptions {
     bool hostileIds = false;  // ids with newlines, comment markers, quotes, unicode, GLSL-reserved names
     bool customNodes = true;  // custom nodes (ports from their GLSL code)
     std::vector<std::string> excludedTypes;  // node types never drawn
+    // Each node but the output muted with this chance, from numbers of its own: with 0 the graphs
+    // are those of a generator without it.
+    double muteChance = 0.0;
 };
 
 // A graph that must validate (with files: textures are examples/textures/*.png, relative to

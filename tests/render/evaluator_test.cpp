@@ -138,6 +138,27 @@ TEST_P(EvaluatorThumbnails, AreTheCutGraphsPicturesBoxFiltered) {
     }
 }
 
+// A muted node or group instance passes a value on without a pass of its own (its linked input,
+// its input's constant or context default such as the normal, a zero, as codegen's pass-through):
+// each node of two examples muted in turn draws what the compiled program draws.
+TEST_F(EvaluatorShowsNodes, EachNodeMutedInTurnDrawsTheCompiledProgramsPixels) {
+    for (const char* file : {"bumpy_orange.json", "grouped_orange.json"}) {
+        const graph::LoadResult loaded = graph::loadGraphFile(testing_support::examplesDir() / file);
+        ASSERT_TRUE(loaded.ok());
+        for (const graph::Node& node : loaded.graph.nodes) {
+            if (node.type == "output") continue;
+            SCOPED_TRACE(std::string(file) + ", " + node.id + " muted");
+            graph::Graph g = loaded.graph;
+            g.find(node.id)->mute = true;
+            const rendertest::Parity parity = rendertest::evaluatorParity(g, 64, false);
+            ASSERT_TRUE(parity.fallback.empty()) << parity.fallback;
+            EXPECT_GT(parity.compared, 500);
+            EXPECT_EQ(parity.differing, 0) << parity.differing << " of " << parity.compared << " pixels differ, by up to "
+                                           << parity.worst;
+        }
+    }
+}
+
 // A custom node that feeds nothing and whose code the driver refuses: the preview's passes do not
 // include it, so the picture comes; with its thumbnail asked for, the draw fails naming it.
 TEST_F(EvaluatorShowsNodes, ABrokenNodeThatFeedsNothingSpoilsOnlyItsThumbnail) {
