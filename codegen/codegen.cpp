@@ -6,6 +6,7 @@
 #include <charconv>
 #include <cmath>
 #include <memory>
+#include <string_view>
 #include <unordered_map>
 #include <unordered_set>
 
@@ -817,7 +818,11 @@ private:
             for (const std::string& argument : *given) {
                 out += separator;
                 separator = ", ";
-                out += argument;
+                for (size_t at = 0, own; at < argument.size(); at = own + kOwn.size()) {
+                    own = std::min(argument.find(kOwn, at), argument.size());
+                    out += std::string_view(argument).substr(at, own - at);
+                    if (own < argument.size()) out += args[k].view();
+                }
             }
             return;
         }
@@ -838,6 +843,8 @@ private:
             out += ')';
         }
     }
+
+    static constexpr std::string_view kOwn = "{{own}}";  // in Options::sampleArguments
 
     // Options::sampleArguments for input k of node i, if it has one per sample.
     const std::vector<std::string>* givenSampleArguments(size_t i, size_t k) const {
@@ -888,10 +895,14 @@ private:
         if (args.size() < d->inputs.size()) args.resize(d->inputs.size());
         for (size_t k = 0; k < d->inputs.size(); ++k) {
             args[k].clear();
-            const bool linkedFunction = d->inputs[k].isFunction() &&
-                                        ((n.input(d->inputs[k].name) && graph::asLink(*n.input(d->inputs[k].name))) ||
-                                         givenSampleArguments(i, k));
-            if (!linkedFunction) appendArgument(args[k], i, k, scope);
+            // A function input's own value is an argument only where no subgraph or given
+            // argument replaces it.
+            const bool linked = n.input(d->inputs[k].name) && graph::asLink(*n.input(d->inputs[k].name));
+            const std::vector<std::string>* given = d->inputs[k].isFunction() ? givenSampleArguments(i, k) : nullptr;
+            const bool ownUsed = !given || std::any_of(given->begin(), given->end(), [](const std::string& a) {
+                                     return a.find(kOwn) != std::string::npos;
+                                 });
+            if (!(d->inputs[k].isFunction() && linked) && ownUsed) appendArgument(args[k], i, k, scope);
         }
         if (!d->function.empty() || d->groupRole == GroupRole::Instance) emitCall(body, i, scope);
         for (size_t k = 0; k < d->outputs.size(); ++k) {

@@ -35,8 +35,9 @@ struct Options {
     // context comes from the G-buffer's textures at the pixel (shaders/lib/pass/), the texture
     // coordinate from `sg_pass_texcoord`, and the vertex stage covers the viewport.
     bool pass = false;
-    // A linked function input's arguments given as GLSL, one per sample, instead of its subgraph's
+    // A function input's arguments given as GLSL, one per sample, instead of its subgraph's
     // function ("node.input" -> expressions): the evaluator has drawn each sample's value already.
+    // "{{own}}" in them stands for the input's own value (its uniform) where it is not linked.
     std::map<std::string, std::vector<std::string>> sampleArguments;
 };
 

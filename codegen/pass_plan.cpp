@@ -59,6 +59,17 @@ NodeDefinition passInput(ValueType t, size_t slot) {
     return d;
 }
 
+// Value `own` of type t, read through slot `slot`'s choice: the slot's value if the pass's bits
+// say it is linked (GLSL, of type t).
+std::string choice(ValueType t, size_t slot, const std::string& own) {
+    const std::string widened = t == ValueType::Vec4   ? own
+                                : t == ValueType::Vec3 ? "vec4(" + own + ", 0.0)"
+                                : t == ValueType::Vec2 ? "vec4(" + own + ", 0.0, 0.0)"
+                                                       : "vec4(" + own + ")";
+    const std::string k = std::to_string(slot);
+    return "sg_pass_input(sg_pass_in" + k + ", " + k + ", " + widened + ")" + swizzle(t);
+}
+
 std::string choiceType(ValueType t, size_t slot, const std::string& context) {
     return "sg_pass_choice_" + std::string(graph::typeName(t)) + "_" + std::to_string(slot) +
            (context.empty() ? "" : "_" + context);
@@ -79,12 +90,7 @@ NodeDefinition passChoice(ValueType t, size_t slot, const std::string& context) 
     graph::OutputDef out;
     out.name = "value";
     out.type.fixed = t;
-    const std::string k = std::to_string(slot);
-    const std::string own = t == ValueType::Vec4   ? "{{value}}"
-                            : t == ValueType::Vec3 ? "vec4({{value}}, 0.0)"
-                            : t == ValueType::Vec2 ? "vec4({{value}}, 0.0, 0.0)"
-                                                   : "vec4({{value}})";
-    out.expr = "sg_pass_input(sg_pass_in" + k + ", " + k + ", " + own + ")" + swizzle(t);
+    out.expr = choice(t, slot, "{{value}}");
     d.outputs.push_back(out);
     return d;
 }
@@ -278,7 +284,7 @@ private:
         graph::Graph g = frame();
         graph::Node n = source;
         n.id = "n";
-        Options options = passOptions();
+        Options options = passOptions(), genericOptions = passOptions();
         // Two programs for a node that reads through choices: `g` with its linked inputs read from
         // their slots (the kind of these links), `generic` through choices (the kind of any links).
         const bool choices = readsThroughChoices(source, *def);
@@ -293,6 +299,18 @@ private:
                 generic.nodes.push_back(choiceNode(pass, node, k, linked ? nullptr : v, texcoord));
                 viaChoices.setInput(in.name, graph::Link{generic.nodes.back().id, "value"});
             }
+            // A function input's samples: a slot each, after the inputs', linked or not; the
+            // generic program reads each through a choice of it and the input's own value.
+            std::vector<size_t> sampleSlots;
+            if (choices && in.isFunction()) {
+                std::vector<std::string>& arguments = genericOptions.sampleArguments["n." + in.name];
+                for (size_t s = 0; s < in.samples.size(); ++s) {
+                    sampleSlots.push_back(bind(pass, -1));
+                    arguments.push_back(choice(in.type.fixed, sampleSlots.back(), "{{own}}"));
+                }
+                viaChoices.clearInput(in.name);
+                if (v && !linked) viaChoices.setInput(in.name, *v);
+            }
             if (!linked) continue;
             const graph::LinkTarget& t = m_typing.link(node, k);
             const ValueType type = m_typing.outputType(static_cast<size_t>(t.node), static_cast<size_t>(t.output));
@@ -306,12 +324,19 @@ private:
             std::vector<std::string>& arguments = options.sampleArguments["n." + in.name];
             for (size_t s = 0; s < in.samples.size(); ++s) {
                 const int at = known(node, sampleCode(k, s), texcoord);
-                const size_t slot = bind(pass, known(static_cast<size_t>(t.node), t.output, at));
+                const int value = known(static_cast<size_t>(t.node), t.output, at);
+                size_t slot = 0;
+                if (choices) {
+                    slot = sampleSlots[s];
+                    pass.inputs[slot] = value;
+                    if (type == ValueType::Float) pass.scalarInputs |= 1u << slot;
+                } else {
+                    slot = bind(pass, value);
+                }
                 const graph::Coercion c = graph::coercion(type, in.type.fixed);
                 arguments.push_back(std::string(c.prefix) + fetch(slot, type) + std::string(c.suffix));
             }
             n.clearInput(in.name);
-            viaChoices.clearInput(in.name);
         }
         g.nodes.insert(g.nodes.begin(), std::move(n));
         generic.nodes.insert(generic.nodes.begin(), std::move(viaChoices));
@@ -320,16 +345,19 @@ private:
             g.nodes.push_back(sink);
             generic.nodes.push_back(sink);
         }
-        const int target = schedule(std::move(pass), g, options, choices ? &generic : nullptr);
-        if (target >= 0 && choices) {
-            // A choice's uniform holds the node's input's value: named so, as the node's own are.
-            for (UniformInfo& u : m_result.plan.passes.back().generic.uniforms)
-                if (u.input == "value" && u.node.size() > 1 && u.node[0] == 'c') {
-                    u.input = def->inputs[std::stoul(u.node.substr(1))].name;
-                    u.node = "n";
-                }
-        }
+        const int target = schedule(std::move(pass), g, options, choices ? &generic : nullptr, &genericOptions);
+        if (target >= 0 && choices) relabelChoices(*def);
         return target;
+    }
+
+    // A choice's uniform in the last pass's generic program holds the node's input's value: named
+    // so, as the node's own are.
+    void relabelChoices(const NodeDefinition& def) {
+        for (UniformInfo& u : m_result.plan.passes.back().generic.uniforms)
+            if (u.input == "value" && u.node.size() > 1 && u.node[0] == 'c') {
+                u.input = def.inputs[std::stoul(u.node.substr(1))].name;
+                u.node = "n";
+            }
     }
 
     // Output `output` of a node that passes input `in` on (or kZero): the linked value itself where
@@ -410,23 +438,37 @@ private:
         n.id = "n";
         n.type = sampleType(def->type, def->inputs[input].name, sample);
         n.mute = false;
+        // As buildValue(): slot k for input k, and a generic program reading through choices.
+        const bool choices = readsThroughChoices(source, *def);
+        if (choices) pass.inputs.assign(def->inputs.size(), -1);
+        graph::Graph generic = frame();
+        graph::Node viaChoices = n;
         for (size_t k = 0; k < def->inputs.size(); ++k) {
             const graph::InputDef& in = def->inputs[k];
             const graph::InputValue* v = source.input(in.name);
-            if (!v || !graph::asLink(*v)) continue;
-            if (in.isFunction()) {
-                n.clearInput(in.name);
+            const bool linked = v && graph::asLink(*v);
+            if (in.isFunction()) {  // the coordinate does not read it
+                if (linked) n.clearInput(in.name), viaChoices.clearInput(in.name);
                 continue;
             }
+            if (choices) {
+                generic.nodes.push_back(choiceNode(pass, node, k, linked ? nullptr : v, texcoord));
+                viaChoices.setInput(in.name, graph::Link{generic.nodes.back().id, "value"});
+            }
+            if (!linked) continue;
             const graph::LinkTarget& t = m_typing.link(node, k);
             const ValueType type = m_typing.outputType(static_cast<size_t>(t.node), static_cast<size_t>(t.output));
-            const size_t bound = bind(pass, known(static_cast<size_t>(t.node), t.output, texcoord));
+            const size_t bound = choices ? k : bind(pass, known(static_cast<size_t>(t.node), t.output, texcoord));
             g.nodes.push_back(sourceNode(type, bound));
             n.setInput(in.name, graph::Link{g.nodes.back().id, "value"});
         }
         g.nodes.insert(g.nodes.begin(), std::move(n));
         g.nodes.push_back(sinkNode(ValueType::Vec2, "st"));
-        return schedule(std::move(pass), g, passOptions());
+        generic.nodes.insert(generic.nodes.begin(), std::move(viaChoices));
+        generic.nodes.push_back(g.nodes.back());
+        const int target = schedule(std::move(pass), g, passOptions(), choices ? &generic : nullptr);
+        if (target >= 0 && choices) relabelChoices(*def);
+        return target;
     }
 
     // A pass's graph before its nodes: the scene and the folder its textures are relative to.
@@ -458,7 +500,8 @@ private:
         return s;
     }
 
-    int schedule(Pass pass, const graph::Graph& g, const Options& options, const graph::Graph* generic = nullptr) {
+    int schedule(Pass pass, const graph::Graph& g, const Options& options, const graph::Graph* generic = nullptr,
+                 const Options* genericOptions = nullptr) {
         if (m_result.plan.passes.size() >= kMaxPasses) {
             fallback("more than " + std::to_string(kMaxPasses) + " passes");
             return -1;
@@ -478,7 +521,7 @@ private:
         }
         pass.program = std::move(generated.program);
         if (generic) {
-            Result viaChoices = generate(*generic, m_types, options);
+            Result viaChoices = generate(*generic, m_types, genericOptions ? *genericOptions : options);
             if (viaChoices.ok()) pass.generic = std::move(viaChoices.program);
         }
         pass.target = m_result.plan.valueCount++;

@@ -21,28 +21,43 @@ std::vector<WarmingGraph> warmingGraphs(const std::string& type, const graph::No
             }
         return n;
     };
-    std::vector<graph::Node> nodes = {node};
+    auto muted = [](graph::Node n) {  // the pass of the value it passes on: a choice per value type
+        n.mute = true;
+        return n;
+    };
+    // Each graph's nodes besides the output.
+    std::vector<std::vector<graph::Node>> variants = {{node}};
+    // Its function inputs linked (bump's height), to a constant of their type: the passes of the
+    // coordinates their samples run at.
+    std::vector<graph::Node> linkedFunctions = {node};
+    for (const graph::InputDef& in : def->inputs)
+        if (in.isFunction()) {
+            graph::Node constant;
+            constant.id = std::string(kWarmedNode) + "_" + in.name;
+            constant.type = "constant";
+            constant.setSetting("type", graph::typeName(in.type.fixed));
+            linkedFunctions.front().setInput(in.name, graph::Link{constant.id, "value"});
+            linkedFunctions.push_back(constant);
+        }
+    if (linkedFunctions.size() > 1) variants.push_back(linkedFunctions);
     const graph::Node asVec3 = parameterAs(3);
     const bool parameterised = !asVec3.inputs.empty();
-    if (parameterised) nodes.push_back(asVec3);
-    // Muted: the pass of the value it passes on (a choice per value type, whatever the node).
-    for (size_t k = 0, unmuted = nodes.size(); k < unmuted; ++k) {
-        nodes.push_back(nodes[k]);
-        nodes.back().mute = true;
-    }
+    if (parameterised) variants.push_back({asVec3});
+    variants.push_back({muted(node)});
+    if (parameterised) variants.push_back({muted(asVec3)});
     if (parameterised)  // rarer: last
         for (int components : {2, 4}) {
-            nodes.push_back(parameterAs(components));
-            nodes.push_back(nodes.back());
-            nodes.back().mute = true;
+            variants.push_back({parameterAs(components)});
+            variants.push_back({muted(parameterAs(components))});
         }
     graph::Node output;
     output.id = "output";
     output.type = "output";
-    for (const graph::Node& n : nodes) {
+    for (std::vector<graph::Node>& nodes : variants) {
         WarmingGraph w;
         w.graph.name = "warming";
-        w.graph.nodes = {n, output};
+        w.graph.nodes = std::move(nodes);
+        w.graph.nodes.push_back(output);
         codegen::PassPlanResult planned = codegen::planPasses(w.graph, registry, {kWarmedNode});
         if (!planned.ok() || planned.plan.shown.empty()) continue;
         w.plan = std::move(planned.plan);

@@ -5,8 +5,9 @@
 //   Undo      back and forth between two shaders the worker has built already;
 //   Parameter a value edit: the same shader with another uniform value.
 // And what a user sees after a topology edit, the preview and every node's thumbnail
-// (EditToAllPictures), with thumbnails from one shared program (the editor's way) or one program
-// per node (the way before), to compare.
+// (EditToAllPictures: a mute, and on the evaluator's way also an unlink and a deletion), with
+// thumbnails from one shared program or one program per node (the ways before), or evaluated while
+// the compiled program builds (the editor's way, warmed as the editor warms at start-up).
 // It reports and never fails. Run it on an idle machine and write the load average beside it.
 #include <algorithm>
 #include <chrono>
@@ -25,6 +26,7 @@
 #include "editor/node_layout.h"
 #include "editor/render_worker.h"
 #include "editor/thumbnail_plan.h"
+#include "graph/commands.h"
 #include "graph/json_io.h"
 #include "render/egl_context.h"
 #include "tests/bench/graph_factory.h"
@@ -241,9 +243,11 @@ graph::Node* mostDependedOn(graph::Graph& g) {
 
 enum class Where { Output, Source };
 
-// A topology edit (mute or unmute the node feeding the output, or the node most others depend on,
-// under a new id each step) to the preview's picture and every thumbnail's.
-void EditToAllPictures(benchmark::State& state, ThumbnailPrograms mode, Where where) {
+// What each step does to the node (under a new id each step, so that the compiled program is new):
+// mute or unmute it; unlink its first linked input or link it back; delete it or undo that.
+enum class Change { Mute, Unlink, Delete };
+
+void EditToAllPictures(benchmark::State& state, ThumbnailPrograms mode, Where where, Change change) {
     const fs::path file = examples()[static_cast<size_t>(state.range(0))];
     state.SetLabel(file.stem().string());
     graph::LoadResult loaded = graph::loadGraphFile(file);
@@ -257,7 +261,24 @@ void EditToAllPictures(benchmark::State& state, ThumbnailPrograms mode, Where wh
     std::string id = base;
     const std::string tag = (mode == ThumbnailPrograms::Shared ? "shared" : mode == ThumbnailPrograms::PerNode ? "pernode" : "evaluated") +
                             std::to_string(std::chrono::steady_clock::now().time_since_epoch().count()) + "_";
+    // The input to unlink and link back.
+    std::string input;
+    graph::InputValue link;
+    for (const auto& [name, value] : feeder->inputs)
+        if (graph::asLink(value) && input.empty()) {
+            input = name;
+            link = value;
+        }
+    if (change == Change::Unlink && input.empty()) {
+        state.SkipWithError("the node has no linked input");
+        return;
+    }
     Preview preview;
+    if (mode == ThumbnailPrograms::Evaluated) {  // as the editor does at start-up
+        const std::vector<std::string> types = graph::NodeRegistry::builtin().typeNames();
+        preview.worker().warm(types);
+        while (preview.worker().warmed() < types.size()) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
     double previewSeconds = 0.0, thumbnailSeconds = 0.0;
     if (!preview.showAll(g, mode, &previewSeconds, &thumbnailSeconds)) {
         state.SkipWithError("the example does not render");
@@ -266,14 +287,31 @@ void EditToAllPictures(benchmark::State& state, ThumbnailPrograms mode, Where wh
     state.counters["open_thumbs_ms"] = 1e3 * thumbnailSeconds;  // every thumbnail, as after opening the file
     double previewTotal = 0.0, thumbnailTotal = 0.0, slowestThumbnails = 0.0, compiledTotal = 0.0, compiledSeconds = 0.0;
     int step = 0;
+    graph::CommandPtr deletion;
     for (auto _ : state) {
         ++step;
+        if (deletion) {  // the deleted node back, under its id: renamed below
+            deletion->revert(g);
+            deletion.reset();
+        }
         // Unique to this run: Mesa's disk cache must not have seen it in another mode's run.
         const std::string next = base + "_" + tag + std::to_string(step);
         renameNode(g, id, next);
         id = next;
         graph::Node* node = g.find(id);
-        node->mute = !node->mute;
+        switch (change) {
+            case Change::Mute: node->mute = !node->mute; break;
+            case Change::Unlink:
+                if (node->input(input) && graph::asLink(*node->input(input))) node->clearInput(input);
+                else node->setInput(input, link);
+                break;
+            case Change::Delete:
+                if (step % 2) {
+                    deletion = graph::removeNodes({id});
+                    deletion->apply(g);
+                }
+                break;
+        }
         if (!preview.showAll(g, mode, &previewSeconds, &thumbnailSeconds, &compiledSeconds)) {
             state.SkipWithError("an edited graph did not render");
             return;
@@ -327,15 +365,23 @@ void registerAll() {
         const char* name;
         Where where;
     } places[] = {{"AtOutput", Where::Output}, {"AtSource", Where::Source}};
+    const struct {
+        const char* name;
+        Change change;
+    } changes[] = {{"", Change::Mute}, {"/Unlink", Change::Unlink}, {"/Delete", Change::Delete}};
     for (const auto& place : places)
         for (const auto& mode : modes)
-            benchmark::RegisterBenchmark(
-                (std::string("EditToAllPictures/") + place.name + "/" + mode.name).c_str(), EditToAllPictures,
-                mode.mode, place.where)
-                ->DenseRange(0, static_cast<int>(examples().size()) - 1)
-                ->Unit(benchmark::kMillisecond)
-                ->Iterations(6)
-                ->UseRealTime();
+            for (const auto& change : changes) {
+                // Unlinks and deletions on the editor's way only: the ways before are measured with mutes.
+                if (change.change != Change::Mute && mode.mode != ThumbnailPrograms::Evaluated) continue;
+                benchmark::RegisterBenchmark(
+                    (std::string("EditToAllPictures/") + place.name + "/" + mode.name + change.name).c_str(),
+                    EditToAllPictures, mode.mode, place.where, change.change)
+                    ->DenseRange(0, static_cast<int>(examples().size()) - 1)
+                    ->Unit(benchmark::kMillisecond)
+                    ->Iterations(6)
+                    ->UseRealTime();
+            }
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 // (through glslang), the same source whatever the graph around it, and a function input's
 // subgraph runs once per sample at that sample's coordinate.
 #include <algorithm>
+#include <map>
 #include <set>
 
 #include <gtest/gtest.h>
@@ -57,6 +58,10 @@ TEST(PassPlan, EveryExamplesPassesAreValidGlsl) {
         for (const std::string& source : sources(r.plan)) {
             EXPECT_EQ(codegen::glslangLog(source, codegen::Stage::Fragment), "") << source;
         }
+        std::set<std::string> generic;
+        for (const codegen::Pass& p : r.plan.passes)
+            if (!p.generic.fragmentSource.empty()) generic.insert(p.generic.fragmentSource);
+        for (const std::string& source : generic) EXPECT_EQ(codegen::glslangLog(source, codegen::Stage::Fragment), "") << source;
         EXPECT_EQ(codegen::glslangLog(r.plan.passes.front().program.vertexSource, codegen::Stage::Vertex), "");
     }
 }
@@ -95,6 +100,47 @@ TEST(PassPlan, AFunctionInputsSubgraphRunsOncePerSampleAtItsCoordinate) {
     for (int v = 0; v < r.plan.valueCount; ++v)
         if (v != r.plan.result) {
             EXPECT_GT(r.plan.lastRead[static_cast<size_t>(v)], writtenAt[static_cast<size_t>(v)]);
+        }
+}
+
+// Linking a height into bump, or a value into an input its sample coordinates read, keeps every
+// pass's generic program: each sample has a slot of its own, read through a choice of it and the
+// function input's constant, linked or not.
+TEST(PassPlan, LinkingAFunctionInputKeepsItsNodesGenericPrograms) {
+    auto plan = [](const std::string& bump) {
+        codegen::PassPlanResult r = codegen::planPasses(parsed(R"(
+            {"id": "n", "type": "noise", "inputs": {"scale": 40}},
+            {"id": "d", "type": "constant", "inputs": {"value": 0.002}},
+            {"id": "bump", "type": "bump", "inputs": {)" + bump + R"(}},
+            {"id": "out", "type": "output", "inputs": {"color": {"link": "bump.normal"}}})"),
+                                                        NodeRegistry::builtin());
+        EXPECT_TRUE(r.ok()) << r.fallback;
+        return r;
+    };
+    // The generic programs of bump's passes, by output ("normal", "height#0", ...).
+    auto generics = [](const codegen::PassPlanResult& r) {
+        std::map<std::string, std::string> out;
+        for (const codegen::Pass& p : r.plan.passes)
+            if (p.node == "bump") {
+                EXPECT_FALSE(p.generic.fragmentSource.empty()) << p.output;
+                EXPECT_EQ(codegen::glslangLog(p.generic.fragmentSource, codegen::Stage::Fragment), "") << p.output;
+                out[p.output] = p.generic.fragmentSource;
+            }
+        return out;
+    };
+    const auto unlinked = generics(plan(R"("height": 0.5, "strength": 0.1)"));
+    const codegen::PassPlanResult heightLinked = plan(R"("height": {"link": "n.value"}, "strength": 0.1)");
+    const auto linked = generics(heightLinked);
+    const auto deltaLinked = generics(plan(R"("height": {"link": "n.value"}, "delta": {"link": "d.value"})"));
+    ASSERT_EQ(unlinked.size(), 1u) << "an unlinked height has no samples to draw";
+    ASSERT_EQ(linked.size(), 5u) << "four sample coordinates and the normal";
+    EXPECT_EQ(linked.at("normal"), unlinked.at("normal"));
+    EXPECT_EQ(deltaLinked, linked);
+    for (const codegen::Pass& p : heightLinked.plan.passes)
+        if (p.node == "bump" && p.output == "normal") {
+            ASSERT_EQ(p.inputs.size(), 8u) << "four inputs, then four samples";
+            for (size_t k = 4; k < 8; ++k) EXPECT_GE(p.inputs[k], 0);
+            EXPECT_EQ(p.scalarInputs, 0xF0u) << "each sample's slot holds a float";
         }
 }
 

@@ -179,7 +179,7 @@ TEST_F(RenderWorkerTest, WarmedNodeTypesAreEvaluatedWithoutANewProgram) {
         return job;
     };
     // "texture" cannot be drawn without a file: counted as done, not drawn.
-    const std::vector<std::string> types = {"checker", "fresnel", "blinn_phong", "add", "texture"};
+    const std::vector<std::string> types = {"checker", "fresnel", "blinn_phong", "add", "bump", "texture"};
     worker->warm(types);
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
     while (worker->warmed() < types.size() && std::chrono::steady_clock::now() < deadline)
@@ -227,6 +227,19 @@ TEST_F(RenderWorkerTest, WarmedNodeTypesAreEvaluatedWithoutANewProgram) {
     EXPECT_TRUE(muted[0].evaluated && muted[0].ok) << muted[0].error;
     EXPECT_EQ(worker->previewPrograms(), beforeMute + 1) << "the compiled program alone";
     EXPECT_EQ(waitForOwnPrograms(6), 6u) << "a muted node's pass is its own program already";
+
+    // A height linked into bump: its sample coordinates' passes were warmed with bump's height
+    // linked, fresnel's pass at those coordinates is the one at the main coordinate.
+    const size_t beforeBump = worker->previewPrograms();
+    worker->post(evaluatedJob(parsed(R"({"id": "f", "type": "fresnel"},
+        {"id": "b", "type": "bump", "inputs": {"height": {"link": "f.value"}, "strength": 0.2}},
+        {"id": "s", "type": "blinn_phong", "inputs": {"normal": {"link": "b.normal"}}},
+        {"id": "out", "type": "output", "inputs": {"color": {"link": "s.color"}}})")));
+    ASSERT_TRUE(waitIdle(*worker));
+    const std::vector<editor::RenderResult> bumped = worker->take(editor::RenderKind::Preview);
+    ASSERT_EQ(bumped.size(), 2u);
+    EXPECT_TRUE(bumped[0].evaluated && bumped[0].ok) << bumped[0].error;
+    EXPECT_EQ(worker->previewPrograms(), beforeBump + 1) << "the compiled program alone";
 }
 
 // The thumbnails waiting for the preview's program come from the evaluator before its compile:
