@@ -28,6 +28,7 @@
 #include "editor/thumbnail_plan.h"
 #include "graph/commands.h"
 #include "graph/json_io.h"
+#include "graph/validate.h"
 #include "render/egl_context.h"
 #include "tests/bench/graph_factory.h"
 
@@ -66,7 +67,7 @@ public:
         if (!m_live.ok()) return false;
         editor::RenderJob job;
         job.program = m_live.program();
-        job.preview = graph.preview;
+        job.preview = graph::scenePreview(graph);
         job.settings.width = job.settings.height = 512;
         job.settings.samples = 4;
         job.settings.detail = editor::previewDetail(graph, 512);
@@ -99,7 +100,7 @@ public:
         editor::RenderJob job;
         job.evaluation = evaluation;
         job.program = m_live.program();
-        job.preview = graph.preview;
+        job.preview = graph::scenePreview(graph);
         job.settings.width = job.settings.height = 512;
         job.settings.samples = editor::kPreviewSamples;
         job.settings.detail = editor::previewDetail(graph, 512);
@@ -113,7 +114,7 @@ public:
                                                             mode != ThumbnailPrograms::PerNode ? &m_live.program() : nullptr);
         editor::RenderJob batch;
         batch.kind = editor::RenderKind::Thumbnail;
-        batch.preview = graph.preview;
+        batch.preview = graph::scenePreview(graph);
         batch.settings.width = batch.settings.height = static_cast<int>(editor::kThumbnailSize);
         batch.settings.samples = plan.shared ? editor::kPreviewSamples : 1;
         batch.settings.detail = editor::thumbnailDetail(graph);
@@ -134,11 +135,13 @@ public:
                     compiledDone = compiledDone || !r.evaluated;
                     if (!r.evaluated && compiledSeconds) *compiledSeconds = seconds();
                     ok = ok && r.ok;
+                    if (!r.ok) m_error = r.error;
                 }
             for (const editor::RenderResult& r : m_worker.take(editor::RenderKind::Thumbnail))
                 if (r.ticket == batchTicket) {
                     --waiting;
                     ok = ok && r.ok;
+                    if (!r.ok) m_error = "thumbnail of \"" + r.node + "\": " + r.error;
                     m_shownKeys[r.node] = r.key;
                     *thumbnailSeconds = seconds();
                 }
@@ -148,9 +151,11 @@ public:
     }
 
     editor::RenderWorker& worker() { return m_worker; }
+    const std::string& error() const { return m_error; }  // of the last result that failed
 
 private:
     std::map<std::string, std::string> m_shownKeys;  // per node, the key of its thumbnail on show
+    std::string m_error;
     std::unique_ptr<render::EglContext> m_context;  // the worker thread's
     editor::LiveProgram m_live;
     editor::RenderWorker m_worker;
@@ -281,7 +286,7 @@ void EditToAllPictures(benchmark::State& state, ThumbnailPrograms mode, Where wh
     }
     double previewSeconds = 0.0, thumbnailSeconds = 0.0;
     if (!preview.showAll(g, mode, &previewSeconds, &thumbnailSeconds)) {
-        state.SkipWithError("the example does not render");
+        state.SkipWithError(("the example does not render: " + preview.error()).c_str());
         return;
     }
     state.counters["open_thumbs_ms"] = 1e3 * thumbnailSeconds;  // every thumbnail, as after opening the file
@@ -372,8 +377,10 @@ void registerAll() {
     for (const auto& place : places)
         for (const auto& mode : modes)
             for (const auto& change : changes) {
-                // Unlinks and deletions on the editor's way only: the ways before are measured with mutes.
+                // Unlinks and deletions on the editor's way only: the ways before are measured with
+                // mutes. The node most others depend on is a source: no input to unlink.
                 if (change.change != Change::Mute && mode.mode != ThumbnailPrograms::Evaluated) continue;
+                if (change.change == Change::Unlink && place.where == Where::Source) continue;
                 benchmark::RegisterBenchmark(
                     (std::string("EditToAllPictures/") + place.name + "/" + mode.name + change.name).c_str(),
                     EditToAllPictures, mode.mode, place.where, change.change)

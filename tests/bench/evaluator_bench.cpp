@@ -22,6 +22,7 @@
 #include "codegen/pass_plan.h"
 #include "graph/groups.h"
 #include "graph/json_io.h"
+#include "graph/validate.h"
 #include "render/evaluator.h"
 #include "render/renderer.h"
 #include "tests/bench/bench_gl.h"
@@ -50,7 +51,7 @@ Timing evaluate(render::Evaluator& evaluator, const graph::Graph& g, const rende
     t.planMs = msSince(start);
     start = Clock::now();
     std::string error;
-    if (!planned.ok() || !evaluator.draw(planned.plan, g.preview, settings, &error)) return Timing{-1, -1};
+    if (!planned.ok() || !evaluator.draw(planned.plan, graph::scenePreview(g), settings, &error)) return Timing{-1, -1};
     glFinish();
     t.drawMs = msSince(start);
     return t;
@@ -88,7 +89,7 @@ void BM_Evaluator(benchmark::State& state, const std::string& example) {
             const auto start = Clock::now();
             const codegen::Result compiled = codegen::generate(g, *types);
             std::string error;
-            renderer.draw(compiled.program, g.preview, compiledSettings, &error);
+            renderer.draw(compiled.program, graph::scenePreview(g), compiledSettings, &error);
             glFinish();
             compiledMs.push_back(msSince(start));
         }
@@ -118,13 +119,13 @@ void BM_EvaluatorDraw(benchmark::State& state, const std::string& example, bool 
     render::Renderer renderer;
     render::Evaluator evaluator(renderer);
     std::string error;
-    if (!evaluator.draw(planned.plan, g.preview, settings, &error)) return state.SkipWithError(error.c_str());
+    if (!evaluator.draw(planned.plan, graph::scenePreview(g), settings, &error)) return state.SkipWithError(error.c_str());
     for (const codegen::Pass& pass : evaluator.takeUnbuilt())
-        if (own) evaluator.buildOwnProgram(pass, g.preview, settings, &error);
+        if (own) evaluator.buildOwnProgram(pass, graph::scenePreview(g), settings, &error);
     glFinish();
     for (auto _ : state) {
         const auto start = Clock::now();
-        evaluator.draw(planned.plan, g.preview, settings, &error);
+        evaluator.draw(planned.plan, graph::scenePreview(g), settings, &error);
         glFinish();
         state.SetIterationTime(msSince(start) / 1000.0);
     }
@@ -148,7 +149,7 @@ void BM_NewKind(benchmark::State& state) {
         render::Evaluator evaluator(renderer);
         std::string error;
         const codegen::PassPlanResult first = codegen::planPasses(base, graph::NodeRegistry::builtin());
-        if (!first.ok() || !evaluator.draw(first.plan, base.preview, settings, &error)) return state.SkipWithError(error.c_str());
+        if (!first.ok() || !evaluator.draw(first.plan, graph::scenePreview(base), settings, &error)) return state.SkipWithError(error.c_str());
         for (const std::string& type : graph::NodeRegistry::builtin().typeNames()) {
             graph::Graph g = base;
             graph::Node node;
@@ -161,11 +162,11 @@ void BM_NewKind(benchmark::State& state) {
             render::EvaluatedThumbnails thumbnail;
             thumbnail.nodes = {"new_kind"};
             auto start = Clock::now();
-            if (!evaluator.draw(planned.plan, g.preview, settings, &error, &thumbnail)) continue;
+            if (!evaluator.draw(planned.plan, graph::scenePreview(g), settings, &error, &thumbnail)) continue;
             glFinish();
             const double newMs = msSince(start);
             start = Clock::now();
-            evaluator.draw(planned.plan, g.preview, settings, &error, &thumbnail);
+            evaluator.draw(planned.plan, graph::scenePreview(g), settings, &error, &thumbnail);
             glFinish();
             const double againMs = msSince(start);
             extraMs.emplace_back(newMs - againMs, type);
@@ -208,7 +209,7 @@ void BM_LinkNewNode(benchmark::State& state, bool warmed, int size, int warmSize
         render::Evaluator evaluator(renderer), warmer(renderer);
         std::string error;
         const codegen::PassPlanResult first = codegen::planPasses(base, graph::NodeRegistry::builtin());
-        if (!first.ok() || !evaluator.draw(first.plan, base.preview, settings, &error)) return state.SkipWithError(error.c_str());
+        if (!first.ok() || !evaluator.draw(first.plan, graph::scenePreview(base), settings, &error)) return state.SkipWithError(error.c_str());
         for (const std::string& type : graph::NodeRegistry::builtin().typeNames()) {
             const graph::NodeDefinition* def = graph::NodeRegistry::builtin().find(type);
             if (!def || def->outputs.empty() || def->isOutput) continue;
@@ -222,17 +223,17 @@ void BM_LinkNewNode(benchmark::State& state, bool warmed, int size, int warmSize
                 if (!palette.ok() || palette.plan.shown.empty()) continue;
                 render::EvaluatedThumbnails thumbnail;
                 thumbnail.nodes = {"new_node"};
-                warmer.draw(palette.plan, g.preview, warmSettings, &error, &thumbnail);
+                warmer.draw(palette.plan, graph::scenePreview(g), warmSettings, &error, &thumbnail);
             }
             bench::feedingTheOutput(g)->setInput("ks", graph::Link{"new_node", def->outputs.front().name});
             const codegen::PassPlanResult linked = codegen::planPasses(g, graph::NodeRegistry::builtin());
             if (!linked.ok()) continue;  // its output cannot feed a colour, or it needs a file, code or links
             auto start = Clock::now();
-            if (!evaluator.draw(linked.plan, g.preview, settings, &error)) continue;
+            if (!evaluator.draw(linked.plan, graph::scenePreview(g), settings, &error)) continue;
             glFinish();
             const double newMs = msSince(start);
             start = Clock::now();
-            evaluator.draw(linked.plan, g.preview, settings, &error);
+            evaluator.draw(linked.plan, graph::scenePreview(g), settings, &error);
             glFinish();
             extraMs.emplace_back(newMs - msSince(start), type);
         }
