@@ -467,7 +467,7 @@ private:
             bool passes = true;
             for (size_t k = 0; k < d->outputs.size(); ++k) {
                 int& source = m_passInput[m_typing.firstOutput[i] + k];
-                if (muted) source = mutedSource(i, k);
+                if (muted) source = graph::mutedInput(m_typing, i, k);  // kZero if none
                 else if (!d->outputs[k].alias.empty()) source = d->inputIndex(d->outputs[k].alias);
                 else passes = false;
             }
@@ -475,18 +475,6 @@ private:
         }
     }
 
-    // What output k of a muted node passes on: the first input of the output's type, a linked one
-    // first (a function input is a function, not a value: never).
-    int mutedSource(size_t i, size_t k) const {
-        const NodeDefinition* d = def(i);
-        int unlinked = kZero;
-        for (size_t in = 0; in < d->inputs.size(); ++in) {
-            if (d->inputs[in].isFunction() || inputType(i, in) != outputType(i, k)) continue;
-            if (m_typing.link(i, in).node >= 0) return static_cast<int>(in);
-            if (unlinked == kZero) unlinked = static_cast<int>(in);
-        }
-        return unlinked;
-    }
 
     // Input k of node i is read: always, unless the node is a pass-through whose outputs pass others.
     bool inputRead(size_t i, size_t k) const {

@@ -127,13 +127,7 @@ int passedInput(const graph::Graph& g, const graph::GraphTyping& typing, size_t 
     if (output < 0 || !d || d->isOutput) return kComputed;
     const size_t k = static_cast<size_t>(output);
     if (!g.nodes[i].mute) return d->outputs[k].alias.empty() ? kComputed : d->inputIndex(d->outputs[k].alias);
-    int unlinked = kZero;
-    for (size_t in = 0; in < d->inputs.size(); ++in) {
-        if (d->inputs[in].isFunction() || typing.inputType(i, in) != typing.outputType(i, k)) continue;
-        if (typing.link(i, in).node >= 0) return static_cast<int>(in);
-        if (unlinked == kZero) unlinked = static_cast<int>(in);
-    }
-    return unlinked;
+    return graph::mutedInput(typing, i, k);  // kZero if none
 }
 
 // The root of a pass: writes its input as the pixel's value.

@@ -36,10 +36,13 @@ struct Pass {
     // the uniform bits sg_pass_linked_inputs and sg_pass_scalar_inputs say): one program for any
     // links into the node, drawn while `program` is not built. Empty for a node that has none
     // (one with more inputs than slots), and for a muted node's pass, whose `program` is one
-    // choice of the value it passes on: a program per value type whatever the node.
+    // choice of the value it passes on: a program per value type and context default, whatever
+    // the node.
     Program generic;
     // The value bound to sg_pass_in<k>; -1 where input k is not linked and the node's own value
-    // (a uniform, or a context value such as the texture coordinate) is read instead.
+    // (a uniform, or a context value such as the texture coordinate) is read instead. For a node
+    // with a generic program, slot k is input k, then each function input's samples have a slot
+    // each, linked or not.
     std::vector<int> inputs;
     unsigned scalarInputs = 0;  // bit k: sg_pass_in<k> holds a float, broadcast when read as a vector
     int texcoord = -1;        // the value bound to sg_pass_texcoord; -1 for the G-buffer's own

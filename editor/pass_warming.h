@@ -4,7 +4,8 @@
 // the palette adds it covers the links made to it afterwards: a new node's first edits draw at
 // once instead of waiting 5-380 ms for llvmpipe to compile and JIT its pass. It does depend on the
 // input types, so a type with a type parameter (add, mix) is warmed with each value type. A muted
-// node's pass is a choice of the value it passes on (a program per value type): warmed muted too.
+// node's pass is a choice of the value it passes on (a program per value type and context
+// default): warmed muted too.
 #pragma once
 
 #include <string>

@@ -32,16 +32,13 @@ public:
         while (k < def->outputs.size() && def->outputs[k].name != output) ++k;
         if (k == def->outputs.size()) return std::nullopt;
         const Node& n = m_graph.nodes[static_cast<size_t>(i)];
-        for (size_t in = 0; in < def->inputs.size(); ++in) {
-            // A function input (bump's height) is a function of the texture coordinate, not a value.
-            if (def->inputs[in].isFunction() || types->inputs[in] != types->outputs[k]) continue;
-            const InputValue* value = n.input(def->inputs[in].name);
-            const Link* link = value ? asLink(*value) : nullptr;
-            if (!link) continue;
-            if (m_gone.count(link->node)) return through(link->node, link->output, depth + 1);
-            return Source{link->node, link->output};
-        }
-        return std::nullopt;
+        // As a mute passes: a linked input of the output's type (a function input never).
+        const int in = mutedInput(m_typing, static_cast<size_t>(i), k);
+        const InputValue* value = in >= 0 ? n.input(def->inputs[static_cast<size_t>(in)].name) : nullptr;
+        const Link* link = value ? asLink(*value) : nullptr;
+        if (!link) return std::nullopt;
+        if (m_gone.count(link->node)) return through(link->node, link->output, depth + 1);
+        return Source{link->node, link->output};
     }
 
 private:

@@ -30,6 +30,17 @@ int GraphTyping::indexOf(const std::string& id) const {
     return k == StringTable::npos ? -1 : static_cast<int>(firstWithId[k]);
 }
 
+int mutedInput(const GraphTyping& typing, size_t node, size_t output) {
+    const NodeDefinition* d = typing.definitions[node];
+    int unlinked = -1;
+    for (size_t in = 0; in < d->inputs.size(); ++in) {
+        if (d->inputs[in].isFunction() || typing.inputType(node, in) != typing.outputType(node, output)) continue;
+        if (typing.link(node, in).node >= 0) return static_cast<int>(in);
+        if (unlinked < 0) unlinked = static_cast<int>(in);
+    }
+    return unlinked;
+}
+
 size_t GraphTyping::typedCount() const {
     return static_cast<size_t>(std::count(typed.begin(), typed.end(), true));
 }

@@ -72,6 +72,11 @@ struct GraphTyping {
     size_t typedCount() const;
 };
 
+// What output `output` of typed node `node` passes on while the node is muted (DESIGN.md, "mute"):
+// its first input of the output's type, a linked one first, never a function input; -1 if none
+// (the output is a zero of its type).
+int mutedInput(const GraphTyping& typing, size_t node, size_t output);
+
 // Every problem in the graph: duplicate ids, unknown types, inputs, outputs and settings, dangling
 // links, wrong value shapes, cycles, type mismatches, not exactly one output node; and of groups:
 // a group named like a built-in type, a group that uses itself, and every problem of each

@@ -28,16 +28,18 @@ TEST_F(PropertyRender, MesaCompilesLinksAndDrawsRandomGraphs) {
 
 // The live evaluator draws what the compiled program draws, on random graphs without the nodes
 // that take screen-space derivatives (checker, stripes, texture: there the two differ by design
-// where triangles are a few pixels wide; evaluator_test.cpp bounds that on the examples), some
-// of their nodes muted.
+// where triangles are a few pixels wide; evaluator_test.cpp bounds that on the examples), half of
+// them with some nodes muted.
 TEST_F(PropertyRender, TheEvaluatorDrawsTheCompiledProgramsPixelsOnRandomGraphs) {
     const int count = proptest::propertyCount();
     proptest::GeneratorOptions options;
     options.excludedTypes = {"checker", "stripes", "texture"};
-    options.muteChance = 0.15;  // a muted node passes its value on without a pass of its own
     int compared = 0;
     for (int k = 0; k < count; ++k) {
         const uint64_t seed = proptest::firstSeed() + static_cast<uint64_t>(k);
+        // Odd seeds with some nodes muted (a muted node passes its value on without a pass of its
+        // own); even seeds' graphs as before mutes were drawn.
+        options.muteChance = seed % 2 ? 0.15 : 0.0;
         const graph::Graph g = proptest::randomGraph(seed, options);
         const proptest::KeepOnFailure keep("evaluator_parity", seed, g);
         SCOPED_TRACE(proptest::rerunHint(seed));

@@ -66,24 +66,29 @@ vec4 sg_pass_input(sampler2D s, int slot, vec4 own) {
 void sg_emit(vec4 color) { sg_frag_color = color; }
 
 // Whether this pixel's 2x2 quad spans a break in the surface, where differences across it are no
-// derivative: a pixel of the background, or one on another part of the mesh (its texture
-// coordinate or position jumps, by the thresholds of the parity tests' comparable pixels).
+// derivative: the background, or another part of the mesh (the texture coordinate jumps by a
+// tenth, as the parity tests' comparable pixels have it, or the position by a tenth of the
+// distance to the eye). The pixel itself on the background counts too: with coarse derivatives
+// (llvmpipe's) the quad's other pixels do not see it.
 bool sg_quad_breaks() {
     vec2 st = max(abs(dFdx(sg_texcoord)), abs(dFdy(sg_texcoord)));
     vec3 p = max(abs(dFdx(sg_position)), abs(dFdy(sg_position)));
-    return dFdx(sg_covered) != 0.0 || dFdy(sg_covered) != 0.0 || max(st.x, st.y) > 0.1 || p.x + p.y + p.z > 0.2;
+    return sg_covered == 0.0 || dFdx(sg_covered) != 0.0 || dFdy(sg_covered) != 0.0 || max(st.x, st.y) > 0.1 ||
+           p.x + p.y + p.z > 0.1 * length(sg_position);
 }
 
-// The texture's base level at uv, bilinear, repeating: a lookup that no sampler state touches.
+// The texture's base level at uv, bilinear, repeating: a lookup that no sampler state touches (so
+// it ignores the texture's own wrap and filters: it stands in at silhouette and crease pixels only).
 vec4 sg_fetch_bilinear(sampler2D s, vec2 uv) {
-    ivec2 size = textureSize(s, 0);
-    vec2 texel = uv * vec2(size) - 0.5;
-    ivec2 i = ivec2(floor(texel));
-    vec2 f = texel - floor(texel);
-    vec4 t00 = texelFetch(s, (i % size + size) % size, 0);
-    vec4 t10 = texelFetch(s, ((i + ivec2(1, 0)) % size + size) % size, 0);
-    vec4 t01 = texelFetch(s, ((i + ivec2(0, 1)) % size + size) % size, 0);
-    vec4 t11 = texelFetch(s, ((i + ivec2(1, 1)) % size + size) % size, 0);
+    vec2 size = vec2(textureSize(s, 0));
+    vec2 texel = uv * size - 0.5;
+    vec2 f = fract(texel);
+    vec2 i = floor(texel);
+    // mod() of floats wraps negatives too (% of negative ints is undefined in GLSL).
+    vec4 t00 = texelFetch(s, ivec2(mod(i, size)), 0);
+    vec4 t10 = texelFetch(s, ivec2(mod(i + vec2(1.0, 0.0), size)), 0);
+    vec4 t01 = texelFetch(s, ivec2(mod(i + vec2(0.0, 1.0), size)), 0);
+    vec4 t11 = texelFetch(s, ivec2(mod(i + vec2(1.0, 1.0), size)), 0);
     return mix(mix(t00, t10, f.x), mix(t01, t11, f.x), f.y);
 }
 
@@ -96,12 +101,8 @@ vec4 sg_fetch_bilinear(sampler2D s, vec2 uv) {
 // it), and the pixel takes the base level at uv instead: a silhouette or crease pixel, which the
 // compiled picture soon replaces. docs/performance.md has the measurements.
 vec4 sg_sample_bias(sampler2D s, vec2 uv, float bias) {
-    vec2 size = vec2(textureSize(s, 0));
-    vec2 dx = dFdx(uv) * size, dy = dFdy(uv) * size;
-    // An ellipse flatter than 1:100 (its axes nearly parallel) is as bad: its box has no bound.
-    bool thin = abs(dx.x * dy.y - dx.y * dy.x) < 0.01 * (dot(dx, dx) + dot(dy, dy));
-    bool breaks = sg_covered == 0.0 || sg_quad_breaks() || thin;
-    vec4 filtered = texture(s, breaks ? gl_FragCoord.xy / size : uv, bias);
+    bool breaks = sg_quad_breaks();
+    vec4 filtered = texture(s, breaks ? gl_FragCoord.xy / vec2(textureSize(s, 0)) : uv, bias);
     return breaks ? sg_fetch_bilinear(s, uv) : filtered;
 }
 vec4 sg_sample(sampler2D s, vec2 uv) { return sg_sample_bias(s, uv, 0.0); }
