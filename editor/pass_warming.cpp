@@ -45,6 +45,15 @@ std::vector<WarmingGraph> warmingGraphs(const std::string& type, const graph::No
     if (parameterised) variants.push_back({asVec3});
     variants.push_back({muted(node)});
     if (parameterised) variants.push_back({muted(asVec3)});
+    // Each other value of a setting that may change its code (a constant's or combine's type).
+    for (const graph::SettingDef& setting : def->settings)
+        if (setting.kind == graph::SettingDef::Kind::Enum)
+            for (const std::string& value : setting.values)
+                if (value != setting.defaultValue) {
+                    graph::Node n = node;
+                    n.setSetting(setting.name, value);
+                    variants.push_back({n});
+                }
     if (parameterised)  // rarer: last
         for (int components : {2, 4}) {
             variants.push_back({parameterAs(components)});

@@ -24,9 +24,9 @@ struct WarmingGraph {
     codegen::PassPlan plan;
 };
 // The node with its inputs at their defaults, as the palette adds it, and for a type with a type
-// parameter also with vec3s, then vec2s and vec4s in its parameter's inputs; each also muted; and
-// with its function inputs linked to constants. None for a type that cannot be drawn so (it needs
-// a file, code or links; a group).
+// parameter also with vec3s, then vec2s and vec4s in its parameter's inputs; each also muted; with
+// each other value of its enum settings; and with its function inputs linked to constants. None
+// for a type that cannot be drawn so (it needs a file, code or links; a group).
 std::vector<WarmingGraph> warmingGraphs(const std::string& type, const graph::NodeRegistry& registry);
 
 // The node id warmingGraphs() give their node: the thumbnail its evaluation draws.

@@ -9,6 +9,7 @@ shadegraph_test(editor_tests editor
   live_program_test.cpp
   texture_preview_test.cpp
   render_worker_test.cpp
+  pass_warming_test.cpp
   thumbnail_plan_test.cpp)
 target_link_libraries(editor_tests PRIVATE shadegraph_editor_lib)
 # Mesa's shader cache goes to the build tree rather than the user's home.
