@@ -111,6 +111,7 @@ void BM_Evaluator(benchmark::State& state, const std::string& example) {
 void BM_EvaluatorDraw(benchmark::State& state, const std::string& example, bool own) {
     if (!bench::glContext()) return state.SkipWithError("no EGL");
     const graph::Graph g = graph::loadGraphFile(fs::path(SHADEGRAPH_SOURCE_DIR) / "examples" / example).graph;
+    const graph::Preview scene = graph::scenePreview(g);  // once: not in the timed draws
     const codegen::PassPlanResult planned = codegen::planPasses(g, graph::NodeRegistry::builtin());
     if (!planned.ok()) return state.SkipWithError("not evaluated");
     render::RenderSettings settings;
@@ -119,13 +120,13 @@ void BM_EvaluatorDraw(benchmark::State& state, const std::string& example, bool 
     render::Renderer renderer;
     render::Evaluator evaluator(renderer);
     std::string error;
-    if (!evaluator.draw(planned.plan, graph::scenePreview(g), settings, &error)) return state.SkipWithError(error.c_str());
+    if (!evaluator.draw(planned.plan, scene, settings, &error)) return state.SkipWithError(error.c_str());
     for (const codegen::Pass& pass : evaluator.takeUnbuilt())
-        if (own) evaluator.buildOwnProgram(pass, graph::scenePreview(g), settings, &error);
+        if (own) evaluator.buildOwnProgram(pass, scene, settings, &error);
     glFinish();
     for (auto _ : state) {
         const auto start = Clock::now();
-        evaluator.draw(planned.plan, graph::scenePreview(g), settings, &error);
+        evaluator.draw(planned.plan, scene, settings, &error);
         glFinish();
         state.SetIterationTime(msSince(start) / 1000.0);
     }
@@ -140,6 +141,7 @@ void BM_EvaluatorDraw(benchmark::State& state, const std::string& example, bool 
 void BM_NewKind(benchmark::State& state) {
     if (!bench::glContext()) return state.SkipWithError("no EGL");
     const graph::Graph base = graph::loadGraphFile(fs::path(SHADEGRAPH_SOURCE_DIR) / "examples" / "blinn_phong_sphere.json").graph;
+    const graph::Preview scene = graph::scenePreview(base);  // an added node does not change it
     render::RenderSettings settings;
     settings.samples = 1;
     settings.detail = render::MeshDetail::Medium;
@@ -149,7 +151,7 @@ void BM_NewKind(benchmark::State& state) {
         render::Evaluator evaluator(renderer);
         std::string error;
         const codegen::PassPlanResult first = codegen::planPasses(base, graph::NodeRegistry::builtin());
-        if (!first.ok() || !evaluator.draw(first.plan, graph::scenePreview(base), settings, &error)) return state.SkipWithError(error.c_str());
+        if (!first.ok() || !evaluator.draw(first.plan, scene, settings, &error)) return state.SkipWithError(error.c_str());
         for (const std::string& type : graph::NodeRegistry::builtin().typeNames()) {
             graph::Graph g = base;
             graph::Node node;
@@ -162,11 +164,11 @@ void BM_NewKind(benchmark::State& state) {
             render::EvaluatedThumbnails thumbnail;
             thumbnail.nodes = {"new_kind"};
             auto start = Clock::now();
-            if (!evaluator.draw(planned.plan, graph::scenePreview(g), settings, &error, &thumbnail)) continue;
+            if (!evaluator.draw(planned.plan, scene, settings, &error, &thumbnail)) continue;
             glFinish();
             const double newMs = msSince(start);
             start = Clock::now();
-            evaluator.draw(planned.plan, graph::scenePreview(g), settings, &error, &thumbnail);
+            evaluator.draw(planned.plan, scene, settings, &error, &thumbnail);
             glFinish();
             const double againMs = msSince(start);
             extraMs.emplace_back(newMs - againMs, type);
@@ -197,6 +199,7 @@ void BM_NewKind(benchmark::State& state) {
 void BM_LinkNewNode(benchmark::State& state, bool warmed, int size, int warmSize) {
     if (!bench::glContext()) return state.SkipWithError("no EGL");
     const graph::Graph base = graph::loadGraphFile(fs::path(SHADEGRAPH_SOURCE_DIR) / "examples" / "blinn_phong_sphere.json").graph;
+    const graph::Preview scene = graph::scenePreview(base);  // an added node does not change it
     render::RenderSettings settings;
     settings.samples = 1;
     settings.detail = render::MeshDetail::Medium;
@@ -209,7 +212,7 @@ void BM_LinkNewNode(benchmark::State& state, bool warmed, int size, int warmSize
         render::Evaluator evaluator(renderer), warmer(renderer);
         std::string error;
         const codegen::PassPlanResult first = codegen::planPasses(base, graph::NodeRegistry::builtin());
-        if (!first.ok() || !evaluator.draw(first.plan, graph::scenePreview(base), settings, &error)) return state.SkipWithError(error.c_str());
+        if (!first.ok() || !evaluator.draw(first.plan, scene, settings, &error)) return state.SkipWithError(error.c_str());
         for (const std::string& type : graph::NodeRegistry::builtin().typeNames()) {
             const graph::NodeDefinition* def = graph::NodeRegistry::builtin().find(type);
             if (!def || def->outputs.empty() || def->isOutput) continue;
@@ -223,17 +226,17 @@ void BM_LinkNewNode(benchmark::State& state, bool warmed, int size, int warmSize
                 if (!palette.ok() || palette.plan.shown.empty()) continue;
                 render::EvaluatedThumbnails thumbnail;
                 thumbnail.nodes = {"new_node"};
-                warmer.draw(palette.plan, graph::scenePreview(g), warmSettings, &error, &thumbnail);
+                warmer.draw(palette.plan, scene, warmSettings, &error, &thumbnail);
             }
             bench::feedingTheOutput(g)->setInput("ks", graph::Link{"new_node", def->outputs.front().name});
             const codegen::PassPlanResult linked = codegen::planPasses(g, graph::NodeRegistry::builtin());
             if (!linked.ok()) continue;  // its output cannot feed a colour, or it needs a file, code or links
             auto start = Clock::now();
-            if (!evaluator.draw(linked.plan, graph::scenePreview(g), settings, &error)) continue;
+            if (!evaluator.draw(linked.plan, scene, settings, &error)) continue;
             glFinish();
             const double newMs = msSince(start);
             start = Clock::now();
-            evaluator.draw(linked.plan, graph::scenePreview(g), settings, &error);
+            evaluator.draw(linked.plan, scene, settings, &error);
             glFinish();
             extraMs.emplace_back(newMs - msSince(start), type);
         }
