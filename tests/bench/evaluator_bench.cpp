@@ -255,6 +255,61 @@ void BM_LinkNewNode(benchmark::State& state, bool warmed, int size, int warmSize
     state.SetLabel(slowest);
 }
 
+// A large graph (bench::chainGraph, wideGraph, gridGraph) planned with every node shown, as the editor plans
+// it for the thumbnails, then drawn for the preview: planning (CPU), the first draw (generic
+// programs, warm Mesa cache after the examples), a steady draw, the peak memory; beside it the
+// compiled program's codegen, compile, JIT and first draw at 4 samples, which is what such a graph
+// waits for when the evaluator leaves it out.
+void BM_EvaluatorLarge(benchmark::State& state, graph::Graph (*make)(int)) {
+    if (!bench::glContext()) return state.SkipWithError("no EGL");
+    const int n = static_cast<int>(state.range(0));
+    graph::Graph g = make(n);
+    std::vector<std::string> shown;
+    for (const graph::Node& node : g.nodes) shown.push_back(node.id);
+    render::RenderSettings settings;
+    settings.samples = 1;
+    settings.detail = render::MeshDetail::Medium;
+    double planMs = 0, firstMs = 0, steadyMs = 0, compiledMs = 0;
+    size_t passes = 0, previewPasses = 0, peakBytes = 0;
+    int round = 0;
+    for (auto _ : state) {
+        render::Renderer renderer;
+        render::Evaluator evaluator(renderer);
+        const graph::Preview scene = graph::scenePreview(g);
+        auto start = Clock::now();
+        const codegen::PassPlanResult planned = codegen::planPasses(g, graph::NodeRegistry::builtin(), shown);
+        planMs = msSince(start);
+        if (!planned.ok()) return state.SkipWithError(planned.fallback.c_str());
+        passes = planned.plan.passes.size();
+        previewPasses = planned.plan.resultPasses;
+        std::string error;
+        start = Clock::now();
+        if (!evaluator.draw(planned.plan, scene, settings, &error)) return state.SkipWithError(error.c_str());
+        glFinish();
+        firstMs = msSince(start);
+        start = Clock::now();
+        evaluator.draw(planned.plan, scene, settings, &error);
+        glFinish();
+        steadyMs = msSince(start);
+        peakBytes = evaluator.peakBytes();
+        g.name = "large " + std::to_string(n) + " round " + std::to_string(round++);  // a new program
+        render::RenderSettings compiledSettings = settings;
+        compiledSettings.samples = 4;
+        start = Clock::now();
+        const codegen::Result compiled = codegen::generate(g, graph::NodeRegistry::builtin());
+        if (!renderer.draw(compiled.program, scene, compiledSettings, &error)) return state.SkipWithError(error.c_str());
+        glFinish();
+        compiledMs = msSince(start);
+    }
+    state.counters["passes"] = static_cast<double>(passes);
+    state.counters["preview_passes"] = static_cast<double>(previewPasses);  // the ones the preview draws
+    state.counters["plan_ms"] = planMs;
+    state.counters["first_draw_ms"] = firstMs;
+    state.counters["steady_draw_ms"] = steadyMs;
+    state.counters["peak_mb"] = static_cast<double>(peakBytes) / (1 << 20);
+    state.counters["compiled_ms"] = compiledMs;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -278,6 +333,16 @@ int main(int argc, char** argv) {
                 ->UseManualTime()
                 ->MinTime(0.5)
                 ->Unit(benchmark::kMillisecond);
+    using Make = graph::Graph (*)(int);
+    for (const auto& [name, make] : {std::make_pair("chain", Make(bench::chainGraph)),
+                                     std::make_pair("wide", Make([](int n) { return bench::wideGraph(n); })),
+                                     std::make_pair("grid", Make(bench::gridGraph))})
+        benchmark::RegisterBenchmark((std::string("BM_EvaluatorLarge/") + name).c_str(), BM_EvaluatorLarge, make)
+            ->Arg(200)
+            ->Arg(400)
+            ->Arg(1000)
+            ->Iterations(1)
+            ->Unit(benchmark::kMillisecond);
     benchmark::RegisterBenchmark("BM_NewKind", BM_NewKind)->Iterations(1)->Unit(benchmark::kMillisecond);
     // Not warmed first: warming fills the Mesa cache the other would find.
     for (const auto& [name, warmed, size, warmSize] : {std::make_tuple("not_warmed/512", false, 512, 512),
