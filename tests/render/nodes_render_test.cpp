@@ -12,6 +12,7 @@
 #include "graph/node_registry.h"
 #include "render/camera.h"
 #include "tests/support/test_paths.h"
+#include "tests/render/evaluator_parity.h"
 #include "tests/render/gl_fixture.h"
 #include "tests/render/graph_render.h"
 
@@ -177,6 +178,43 @@ TEST_F(Nodes, AntiAliasedCheckerAveragesToGreyAtAGrazingAngle) {
 }  // namespace
 
 namespace {
+
+// A zero divisor gives 0 (remap with an empty input range gives out_min) in the compiled program
+// and in the evaluator alike. Before, GLSL's undefined a / 0 gave llvmpipe's compiled program a
+// different value on each run where the compiler knew the zero (a vec2 widened to a vec3 pads z
+// with 0.0: -86 / 0 came out as 8.95 here), and the evaluator, reading the zero from a texture, inf.
+TEST_F(Nodes, AZeroDivisorGivesZeroInBothPaths) {
+    const char* plane = R"({"mesh": "plane", "camera": {"yaw": 0, "pitch": 0, "distance": 2.5, "fov": 45}})";
+    struct Case {
+        const char* nodes;
+        glm::dvec3 want;  // at the centre, where the texture coordinate is (0.5, 0.5)
+    };
+    const Case cases[] = {
+        {R"({"id": "t", "type": "texcoord"}, {"id": "d", "type": "divide", "inputs": {"a": [-1, 1, -86], "b": {"link": "t.uv"}}},
+            {"id": "out", "type": "output", "inputs": {"color": {"link": "d.value"}}})",
+         {-2.0, 2.0, 0.0}},
+        {R"({"id": "d", "type": "divide", "inputs": {"a": [1, 1, -1], "b": [0, 2, 0]}},
+            {"id": "out", "type": "output", "inputs": {"color": {"link": "d.value"}}})",
+         {0.0, 0.5, 0.0}},
+        {R"({"id": "t", "type": "texcoord"}, {"id": "r", "type": "remap", "inputs": {"x": {"link": "t.uv"}, "in_min": 0.5, "in_max": 0.5,
+             "out_min": 0.25, "out_max": 0.75}}, {"id": "out", "type": "output", "inputs": {"color": {"link": "r.value"}}})",
+         {0.25, 0.25, 0.0}},
+    };
+    const int size = 48;  // the parity test's: neighbouring pixels a small step apart on the plane
+    for (const Case& c : cases) {
+        SCOPED_TRACE(c.nodes);
+        const graph::Graph g = graphFrom(c.nodes, plane);
+        const auto image = renderGraph(g, size);
+        ASSERT_TRUE(image);
+        const auto centre = image->at(size / 2, size / 2);
+        for (int k = 0; k < 3; ++k) EXPECT_NEAR(centre[k], c.want[k], 0.15) << "channel " << k;
+        EXPECT_EQ(centre[2], static_cast<float>(c.want[2])) << "exactly, not a value near it";
+        const rendertest::Parity parity = rendertest::evaluatorParity(g, size);
+        ASSERT_TRUE(parity.fallback.empty()) << parity.fallback;
+        EXPECT_GT(parity.compared, 0);
+        EXPECT_EQ(parity.differing, 0) << "by up to " << parity.worst;
+    }
+}
 
 // Every node type, each output previewed, in both stages: Mesa compiles and links what glslang accepted.
 class EveryNodeTypeOnTheDriver : public rendertest::GlTest, public ::testing::WithParamInterface<std::string> {};
