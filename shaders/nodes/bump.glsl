@@ -4,9 +4,10 @@
 void nd_bump(float h_s_plus, float h_s_minus, float h_t_plus, float h_t_minus, float strength, float delta,
              vec3 normal, out vec3 bumped) {
     vec3 n = normalize(normal);
-    float b_s = strength * (h_s_plus - h_s_minus) / (2.0 * delta);
-    float b_t = strength * (h_t_plus - h_t_minus) / (2.0 * delta);
-    if (b_s == 0.0 && b_t == 0.0) {  // a flat height field (or strength 0) passes the normal on untouched
+    // A step of 0 is no difference (sg_divide's 0), not GLSL's undefined x / 0.
+    float b_s = strength * sg_divide(h_s_plus - h_s_minus, 2.0 * delta);
+    float b_t = strength * sg_divide(h_t_plus - h_t_minus, 2.0 * delta);
+    if (b_s == 0.0 && b_t == 0.0) {  // a flat height field (or strength 0 or delta 0) passes the normal on untouched
         bumped = normal;
         return;
     }

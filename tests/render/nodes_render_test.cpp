@@ -179,8 +179,8 @@ TEST_F(Nodes, AntiAliasedCheckerAveragesToGreyAtAGrazingAngle) {
 
 namespace {
 
-// A zero divisor gives 0 (remap with an empty input range gives out_min) in the compiled program
-// and in the evaluator alike. Before, GLSL's undefined a / 0 gave llvmpipe's compiled program a
+// A zero divisor gives 0 (remap with an empty input range gives out_min, bump with a step of 0 the
+// normal unbumped) in the compiled program and in the evaluator alike. Before, GLSL's undefined a / 0 gave llvmpipe's compiled program a
 // different value on each run where the compiler knew the zero (a vec2 widened to a vec3 pads z
 // with 0.0: -86 / 0 came out as 8.95 here), and the evaluator, reading the zero from a texture, inf.
 TEST_F(Nodes, AZeroDivisorGivesZeroInBothPaths) {
@@ -199,6 +199,11 @@ TEST_F(Nodes, AZeroDivisorGivesZeroInBothPaths) {
         {R"({"id": "t", "type": "texcoord"}, {"id": "r", "type": "remap", "inputs": {"x": {"link": "t.uv"}, "in_min": 0.5, "in_max": 0.5,
              "out_min": 0.25, "out_max": 0.75}}, {"id": "out", "type": "output", "inputs": {"color": {"link": "r.value"}}})",
          {0.25, 0.25, 0.0}},
+        // bump's step of 0 differentiates nothing: the plane's normal, facing the eye, unbumped
+        {R"({"id": "t", "type": "texcoord"}, {"id": "h", "type": "length", "inputs": {"x": {"link": "t.uv"}}},
+            {"id": "b", "type": "bump", "inputs": {"height": {"link": "h.value"}, "delta": 0}},
+            {"id": "out", "type": "output", "inputs": {"color": {"link": "b.normal"}}})",
+         {0.0, 0.0, 1.0}},
     };
     const int size = 48;  // the parity test's: neighbouring pixels a small step apart on the plane
     for (const Case& c : cases) {
