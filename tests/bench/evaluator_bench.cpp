@@ -3,7 +3,8 @@
 // and an empty Mesa cache: every kind of pass compiled and JIT-compiled) and warm, where a topology
 // edit (the node feeding the output muted, unmuted, under a new graph name each step) needs at
 // most one new kind of pass. Beside it the compiled program's first draw after the same edit,
-// what the editor waits for today. Reports, never fails.
+// what the editor waits for today. Also the draws alone, what a new kind of pass costs, a link to
+// a new node, and large graphs (BM_EvaluatorLarge). Reports, never fails.
 #include <algorithm>
 #include <chrono>
 #include <cstdlib>
@@ -257,9 +258,10 @@ void BM_LinkNewNode(benchmark::State& state, bool warmed, int size, int warmSize
 
 // A large graph (bench::chainGraph, wideGraph, gridGraph) planned with every node shown, as the editor plans
 // it for the thumbnails, then drawn for the preview: planning (CPU), the first draw (generic
-// programs, warm Mesa cache after the examples), a steady draw, the peak memory; beside it the
-// compiled program's codegen, compile, JIT and first draw at 4 samples, which is what such a graph
-// waits for when the evaluator leaves it out.
+// programs, from the Mesa cache folder if an earlier benchmark of the run filled it), the same
+// draw again (still the generic programs), the peak memory; beside it the compiled program's
+// codegen, compile, JIT and first draw at 4 samples, what such a graph waits for when the
+// evaluator leaves it out. One iteration: the first use of a node type's code lands in the first row.
 void BM_EvaluatorLarge(benchmark::State& state, graph::Graph (*make)(int)) {
     if (!bench::glContext()) return state.SkipWithError("no EGL");
     const int n = static_cast<int>(state.range(0));
@@ -269,8 +271,8 @@ void BM_EvaluatorLarge(benchmark::State& state, graph::Graph (*make)(int)) {
     render::RenderSettings settings;
     settings.samples = 1;
     settings.detail = render::MeshDetail::Medium;
-    double planMs = 0, firstMs = 0, steadyMs = 0, compiledMs = 0;
-    size_t passes = 0, previewPasses = 0, peakBytes = 0;
+    double planMs = 0, firstMs = 0, againMs = 0, compiledMs = 0;
+    size_t passes = 0, previewPasses = 0, peakBytes = 0, peakValues = 0;
     int round = 0;
     for (auto _ : state) {
         render::Renderer renderer;
@@ -288,15 +290,17 @@ void BM_EvaluatorLarge(benchmark::State& state, graph::Graph (*make)(int)) {
         glFinish();
         firstMs = msSince(start);
         start = Clock::now();
-        evaluator.draw(planned.plan, scene, settings, &error);
+        if (!evaluator.draw(planned.plan, scene, settings, &error)) return state.SkipWithError(error.c_str());
         glFinish();
-        steadyMs = msSince(start);
+        againMs = msSince(start);
         peakBytes = evaluator.peakBytes();
+        peakValues = evaluator.peakValueTextures();
         g.name = "large " + std::to_string(n) + " round " + std::to_string(round++);  // a new program
         render::RenderSettings compiledSettings = settings;
         compiledSettings.samples = 4;
         start = Clock::now();
         const codegen::Result compiled = codegen::generate(g, graph::NodeRegistry::builtin());
+        if (!compiled.ok()) return state.SkipWithError("the compiled program does not generate");
         if (!renderer.draw(compiled.program, scene, compiledSettings, &error)) return state.SkipWithError(error.c_str());
         glFinish();
         compiledMs = msSince(start);
@@ -305,7 +309,8 @@ void BM_EvaluatorLarge(benchmark::State& state, graph::Graph (*make)(int)) {
     state.counters["preview_passes"] = static_cast<double>(previewPasses);  // the ones the preview draws
     state.counters["plan_ms"] = planMs;
     state.counters["first_draw_ms"] = firstMs;
-    state.counters["steady_draw_ms"] = steadyMs;
+    state.counters["again_draw_ms"] = againMs;
+    state.counters["peak_values"] = static_cast<double>(peakValues);  // value textures at once
     state.counters["peak_mb"] = static_cast<double>(peakBytes) / (1 << 20);
     state.counters["compiled_ms"] = compiledMs;
 }

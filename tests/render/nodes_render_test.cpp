@@ -9,12 +9,14 @@
 #include <gtest/gtest.h>
 
 #include "codegen/codegen.h"
+#include "codegen/pass_plan.h"
 #include "graph/node_registry.h"
+#include "graph/validate.h"
 #include "render/camera.h"
-#include "tests/support/test_paths.h"
 #include "tests/render/evaluator_parity.h"
 #include "tests/render/gl_fixture.h"
 #include "tests/render/graph_render.h"
+#include "tests/support/test_paths.h"
 
 namespace {
 
@@ -179,26 +181,41 @@ TEST_F(Nodes, AntiAliasedCheckerAveragesToGreyAtAGrazingAngle) {
 
 namespace {
 
-// A zero divisor gives 0 (remap with an empty input range gives out_min, bump with a step of 0 the
-// normal unbumped) in the compiled program and in the evaluator alike. Before, GLSL's undefined a / 0 gave llvmpipe's compiled program a
-// different value on each run where the compiler knew the zero (a vec2 widened to a vec3 pads z
-// with 0.0: -86 / 0 came out as 8.95 here), and the evaluator, reading the zero from a texture, inf.
-TEST_F(Nodes, AZeroDivisorGivesZeroInBothPaths) {
+// Where GLSL leaves a result undefined, the math nodes' rules give the same value in the compiled
+// program and in the evaluator, also where the compiler can see the operand (a vec2 widened to a
+// vec3 pads z with 0.0): a zero divisor gives 0 (remap with an empty input range out_min, bump with
+// a step of 0 the normal unbumped), power and normalize as shaders/lib/safe_math.glsl says.
+TEST_F(Nodes, UndefinedArithmeticGivesTheSameValueInBothPaths) {
     const char* plane = R"({"mesh": "plane", "camera": {"yaw": 0, "pitch": 0, "distance": 2.5, "fov": 45}})";
     struct Case {
         const char* nodes;
-        glm::dvec3 want;  // at the centre, where the texture coordinate is (0.5, 0.5)
+        glm::dvec3 want;  // at the centre, where the texture coordinate is about (0.5, 0.5)
     };
     const Case cases[] = {
-        {R"({"id": "t", "type": "texcoord"}, {"id": "d", "type": "divide", "inputs": {"a": [-1, 1, -86], "b": {"link": "t.uv"}}},
+        {R"({"id": "t", "type": "texcoord"},
+            {"id": "d", "type": "divide", "inputs": {"a": [-1, 1, -86], "b": {"link": "t.uv"}}},
             {"id": "out", "type": "output", "inputs": {"color": {"link": "d.value"}}})",
          {-2.0, 2.0, 0.0}},
         {R"({"id": "d", "type": "divide", "inputs": {"a": [1, 1, -1], "b": [0, 2, 0]}},
             {"id": "out", "type": "output", "inputs": {"color": {"link": "d.value"}}})",
          {0.0, 0.5, 0.0}},
-        {R"({"id": "t", "type": "texcoord"}, {"id": "r", "type": "remap", "inputs": {"x": {"link": "t.uv"}, "in_min": 0.5, "in_max": 0.5,
-             "out_min": 0.25, "out_max": 0.75}}, {"id": "out", "type": "output", "inputs": {"color": {"link": "r.value"}}})",
+        {R"({"id": "t", "type": "texcoord"},
+            {"id": "r", "type": "remap", "inputs": {"x": {"link": "t.uv"}, "in_min": 0.5, "in_max": 0.5,
+             "out_min": 0.25, "out_max": 0.75}},
+            {"id": "out", "type": "output", "inputs": {"color": {"link": "r.value"}}})",
          {0.25, 0.25, 0.0}},
+        // a negative base to a whole power keeps its sign, to a fractional one 0; 0 to a negative power 0
+        {R"({"id": "p", "type": "power", "inputs": {"a": [-2, -2, 0], "b": [3, 0.5, -1]}},
+            {"id": "out", "type": "output", "inputs": {"color": {"link": "p.value"}}})",
+         {-8.0, 0.0, 0.0}},
+        // a zero vector normalised (here the z a vec2 widened to a vec3 pads with 0) stays zero
+        {R"({"id": "t", "type": "texcoord"}, {"id": "s", "type": "split", "inputs": {"v": {"link": "t.uv"}}},
+            {"id": "z", "type": "normalize", "inputs": {"x": {"link": "s.z"}}},
+            {"id": "n", "type": "normalize", "inputs": {"x": [0, 0, 0]}},
+            {"id": "ny", "type": "split", "inputs": {"v": {"link": "n.value"}}},
+            {"id": "c", "type": "combine", "inputs": {"x": {"link": "z.value"}, "y": {"link": "ny.y"}, "z": 0.5}},
+            {"id": "out", "type": "output", "inputs": {"color": {"link": "c.value"}}})",
+         {0.0, 0.0, 0.5}},
         // bump's step of 0 differentiates nothing: the plane's normal, facing the eye, unbumped
         {R"({"id": "t", "type": "texcoord"}, {"id": "h", "type": "length", "inputs": {"x": {"link": "t.uv"}}},
             {"id": "b", "type": "bump", "inputs": {"height": {"link": "h.value"}, "delta": 0}},
@@ -206,16 +223,30 @@ TEST_F(Nodes, AZeroDivisorGivesZeroInBothPaths) {
          {0.0, 0.0, 1.0}},
     };
     const int size = 48;  // the parity test's: neighbouring pixels a small step apart on the plane
+    render::RenderSettings settings;
+    settings.width = settings.height = size;
+    settings.samples = 1;
     for (const Case& c : cases) {
         SCOPED_TRACE(c.nodes);
         const graph::Graph g = graphFrom(c.nodes, plane);
-        const auto image = renderGraph(g, size);
-        ASSERT_TRUE(image);
-        const auto centre = image->at(size / 2, size / 2);
-        for (int k = 0; k < 3; ++k) EXPECT_NEAR(centre[k], c.want[k], 0.15) << "channel " << k;
-        EXPECT_EQ(centre[2], static_cast<float>(c.want[2])) << "exactly, not a value near it";
+        const auto compiled = renderGraph(g, size);
+        ASSERT_TRUE(compiled);
+        const codegen::PassPlanResult planned = codegen::planPasses(g, graph::NodeRegistry::builtin());
+        ASSERT_TRUE(planned.ok()) << planned.fallback;
+        std::string error;
+        const auto evaluated = rendertest::evaluator().render(planned.plan, graph::scenePreview(g), settings, &error);
+        ASSERT_TRUE(evaluated) << error;
+        for (const render::Image* image : {&*compiled, &*evaluated}) {
+            const auto centre = image->at(size / 2, size / 2);
+            const char* path = image == &*compiled ? "compiled program" : "evaluator";
+            for (int k = 0; k < 3; ++k) EXPECT_NEAR(centre[k], c.want[k], 0.15) << path << ", channel " << k;
+            for (int k = 0; k < 3; ++k) {
+                if (c.want[k] == 0.0) {
+                    EXPECT_EQ(centre[k], 0.0f) << path << ", channel " << k << " exactly";
+                }
+            }
+        }
         const rendertest::Parity parity = rendertest::evaluatorParity(g, size);
-        ASSERT_TRUE(parity.fallback.empty()) << parity.fallback;
         EXPECT_GT(parity.compared, 0);
         EXPECT_EQ(parity.differing, 0) << "by up to " << parity.worst;
     }
