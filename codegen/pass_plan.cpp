@@ -76,8 +76,10 @@ std::string choiceType(ValueType t, size_t slot, const std::string& context) {
 }
 
 // Input `slot` of a node whose pass does not depend on which inputs are linked: the value in
-// texture slot `slot` if the pass's uniform bits say it is linked, else the node's own value,
-// which defaults as the node's input does (to a constant, or to context value `context`).
+// texture slot `slot` if the pass's uniform bits say it is linked, else the node's own value: its
+// "value" uniform, or for an input with a context default (`context`, the normal say) that
+// context value unless the bits say a constant was typed in, so that typing one needs no new
+// program either.
 NodeDefinition passChoice(ValueType t, size_t slot, const std::string& context) {
     NodeDefinition d;
     d.type = choiceType(t, slot, context);
@@ -85,12 +87,18 @@ NodeDefinition passChoice(ValueType t, size_t slot, const std::string& context) 
     in.name = "value";
     in.type.fixed = t;
     in.defaultValue.size = graph::componentCount(t);
-    in.contextDefault = context;
     d.inputs.push_back(in);
+    std::string own = "{{value}}";
+    if (!context.empty()) {
+        in.name = "context";
+        in.contextDefault = context;
+        d.inputs.push_back(in);
+        own = "(sg_pass_constant(" + std::to_string(slot) + ") ? {{value}} : {{context}})";
+    }
     graph::OutputDef out;
     out.name = "value";
     out.type.fixed = t;
-    out.expr = choice(t, slot, "{{value}}");
+    out.expr = choice(t, slot, own);
     d.outputs.push_back(out);
     return d;
 }
@@ -382,7 +390,8 @@ private:
             if (from == ValueType::Float) pass.scalarInputs = 1;
         } else if (const graph::Value* constant = v ? graph::asConstant(*v) : nullptr) {
             choice.setInput("value", coerced(*constant, type));
-        } else if (!input || input->contextDefault.empty()) {
+            if (!input->contextDefault.empty()) pass.constantInputs = 1;
+        } else {
             graph::Value zero;
             choice.setInput("value", coerced(input ? input->defaultValue : zero, type));
         }
@@ -409,7 +418,8 @@ private:
                 pass.scalarInputs |= 1u << k;
         } else if (constant) {
             c.setInput("value", coerced(*graph::asConstant(*constant), want));
-        } else if (in.contextDefault.empty()) {
+            if (!in.contextDefault.empty()) pass.constantInputs |= 1u << k;
+        } else {
             c.setInput("value", coerced(in.defaultValue, want));
         }
         return c;

@@ -33,8 +33,8 @@ constexpr size_t kMaxPasses = 2048;
 struct Pass {
     Program program;          // generated with Options::pass; its uniforms hold the node's values
     // The same pass with every input read through a choice (a slot or the node's own value, as
-    // the uniform bits sg_pass_linked_inputs and sg_pass_scalar_inputs say): one program for any
-    // links into the node, drawn while `program` is not built. Empty for a node that has none
+    // the uniform bits sg_pass_linked_inputs, sg_pass_scalar_inputs and sg_pass_constant_inputs
+    // say): one program for any links and constants into the node, drawn while `program` is not built. Empty for a node that has none
     // (one with more inputs than slots), and for a muted node's pass, whose `program` is one
     // choice of the value it passes on: a program per value type and context default, whatever
     // the node.
@@ -45,6 +45,9 @@ struct Pass {
     // each, linked or not.
     std::vector<int> inputs;
     unsigned scalarInputs = 0;  // bit k: sg_pass_in<k> holds a float, broadcast when read as a vector
+    // Bit k: unlinked input k has a context default (the normal, say) and a constant typed into
+    // it, which its choice reads instead (sg_pass_constant_inputs).
+    unsigned constantInputs = 0;
     int texcoord = -1;        // the value bound to sg_pass_texcoord; -1 for the G-buffer's own
     int target = -1;
     std::string node;         // the node (id in the graph with its groups dissolved) it draws

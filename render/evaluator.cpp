@@ -374,6 +374,8 @@ bool Evaluator::draw(const codegen::PassPlan& plan, const graph::Preview& previe
         if (const GLint at = glGetUniformLocation(program, "sg_pass_linked_inputs"); at >= 0) glUniform1i(at, linked);
         if (const GLint at = glGetUniformLocation(program, "sg_pass_scalar_inputs"); at >= 0)
             glUniform1i(at, static_cast<GLint>(pass.scalarInputs));
+        if (const GLint at = glGetUniformLocation(program, "sg_pass_constant_inputs"); at >= 0)
+            glUniform1i(at, static_cast<GLint>(pass.constantInputs));
         if (!ok) break;
         glDrawArrays(GL_TRIANGLES, 0, 3);
         ++m_passesDrawn;

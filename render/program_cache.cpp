@@ -5,6 +5,8 @@
 #include <cassert>
 #include <regex>
 #include <sstream>
+#include <tuple>
+#include <utility>
 #include <vector>
 
 namespace render {
@@ -100,8 +102,7 @@ std::vector<ShaderMessage> parseInfoLog(const std::string& log, codegen::Stage s
 ProgramCache::~ProgramCache() { clear(); }
 
 GLuint ProgramCache::get(const codegen::Program& program, ProgramError* error) {
-    auto key = std::make_pair(program.vertexSource, program.fragmentSource);
-    auto found = m_programs.find(key);
+    auto found = m_programs.find(std::tie(program.vertexSource, program.fragmentSource));
     if (found == m_programs.end()) {
         Entry entry;
         GLuint vertex = compile(GL_VERTEX_SHADER, codegen::Stage::Vertex, program.vertexSource, program.sourceMap,
@@ -131,7 +132,7 @@ GLuint ProgramCache::get(const codegen::Program& program, ProgramError* error) {
         }
         if (vertex) glDeleteShader(vertex);
         if (fragment) glDeleteShader(fragment);
-        found = m_programs.emplace(std::move(key), std::move(entry)).first;
+        found = m_programs.emplace(std::make_tuple(program.vertexSource, program.fragmentSource), std::move(entry)).first;
     }
     if (found->second.id == 0 && error) *error = found->second.error;
     return found->second.id;

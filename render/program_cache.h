@@ -1,9 +1,10 @@
 // Compiled and linked GL programs for codegen Programs, with driver errors mapped back to graph nodes.
 #pragma once
 
+#include <functional>
 #include <map>
 #include <string>
-#include <utility>
+#include <tuple>
 #include <vector>
 
 #include <epoxy/gl.h>
@@ -54,7 +55,7 @@ public:
     std::size_t size() const { return m_programs.size(); }
     // get() has built (or failed to build) this program already: it would cost a lookup, not a compile.
     bool contains(const codegen::Program& program) const {
-        return m_programs.count(std::make_pair(program.vertexSource, program.fragmentSource)) > 0;
+        return m_programs.count(std::tie(program.vertexSource, program.fragmentSource)) > 0;
     }
     void clear();
 
@@ -63,7 +64,9 @@ private:
         GLuint id = 0;
         ProgramError error;
     };
-    std::map<std::pair<std::string, std::string>, Entry> m_programs;
+    // Keyed (vertex, fragment); std::less<> finds a std::tie of a program's sources, so a lookup
+    // (one per pass per evaluator draw) copies neither.
+    std::map<std::tuple<std::string, std::string>, Entry, std::less<>> m_programs;
 };
 
 // Makes `glProgram` current and sets every uniform of program.uniforms by name (ones the driver

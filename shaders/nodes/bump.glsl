@@ -7,7 +7,8 @@ void nd_bump(float h_s_plus, float h_s_minus, float h_t_plus, float h_t_minus, f
     // A step of 0 is no difference (sg_divide's 0), not GLSL's undefined x / 0.
     float b_s = strength * sg_divide(h_s_plus - h_s_minus, 2.0 * delta);
     float b_t = strength * sg_divide(h_t_plus - h_t_minus, 2.0 * delta);
-    if (b_s == 0.0 && b_t == 0.0) {  // a flat height field (or strength 0 or delta 0) passes the normal on untouched
+    // A flat height field (or strength 0 or delta 0) passes the normal on untouched.
+    if (b_s == 0.0 && b_t == 0.0) {
         bumped = normal;
         return;
     }

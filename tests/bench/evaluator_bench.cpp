@@ -4,7 +4,7 @@
 // edit (the node feeding the output muted, unmuted, under a new graph name each step) needs at
 // most one new kind of pass. Beside it the compiled program's first draw after the same edit,
 // what the editor waits for today. Also the draws alone, what a new kind of pass costs, a link to
-// a new node, and large graphs (BM_EvaluatorLarge). Reports, never fails.
+// a new node, a texture's settings, and large graphs (BM_EvaluatorLarge). Reports, never fails.
 #include <algorithm>
 #include <chrono>
 #include <cstdlib>
@@ -256,6 +256,59 @@ void BM_LinkNewNode(benchmark::State& state, bool warmed, int size, int warmSize
     state.SetLabel(slowest);
 }
 
+// A texture's settings (filters, wraps, anisotropy, colour space) are not in a pass's source but in
+// its sampler and texture: per value of each of textured_material's diffuse texture's settings,
+// that evaluation's extra cost over the same evaluation again, what llvmpipe's variant of the
+// program for the new state costs (one setting changed at a time, from the example's own).
+void BM_TextureSetting(benchmark::State& state) {
+    if (!bench::glContext()) return state.SkipWithError("no EGL");
+    const graph::Graph base = graph::loadGraphFile(fs::path(SHADEGRAPH_SOURCE_DIR) / "examples" / "textured_material.json").graph;
+    const graph::Preview scene = graph::scenePreview(base);
+    const graph::NodeDefinition* texture = graph::NodeRegistry::builtin().find("texture");
+    render::RenderSettings settings;
+    settings.samples = 1;
+    settings.detail = render::MeshDetail::Medium;
+    std::vector<std::pair<double, std::string>> extraMs;  // per setting's value: ms, "setting=value"
+    for (auto _ : state) {
+        render::Renderer renderer;
+        render::Evaluator evaluator(renderer);
+        std::string error;
+        auto timedDraw = [&](const codegen::PassPlan& plan) {
+            const auto start = Clock::now();
+            const bool drawn = evaluator.draw(plan, scene, settings, &error);
+            glFinish();
+            return drawn ? msSince(start) : -1.0;
+        };
+        const codegen::PassPlanResult first = codegen::planPasses(base, graph::NodeRegistry::builtin());
+        if (!first.ok() || timedDraw(first.plan) < 0) return state.SkipWithError(error.c_str());
+        for (const graph::SettingDef& setting : texture->settings) {
+            if (setting.kind != graph::SettingDef::Kind::Enum) continue;
+            for (const std::string& value : setting.values) {
+                graph::Graph g = base;
+                graph::Node* kd = g.find("kd");
+                if (graph::settingValue(*kd, setting) == value) continue;
+                kd->setSetting(setting.name, value);
+                const codegen::PassPlanResult planned = codegen::planPasses(g, graph::NodeRegistry::builtin());
+                if (!planned.ok()) continue;
+                const double newMs = timedDraw(planned.plan), againMs = timedDraw(planned.plan);
+                if (newMs >= 0 && againMs >= 0) extraMs.emplace_back(newMs - againMs, setting.name + "=" + value);
+            }
+        }
+    }
+    if (extraMs.empty()) return state.SkipWithError("no setting could be drawn");
+    std::sort(extraMs.begin(), extraMs.end());
+    state.counters["values"] = static_cast<double>(extraMs.size());
+    state.counters["extra_min_ms"] = extraMs.front().first;
+    state.counters["extra_median_ms"] = extraMs[extraMs.size() / 2].first;
+    state.counters["extra_max_ms"] = extraMs.back().first;
+    std::string slowest = "slowest:";
+    for (size_t k = 0; k < extraMs.size() && k < 4; ++k) {
+        const auto& [ms, name] = extraMs[extraMs.size() - 1 - k];
+        slowest += " " + name + " " + std::to_string(static_cast<int>(ms)) + " ms";
+    }
+    state.SetLabel(slowest);
+}
+
 // A large graph (bench::chainGraph, wideGraph, gridGraph) planned with every node shown, as the editor plans
 // it for the thumbnails, then drawn for the preview: planning (CPU), the first draw (generic
 // programs, from the Mesa cache folder if an earlier benchmark of the run filled it), the same
@@ -349,6 +402,7 @@ int main(int argc, char** argv) {
             ->Iterations(1)
             ->Unit(benchmark::kMillisecond);
     benchmark::RegisterBenchmark("BM_NewKind", BM_NewKind)->Iterations(1)->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark("BM_TextureSetting", BM_TextureSetting)->Iterations(1)->Unit(benchmark::kMillisecond);
     // Not warmed first: warming fills the Mesa cache the other would find.
     for (const auto& [name, warmed, size, warmSize] : {std::make_tuple("not_warmed/512", false, 512, 512),
                                                         std::make_tuple("warmed/512/at_512", true, 512, 512),

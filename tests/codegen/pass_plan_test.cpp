@@ -245,6 +245,58 @@ TEST(PassPlan, LinkingIntoANodeOrUnlinkingItKeepsItsGenericProgram) {
         }
 }
 
+// An input with a context default (the normal, the texture coordinate) reads the context until a
+// constant is typed into it (the inspector's "set"): a uniform bit says which, so the pass's
+// generic program, and a muted node's pass that passes such an input on, stay the same.
+TEST(PassPlan, TypingAConstantIntoAnInputWithAContextDefaultKeepsItsProgram) {
+    auto planned = [](const std::string& normal, const std::string& uv) {
+        return codegen::planPasses(parsed(R"(
+            {"id": "c", "type": "checker", "inputs": {)" + uv + R"(}},
+            {"id": "pass", "type": "uv_transform", "mute": true, "inputs": {)" + uv + R"(}},
+            {"id": "s", "type": "stripes", "inputs": {"uv": {"link": "pass.uv"}}},
+            {"id": "shade", "type": "blinn_phong", "inputs": {"kd": {"link": "c.color"}, "ks": {"link": "s.color"})" +
+                                              normal + R"(}},
+            {"id": "out", "type": "output", "inputs": {"color": {"link": "shade.color"}}})"),
+                                   NodeRegistry::builtin());
+    };
+    const codegen::PassPlanResult context = planned("", ""),
+                                  typed = planned(R"(, "normal": [0, 0, 1])", R"("uv": [0.25, 0.75])");
+    for (const codegen::PassPlanResult* r : {&context, &typed}) {
+        ASSERT_TRUE(r->ok()) << r->fallback;
+    }
+    auto pass = [](const codegen::PassPlan& plan, const std::string& node) -> const codegen::Pass* {
+        for (const codegen::Pass& p : plan.passes)
+            if (p.node == node) return &p;
+        return nullptr;
+    };
+    const graph::NodeDefinition* phong = NodeRegistry::builtin().find("blinn_phong");
+    const graph::NodeDefinition* checker = NodeRegistry::builtin().find("checker");
+    ASSERT_TRUE(phong && checker);
+    const unsigned normalBit = 1u << phong->inputIndex("normal"), uvBit = 1u << checker->inputIndex("uv");
+    for (const char* node : {"shade", "c"}) {
+        SCOPED_TRACE(node);
+        const codegen::Pass *a = pass(context.plan, node), *b = pass(typed.plan, node);
+        ASSERT_TRUE(a && b);
+        ASSERT_NE(a->generic.fragmentSource, "");
+        EXPECT_EQ(b->generic.fragmentSource, a->generic.fragmentSource);
+        EXPECT_NE(b->program.fragmentSource, a->program.fragmentSource) << "its own program reads the constant";
+        EXPECT_EQ(a->constantInputs, 0u);
+    }
+    EXPECT_EQ(pass(typed.plan, "shade")->constantInputs, normalBit);
+    EXPECT_EQ(pass(typed.plan, "c")->constantInputs, uvBit);
+
+    // The muted uv_transform passes its uv on: the context's texture coordinate, or the constant.
+    const codegen::Pass *a = pass(context.plan, "pass"), *b = pass(typed.plan, "pass");
+    ASSERT_TRUE(a && b);
+    EXPECT_EQ(b->program.fragmentSource, a->program.fragmentSource);
+    EXPECT_EQ(a->constantInputs, 0u);
+    EXPECT_EQ(b->constantInputs, 1u);
+    const codegen::UniformInfo* uv = uniformOf(*b, "uv");
+    ASSERT_NE(uv, nullptr) << "named as the node's input";
+    EXPECT_EQ(uv->value[0], 0.25f);
+    EXPECT_EQ(uv->value[1], 0.75f);
+}
+
 TEST(PassPlan, GroupsAreEvaluatedAsTheirNodesAndPerVertexShadingFallsBack) {
     const LoadResult grouped = loadGraphFile(testing_support::examplesDir() / "grouped_orange.json");
     ASSERT_TRUE(grouped.ok());

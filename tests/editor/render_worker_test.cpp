@@ -240,6 +240,18 @@ TEST_F(RenderWorkerTest, WarmedNodeTypesAreEvaluatedWithoutANewProgram) {
     ASSERT_EQ(bumped.size(), 2u);
     EXPECT_TRUE(bumped[0].evaluated && bumped[0].ok) << bumped[0].error;
     EXPECT_EQ(worker->previewPrograms(), beforeBump + 1) << "the compiled program alone";
+
+    // A constant typed into an input that defaults to the context (blinn_phong's normal), and into
+    // checker's texture coordinate: read through a uniform bit, no new kind of pass.
+    const size_t beforeTyped = worker->previewPrograms();
+    worker->post(evaluatedJob(parsed(R"({"id": "c", "type": "checker", "inputs": {"uv": [0.2, 0.4]}},
+        {"id": "s", "type": "blinn_phong", "inputs": {"kd": {"link": "c.color"}, "normal": [0.0, 0.6, 0.8]}},
+        {"id": "out", "type": "output", "inputs": {"color": {"link": "s.color"}}})")));
+    ASSERT_TRUE(waitIdle(*worker));
+    const std::vector<editor::RenderResult> typed = worker->take(editor::RenderKind::Preview);
+    ASSERT_EQ(typed.size(), 2u);
+    EXPECT_TRUE(typed[0].evaluated && typed[0].ok) << typed[0].error;
+    EXPECT_EQ(worker->previewPrograms(), beforeTyped + 1) << "the compiled program alone";
 }
 
 // The thumbnails waiting for the preview's program come from the evaluator before its compile:

@@ -159,6 +159,32 @@ TEST_F(EvaluatorShowsNodes, EachNodeMutedInTurnDrawsTheCompiledProgramsPixels) {
     }
 }
 
+// A constant typed into an input with a context default (the inspector's "set" on a normal or a
+// texture coordinate) is read through a uniform bit in the generic programs, and passed on by a
+// muted node: both draw what the compiled program draws, with the generic programs and then the
+// passes' own.
+TEST_F(EvaluatorShowsNodes, AConstantTypedIntoAContextInputDrawsTheCompiledProgramsPixels) {
+    for (const char* typed : {R"("normal": [0.0, 0.6, 0.8])", R"("normal": [0.6, 0.0, 0.8])"}) {
+        SCOPED_TRACE(typed);
+        graph::Graph g = rendertest::graphFrom(std::string(R"(
+            {"id": "n", "type": "noise", "inputs": {"scale": 12}},
+            {"id": "pass", "type": "uv_transform", "inputs": {"uv": [0.3, 0.7]}},
+            {"id": "flat", "type": "noise", "inputs": {"uv": {"link": "pass.uv"}, "scale": 12}},
+            {"id": "dull", "type": "noise", "inputs": {"uv": [0.6, 0.2], "scale": 12}},
+            {"id": "shine", "type": "multiply", "inputs": {"a": {"link": "dull.value"}, "b": 80}},
+            {"id": "shade", "type": "blinn_phong", "inputs": {"kd": {"link": "n.value"}, "ks": {"link": "flat.value"},
+                                                              "shininess": {"link": "shine.value"}, )") +
+                                                     typed + R"(}},
+            {"id": "out", "type": "output", "inputs": {"color": {"link": "shade.color"}}})");
+        g.find("pass")->mute = true;
+        const rendertest::Parity parity = rendertest::evaluatorParity(g, 64);
+        ASSERT_TRUE(parity.fallback.empty()) << parity.fallback;
+        EXPECT_GT(parity.compared, 500);
+        EXPECT_EQ(parity.differing, 0) << parity.differing << " of " << parity.compared << " pixels differ, by up to "
+                                       << parity.worst;
+    }
+}
+
 // A custom node that feeds nothing and whose code the driver refuses: the preview's passes do not
 // include it, so the picture comes; with its thumbnail asked for, the draw fails naming it.
 TEST_F(EvaluatorShowsNodes, ABrokenNodeThatFeedsNothingSpoilsOnlyItsThumbnail) {

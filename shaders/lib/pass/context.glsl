@@ -25,10 +25,12 @@ uniform sampler2D sg_pass_in13;
 uniform sampler2D sg_pass_in14;
 uniform sampler2D sg_pass_in15;
 // Bit k: input k's slot holds a linked value (else the node's own value is read); that value is a
-// float, broadcast when read as a vector as the compiled program's coercion does. Uniforms, so
-// that linking into a node needs no new program.
+// float, broadcast when read as a vector as the compiled program's coercion does; an input with
+// a context default (the normal, the texture coordinate) reads its constant, not the context.
+// Uniforms, so that linking into a node or typing a constant into it needs no new program.
 uniform int sg_pass_linked_inputs;
 uniform int sg_pass_scalar_inputs;
+uniform int sg_pass_constant_inputs;
 out vec4 sg_frag_color;
 
 ivec2 sg_pixel;
@@ -62,6 +64,9 @@ vec4 sg_pass_input(sampler2D s, int slot, vec4 own) {
     vec4 v = texelFetch(s, sg_pixel, 0);
     return (sg_pass_scalar_inputs & (1 << slot)) != 0 ? vec4(v.x) : v;
 }
+
+// Whether input `slot`'s own value is the constant typed into it rather than its context default.
+bool sg_pass_constant(int slot) { return (sg_pass_constant_inputs & (1 << slot)) != 0; }
 
 void sg_emit(vec4 color) { sg_frag_color = color; }
 
