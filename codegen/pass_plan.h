@@ -34,10 +34,10 @@ struct Pass {
     Program program;          // generated with Options::pass; its uniforms hold the node's values
     // The same pass with every input read through a choice (a slot or the node's own value, as
     // the uniform bits sg_pass_linked_inputs, sg_pass_scalar_inputs and sg_pass_constant_inputs
-    // say): one program for any links and constants into the node, drawn while `program` is not built. Empty for a node that has none
-    // (one with more inputs than slots), and for a muted node's pass, whose `program` is one
-    // choice of the value it passes on: a program per value type and context default, whatever
-    // the node.
+    // say): one program for any links and constants into the node, drawn while `program` is not
+    // built. Empty for a node that has none (one with more inputs than slots), and for a muted
+    // node's pass, whose `program` is one choice of the value it passes on: a program per value
+    // type and context default, whatever the node.
     Program generic;
     // The value bound to sg_pass_in<k>; -1 where input k is not linked and the node's own value
     // (a uniform, or a context value such as the texture coordinate) is read instead. For a node

@@ -17,9 +17,16 @@ std::string bindingsKey(const codegen::Program& program) {
         }
         key += '\n';
     }
+    return key + samplersKey(program);
+}
+
+std::string samplersKey(const codegen::Program& program) {
+    // Every field the renderer binds a texture by (a sampler's settings are not in the source).
+    std::string key;
     for (const codegen::SamplerInfo& s : program.samplers)
         key += s.name + " " + s.resolvedFile + " " + s.colorspace + " " + s.minFilter + " " + s.magFilter + " " +
-               s.wrapS + " " + s.wrapT + " " + std::to_string(s.unit) + '\n';
+               s.wrapS + " " + s.wrapT + " " + s.anisotropy + " " + (s.environment ? "environment " : "") +
+               std::to_string(s.unit) + '\n';
     return key;
 }
 

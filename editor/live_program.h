@@ -40,5 +40,8 @@ private:
 // What a program is drawn with besides its sources, as text: uniform values, and each sampler's
 // file and filtering. Two programs with equal sources and equal keys draw the same picture.
 std::string bindingsKey(const codegen::Program& program);
+// Its samplers' part: each texture's file and the settings it is sampled with (llvmpipe builds a
+// variant of a program for each new combination the first time it draws with it).
+std::string samplersKey(const codegen::Program& program);
 
 }  // namespace editor

@@ -6,10 +6,14 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <functional>
 #include <memory>
 #include <optional>
+#include <set>
+#include <string>
 #include <utility>
 
+#include "editor/live_program.h"
 #include "editor/pass_warming.h"
 #include "editor/wake.h"
 #include "render/evaluator.h"
@@ -18,6 +22,12 @@
 namespace editor {
 
 namespace {
+
+// A program's sources in a few bytes, for remembering what was drawn without keeping them.
+std::string sourcesHash(const codegen::Program& program) {
+    const std::hash<std::string> hash;
+    return std::to_string(hash(program.vertexSource)) + " " + std::to_string(hash(program.fragmentSource)) + "\n";
+}
 
 // Thumbnails drawn in one atlas at a time: 16 of 96x96 (kThumbnailSize) make a 384x384 draw, some
 // 30-60 ms on llvmpipe, which is as long as a preview posted meanwhile waits.
@@ -379,6 +389,7 @@ void RenderWorker::run() {
             std::string error;
             warmer->buildOwnProgram(pass, graph::Preview(), warmSettings(), &error);
         };
+        std::set<std::string> drawnSamplerStates;  // sourcesHash + samplersKey of preview draws
         std::unique_lock<std::mutex> lock(m_mutex);
         for (;;) {
             m_wake.wait(lock, [&] {
@@ -420,8 +431,16 @@ void RenderWorker::run() {
                 previewWidth = job.job.settings.width;
                 previewHeight = job.job.settings.height;
             }
+            // A built program with textures sampled in a way it has not drawn them yet (a filter
+            // or wrap edit, another file) waits for llvmpipe's variant of the whole program for
+            // that state, some 200-300 ms for textured_material: the evaluator, whose texture pass
+            // alone needs one, goes first then too.
+            const std::string samplerState = job.job.kind == RenderKind::Preview && !job.job.program.samplers.empty()
+                                                 ? sourcesHash(job.job.program) + samplersKey(job.job.program)
+                                                 : std::string();
             if (haveContext && job.job.kind == RenderKind::Preview && job.job.evaluation &&
-                !preview->programs().contains(job.job.program)) {
+                (!preview->programs().contains(job.job.program) ||
+                 (!samplerState.empty() && !drawnSamplerStates.count(samplerState)))) {
                 // A new shader: the evaluator's picture now, the compiled one after its compile and
                 // JIT, unless a newer preview has come meanwhile (this one is stale then).
                 RenderResult evaluated = evaluateJob(job.job, *evaluator);
@@ -452,6 +471,7 @@ void RenderWorker::run() {
             if (job.job.kind != RenderKind::Thumbnail) {
                 RenderResult result = haveContext ? renderJob(job.job, job.job.program, job.job.settings, *preview)
                                                   : failed(job.job);
+                if (result.ok && !samplerState.empty()) drawnSamplerStates.insert(samplerState);
                 result.ticket = job.ticket;
                 lock.lock();
                 if (haveContext) m_previewPrograms = preview->programs().size() - m_warmPrograms;

@@ -132,7 +132,8 @@ GLuint ProgramCache::get(const codegen::Program& program, ProgramError* error) {
         }
         if (vertex) glDeleteShader(vertex);
         if (fragment) glDeleteShader(fragment);
-        found = m_programs.emplace(std::make_tuple(program.vertexSource, program.fragmentSource), std::move(entry)).first;
+        found = m_programs.emplace(std::make_tuple(program.vertexSource, program.fragmentSource), std::move(entry))
+                    .first;
     }
     if (found->second.id == 0 && error) *error = found->second.error;
     return found->second.id;

@@ -65,7 +65,7 @@ private:
         ProgramError error;
     };
     // Keyed (vertex, fragment); std::less<> finds a std::tie of a program's sources, so a lookup
-    // (one per pass per evaluator draw) copies neither.
+    // (an evaluator draw makes one or two per pass) copies neither.
     std::map<std::tuple<std::string, std::string>, Entry, std::less<>> m_programs;
 };
 

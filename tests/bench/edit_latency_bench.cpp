@@ -7,7 +7,8 @@
 // And what a user sees after a topology edit, the preview and every node's thumbnail
 // (EditToAllPictures: a mute, and on the evaluator's way also an unlink and a deletion), with
 // thumbnails from one shared program or one program per node (the ways before), or evaluated while
-// the compiled program builds (the editor's way, warmed as the editor warms at start-up).
+// the compiled program builds (the editor's way, warmed as the editor warms at start-up). And a
+// texture's filter changed (TextureFilterEdit).
 // It reports and never fails. Run it on an idle machine and write the load average beside it.
 #include <algorithm>
 #include <chrono>
@@ -333,6 +334,42 @@ void EditToAllPictures(benchmark::State& state, ThumbnailPrograms mode, Where wh
     state.counters["nodes"] = static_cast<double>(g.nodes.size());
 }
 
+// A texture's filter changed (a value edit: the same source, another sampler state), on the
+// examples with a texture: each step gives the first texture node's min_filter the next value, so
+// each step is a state the worker has not drawn. The preview's first picture (the evaluator's,
+// since llvmpipe builds a variant of the compiled program for a new sampler state) and the
+// compiled one, which was the first before.
+void TextureFilterEdit(benchmark::State& state) {
+    const fs::path file = examples()[static_cast<size_t>(state.range(0))];
+    state.SetLabel(file.stem().string());
+    graph::LoadResult loaded = graph::loadGraphFile(file);
+    graph::Graph g = loaded.graph;
+    graph::Node* texture = nullptr;
+    for (graph::Node& n : g.nodes)
+        if (n.type == "texture" && !texture) texture = &n;
+    if (!loaded.ok() || !texture) return state.SkipWithError("no texture in this example");
+    const graph::SettingDef* minFilter = graph::NodeRegistry::builtin().find("texture")->findSetting("min_filter");
+    Preview preview;
+    double previewSeconds = 0.0, thumbnailSeconds = 0.0, compiledSeconds = 0.0;
+    if (!preview.showAll(g, ThumbnailPrograms::Evaluated, &previewSeconds, &thumbnailSeconds))
+        return state.SkipWithError(("the example does not render: " + preview.error()).c_str());
+    std::vector<std::string> values = minFilter->values;
+    values.erase(std::remove(values.begin(), values.end(), graph::settingValue(*texture, *minFilter)), values.end());
+    double previewTotal = 0.0, compiledTotal = 0.0, slowest = 0.0;
+    size_t step = 0;
+    for (auto _ : state) {
+        texture->setSetting("min_filter", values[step++ % values.size()]);
+        if (!preview.showAll(g, ThumbnailPrograms::Evaluated, &previewSeconds, &thumbnailSeconds, &compiledSeconds))
+            return state.SkipWithError("an edited graph did not render");
+        previewTotal += previewSeconds;
+        compiledTotal += compiledSeconds;
+        slowest = std::max(slowest, previewSeconds);
+    }
+    state.counters["preview_ms"] = 1e3 * previewTotal / static_cast<double>(step);
+    state.counters["preview_max_ms"] = 1e3 * slowest;
+    state.counters["compiled_ms"] = 1e3 * compiledTotal / static_cast<double>(step);
+}
+
 // The editor's warming at start-up (editor/pass_warming.h): every built-in type's evaluator pass
 // built on a new worker, from warm() until warmed() names them all. Run it alone, with
 // MESA_SHADER_CACHE_DIR a new folder for the first time on a machine.
@@ -349,6 +386,12 @@ void Warming(benchmark::State& state) {
 }
 
 void registerAll() {
+    for (size_t k = 0; k < examples().size(); ++k)
+        benchmark::RegisterBenchmark("TextureFilterEdit", TextureFilterEdit)
+            ->Arg(static_cast<int64_t>(k))
+            ->Unit(benchmark::kMillisecond)
+            ->Iterations(5)
+            ->UseRealTime();
     benchmark::RegisterBenchmark("Warming", Warming)->Unit(benchmark::kMillisecond)->Iterations(1)->UseManualTime();
     const struct {
         const char* name;

@@ -9,6 +9,7 @@
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <tuple>
 #include <utility>
@@ -256,10 +257,12 @@ void BM_LinkNewNode(benchmark::State& state, bool warmed, int size, int warmSize
     state.SetLabel(slowest);
 }
 
-// A texture's settings (filters, wraps, anisotropy, colour space) are not in a pass's source but in
-// its sampler and texture: per value of each of textured_material's diffuse texture's settings,
-// that evaluation's extra cost over the same evaluation again, what llvmpipe's variant of the
-// program for the new state costs (one setting changed at a time, from the example's own).
+// A texture's settings (filters, wraps, anisotropy) are not in a program's source but in its
+// sampler state, and the colour space picks the texture (a file read): per value of each of
+// textured_material's diffuse texture's settings, one changed at a time from the example's own,
+// the extra cost of the first draw over the same draw again (what llvmpipe's variant of the program
+// for the new state costs), for the compiled program at 4 samples (such an edit leaves the source
+// as it is: a value edit) and for the evaluator's passes.
 void BM_TextureSetting(benchmark::State& state) {
     if (!bench::glContext()) return state.SkipWithError("no EGL");
     const graph::Graph base = graph::loadGraphFile(fs::path(SHADEGRAPH_SOURCE_DIR) / "examples" / "textured_material.json").graph;
@@ -268,19 +271,29 @@ void BM_TextureSetting(benchmark::State& state) {
     render::RenderSettings settings;
     settings.samples = 1;
     settings.detail = render::MeshDetail::Medium;
-    std::vector<std::pair<double, std::string>> extraMs;  // per setting's value: ms, "setting=value"
+    render::RenderSettings compiledSettings = settings;
+    compiledSettings.samples = 4;
+    std::vector<std::pair<double, std::string>> compiledExtraMs, evaluatedExtraMs;  // per value: ms, "setting=value"
     for (auto _ : state) {
         render::Renderer renderer;
         render::Evaluator evaluator(renderer);
         std::string error;
-        auto timedDraw = [&](const codegen::PassPlan& plan) {
+        auto timed = [&](auto draw) {
             const auto start = Clock::now();
-            const bool drawn = evaluator.draw(plan, scene, settings, &error);
+            const bool drawn = draw();
             glFinish();
             return drawn ? msSince(start) : -1.0;
         };
+        auto extra = [&](auto draw) -> std::optional<double> {
+            const double first = timed(draw), again = timed(draw);
+            if (first < 0 || again < 0) return std::nullopt;
+            return first - again;  // may be a little under 0 where no variant is built
+        };
         const codegen::PassPlanResult first = codegen::planPasses(base, graph::NodeRegistry::builtin());
-        if (!first.ok() || timedDraw(first.plan) < 0) return state.SkipWithError(error.c_str());
+        const codegen::Result compiled = codegen::generate(base, graph::NodeRegistry::builtin());
+        if (!first.ok() || !compiled.ok() || !evaluator.draw(first.plan, scene, settings, &error) ||
+            !renderer.draw(compiled.program, scene, compiledSettings, &error))
+            return state.SkipWithError(error.c_str());
         for (const graph::SettingDef& setting : texture->settings) {
             if (setting.kind != graph::SettingDef::Kind::Enum) continue;
             for (const std::string& value : setting.values) {
@@ -288,23 +301,32 @@ void BM_TextureSetting(benchmark::State& state) {
                 graph::Node* kd = g.find("kd");
                 if (graph::settingValue(*kd, setting) == value) continue;
                 kd->setSetting(setting.name, value);
+                const std::string name = setting.name + "=" + value;
+                const codegen::Result program = codegen::generate(g, graph::NodeRegistry::builtin());
+                if (const auto ms = extra([&] { return renderer.draw(program.program, scene, compiledSettings, &error); });
+                    program.ok() && ms)
+                    compiledExtraMs.emplace_back(*ms, name);
                 const codegen::PassPlanResult planned = codegen::planPasses(g, graph::NodeRegistry::builtin());
-                if (!planned.ok()) continue;
-                const double newMs = timedDraw(planned.plan), againMs = timedDraw(planned.plan);
-                if (newMs >= 0 && againMs >= 0) extraMs.emplace_back(newMs - againMs, setting.name + "=" + value);
+                if (const auto ms = extra([&] { return evaluator.draw(planned.plan, scene, settings, &error); });
+                    planned.ok() && ms)
+                    evaluatedExtraMs.emplace_back(*ms, name);
             }
         }
     }
-    if (extraMs.empty()) return state.SkipWithError("no setting could be drawn");
-    std::sort(extraMs.begin(), extraMs.end());
-    state.counters["values"] = static_cast<double>(extraMs.size());
-    state.counters["extra_min_ms"] = extraMs.front().first;
-    state.counters["extra_median_ms"] = extraMs[extraMs.size() / 2].first;
-    state.counters["extra_max_ms"] = extraMs.back().first;
-    std::string slowest = "slowest:";
-    for (size_t k = 0; k < extraMs.size() && k < 4; ++k) {
-        const auto& [ms, name] = extraMs[extraMs.size() - 1 - k];
-        slowest += " " + name + " " + std::to_string(static_cast<int>(ms)) + " ms";
+    if (compiledExtraMs.empty() || evaluatedExtraMs.empty()) return state.SkipWithError("no setting could be drawn");
+    std::string slowest = "slowest compiled:";
+    for (auto* extraMs : {&compiledExtraMs, &evaluatedExtraMs}) {
+        std::sort(extraMs->begin(), extraMs->end());
+        const std::string prefix = extraMs == &compiledExtraMs ? "compiled_" : "evaluated_";
+        state.counters[prefix + "values"] = static_cast<double>(extraMs->size());
+        state.counters[prefix + "extra_min_ms"] = extraMs->front().first;
+        state.counters[prefix + "extra_median_ms"] = (*extraMs)[extraMs->size() / 2].first;
+        state.counters[prefix + "extra_max_ms"] = extraMs->back().first;
+        if (extraMs == &evaluatedExtraMs) slowest += "; evaluated:";
+        for (size_t k = 0; k < extraMs->size() && k < 3; ++k) {
+            const auto& [ms, name] = (*extraMs)[extraMs->size() - 1 - k];
+            slowest += " " + name + " " + std::to_string(static_cast<int>(ms)) + " ms";
+        }
     }
     state.SetLabel(slowest);
 }

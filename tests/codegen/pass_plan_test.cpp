@@ -254,6 +254,8 @@ TEST(PassPlan, TypingAConstantIntoAnInputWithAContextDefaultKeepsItsProgram) {
             {"id": "c", "type": "checker", "inputs": {)" + uv + R"(}},
             {"id": "pass", "type": "uv_transform", "mute": true, "inputs": {)" + uv + R"(}},
             {"id": "s", "type": "stripes", "inputs": {"uv": {"link": "pass.uv"}}},
+            {"id": "h", "type": "noise"},
+            {"id": "b", "type": "bump", "inputs": {"height": {"link": "h.value"}}},
             {"id": "shade", "type": "blinn_phong", "inputs": {"kd": {"link": "c.color"}, "ks": {"link": "s.color"})" +
                                               normal + R"(}},
             {"id": "out", "type": "output", "inputs": {"color": {"link": "shade.color"}}})"),
@@ -284,6 +286,10 @@ TEST(PassPlan, TypingAConstantIntoAnInputWithAContextDefaultKeepsItsProgram) {
     }
     EXPECT_EQ(pass(typed.plan, "shade")->constantInputs, normalBit);
     EXPECT_EQ(pass(typed.plan, "c")->constantInputs, uvBit);
+    const codegen::PassPlanResult linked = planned(R"(, "normal": {"link": "b.normal"})", "");
+    ASSERT_TRUE(linked.ok()) << linked.fallback;
+    EXPECT_EQ(pass(linked.plan, "shade")->constantInputs, 0u) << "a linked normal reads its slot";
+    EXPECT_EQ(pass(linked.plan, "shade")->generic.fragmentSource, pass(context.plan, "shade")->generic.fragmentSource);
 
     // The muted uv_transform passes its uv on: the context's texture coordinate, or the constant.
     const codegen::Pass *a = pass(context.plan, "pass"), *b = pass(typed.plan, "pass");

@@ -6,6 +6,7 @@
 #include "editor/live_program.h"
 #include "editor/starter_graph.h"
 #include "graph/commands.h"
+#include "graph/validate.h"
 
 namespace {
 
@@ -44,6 +45,34 @@ TEST(LiveProgram, BindingsKeyTellsValuesApart) {
     codegen::Program c = b;
     c.samplers[0].resolvedFile = "/tmp/b.png";
     EXPECT_NE(editor::bindingsKey(b), editor::bindingsKey(c)) << "another texture file draws another picture";
+}
+
+// Each setting of a texture (its file, filters, wraps, anisotropy, colour space) draws another
+// picture without changing the source: every one must count as an edit.
+TEST(LiveProgram, EveryTextureSettingIsAnEdit) {
+    const graph::NodeRegistry& registry = graph::NodeRegistry::builtin();
+    graph::Graph g = editor::starterGraph();
+    graph::Node texture;
+    texture.id = "tex";
+    texture.type = "texture";
+    texture.setSetting("file", "wood.png");
+    g.nodes.push_back(texture);
+    graph::connect("tex", "color", "shade", "kd")->apply(g);
+    editor::LiveProgram live;
+    ASSERT_EQ(live.update(g, registry), editor::LiveProgram::Change::Shaders);
+    ASSERT_TRUE(live.ok());
+    const graph::NodeDefinition* def = registry.find("texture");
+    ASSERT_NE(def, nullptr);
+    for (const graph::SettingDef& setting : def->settings) {
+        const std::string was = graph::settingValue(*g.find("tex"), setting);
+        const std::string other = setting.kind == graph::SettingDef::Kind::Enum
+                                      ? (setting.values.front() == was ? setting.values.back() : setting.values.front())
+                                      : "stone.png";
+        g.find("tex")->setSetting(setting.name, other);
+        EXPECT_EQ(live.update(g, registry), editor::LiveProgram::Change::Uniforms) << setting.name << " " << other;
+        g.find("tex")->setSetting(setting.name, was);
+        EXPECT_EQ(live.update(g, registry), editor::LiveProgram::Change::Uniforms) << setting.name << " back";
+    }
 }
 
 TEST(LiveProgram, ParameterEditChangesOnlyUniforms) {

@@ -19,6 +19,7 @@
 #include "graph/commands.h"
 #include "graph/json_io.h"
 #include "render/egl_context.h"
+#include "tests/support/test_paths.h"
 
 namespace {
 
@@ -252,6 +253,43 @@ TEST_F(RenderWorkerTest, WarmedNodeTypesAreEvaluatedWithoutANewProgram) {
     ASSERT_EQ(typed.size(), 2u);
     EXPECT_TRUE(typed[0].evaluated && typed[0].ok) << typed[0].error;
     EXPECT_EQ(worker->previewPrograms(), beforeTyped + 1) << "the compiled program alone";
+}
+
+// A texture sampled in a way the built program has not drawn it yet (another filter): llvmpipe
+// builds a variant of the whole compiled program for it, so the evaluator's picture comes first,
+// as for a new shader. Sampled that way again, the compiled program draws at once.
+TEST_F(RenderWorkerTest, ATextureSettingEditIsEvaluatedFirstOncePerSamplerState) {
+    std::unique_ptr<editor::RenderWorker> worker = makeWorker();
+    const std::string file = (testing_support::examplesDir() / "textures" / "diffuse.png").string();
+    auto textured = [&](const std::string& minFilter) {
+        graph::LoadResult r = graph::parseGraph(R"({"format": "shadegraph", "version": 1, "name": "t", "nodes": [
+            {"id": "tex", "type": "texture", "settings": {"file": ")" + file + R"(", "min_filter": ")" + minFilter + R"("}},
+            {"id": "s", "type": "blinn_phong", "inputs": {"kd": {"link": "tex.color"}}},
+            {"id": "out", "type": "output", "inputs": {"color": {"link": "s.color"}}}]})");
+        EXPECT_TRUE(r.ok());
+        editor::RenderJob job = previewJob(r.graph);
+        const codegen::PassPlanResult planned = codegen::planPasses(r.graph, graph::NodeRegistry::builtin());
+        EXPECT_TRUE(planned.ok()) << planned.fallback;
+        job.evaluation = std::make_shared<const codegen::PassPlan>(planned.plan);
+        return job;
+    };
+    auto drawn = [&](const editor::RenderJob& job) {
+        worker->post(job);
+        EXPECT_TRUE(waitIdle(*worker));
+        std::vector<bool> evaluated;
+        for (const editor::RenderResult& r : worker->take(editor::RenderKind::Preview)) {
+            EXPECT_TRUE(r.ok) << r.error;
+            evaluated.push_back(r.evaluated);
+        }
+        return evaluated;
+    };
+    const editor::RenderJob mipmapped = textured("linear_mipmap_linear"), nearest = textured("nearest");
+    ASSERT_EQ(nearest.program.fragmentSource, mipmapped.program.fragmentSource) << "a filter is not in the source";
+    const std::vector<bool> evaluatedThenCompiled = {true, false}, compiled = {false};
+    EXPECT_EQ(drawn(mipmapped), evaluatedThenCompiled) << "a new shader";
+    EXPECT_EQ(drawn(nearest), evaluatedThenCompiled) << "the same shader, the texture filtered another way";
+    EXPECT_EQ(drawn(nearest), compiled) << "drawn that way before";
+    EXPECT_EQ(drawn(mipmapped), compiled);
 }
 
 // The thumbnails waiting for the preview's program come from the evaluator before its compile:

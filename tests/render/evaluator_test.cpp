@@ -161,8 +161,8 @@ TEST_F(EvaluatorShowsNodes, EachNodeMutedInTurnDrawsTheCompiledProgramsPixels) {
 
 // A constant typed into an input with a context default (the inspector's "set" on a normal or a
 // texture coordinate) is read through a uniform bit in the generic programs, and passed on by a
-// muted node: both draw what the compiled program draws, with the generic programs and then the
-// passes' own.
+// muted node: both draw what the compiled program draws, with the programs the evaluator finds
+// (the generic ones where a pass's own is not built yet) and then with every pass's own.
 TEST_F(EvaluatorShowsNodes, AConstantTypedIntoAContextInputDrawsTheCompiledProgramsPixels) {
     for (const char* typed : {R"("normal": [0.0, 0.6, 0.8])", R"("normal": [0.6, 0.0, 0.8])"}) {
         SCOPED_TRACE(typed);
