@@ -275,7 +275,7 @@ void PreviewPanel::render(const Document& document, int size) {
     RenderJob job;
     job.kind = RenderKind::Preview;
     job.program = live().program();
-    job.evaluation = m_evaluation;  // drawn only if the worker has not built the program yet
+    job.evaluation = m_evaluation;  // drawn only while the worker builds the program (RenderJob)
     job.preview = graph::scenePreview(graph);
     // Half the size in each direction: a quarter of the fragments. The multisampling stays, since
     // llvmpipe JIT-compiles a shader again for another sample count.

@@ -441,8 +441,8 @@ void RenderWorker::run() {
             if (haveContext && job.job.kind == RenderKind::Preview && job.job.evaluation &&
                 (!preview->programs().contains(job.job.program) ||
                  (!samplerState.empty() && !drawnSamplerStates.count(samplerState)))) {
-                // A new shader: the evaluator's picture now, the compiled one after its compile and
-                // JIT, unless a newer preview has come meanwhile (this one is stale then).
+                // A new shader or sampler state: the evaluator's picture now, the compiled one after
+                // its compile and JIT, unless a newer preview has come meanwhile (this one is stale then).
                 RenderResult evaluated = evaluateJob(job.job, *evaluator);
                 collectUnbuilt(*evaluator, true);
                 evaluated.ticket = job.ticket;
@@ -456,12 +456,13 @@ void RenderWorker::run() {
                     if (evaluateBatch(taken, lock) && !taken.job.thumbnails.empty())
                         m_pending.emplace(batchSlot, std::move(taken));
                 }
-                // A newer preview of another program makes this compile stale; one of the same
-                // program (a slider dragged meanwhile) draws with it once it is built.
+                // A newer preview of another program or sampler state makes this compile stale; one
+                // of the same (a slider dragged meanwhile) draws with it once it is built.
                 const auto newer = m_pending.find(slot);
-                const bool stale = newer != m_pending.end() &&
-                                   (newer->second.job.program.vertexSource != job.job.program.vertexSource ||
-                                    newer->second.job.program.fragmentSource != job.job.program.fragmentSource);
+                const codegen::Program& next = newer != m_pending.end() ? newer->second.job.program : job.job.program;
+                const bool stale = next.vertexSource != job.job.program.vertexSource ||
+                                   next.fragmentSource != job.job.program.fragmentSource ||
+                                   (!samplerState.empty() && samplersKey(next) != samplersKey(job.job.program));
                 if (m_stop || stale) {
                     m_busy = false;
                     continue;
@@ -471,7 +472,8 @@ void RenderWorker::run() {
             if (job.job.kind != RenderKind::Thumbnail) {
                 RenderResult result = haveContext ? renderJob(job.job, job.job.program, job.job.settings, *preview)
                                                   : failed(job.job);
-                if (result.ok && !samplerState.empty()) drawnSamplerStates.insert(samplerState);
+                // Failed too (a missing file, a driver error): the next job of this state fails the same way.
+                if (haveContext && !samplerState.empty()) drawnSamplerStates.insert(samplerState);
                 result.ticket = job.ticket;
                 lock.lock();
                 if (haveContext) m_previewPrograms = preview->programs().size() - m_warmPrograms;

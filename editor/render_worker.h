@@ -55,7 +55,8 @@ struct RenderJob {
     graph::Preview preview;
     render::RenderSettings settings;
     // Preview: the graph as the live evaluator's passes (codegen/pass_plan.h). When `program` is
-    // not built yet, these are drawn first (a few ms: their programs are built once for every
+    // not built yet, or not drawn yet with its textures' sampler state (llvmpipe builds a variant
+    // of it for each), these are drawn first (a few ms: their programs are built once for every
     // graph) and their picture posted, then the program compiled, unless a newer preview waits.
     std::shared_ptr<const codegen::PassPlan> evaluation;
     std::string exportPath;  // Export: written there (PNG, EXR or JPEG by extension)

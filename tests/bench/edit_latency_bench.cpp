@@ -338,7 +338,7 @@ void EditToAllPictures(benchmark::State& state, ThumbnailPrograms mode, Where wh
 // examples with a texture: each step gives the first texture node's min_filter the next value, so
 // each step is a state the worker has not drawn. The preview's first picture (the evaluator's,
 // since llvmpipe builds a variant of the compiled program for a new sampler state) and the
-// compiled one, which was the first before.
+// compiled one after it.
 void TextureFilterEdit(benchmark::State& state) {
     const fs::path file = examples()[static_cast<size_t>(state.range(0))];
     state.SetLabel(file.stem().string());

@@ -303,12 +303,11 @@ void BM_TextureSetting(benchmark::State& state) {
                 kd->setSetting(setting.name, value);
                 const std::string name = setting.name + "=" + value;
                 const codegen::Result program = codegen::generate(g, graph::NodeRegistry::builtin());
-                if (const auto ms = extra([&] { return renderer.draw(program.program, scene, compiledSettings, &error); });
-                    program.ok() && ms)
-                    compiledExtraMs.emplace_back(*ms, name);
                 const codegen::PassPlanResult planned = codegen::planPasses(g, graph::NodeRegistry::builtin());
-                if (const auto ms = extra([&] { return evaluator.draw(planned.plan, scene, settings, &error); });
-                    planned.ok() && ms)
+                if (!program.ok() || !planned.ok()) continue;
+                if (const auto ms = extra([&] { return renderer.draw(program.program, scene, compiledSettings, &error); }))
+                    compiledExtraMs.emplace_back(*ms, name);
+                if (const auto ms = extra([&] { return evaluator.draw(planned.plan, scene, settings, &error); }))
                     evaluatedExtraMs.emplace_back(*ms, name);
             }
         }

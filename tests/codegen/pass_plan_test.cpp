@@ -289,6 +289,7 @@ TEST(PassPlan, TypingAConstantIntoAnInputWithAContextDefaultKeepsItsProgram) {
     const codegen::PassPlanResult linked = planned(R"(, "normal": {"link": "b.normal"})", "");
     ASSERT_TRUE(linked.ok()) << linked.fallback;
     EXPECT_EQ(pass(linked.plan, "shade")->constantInputs, 0u) << "a linked normal reads its slot";
+    EXPECT_GE(pass(linked.plan, "shade")->inputs[static_cast<size_t>(phong->inputIndex("normal"))], 0);
     EXPECT_EQ(pass(linked.plan, "shade")->generic.fragmentSource, pass(context.plan, "shade")->generic.fragmentSource);
 
     // The muted uv_transform passes its uv on: the context's texture coordinate, or the constant.

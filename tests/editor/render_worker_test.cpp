@@ -263,7 +263,8 @@ TEST_F(RenderWorkerTest, ATextureSettingEditIsEvaluatedFirstOncePerSamplerState)
     const std::string file = (testing_support::examplesDir() / "textures" / "diffuse.png").string();
     auto textured = [&](const std::string& minFilter) {
         graph::LoadResult r = graph::parseGraph(R"({"format": "shadegraph", "version": 1, "name": "t", "nodes": [
-            {"id": "tex", "type": "texture", "settings": {"file": ")" + file + R"(", "min_filter": ")" + minFilter + R"("}},
+            {"id": "tex", "type": "texture",
+             "settings": {"file": ")" + file + R"(", "min_filter": ")" + minFilter + R"("}},
             {"id": "s", "type": "blinn_phong", "inputs": {"kd": {"link": "tex.color"}}},
             {"id": "out", "type": "output", "inputs": {"color": {"link": "s.color"}}}]})");
         EXPECT_TRUE(r.ok());
@@ -287,7 +288,9 @@ TEST_F(RenderWorkerTest, ATextureSettingEditIsEvaluatedFirstOncePerSamplerState)
     ASSERT_EQ(nearest.program.fragmentSource, mipmapped.program.fragmentSource) << "a filter is not in the source";
     const std::vector<bool> evaluatedThenCompiled = {true, false}, compiled = {false};
     EXPECT_EQ(drawn(mipmapped), evaluatedThenCompiled) << "a new shader";
+    const size_t programs = worker->previewPrograms();
     EXPECT_EQ(drawn(nearest), evaluatedThenCompiled) << "the same shader, the texture filtered another way";
+    EXPECT_EQ(worker->previewPrograms(), programs) << "no program was built for it";
     EXPECT_EQ(drawn(nearest), compiled) << "drawn that way before";
     EXPECT_EQ(drawn(mipmapped), compiled);
 }
